@@ -1,0 +1,13 @@
+paraview_add_plugin(Raystage
+  REQUIRED_ON_CLIENT
+  REQUIRED_ON_SERVER
+  VERSION "0.1"
+  MODULES
+    Raystage::ProxyGeometry
+    Raystage::Rendering
+    Raystage::ParaView
+  MODULE_FILES
+    "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/ProxyGeometry/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/Rendering/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/ParaView/vtk.module"
+  XML_DOCUMENTATION OFF)

@@ -1,0 +1,13 @@
+// Classification: 1D transfer function (colour and scalar opacity of the value).
+// The table holds in_tableSize RGBA entries spanning the transfer function's range;
+// u = value * in_valueToTable.x + in_valueToTable.y maps a normalised volume
+// value to [0,1] over that range (values outside take the end entries).
+uniform sampler2D in_transferFunction1D;
+uniform vec2 in_valueToTable;
+uniform float in_tableSize;
+
+vec4 rs_classify(float value, vec3 t)
+{
+  float u = clamp(value * in_valueToTable.x + in_valueToTable.y, 0.0, 1.0);
+  return texture(in_transferFunction1D, vec2((u * (in_tableSize - 1.0) + 0.5) / in_tableSize, 0.5));
+}

@@ -1,0 +1,25 @@
+//VTK::System::Dec
+//VTK::Output::Dec
+// Entry points: the nearest proxy fragment of each pixel (depth test LESS).
+// - a front face: its texture coordinate, unless opaque scene geometry hides it
+//   (then the pixel has no ray: alpha 0);
+// - a back face: the camera is inside the (convex) proxy, so the ray starts on
+//   the near plane: the near-plane cap.
+// Output: rgb = texture coordinate, a = 1 where a ray starts.
+in vec3 textureCoordVS;
+uniform sampler2D in_sceneDepth;
+
+//RAYSTAGE::Unproject
+
+void main()
+{
+  float sceneDepth = texelFetch(in_sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
+  if (gl_FrontFacing)
+  {
+    gl_FragData[0] = gl_FragCoord.z <= sceneDepth ? vec4(textureCoordVS, 1.0) : vec4(0.0);
+  }
+  else
+  {
+    gl_FragData[0] = vec4(clamp(rs_unproject(gl_FragCoord.xy, 0.0), 0.0, 1.0), 1.0);
+  }
+}

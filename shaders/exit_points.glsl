@@ -1,0 +1,21 @@
+//VTK::System::Dec
+//VTK::Output::Dec
+// Exit points: the farthest proxy fragment of each pixel (depth test GREATER).
+// Opaque scene geometry in front of it shortens the ray: the exit becomes the
+// texture-space point of the scene depth, so the volume mixes with surfaces.
+// Output: rgb = texture coordinate, a = 1.
+in vec3 textureCoordVS;
+uniform sampler2D in_sceneDepth;
+
+//RAYSTAGE::Unproject
+
+void main()
+{
+  float sceneDepth = texelFetch(in_sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
+  vec3 exitPoint = textureCoordVS;
+  if (gl_FragCoord.z > sceneDepth)
+  {
+    exitPoint = clamp(rs_unproject(gl_FragCoord.xy, sceneDepth), 0.0, 1.0);
+  }
+  gl_FragData[0] = vec4(exitPoint, 1.0);
+}

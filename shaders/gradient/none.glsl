@@ -1,0 +1,1 @@
+// Gradient: none. Defines nothing, so no gradient code is compiled in.

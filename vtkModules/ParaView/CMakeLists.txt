@@ -1,0 +1,3 @@
+vtk_module_add_module(Raystage::ParaView
+  CLASSES vtkRaystageVolumeRepresentation)
+paraview_add_server_manager_xmls(XMLS "${RAYSTAGE_XML_DIR}/RaystageRepresentation.xml")

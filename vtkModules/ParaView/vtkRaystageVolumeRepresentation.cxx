@@ -1,0 +1,97 @@
+#include "vtkRaystageVolumeRepresentation.h"
+
+#include "vtkRaystageMapper.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkScalarsToColors.h"
+#include "vtkVolumeProperty.h"
+
+vtkStandardNewMacro(vtkRaystageVolumeRepresentation);
+
+vtkRaystageVolumeRepresentation::vtkRaystageVolumeRepresentation()
+{
+  this->VolumeMapper = vtkSmartPointer<vtkRaystageMapper>::New();
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkRaystageVolumeRepresentation::~vtkRaystageVolumeRepresentation() = default;
+
+vtkRaystageMapper* vtkRaystageVolumeRepresentation::GetRaystageMapper()
+{
+  return vtkRaystageMapper::SafeDownCast(this->VolumeMapper);
+}
+
+int vtkRaystageVolumeRepresentation::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
+int vtkRaystageVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* proxy = inputVector[1]->GetNumberOfInformationObjects() > 0
+    ? vtkPolyData::GetData(inputVector[1], 0)
+    : nullptr;
+  if (proxy)
+  {
+    this->ProxyCache->ShallowCopy(proxy);
+    this->GetRaystageMapper()->SetProxyGeometryData(this->ProxyCache);
+  }
+  else
+  {
+    this->GetRaystageMapper()->SetProxyGeometryData(nullptr);
+  }
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+void vtkRaystageVolumeRepresentation::UpdateMapperParameters()
+{
+  this->Superclass::UpdateMapperParameters();
+  // The base class forwards the vector mode only to ParaView's own mappers.
+  vtkColorTransferFunction* ctf =
+    this->Property ? this->Property->GetRGBTransferFunction(0) : nullptr;
+  if (ctf)
+  {
+    vtkRaystageMapper* mapper = this->GetRaystageMapper();
+    mapper->SetVectorMode(ctf->GetVectorMode() == vtkScalarsToColors::MAGNITUDE
+        ? vtkRaystageMapper::MAGNITUDE
+        : vtkRaystageMapper::COMPONENT);
+    mapper->SetVectorComponent(ctf->GetVectorComponent());
+  }
+}
+
+void vtkRaystageVolumeRepresentation::SetSamplingRate(double rate)
+{
+  this->GetRaystageMapper()->SetSamplingRate(rate);
+}
+
+void vtkRaystageVolumeRepresentation::SetEarlyRayTermination(double threshold)
+{
+  this->GetRaystageMapper()->SetEarlyRayTermination(threshold);
+}
+
+void vtkRaystageVolumeRepresentation::SetJittering(bool jitter)
+{
+  this->GetRaystageMapper()->SetJittering(jitter);
+}
+
+void vtkRaystageVolumeRepresentation::SetDebugOutput(int output)
+{
+  this->GetRaystageMapper()->SetDebugOutput(output);
+}
+
+void vtkRaystageVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ProxyGeometry points: " << this->ProxyCache->GetNumberOfPoints() << "\n";
+}

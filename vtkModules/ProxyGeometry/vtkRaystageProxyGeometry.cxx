@@ -1,0 +1,202 @@
+#include "vtkRaystageProxyGeometry.h"
+
+#include "ConvexProxy.h"
+
+#include "vtkCellArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkRaystageProxyGeometry);
+vtkCxxSetObjectMacro(vtkRaystageProxyGeometry, ClipPlanes, vtkPlaneCollection);
+vtkCxxSetObjectMacro(vtkRaystageProxyGeometry, ClipPlane, vtkPlane);
+
+namespace
+{
+// The affine map from texture space [0,1]^3 to world space for an image.
+struct TextureToWorld
+{
+  vtkNew<vtkMatrix4x4> Matrix;
+
+  explicit TextureToWorld(vtkImageData* image)
+  {
+    vtkRaystageProxyGeometry::ComputeTextureToData(image, this->Matrix);
+  }
+
+  glm::dvec3 Apply(const glm::dvec3& t) const
+  {
+    const double in[4] = { t.x, t.y, t.z, 1.0 };
+    double out[4];
+    this->Matrix->MultiplyPoint(in, out);
+    return { out[0], out[1], out[2] };
+  }
+
+  // World plane n.x + d = 0 in texture space: n_t = A^T n, d_t = n.o + d.
+  raystage::Plane ToTexture(vtkPlane* plane) const
+  {
+    double n[3], o[3];
+    plane->GetNormal(n);
+    plane->GetOrigin(o);
+    glm::dvec3 normalT(0.0);
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        normalT[i] += this->Matrix->GetElement(j, i) * n[j];
+      }
+    }
+    double offset = 0.0;
+    for (int j = 0; j < 3; ++j)
+    {
+      offset += n[j] * (this->Matrix->GetElement(j, 3) - o[j]);
+    }
+    // Scale so the normal has unit length in texture space (well-conditioned epsilons).
+    const double length = glm::length(normalT);
+    if (length > 0.0)
+    {
+      normalT /= length;
+      offset /= length;
+    }
+    return { normalT, offset };
+  }
+};
+} // namespace
+
+void vtkRaystageProxyGeometry::ComputeTextureToData(vtkImageData* image, vtkMatrix4x4* result)
+{
+  int extent[6];
+  image->GetExtent(extent);
+  vtkNew<vtkMatrix4x4> textureToIndex;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    textureToIndex->SetElement(axis, axis, extent[2 * axis + 1] - extent[2 * axis]);
+    textureToIndex->SetElement(axis, 3, extent[2 * axis]);
+  }
+  vtkMatrix4x4::Multiply4x4(image->GetIndexToPhysicalMatrix(), textureToIndex, result);
+}
+
+vtkRaystageProxyGeometry::vtkRaystageProxyGeometry()
+{
+  vtkNew<vtkPlane> plane;
+  this->SetClipPlane(plane);
+}
+
+vtkRaystageProxyGeometry::~vtkRaystageProxyGeometry()
+{
+  this->SetClipPlanes(nullptr);
+  this->SetClipPlane(nullptr);
+}
+
+vtkMTimeType vtkRaystageProxyGeometry::GetMTime()
+{
+  vtkMTimeType mtime = this->Superclass::GetMTime();
+  if (this->ClipPlane)
+  {
+    mtime = std::max(mtime, this->ClipPlane->GetMTime());
+  }
+  if (this->ClipPlanes)
+  {
+    mtime = std::max(mtime, this->ClipPlanes->GetMTime());
+    vtkCollectionSimpleIterator it;
+    this->ClipPlanes->InitTraversal(it);
+    while (vtkPlane* plane = this->ClipPlanes->GetNextPlane(it))
+    {
+      mtime = std::max(mtime, plane->GetMTime());
+    }
+  }
+  return mtime;
+}
+
+int vtkRaystageProxyGeometry::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkRaystageProxyGeometry::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("Raystage proxy geometry needs a non-empty vtkImageData input.");
+    return 0;
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    vtkErrorMacro("Raystage proxy geometry needs a 3D image; the input has dimensions "
+      << dims[0] << " x " << dims[1] << " x " << dims[2] << ".");
+    return 0;
+  }
+
+  const TextureToWorld textureToWorld(input);
+  raystage::ConvexProxy proxy;
+  const double* c = this->CropBox;
+  proxy.Crop({ std::min(c[0], c[1]), std::min(c[2], c[3]), std::min(c[4], c[5]) },
+    { std::max(c[0], c[1]), std::max(c[2], c[3]), std::max(c[4], c[5]) });
+  if (this->ClipPlanes)
+  {
+    vtkCollectionSimpleIterator it;
+    this->ClipPlanes->InitTraversal(it);
+    while (vtkPlane* plane = this->ClipPlanes->GetNextPlane(it))
+    {
+      proxy.Clip(textureToWorld.ToTexture(plane));
+    }
+  }
+  if (this->UseClipPlane && this->ClipPlane)
+  {
+    proxy.Clip(textureToWorld.ToTexture(this->ClipPlane));
+  }
+
+  const raystage::TriangleMesh mesh = proxy.Triangulate();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> textureCoordinates;
+  textureCoordinates->SetName(TextureCoordinatesName());
+  textureCoordinates->SetNumberOfComponents(3);
+  for (const glm::dvec3& t : mesh.Points)
+  {
+    const glm::dvec3 p = textureToWorld.Apply(t);
+    points->InsertNextPoint(p.x, p.y, p.z);
+    textureCoordinates->InsertNextTuple3(t.x, t.y, t.z);
+  }
+  vtkNew<vtkCellArray> triangles;
+  for (const auto& tri : mesh.Triangles)
+  {
+    const vtkIdType ids[3] = { tri[0], tri[1], tri[2] };
+    triangles->InsertNextCell(3, ids);
+  }
+  output->SetPoints(points);
+  output->SetPolys(triangles);
+  output->GetPointData()->SetTCoords(textureCoordinates);
+  if (mesh.Triangles.empty())
+  {
+    vtkWarningMacro("The crop box and clip planes remove the whole volume.");
+  }
+  return 1;
+}
+
+void vtkRaystageProxyGeometry::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CropBox: (" << this->CropBox[0] << ", " << this->CropBox[1] << ", "
+     << this->CropBox[2] << ", " << this->CropBox[3] << ", " << this->CropBox[4] << ", "
+     << this->CropBox[5] << ")\n";
+  os << indent << "ClipPlanes: " << this->ClipPlanes << "\n";
+  os << indent << "ClipPlane: " << this->ClipPlane << "\n";
+  os << indent << "UseClipPlane: " << this->UseClipPlane << "\n";
+}

@@ -1,0 +1,92 @@
+/**
+ * @class   vtkRaystageProxyGeometry
+ * @brief   Proxy geometry stage: the closed mesh that bounds the rays through a volume.
+ *
+ * Image data in; a closed, outward-oriented triangle mesh out, in world
+ * coordinates, whose points carry a 3-component array "TextureCoordinates": the
+ * position of each vertex in the volume's texture space [0,1]^3 (0 at the first
+ * point of the extent, 1 at the last). The mesh is the box of the volume, cut by
+ * an optional axis-aligned crop box (texture space) and by clip planes (world
+ * space); every cut is capped so the mesh stays closed and convex.
+ *
+ * vtkRaystageMapper takes this output on its input port 1: the rasterised front
+ * and back faces become the entry and exit points of the rays.
+ */
+#ifndef vtkRaystageProxyGeometry_h
+#define vtkRaystageProxyGeometry_h
+
+#include "RaystageProxyGeometryModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkPlane;
+class vtkPlaneCollection;
+
+class RAYSTAGEPROXYGEOMETRY_EXPORT vtkRaystageProxyGeometry : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkRaystageProxyGeometry* New();
+  vtkTypeMacro(vtkRaystageProxyGeometry, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Crop box in texture space: (xmin, xmax, ymin, ymax, zmin, zmax), each in [0,1].
+   * The default (0,1,0,1,0,1) keeps the whole volume.
+   */
+  vtkSetVector6Macro(CropBox, double);
+  vtkGetVector6Macro(CropBox, double);
+  ///@}
+
+  ///@{
+  /**
+   * Clip planes in world coordinates; the side the normal points to is kept.
+   */
+  virtual void SetClipPlanes(vtkPlaneCollection*);
+  vtkGetObjectMacro(ClipPlanes, vtkPlaneCollection);
+  ///@}
+
+  ///@{
+  /**
+   * One more clip plane, used when UseClipPlane is on (what ParaView's plane
+   * widget drives).
+   */
+  virtual void SetClipPlane(vtkPlane*);
+  vtkGetObjectMacro(ClipPlane, vtkPlane);
+  vtkSetMacro(UseClipPlane, bool);
+  vtkGetMacro(UseClipPlane, bool);
+  vtkBooleanMacro(UseClipPlane, bool);
+  ///@}
+
+  /// Includes the clip planes' modification times.
+  vtkMTimeType GetMTime() override;
+
+  /**
+   * The affine map from the texture space [0,1]^3 of an image (0 and 1 at the
+   * first and last point of its extent) to its data coordinates (direction,
+   * spacing and origin included).
+   */
+  static void ComputeTextureToData(vtkImageData* image, vtkMatrix4x4* result);
+
+  /// The name of the texture-coordinate point array of the output.
+  static const char* TextureCoordinatesName() { return "TextureCoordinates"; }
+
+protected:
+  vtkRaystageProxyGeometry();
+  ~vtkRaystageProxyGeometry() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double CropBox[6] = { 0, 1, 0, 1, 0, 1 };
+  vtkPlaneCollection* ClipPlanes = nullptr;
+  vtkPlane* ClipPlane = nullptr;
+  bool UseClipPlane = false;
+
+private:
+  vtkRaystageProxyGeometry(const vtkRaystageProxyGeometry&) = delete;
+  void operator=(const vtkRaystageProxyGeometry&) = delete;
+};
+
+#endif
