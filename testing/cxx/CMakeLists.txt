@@ -1,1 +1,52 @@
-# filled below
+# C++ tests: VTK regression-image tests against committed baselines
+# (testing/baselines/<Test>.png) and plain checks that print their figures.
+set(regression_tests
+  TestRaystageBox
+  TestRaystageClippedProxy
+  TestRaystageCameraInside
+  TestRaystageEntryPoints
+  TestRaystageOpaqueSurface)
+set(plain_tests
+  TestRaystageMatchesStock
+  TestRaystageInputTypes
+  TestRaystageRealData)
+
+set(test_sources)
+foreach (test IN LISTS regression_tests plain_tests)
+  list(APPEND test_sources ${test}.cxx)
+endforeach ()
+create_test_sourcelist(driver_sources RaystageCxxTests.cxx ${test_sources})
+
+add_library(RaystageTestUtilities STATIC RaystageTestUtilities.cxx)
+target_include_directories(RaystageTestUtilities PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(RaystageTestUtilities PRIVATE
+  "RAYSTAGE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+target_link_libraries(RaystageTestUtilities
+  PUBLIC RaystageCore VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+         VTK::RenderingVolume VTK::IOImage VTK::CommonSystem VTK::vtksys)
+
+set(test_modules
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::FiltersSources
+  VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::InteractionStyle VTK::RenderingFreeType)
+add_executable(RaystageCxxTests ${driver_sources})
+target_link_libraries(RaystageCxxTests PRIVATE
+  RaystageTestUtilities Raystage::Rendering Raystage::ProxyGeometry ${test_modules})
+vtk_module_autoinit(TARGETS RaystageCxxTests MODULES ${test_modules} Raystage::Rendering)
+
+set(baselines "${PROJECT_SOURCE_DIR}/testing/baselines")
+set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${temporary}")
+foreach (test IN LISTS regression_tests)
+  add_test(NAME cxx.${test}
+    COMMAND RaystageCxxTests ${test} -V "${baselines}/${test}.png" -T "${temporary}")
+endforeach ()
+foreach (test IN LISTS plain_tests)
+  add_test(NAME cxx.${test} COMMAND RaystageCxxTests ${test})
+  set_tests_properties(cxx.${test} PROPERTIES WORKING_DIRECTORY "${temporary}")
+endforeach ()
+set_tests_properties(cxx.TestRaystageRealData PROPERTIES SKIP_RETURN_CODE 125)
+
+# The math core alone: no VTK, no GL.
+add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx)
+target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
+add_test(NAME core.TestConvexProxy COMMAND RaystageCoreTests TestConvexProxy)

@@ -50,15 +50,7 @@ void AllocateDepthTarget(vtkTextureObject* tex, vtkOpenGLRenderWindow* window, c
   tex->SetContext(window);
   tex->SetMinificationFilter(vtkTextureObject::Nearest);
   tex->SetMagnificationFilter(vtkTextureObject::Nearest);
-  // A depth blit needs the same format as the render window's depth buffer.
-  if (window->GetStencilCapable())
-  {
-    tex->AllocateDepthStencil(size[0], size[1]);
-  }
-  else
-  {
-    tex->AllocateDepth(size[0], size[1], vtkTextureObject::Float32);
-  }
+  tex->AllocateDepth(size[0], size[1], vtkTextureObject::Float32);
 }
 } // namespace
 
@@ -82,16 +74,12 @@ void vtkRaystageEntryExitPoints::AllocateTargets(vtkOpenGLRenderWindow* window)
   AllocateColorTarget(this->ExitTexture, window, this->Size);
   AllocateDepthTarget(this->SceneDepth, window, this->Size);
   AllocateDepthTarget(this->PointsDepth, window, this->Size);
-  this->SceneDepthColor->ReleaseGraphicsResources(window);
-  this->SceneDepthColor->SetContext(window);
-  this->SceneDepthColor->Allocate2D(this->Size[0], this->Size[1], 4, VTK_UNSIGNED_CHAR);
 
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
-  this->DepthCopyFramebuffer->SetContext(window);
-  this->DepthCopyFramebuffer->Bind();
-  this->DepthCopyFramebuffer->AddColorAttachment(0, this->SceneDepthColor);
-  this->DepthCopyFramebuffer->AddDepthAttachment(this->SceneDepth);
+  this->DepthClearFramebuffer->SetContext(window);
+  this->DepthClearFramebuffer->Bind();
+  this->DepthClearFramebuffer->AddDepthAttachment(this->SceneDepth);
   this->PointsFramebuffer->SetContext(window);
   this->PointsFramebuffer->Bind();
   this->PointsFramebuffer->AddColorAttachment(0, this->EntryTexture);
@@ -102,24 +90,26 @@ void vtkRaystageEntryExitPoints::AllocateTargets(vtkOpenGLRenderWindow* window)
 bool vtkRaystageEntryExitPoints::CaptureSceneDepth(
   vtkOpenGLRenderWindow* window, const int origin[2])
 {
-  vtkOpenGLState* state = window->GetState();
-  state->PushDrawFramebufferBinding();
-  this->DepthCopyFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+  // glCopyTexSubImage2D converts between depth formats (a blit would need the
+  // render window's exact depth format).
   while (glGetError() != GL_NO_ERROR)
   {
   }
-  state->vtkglBlitFramebuffer(origin[0], origin[1], origin[0] + this->Size[0],
-    origin[1] + this->Size[1], 0, 0, this->Size[0], this->Size[1], GL_DEPTH_BUFFER_BIT,
-    GL_NEAREST);
-  const bool copied = glGetError() == GL_NO_ERROR;
-  if (!copied)
+  this->SceneDepth->CopyFromFrameBuffer(origin[0], origin[1], 0, 0, this->Size[0], this->Size[1]);
+  this->SceneDepth->Deactivate();
+  if (glGetError() == GL_NO_ERROR)
   {
-    // No usable scene depth: treat the scene as empty (far plane everywhere).
-    state->vtkglClearDepth(1.0);
-    state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+    return true;
   }
+  // No readable scene depth: treat the scene as empty (far plane everywhere).
+  vtkOpenGLState* state = window->GetState();
+  state->PushDrawFramebufferBinding();
+  this->DepthClearFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglClearDepth(1.0);
+  state->vtkglClear(GL_DEPTH_BUFFER_BIT);
   state->PopDrawFramebufferBinding();
-  return copied;
+  return false;
 }
 
 bool vtkRaystageEntryExitPoints::DrawPass(vtkOpenGLRenderWindow* window, const char* fragmentKey,
@@ -228,8 +218,7 @@ void vtkRaystageEntryExitPoints::ReleaseGraphicsResources(vtkWindow* window)
   this->ExitTexture->ReleaseGraphicsResources(window);
   this->SceneDepth->ReleaseGraphicsResources(window);
   this->PointsDepth->ReleaseGraphicsResources(window);
-  this->SceneDepthColor->ReleaseGraphicsResources(window);
-  this->DepthCopyFramebuffer->ReleaseGraphicsResources(window);
+  this->DepthClearFramebuffer->ReleaseGraphicsResources(window);
   this->PointsFramebuffer->ReleaseGraphicsResources(window);
   this->TriangleBuffer->ReleaseGraphicsResources();
   this->EntryVAO->ReleaseGraphicsResources();

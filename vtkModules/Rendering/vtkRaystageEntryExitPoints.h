@@ -77,8 +77,7 @@ protected:
   vtkNew<vtkTextureObject> ExitTexture;
   vtkNew<vtkTextureObject> SceneDepth;
   vtkNew<vtkTextureObject> PointsDepth;
-  vtkNew<vtkTextureObject> SceneDepthColor; // a blit target needs a colour attachment
-  vtkNew<vtkOpenGLFramebufferObject> DepthCopyFramebuffer;
+  vtkNew<vtkOpenGLFramebufferObject> DepthClearFramebuffer; // fallback without scene depth
   vtkNew<vtkOpenGLFramebufferObject> PointsFramebuffer;
   vtkNew<vtkOpenGLBufferObject> TriangleBuffer;
   vtkNew<vtkOpenGLVertexArrayObject> EntryVAO;

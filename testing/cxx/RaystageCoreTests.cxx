@@ -1,0 +1,24 @@
+// Driver of the core tests (no VTK, no GL): runs the test named on the command line.
+#include <cstdio>
+#include <cstring>
+
+int TestConvexProxy(int argc, char* argv[]);
+
+int main(int argc, char* argv[])
+{
+  struct Entry
+  {
+    const char* Name;
+    int (*Run)(int, char*[]);
+  };
+  const Entry tests[] = { { "TestConvexProxy", TestConvexProxy } };
+  for (const Entry& test : tests)
+  {
+    if (argc > 1 && std::strcmp(argv[1], test.Name) == 0)
+    {
+      return test.Run(argc - 1, argv + 1);
+    }
+  }
+  std::fprintf(stderr, "usage: RaystageCoreTests TestConvexProxy\n");
+  return 2;
+}

@@ -1,0 +1,176 @@
+#include "RaystageTestUtilities.h"
+
+#include "AnalyticVolumes.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace raystage_test
+{
+vtkSmartPointer<vtkImageData> MakeMarschnerLobb(
+  int n, int scalarType, double valueScale, double valueShift)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  const double spacing = 2.0 / (n - 1);
+  image->SetSpacing(spacing, spacing, spacing);
+  image->SetOrigin(-1, -1, -1);
+  image->AllocateScalars(scalarType, 1);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  scalars->SetName("MarschnerLobb");
+  const bool integral = scalarType != VTK_FLOAT && scalarType != VTK_DOUBLE;
+  vtkIdType id = 0;
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i, ++id)
+      {
+        const double v = raystage::MarschnerLobb(-1 + i * spacing, -1 + j * spacing, -1 + k * spacing);
+        const double value = v * valueScale + valueShift;
+        scalars->SetComponent(id, 0, integral ? std::round(value) : value);
+      }
+    }
+  }
+  return image;
+}
+
+vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi, double unitDistance)
+{
+  auto at = [&](double f) { return lo + f * (hi - lo); };
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(at(0.0), 0.1, 0.2, 0.8);
+  color->AddRGBPoint(at(0.45), 0.2, 0.8, 0.3);
+  color->AddRGBPoint(at(0.7), 0.9, 0.8, 0.2);
+  color->AddRGBPoint(at(1.0), 0.9, 0.1, 0.1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(at(0.0), 0.0);
+  opacity->AddPoint(at(0.3), 0.0);
+  opacity->AddPoint(at(0.5), 0.3);
+  opacity->AddPoint(at(0.75), 0.6);
+  opacity->AddPoint(at(1.0), 0.9);
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(unitDistance);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOff();
+  return property;
+}
+
+vtkSmartPointer<vtkRenderWindow> MakeWindow(int width, int height, vtkRenderer** renderer)
+{
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetSize(width, height);
+  window->SetMultiSamples(0);
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(0.1, 0.1, 0.15);
+  window->AddRenderer(ren);
+  if (renderer)
+  {
+    *renderer = ren;
+  }
+  return window;
+}
+
+vtkSmartPointer<vtkVolume> MakeVolume(vtkVolumeMapper* mapper, vtkVolumeProperty* property)
+{
+  auto volume = vtkSmartPointer<vtkVolume>::New();
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  return volume;
+}
+
+vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
+{
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+double RMSE255(vtkImageData* a, vtkImageData* b)
+{
+  vtkDataArray* pa = a->GetPointData()->GetScalars();
+  vtkDataArray* pb = b->GetPointData()->GetScalars();
+  if (!pa || !pb || pa->GetNumberOfValues() != pb->GetNumberOfValues())
+  {
+    return 1e9;
+  }
+  double sum = 0.0;
+  const vtkIdType n = pa->GetNumberOfValues();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double d = pa->GetVariantValue(i).ToDouble() - pb->GetVariantValue(i).ToDouble();
+    sum += d * d;
+  }
+  return std::sqrt(sum / static_cast<double>(n));
+}
+
+double MeanDifferenceFrom(vtkImageData* image, const double rgb[3])
+{
+  vtkDataArray* p = image->GetPointData()->GetScalars();
+  double sum = 0.0;
+  for (vtkIdType t = 0; t < p->GetNumberOfTuples(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      sum += std::abs(p->GetComponent(t, c) - 255.0 * rgb[c]);
+    }
+  }
+  return sum / (3.0 * static_cast<double>(p->GetNumberOfTuples()));
+}
+
+double MillisecondsPerFrame(vtkRenderWindow* window, int frames)
+{
+  window->Render();
+  window->WaitForCompletion();
+  std::vector<double> times;
+  for (int i = 0; i < frames; ++i)
+  {
+    const double start = vtkTimerLog::GetUniversalTime();
+    window->Render();
+    window->WaitForCompletion();
+    times.push_back(1000.0 * (vtkTimerLog::GetUniversalTime() - start));
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+void WritePNG(vtkImageData* image, const std::string& path)
+{
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(image);
+  writer->Write();
+}
+
+std::string SharedDataDirectory()
+{
+  const std::string dir = std::string(RAYSTAGE_SOURCE_DIR) + "/../shared/data";
+  return vtksys::SystemTools::FileIsDirectory(dir) ? dir : std::string();
+}
+} // namespace raystage_test

@@ -1,0 +1,53 @@
+/**
+ * @file RaystageTestUtilities.h
+ * @brief Scenes, volumes and image comparison shared by the C++ tests and the demo.
+ */
+#ifndef RaystageTestUtilities_h
+#define RaystageTestUtilities_h
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkImageData;
+class vtkRenderWindow;
+class vtkRenderer;
+class vtkVolume;
+class vtkVolumeMapper;
+class vtkVolumeProperty;
+
+namespace raystage_test
+{
+/// Marschner-Lobb sampled at n^3 points on [-1,1]^3 (float, values in [0,1]).
+vtkSmartPointer<vtkImageData> MakeMarschnerLobb(int n, int scalarType = 10 /* VTK_FLOAT */,
+  double valueScale = 1.0, double valueShift = 0.0);
+
+/// A colour/opacity transfer function over [lo, hi] with a few features.
+vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi, double unitDistance);
+
+/// An off-screen-capable window of the given size with one renderer.
+vtkSmartPointer<vtkRenderWindow> MakeWindow(int width, int height, vtkRenderer** renderer);
+
+/// A volume prop using mapper and property.
+vtkSmartPointer<vtkVolume> MakeVolume(vtkVolumeMapper* mapper, vtkVolumeProperty* property);
+
+/// Renders and reads the window back as RGB.
+vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window);
+
+/// Root-mean-square difference of two RGB captures, in units of 1/255.
+double RMSE255(vtkImageData* a, vtkImageData* b);
+
+/// Mean of all channels (to tell an image from a blank one), in units of 1/255.
+double MeanDifferenceFrom(vtkImageData* image, const double rgb[3]);
+
+/// Median milliseconds per frame over `frames` renders after one warm-up (glFinish'd).
+double MillisecondsPerFrame(vtkRenderWindow* window, int frames);
+
+/// Writes a capture as PNG.
+void WritePNG(vtkImageData* image, const std::string& path);
+
+/// The shared real data folder (../shared/data next to the checkout), or "" if absent.
+std::string SharedDataDirectory();
+} // namespace raystage_test
+
+#endif

@@ -1,0 +1,109 @@
+// Raystage against VTK's stock GPU ray caster (what ParaView's "Volume" uses) on
+// the same scene, camera and transfer function at 512x512, from outside and with
+// the camera inside the volume, and mixed with an opaque sphere: RMSE must stay
+// within 8/255. Prints the figures.
+#include "RaystageTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cstdio>
+
+namespace
+{
+void Outside(vtkRenderer* ren)
+{
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetPosition(0, 0, 1);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(30);
+  ren->ResetCamera();
+  camera->Azimuth(30);
+  camera->Elevation(20);
+  ren->ResetCameraClippingRange();
+}
+
+void Inside(vtkRenderer* ren)
+{
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetPosition(0.2, -0.3, 0.6);
+  camera->SetFocalPoint(0.0, 0.2, -1.0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(60);
+  camera->SetClippingRange(0.01, 10.0);
+}
+} // namespace
+
+int TestRaystageMatchesStock(int, char*[])
+{
+  const int n = 64;
+  auto image = raystage_test::MakeMarschnerLobb(n);
+  const double spacing = image->GetSpacing()[0];
+  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
+
+  vtkNew<vtkRaystageMapper> raystage;
+  raystage->SetInputData(image);
+  raystage->SetSamplingRate(2.0);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+  stock->SetInputData(image);
+  stock->SetAutoAdjustSampleDistances(0);
+  stock->SetSampleDistance(spacing / 2.0);
+  auto raystageVolume = raystage_test::MakeVolume(raystage, property);
+  auto stockVolume = raystage_test::MakeVolume(stock, property);
+
+  vtkRenderer* ren;
+  auto window = raystage_test::MakeWindow(512, 512, &ren);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0.2, 0.1, 0.85);
+  sphere->SetRadius(0.5);
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(48);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> sphereActor;
+  sphereActor->SetMapper(sphereMapper);
+
+  int failures = 0;
+  for (int view = 0; view < 3; ++view)
+  {
+    const char* names[] = { "outside", "inside", "with-opaque-sphere" };
+    const char* name = names[view];
+    ren->RemoveAllViewProps();
+    ren->AddVolume(raystageVolume);
+    view == 1 ? Inside(ren) : Outside(ren);
+    if (view == 2)
+    {
+      ren->AddActor(sphereActor);
+    }
+    auto raystageImage = raystage_test::Capture(window);
+    const double raystageMs = raystage_test::MillisecondsPerFrame(window, 5);
+    ren->RemoveVolume(raystageVolume);
+    ren->AddVolume(stockVolume);
+    auto stockImage = raystage_test::Capture(window);
+    const double stockMs = raystage_test::MillisecondsPerFrame(window, 5);
+    const double rmse = raystage_test::RMSE255(raystageImage, stockImage);
+    const double background[3] = { 0.1, 0.1, 0.15 };
+    const double content = raystage_test::MeanDifferenceFrom(stockImage, background);
+    std::printf("%s: RMSE Raystage vs stock = %.3f/255 (image content %.1f/255 from background); "
+                "ms/frame Raystage %.1f, stock %.1f (ratio %.2f)\n",
+      name, rmse, content, raystageMs, stockMs, raystageMs / stockMs);
+    raystage_test::WritePNG(raystageImage, std::string("MatchesStock-raystage-") + name + ".png");
+    raystage_test::WritePNG(stockImage, std::string("MatchesStock-stock-") + name + ".png");
+    if (!(rmse < 8.0) || content < 5.0)
+    {
+      std::printf("FAILED: %s view differs from the stock mapper (or is empty)\n", name);
+      ++failures;
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,109 @@
+// Real volumes from ../shared/data (skipped where the folder is absent): each is
+// rendered by Raystage and by the stock GPU ray caster with the same transfer
+// function and camera; RMSE must stay within 8/255.
+#include "RaystageTestUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetReader.h"
+#include "vtkImageData.h"
+#include "vtkMetaImageReader.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPointData.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace
+{
+vtkSmartPointer<vtkImageData> Read(const std::string& path)
+{
+  const std::string ext = vtksys::SystemTools::GetFilenameLastExtension(path);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (ext == ".vti")
+  {
+    auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == ".mhd")
+  {
+    auto r = vtkSmartPointer<vtkMetaImageReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else
+  {
+    auto r = vtkSmartPointer<vtkDataSetReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  reader->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->ShallowCopy(vtkImageData::SafeDownCast(reader->GetOutputDataObject(0)));
+  return image;
+}
+} // namespace
+
+int TestRaystageRealData(int, char*[])
+{
+  const std::string dir = raystage_test::SharedDataDirectory();
+  if (dir.empty())
+  {
+    std::printf("SKIP: ../shared/data is absent\n");
+    return 125;
+  }
+  int failures = 0;
+  for (const char* file :
+    { "neghip.vti", "bolt.vti", "ironProt.vtk", "HeadMRVolume.mhd", "hydrogen.vti" })
+  {
+    const std::string path = dir + "/" + file;
+    if (!vtksys::SystemTools::FileExists(path))
+    {
+      std::printf("%s: absent, skipped\n", file);
+      continue;
+    }
+    auto image = Read(path);
+    double range[2];
+    image->GetPointData()->GetScalars()->GetRange(range);
+    const double* spacing = image->GetSpacing();
+    const double minSpacing = std::min(spacing[0], std::min(spacing[1], spacing[2]));
+    auto property = raystage_test::MakeProperty(range[0], range[1], 2.0 * minSpacing);
+
+    vtkNew<vtkRaystageMapper> raystage;
+    raystage->SetInputData(image);
+    vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+    stock->SetInputData(image);
+    stock->SetAutoAdjustSampleDistances(0);
+    stock->SetSampleDistance(minSpacing / 2.0);
+    vtkRenderer* ren;
+    auto window = raystage_test::MakeWindow(400, 400, &ren);
+    auto raystageVolume = raystage_test::MakeVolume(raystage, property);
+    ren->AddVolume(raystageVolume);
+    ren->ResetCamera();
+    ren->GetActiveCamera()->Azimuth(40);
+    ren->GetActiveCamera()->Elevation(25);
+    ren->ResetCameraClippingRange();
+    auto mine = raystage_test::Capture(window);
+    const double raystageMs = raystage_test::MillisecondsPerFrame(window, 3);
+    ren->RemoveAllViewProps();
+    auto stockVolume = raystage_test::MakeVolume(stock, property);
+    ren->AddVolume(stockVolume);
+    auto theirs = raystage_test::Capture(window);
+    const double stockMs = raystage_test::MillisecondsPerFrame(window, 3);
+    const double rmse = raystage_test::RMSE255(mine, theirs);
+    std::printf("%s: RMSE Raystage vs stock = %.3f/255; ms/frame Raystage %.1f, stock %.1f\n", file,
+      rmse, raystageMs, stockMs);
+    raystage_test::WritePNG(mine, std::string("RealData-raystage-") + file + ".png");
+    raystage_test::WritePNG(theirs, std::string("RealData-stock-") + file + ".png");
+    failures += rmse < 8.0 ? 0 : 1;
+  }
+  return failures == 0 ? 0 : 1;
+}
