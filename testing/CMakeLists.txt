@@ -1,1 +1,2 @@
 add_subdirectory(cxx)
+add_subdirectory(python)

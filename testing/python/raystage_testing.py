@@ -1,0 +1,70 @@
+"""Helpers for Raystage's pvpython tests: arguments, plugin loading, image comparison."""
+import argparse
+import os
+import statistics
+import time
+
+from paraview.simple import LoadPlugin, Render, SaveScreenshot
+from paraview.vtk.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+import numpy
+
+
+def parse_args():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--plugin", required=True, help="path of Raystage.so")
+    parser.add_argument("--baselines", default="", help="folder of baseline PNGs")
+    parser.add_argument("--temp", default=".", help="folder for written images")
+    args, _ = parser.parse_known_args()
+    os.makedirs(args.temp, exist_ok=True)
+    return args
+
+
+def load_raystage(args, namespace):
+    LoadPlugin(args.plugin, ns=namespace)
+
+
+def screenshot(view, path, size=(512, 512)):
+    Render(view)
+    SaveScreenshot(path, view, ImageResolution=list(size), TransparentBackground=0)
+    return read_png(path)
+
+
+def read_png(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    dims = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars())
+    return pixels.reshape(dims[1], dims[0], -1)[:, :, :3].astype(numpy.float64)
+
+
+def rmse(a, b):
+    """Root-mean-square difference of two RGB images, in units of 1/255."""
+    return float(numpy.sqrt(numpy.mean((a - b) ** 2)))
+
+
+def ms_per_frame(view, frames=5):
+    """Median ms of still renders after a warm-up (the window is finished each time)."""
+    window = view.GetRenderWindow()
+    view.StillRender()
+    window.WaitForCompletion()
+    times = []
+    for _ in range(frames):
+        start = time.perf_counter()
+        view.StillRender()
+        window.WaitForCompletion()
+        times.append(1000.0 * (time.perf_counter() - start))
+    return statistics.median(times)
+
+
+def compare_to_baseline(image_path, args, name, tolerance=2.0):
+    """RMSE (1/255) of a written screenshot against baselines/<name>.png."""
+    baseline = os.path.join(args.baselines, name + ".png")
+    if not os.path.exists(baseline):
+        raise RuntimeError("missing baseline %s (the test wrote %s)" % (baseline, image_path))
+    error = rmse(read_png(image_path), read_png(baseline))
+    print("%s: RMSE against baseline %.3f/255 (tolerance %.1f)" % (name, error, tolerance))
+    if error > tolerance:
+        raise RuntimeError("%s differs from its baseline: RMSE %.3f/255" % (name, error))
