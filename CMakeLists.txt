@@ -40,6 +40,9 @@ paraview_plugin_build(
   LIBRARY_SUBDIRECTORY "paraview-plugins"
   PLUGINS ${plugins})
 
+add_subdirectory(testing/common)
+add_subdirectory(examples)
+
 if (BUILD_TESTING)
   enable_testing()
   add_subdirectory(testing)

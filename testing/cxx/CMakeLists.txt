@@ -17,14 +17,6 @@ foreach (test IN LISTS regression_tests plain_tests)
 endforeach ()
 create_test_sourcelist(driver_sources RaystageCxxTests.cxx ${test_sources})
 
-add_library(RaystageTestUtilities STATIC RaystageTestUtilities.cxx)
-target_include_directories(RaystageTestUtilities PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_definitions(RaystageTestUtilities PRIVATE
-  "RAYSTAGE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
-target_link_libraries(RaystageTestUtilities
-  PUBLIC RaystageCore VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
-         VTK::RenderingVolume VTK::IOImage VTK::CommonSystem VTK::vtksys)
-
 set(test_modules
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::FiltersSources
   VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::InteractionStyle VTK::RenderingFreeType)

@@ -1,0 +1,8 @@
+# Scenes, analytic volumes and image comparison shared by the tests and the demo.
+add_library(RaystageTestUtilities STATIC RaystageTestUtilities.cxx)
+target_include_directories(RaystageTestUtilities PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(RaystageTestUtilities PRIVATE
+  "RAYSTAGE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+target_link_libraries(RaystageTestUtilities
+  PUBLIC RaystageCore VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+         VTK::RenderingVolume VTK::IOImage VTK::CommonSystem VTK::vtksys)
