@@ -8,7 +8,6 @@
 
 #include "vtkCamera.h"
 #include "vtkImageData.h"
-#include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPlane.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRaystageProxyGeometry.h"
@@ -66,20 +65,14 @@ int main(int argc, char* argv[])
   vtkNew<vtkRaystageMapper> raystage;
   raystage->SetInputData(image);
   raystage->SetSamplingRate(2.0);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
-  stock->SetInputData(image);
-  stock->SetAutoAdjustSampleDistances(0);
-  stock->SetSampleDistance(spacing / 2.0);
+  auto stock = raystage_test::MakeStockMapper(image, spacing / 2.0);
   auto raystageVolume = raystage_test::MakeVolume(raystage, property);
   auto stockVolume = raystage_test::MakeVolume(stock, property);
 
   vtkRenderer* ren;
   auto window = raystage_test::MakeWindow(width, height, &ren);
   ren->AddVolume(raystageVolume);
-  ren->ResetCamera();
-  ren->GetActiveCamera()->Azimuth(35);
-  ren->GetActiveCamera()->Elevation(25);
-  ren->ResetCameraClippingRange();
+  raystage_test::FrameCamera(ren, 35, 25);
 
   auto mine = raystage_test::Capture(window);
   const double raystageMs = raystage_test::MillisecondsPerFrame(window, 5);

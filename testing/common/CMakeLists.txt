@@ -5,4 +5,4 @@ target_compile_definitions(RaystageTestUtilities PRIVATE
   "RAYSTAGE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_link_libraries(RaystageTestUtilities
   PUBLIC RaystageCore VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
-         VTK::RenderingVolume VTK::IOImage VTK::CommonSystem VTK::vtksys)
+         VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::IOImage VTK::CommonSystem VTK::vtksys)

@@ -6,6 +6,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -97,6 +98,45 @@ vtkSmartPointer<vtkVolume> MakeVolume(vtkVolumeMapper* mapper, vtkVolumeProperty
   volume->SetMapper(mapper);
   volume->SetProperty(property);
   return volume;
+}
+
+void FrameCamera(vtkRenderer* renderer, double azimuth, double elevation)
+{
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Azimuth(azimuth);
+  renderer->GetActiveCamera()->Elevation(elevation);
+  renderer->ResetCameraClippingRange();
+}
+
+void PlaceCameraInside(vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.2, -0.3, 0.6);
+  camera->SetFocalPoint(0.0, 0.2, -1.0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(60);
+  camera->SetClippingRange(0.01, 10.0);
+}
+
+vtkSmartPointer<vtkVolumeMapper> MakeStockMapper(vtkImageData* image, double sampleDistance)
+{
+  auto stock = vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>::New();
+  stock->SetInputData(image);
+  stock->SetAutoAdjustSampleDistances(0);
+  stock->SetSampleDistance(sampleDistance);
+  return stock;
+}
+
+vtkSmartPointer<vtkRenderWindow> RenderVolumeScene(
+  vtkVolumeMapper* mapper, vtkImageData* image, int size, double azimuth, double elevation)
+{
+  mapper->SetInputData(image);
+  vtkRenderer* renderer;
+  auto window = MakeWindow(size, size, &renderer);
+  renderer->AddVolume(MakeVolume(mapper, MakeProperty(0.0, 1.0, 0.1)));
+  FrameCamera(renderer, azimuth, elevation);
+  window->Render();
+  return window;
 }
 
 vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)

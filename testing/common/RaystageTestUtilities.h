@@ -31,6 +31,22 @@ vtkSmartPointer<vtkRenderWindow> MakeWindow(int width, int height, vtkRenderer**
 /// A volume prop using mapper and property.
 vtkSmartPointer<vtkVolume> MakeVolume(vtkVolumeMapper* mapper, vtkVolumeProperty* property);
 
+/// Resets the camera on the visible props, then orbits it (degrees).
+void FrameCamera(vtkRenderer* renderer, double azimuth, double elevation);
+
+/// The camera inside the [-1,1]^3 test volumes, looking across it (60 degree view).
+void PlaceCameraInside(vtkRenderer* renderer);
+
+/// VTK's stock GPU ray caster at a fixed sample distance (no auto adjustment).
+vtkSmartPointer<vtkVolumeMapper> MakeStockMapper(vtkImageData* image, double sampleDistance);
+
+/**
+ * Renders a volume mapper over Marschner-Lobb data in a square window, the
+ * camera orbited by (azimuth, elevation); what the regression tests share.
+ */
+vtkSmartPointer<vtkRenderWindow> RenderVolumeScene(
+  vtkVolumeMapper* mapper, vtkImageData* image, int size, double azimuth, double elevation);
+
 /// Renders and reads the window back as RGB.
 vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window);
 

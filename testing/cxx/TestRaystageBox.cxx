@@ -14,16 +14,6 @@ int TestRaystageBox(int argc, char* argv[])
 {
   auto image = raystage_test::MakeMarschnerLobb(41);
   vtkNew<vtkRaystageMapper> mapper;
-  mapper->SetInputData(image);
-  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
-  auto volume = raystage_test::MakeVolume(mapper, property);
-  vtkRenderer* ren;
-  auto window = raystage_test::MakeWindow(300, 300, &ren);
-  ren->AddVolume(volume);
-  ren->ResetCamera();
-  ren->GetActiveCamera()->Azimuth(30);
-  ren->GetActiveCamera()->Elevation(20);
-  ren->ResetCameraClippingRange();
-  window->Render();
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 300, 30, 20);
   return !vtkRegressionTestImage(window);
 }

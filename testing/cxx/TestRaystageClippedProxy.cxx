@@ -28,17 +28,7 @@ int TestRaystageClippedProxy(int argc, char* argv[])
   proxy->SetCropBox(0.0, 1.0, 0.1, 1.0, 0.0, 0.85);
 
   vtkNew<vtkRaystageMapper> mapper;
-  mapper->SetInputData(image);
   mapper->SetProxyGeometryConnection(proxy->GetOutputPort());
-  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
-  auto volume = raystage_test::MakeVolume(mapper, property);
-  vtkRenderer* ren;
-  auto window = raystage_test::MakeWindow(300, 300, &ren);
-  ren->AddVolume(volume);
-  ren->ResetCamera();
-  ren->GetActiveCamera()->Azimuth(30);
-  ren->GetActiveCamera()->Elevation(20);
-  ren->ResetCameraClippingRange();
-  window->Render();
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 300, 30, 20);
   return !vtkRegressionTestImage(window);
 }

@@ -23,18 +23,8 @@ int TestRaystageEntryPoints(int argc, char* argv[])
   proxy->GetClipPlane()->SetNormal(-1, -1, -1);
 
   vtkNew<vtkRaystageMapper> mapper;
-  mapper->SetInputData(image);
   mapper->SetProxyGeometryConnection(proxy->GetOutputPort());
   mapper->SetDebugOutput(vtkRaystageMapper::ENTRY_POINTS);
-  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
-  auto volume = raystage_test::MakeVolume(mapper, property);
-  vtkRenderer* ren;
-  auto window = raystage_test::MakeWindow(300, 300, &ren);
-  ren->AddVolume(volume);
-  ren->ResetCamera();
-  ren->GetActiveCamera()->Azimuth(35);
-  ren->GetActiveCamera()->Elevation(25);
-  ren->ResetCameraClippingRange();
-  window->Render();
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 300, 35, 25);
   return !vtkRegressionTestImage(window);
 }

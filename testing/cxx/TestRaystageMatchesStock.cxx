@@ -7,7 +7,6 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkImageData.h"
-#include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
@@ -33,15 +32,6 @@ void Outside(vtkRenderer* ren)
   ren->ResetCameraClippingRange();
 }
 
-void Inside(vtkRenderer* ren)
-{
-  vtkCamera* camera = ren->GetActiveCamera();
-  camera->SetPosition(0.2, -0.3, 0.6);
-  camera->SetFocalPoint(0.0, 0.2, -1.0);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetViewAngle(60);
-  camera->SetClippingRange(0.01, 10.0);
-}
 } // namespace
 
 int TestRaystageMatchesStock(int, char*[])
@@ -54,10 +44,7 @@ int TestRaystageMatchesStock(int, char*[])
   vtkNew<vtkRaystageMapper> raystage;
   raystage->SetInputData(image);
   raystage->SetSamplingRate(2.0);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
-  stock->SetInputData(image);
-  stock->SetAutoAdjustSampleDistances(0);
-  stock->SetSampleDistance(spacing / 2.0);
+  auto stock = raystage_test::MakeStockMapper(image, spacing / 2.0);
   auto raystageVolume = raystage_test::MakeVolume(raystage, property);
   auto stockVolume = raystage_test::MakeVolume(stock, property);
 
@@ -80,7 +67,7 @@ int TestRaystageMatchesStock(int, char*[])
     const char* name = names[view];
     ren->RemoveAllViewProps();
     ren->AddVolume(raystageVolume);
-    view == 1 ? Inside(ren) : Outside(ren);
+    view == 1 ? raystage_test::PlaceCameraInside(ren) : Outside(ren);
     if (view == 2)
     {
       ren->AddActor(sphereActor);

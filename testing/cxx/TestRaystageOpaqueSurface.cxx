@@ -39,10 +39,7 @@ int TestRaystageOpaqueSurface(int argc, char* argv[])
   auto window = raystage_test::MakeWindow(300, 300, &ren);
   ren->AddVolume(volume);
   ren->AddActor(actor);
-  ren->ResetCamera();
-  ren->GetActiveCamera()->Azimuth(160);
-  ren->GetActiveCamera()->Elevation(10);
-  ren->ResetCameraClippingRange();
+  raystage_test::FrameCamera(ren, 160, 10);
   window->Render();
   return !vtkRegressionTestImage(window);
 }

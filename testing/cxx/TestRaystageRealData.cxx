@@ -8,7 +8,6 @@
 #include "vtkDataSetReader.h"
 #include "vtkImageData.h"
 #include "vtkMetaImageReader.h"
-#include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPointData.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
@@ -79,18 +78,12 @@ int TestRaystageRealData(int, char*[])
 
     vtkNew<vtkRaystageMapper> raystage;
     raystage->SetInputData(image);
-    vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
-    stock->SetInputData(image);
-    stock->SetAutoAdjustSampleDistances(0);
-    stock->SetSampleDistance(minSpacing / 2.0);
+    auto stock = raystage_test::MakeStockMapper(image, minSpacing / 2.0);
     vtkRenderer* ren;
     auto window = raystage_test::MakeWindow(400, 400, &ren);
     auto raystageVolume = raystage_test::MakeVolume(raystage, property);
     ren->AddVolume(raystageVolume);
-    ren->ResetCamera();
-    ren->GetActiveCamera()->Azimuth(40);
-    ren->GetActiveCamera()->Elevation(25);
-    ren->ResetCameraClippingRange();
+    raystage_test::FrameCamera(ren, 40, 25);
     auto mine = raystage_test::Capture(window);
     const double raystageMs = raystage_test::MillisecondsPerFrame(window, 3);
     ren->RemoveAllViewProps();
