@@ -9,6 +9,7 @@ set(regression_tests
 set(plain_tests
   TestRaystageMatchesStock
   TestRaystageInputTypes
+  TestRaystageShaderReplacement
   TestRaystageRealData)
 
 set(test_sources)

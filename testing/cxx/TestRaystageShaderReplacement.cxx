@@ -1,0 +1,92 @@
+// Plain-VTK users customise the assembled ray-traversal shader through the
+// volume's vtkOpenGLShaderProperty: a valid replacement shows in the image and
+// in GetFragmentShaderSource(); a broken one is reported and the last good
+// program keeps rendering (the view never goes black because of a typo).
+#include "RaystageTestUtilities.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkImageData.h"
+#include "vtkOpenGLShaderProperty.h"
+#include "vtkOutputWindow.h"
+#include "vtkPointData.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkShader.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkPropCollection.h"
+
+#include <cstdio>
+
+namespace
+{
+void CountError(vtkObject*, unsigned long, void* clientData, void*)
+{
+  ++*static_cast<int*>(clientData);
+}
+
+void CenterPixel(vtkImageData* image, double rgb[3])
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const vtkIdType id = (dims[1] / 2) * dims[0] + dims[0] / 2;
+  for (int c = 0; c < 3; ++c)
+  {
+    rgb[c] = image->GetPointData()->GetScalars()->GetComponent(id, c);
+  }
+}
+} // namespace
+
+int TestRaystageShaderReplacement(int, char*[])
+{
+  vtkOutputWindow::GetInstance()->SetDisplayModeToNever(); // a compile error is expected
+  auto image = raystage_test::MakeMarschnerLobb(33);
+  vtkNew<vtkRaystageMapper> mapper;
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetCallback(&CountError);
+  onError->SetClientData(&errors);
+  mapper->AddObserver(vtkCommand::ErrorEvent, onError);
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 200, 30, 20);
+  vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
+  vtkVolume* volume = vtkVolume::SafeDownCast(ren->GetViewProps()->GetLastProp());
+  auto* shaderProperty = vtkOpenGLShaderProperty::SafeDownCast(volume->GetShaderProperty());
+  int failures = 0;
+
+  auto plain = raystage_test::Capture(window);
+  const std::string red = "gl_FragData[0] = vec4(1.0, 0.0, 0.0, 1.0);";
+  shaderProperty->AddFragmentShaderReplacement("gl_FragData[0] = rs_output(ray);", true, red, false);
+  auto replaced = raystage_test::Capture(window);
+  double rgb[3];
+  CenterPixel(replaced, rgb);
+  const bool inSource = mapper->GetFragmentShaderSource().find(red) != std::string::npos;
+  std::printf("valid replacement: centre pixel (%g, %g, %g), in source %d\n", rgb[0], rgb[1], rgb[2],
+    inSource);
+  if (!(rgb[0] > 250 && rgb[1] < 5 && rgb[2] < 5) || !inSource)
+  {
+    std::printf("FAILED: the replacement does not show\n");
+    ++failures;
+  }
+
+  shaderProperty->ClearAllFragmentShaderReplacements();
+  shaderProperty->AddFragmentShaderReplacement(
+    "gl_FragData[0] = rs_output(ray);", true, "gl_FragData[0] = rs_output(ray) +;", false);
+  const int before = errors;
+  auto broken = raystage_test::Capture(window);
+  const double kept = raystage_test::RMSE255(broken, replaced);
+  std::printf("broken replacement: %d error(s) reported, RMSE to the last good image %.3f/255\n",
+    errors - before, kept);
+  if (errors == before || kept > 0.5)
+  {
+    std::printf("FAILED: a broken replacement must be reported and keep the last good image\n");
+    ++failures;
+  }
+
+  shaderProperty->ClearAllFragmentShaderReplacements();
+  const double restored = raystage_test::RMSE255(raystage_test::Capture(window), plain);
+  std::printf("replacements cleared: RMSE to the original %.3f/255\n", restored);
+  failures += restored < 0.5 ? 0 : 1;
+  return failures == 0 ? 0 : 1;
+}
