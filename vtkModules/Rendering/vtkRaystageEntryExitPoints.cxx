@@ -112,17 +112,20 @@ bool vtkRaystageEntryExitPoints::CaptureSceneDepth(
   return false;
 }
 
-bool vtkRaystageEntryExitPoints::DrawPass(vtkOpenGLRenderWindow* window, const char* fragmentKey,
+bool vtkRaystageEntryExitPoints::DrawPass(vtkOpenGLRenderWindow* window,
   vtkOpenGLVertexArrayObject* vao, vtkTextureObject* target, bool nearest, float* textureToClip,
   float* clipToTexture)
 {
-  const std::string vs = vtkRaystageShaderComposer::ComposeFile("proxy_vertex");
-  const std::string fs = vtkRaystageShaderComposer::ComposeFile(fragmentKey);
+  // The pass programs never change: compose their text once.
+  static const std::string vs = vtkRaystageShaderComposer::ComposeFile("proxy_vertex");
+  static const std::string entryFS = vtkRaystageShaderComposer::ComposeFile("entry_points");
+  static const std::string exitFS = vtkRaystageShaderComposer::ComposeFile("exit_points");
+  const std::string& fs = nearest ? entryFS : exitFS;
   vtkShaderProgram* program =
     window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
   if (!program)
   {
-    vtkErrorMacro("The " << fragmentKey << " program did not compile.");
+    vtkErrorMacro("The " << (nearest ? "entry" : "exit") << "-point program did not compile.");
     return false;
   }
   vtkOpenGLState* state = window->GetState();
@@ -202,9 +205,9 @@ bool vtkRaystageEntryExitPoints::Render(
   state->PushFramebufferBindings();
   this->PointsFramebuffer->Bind();
   glFrontFace(mirrored ? GL_CW : GL_CCW);
-  const bool ok = this->DrawPass(window, "exit_points", this->ExitVAO, this->ExitTexture, false,
+  const bool ok = this->DrawPass(window, this->ExitVAO, this->ExitTexture, false,
                     toClip, toTexture) &&
-    this->DrawPass(window, "entry_points", this->EntryVAO, this->EntryTexture, true, toClip,
+    this->DrawPass(window, this->EntryVAO, this->EntryTexture, true, toClip,
       toTexture);
   glFrontFace(GL_CCW);
   state->vtkglClearDepth(1.0);

@@ -65,9 +65,9 @@ protected:
 
   bool CaptureSceneDepth(vtkOpenGLRenderWindow* window, const int origin[2]);
   void AllocateTargets(vtkOpenGLRenderWindow* window);
-  bool DrawPass(vtkOpenGLRenderWindow* window, const char* fragmentKey,
-    vtkOpenGLVertexArrayObject* vao, vtkTextureObject* target, bool nearest, float* textureToClip,
-    float* clipToTexture);
+  /// nearest: the entry pass (depth LESS); otherwise the exit pass (depth GREATER).
+  bool DrawPass(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
+    vtkTextureObject* target, bool nearest, float* textureToClip, float* clipToTexture);
 
   int Size[2] = { 0, 0 };
   std::vector<float> Triangles;
