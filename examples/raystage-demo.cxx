@@ -54,7 +54,6 @@ int main(int argc, char* argv[])
 
   std::printf("Marschner-Lobb %d^3 (fM = 6, alpha = 0.25) at %dx%d\n", n, width, height);
   auto image = raystage_test::MakeMarschnerLobb(n);
-  const double spacing = image->GetSpacing()[0];
   auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
 
   vtkNew<vtkRaystageProxyGeometry> proxy;
@@ -62,12 +61,10 @@ int main(int argc, char* argv[])
   proxy->UseClipPlaneOn();
   proxy->GetClipPlane()->SetOrigin(0.3, 0.3, 0.3);
   proxy->GetClipPlane()->SetNormal(-1, -1, -1);
-  vtkNew<vtkRaystageMapper> raystage;
-  raystage->SetInputData(image);
-  raystage->SetSamplingRate(2.0);
-  auto stock = raystage_test::MakeStockMapper(image, spacing / 2.0);
-  auto raystageVolume = raystage_test::MakeVolume(raystage, property);
-  auto stockVolume = raystage_test::MakeVolume(stock, property);
+  const auto volumes = raystage_test::MakeComparedVolumes(image, property, 2.0);
+  vtkRaystageMapper* raystage = volumes.Raystage;
+  vtkVolume* raystageVolume = volumes.RaystageVolume;
+  vtkVolume* stockVolume = volumes.StockVolume;
 
   vtkRenderer* ren;
   auto window = raystage_test::MakeWindow(width, height, &ren);

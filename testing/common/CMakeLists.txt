@@ -4,5 +4,5 @@ target_include_directories(RaystageTestUtilities PUBLIC "${CMAKE_CURRENT_SOURCE_
 target_compile_definitions(RaystageTestUtilities PRIVATE
   "RAYSTAGE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_link_libraries(RaystageTestUtilities
-  PUBLIC RaystageCore VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+  PUBLIC RaystageCore Raystage::Rendering VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
          VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::IOImage VTK::CommonSystem VTK::vtksys)

@@ -10,6 +10,7 @@
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTimerLog.h"
@@ -125,6 +126,20 @@ vtkSmartPointer<vtkVolumeMapper> MakeStockMapper(vtkImageData* image, double sam
   stock->SetAutoAdjustSampleDistances(0);
   stock->SetSampleDistance(sampleDistance);
   return stock;
+}
+
+ComparedVolumes MakeComparedVolumes(
+  vtkImageData* image, vtkVolumeProperty* property, double samplesPerVoxel)
+{
+  ComparedVolumes volumes;
+  volumes.Raystage = vtkSmartPointer<vtkRaystageMapper>::New();
+  volumes.Raystage->SetInputData(image);
+  volumes.Raystage->SetSamplingRate(samplesPerVoxel);
+  const double* spacing = image->GetSpacing();
+  const double minSpacing = std::min(spacing[0], std::min(spacing[1], spacing[2]));
+  volumes.RaystageVolume = MakeVolume(volumes.Raystage, property);
+  volumes.StockVolume = MakeVolume(MakeStockMapper(image, minSpacing / samplesPerVoxel), property);
+  return volumes;
 }
 
 vtkSmartPointer<vtkRenderWindow> RenderVolumeScene(

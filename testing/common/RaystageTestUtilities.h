@@ -10,6 +10,7 @@
 #include <string>
 
 class vtkImageData;
+class vtkRaystageMapper;
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkVolume;
@@ -39,6 +40,17 @@ void PlaceCameraInside(vtkRenderer* renderer);
 
 /// VTK's stock GPU ray caster at a fixed sample distance (no auto adjustment).
 vtkSmartPointer<vtkVolumeMapper> MakeStockMapper(vtkImageData* image, double sampleDistance);
+
+/// Raystage and the stock GPU ray caster on one image and property, at the same
+/// sampling (samplesPerVoxel along a ray = spacing / samplesPerVoxel for the stock).
+struct ComparedVolumes
+{
+  vtkSmartPointer<vtkRaystageMapper> Raystage;
+  vtkSmartPointer<vtkVolume> RaystageVolume;
+  vtkSmartPointer<vtkVolume> StockVolume;
+};
+ComparedVolumes MakeComparedVolumes(
+  vtkImageData* image, vtkVolumeProperty* property, double samplesPerVoxel);
 
 /**
  * Renders a volume mapper over Marschner-Lobb data in a square window, the

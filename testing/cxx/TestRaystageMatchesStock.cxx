@@ -8,7 +8,6 @@
 #include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkPolyDataMapper.h"
-#include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
@@ -38,15 +37,10 @@ int TestRaystageMatchesStock(int, char*[])
 {
   const int n = 64;
   auto image = raystage_test::MakeMarschnerLobb(n);
-  const double spacing = image->GetSpacing()[0];
   auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
-
-  vtkNew<vtkRaystageMapper> raystage;
-  raystage->SetInputData(image);
-  raystage->SetSamplingRate(2.0);
-  auto stock = raystage_test::MakeStockMapper(image, spacing / 2.0);
-  auto raystageVolume = raystage_test::MakeVolume(raystage, property);
-  auto stockVolume = raystage_test::MakeVolume(stock, property);
+  const auto volumes = raystage_test::MakeComparedVolumes(image, property, 2.0);
+  vtkVolume* raystageVolume = volumes.RaystageVolume;
+  vtkVolume* stockVolume = volumes.StockVolume;
 
   vtkRenderer* ren;
   auto window = raystage_test::MakeWindow(512, 512, &ren);

@@ -9,7 +9,6 @@
 #include "vtkImageData.h"
 #include "vtkMetaImageReader.h"
 #include "vtkPointData.h"
-#include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
@@ -76,19 +75,15 @@ int TestRaystageRealData(int, char*[])
     const double minSpacing = std::min(spacing[0], std::min(spacing[1], spacing[2]));
     auto property = raystage_test::MakeProperty(range[0], range[1], 2.0 * minSpacing);
 
-    vtkNew<vtkRaystageMapper> raystage;
-    raystage->SetInputData(image);
-    auto stock = raystage_test::MakeStockMapper(image, minSpacing / 2.0);
+    const auto volumes = raystage_test::MakeComparedVolumes(image, property, 2.0);
     vtkRenderer* ren;
     auto window = raystage_test::MakeWindow(400, 400, &ren);
-    auto raystageVolume = raystage_test::MakeVolume(raystage, property);
-    ren->AddVolume(raystageVolume);
+    ren->AddVolume(volumes.RaystageVolume);
     raystage_test::FrameCamera(ren, 40, 25);
     auto mine = raystage_test::Capture(window);
     const double raystageMs = raystage_test::MillisecondsPerFrame(window, 3);
     ren->RemoveAllViewProps();
-    auto stockVolume = raystage_test::MakeVolume(stock, property);
-    ren->AddVolume(stockVolume);
+    ren->AddVolume(volumes.StockVolume);
     auto theirs = raystage_test::Capture(window);
     const double stockMs = raystage_test::MillisecondsPerFrame(window, 3);
     const double rmse = raystage_test::RMSE255(mine, theirs);

@@ -23,11 +23,7 @@ assert info.GetNumberOfPoints() > 0, "the proxy geometry is empty"
 assert proxy.PointData["TextureCoordinates"] is not None, "no TextureCoordinates array"
 assert proxy.PointData["TextureCoordinates"].GetNumberOfComponents() == 3
 
-view = CreateView("RenderView")
-view.ViewSize = [400, 400]
-view.OrientationAxesVisibility = 0
-view.Background = [0.1, 0.1, 0.15]
-view.UseColorPaletteForBackground = 0
+view = rt.make_view((400, 400))
 display = Show(wavelet, view)
 display.SetRepresentationType("Raystage")
 ColorBy(display, ("POINTS", "RTData"))

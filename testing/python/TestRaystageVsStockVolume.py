@@ -10,11 +10,7 @@ args = rt.parse_args()
 rt.load_raystage(args, globals())
 
 wavelet = Wavelet(WholeExtent=[-31, 32, -31, 32, -31, 32])
-view = CreateView("RenderView")
-view.ViewSize = [512, 512]
-view.OrientationAxesVisibility = 0
-view.Background = [0.1, 0.1, 0.15]
-view.UseColorPaletteForBackground = 0
+view = rt.make_view((512, 512))
 display = Show(wavelet, view)
 ColorBy(display, ("POINTS", "RTData"))
 display.SetRepresentationType("Volume")

@@ -4,7 +4,7 @@ import os
 import statistics
 import time
 
-from paraview.simple import LoadPlugin, Render, SaveScreenshot
+from paraview.simple import CreateView, LoadPlugin, Render, SaveScreenshot
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 import numpy
@@ -22,6 +22,16 @@ def parse_args():
 
 def load_raystage(args, namespace):
     LoadPlugin(args.plugin, ns=namespace)
+
+
+def make_view(size):
+    """A render view with a fixed dark background and no orientation axes."""
+    view = CreateView("RenderView")
+    view.ViewSize = list(size)
+    view.OrientationAxesVisibility = 0
+    view.Background = [0.1, 0.1, 0.15]
+    view.UseColorPaletteForBackground = 0
+    return view
 
 
 def screenshot(view, path, size=(512, 512)):

@@ -30,6 +30,7 @@ vtk_module_add_module(Raystage::Rendering
   PRIVATE_CLASSES
     vtkRaystageShaderComposer
   PRIVATE_HEADERS
+    vtkRaystageMatrixUtilities.h
     vtkRaystageShaderLibrary.h
   SOURCES
     "${CMAKE_CURRENT_BINARY_DIR}/vtkRaystageShaderLibrary.cxx"

@@ -1,5 +1,6 @@
 #include "vtkRaystageEntryExitPoints.h"
 
+#include "vtkRaystageMatrixUtilities.h"
 #include "vtkRaystageShaderComposer.h"
 
 #include "vtkMatrix4x4.h"
@@ -21,18 +22,6 @@ vtkStandardNewMacro(vtkRaystageEntryExitPoints);
 
 namespace
 {
-// vtkMatrix4x4 is row-major; GLSL reads column-major.
-void ToColumnMajor(vtkMatrix4x4* m, float out[16])
-{
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      out[c * 4 + r] = static_cast<float>(m->GetElement(r, c));
-    }
-  }
-}
-
 void AllocateColorTarget(vtkTextureObject* tex, vtkOpenGLRenderWindow* window, const int size[2])
 {
   tex->ReleaseGraphicsResources(window);
@@ -190,8 +179,8 @@ bool vtkRaystageEntryExitPoints::Render(
   vtkNew<vtkMatrix4x4> clipToTextureMatrix;
   vtkMatrix4x4::Invert(textureToClip, clipToTextureMatrix);
   float toClip[16], toTexture[16];
-  ToColumnMajor(textureToClip, toClip);
-  ToColumnMajor(clipToTextureMatrix, toTexture);
+  vtkRaystageMatrixUtilities::ToColumnMajor(textureToClip, toClip);
+  vtkRaystageMatrixUtilities::ToColumnMajor(clipToTextureMatrix, toTexture);
 
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglViewport savedViewport(state);

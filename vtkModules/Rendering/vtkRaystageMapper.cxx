@@ -2,6 +2,7 @@
 
 #include "vtkRaystageEntryExitPoints.h"
 #include "vtkRaystageProxyGeometry.h"
+#include "vtkRaystageMatrixUtilities.h"
 #include "vtkRaystageShaderComposer.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -25,6 +26,7 @@
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
+#include "vtkShaderProperty.h"
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -83,17 +85,6 @@ void FiniteRange(const std::vector<float>& values, double range[2])
   if (range[0] > range[1])
   {
     range[0] = range[1] = 0.0;
-  }
-}
-
-void ToColumnMajor(vtkMatrix4x4* m, float out[16])
-{
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      out[c * 4 + r] = static_cast<float>(m->GetElement(r, c));
-    }
   }
 }
 
@@ -368,15 +359,29 @@ vtkRaystageShaderConfiguration vtkRaystageMapper::GetShaderConfiguration() const
 vtkOpenGLQuadHelper* vtkRaystageMapper::ReadyRayTraversalProgram(
   vtkOpenGLRenderWindow* window, vtkVolume* vol)
 {
+  // Compose only when the configuration or the user's replacements changed;
+  // otherwise the last outcome (program, or fallback after a failure) stands.
+  const vtkRaystageShaderConfiguration config = this->GetShaderConfiguration();
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  const vtkMTimeType propertyTime = shaderProperty ? shaderProperty->GetMTime() : 0;
+  const std::string key = config.Key();
+  if (key == this->ProgramKey && shaderProperty == this->ProgramShaderProperty &&
+    propertyTime == this->ProgramShaderPropertyTime)
+  {
+    return this->LastGoodProgram;
+  }
+  this->ProgramKey = key;
+  this->ProgramShaderProperty = shaderProperty;
+  this->ProgramShaderPropertyTime = propertyTime;
+
   std::string error;
-  std::string source =
-    vtkRaystageShaderComposer::ComposeRayTraversal(this->GetShaderConfiguration(), error);
+  std::string source = vtkRaystageShaderComposer::ComposeRayTraversal(config, error);
   if (source.empty())
   {
     this->ReportError("Raystage: " + error);
     return this->LastGoodProgram;
   }
-  vtkRaystageShaderComposer::ApplyUserReplacements(source, vol->GetShaderProperty());
+  vtkRaystageShaderComposer::ApplyUserReplacements(source, shaderProperty);
   auto found = this->Programs.find(source);
   if (found == this->Programs.end())
   {
@@ -391,21 +396,18 @@ vtkOpenGLQuadHelper* vtkRaystageMapper::ReadyRayTraversalProgram(
                       "program that did.");
     return this->LastGoodProgram;
   }
-  window->GetShaderCache()->ReadyShaderProgram(helper->Program);
   this->FragmentShaderSource = source;
   this->LastGoodProgram = helper;
   return helper;
 }
 
-void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program, vtkRenderer* ren,
+void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program, const int size[2],
   vtkVolume* vol, vtkMatrix4x4* textureToWorld, vtkMatrix4x4* clipToTexture)
 {
-  int size[2], origin[2];
-  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
   const float viewportSize[2] = { static_cast<float>(size[0]), static_cast<float>(size[1]) };
   program->SetUniform2f("in_viewportSize", viewportSize);
   float toTexture[16];
-  ToColumnMajor(clipToTexture, toTexture);
+  vtkRaystageMatrixUtilities::ToColumnMajor(clipToTexture, toTexture);
   program->SetUniformMatrix4x4("in_clipToTexture", toTexture);
   float linear[9];
   for (int r = 0; r < 3; ++r)
@@ -516,7 +518,7 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->EntryExitPoints->GetExitTexture()->Activate();
   this->VolumeTexture->Activate();
   this->TransferFunctionTexture->Activate();
-  this->SetRayTraversalUniforms(quad->Program, ren, vol, textureToWorld, clipToTexture);
+  this->SetRayTraversalUniforms(quad->Program, size, vol, textureToWorld, clipToTexture);
   quad->Render();
   this->TransferFunctionTexture->Deactivate();
   this->VolumeTexture->Deactivate();
@@ -535,6 +537,8 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
   }
   this->Programs.clear();
   this->LastGoodProgram = nullptr;
+  this->ProgramKey.clear();
+  this->ProgramShaderProperty = nullptr;
   this->UploadedScalars = nullptr;
   this->VolumeUploadTime = 0;
   this->TransferFunctionTime = 0;

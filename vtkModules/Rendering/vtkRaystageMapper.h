@@ -41,6 +41,7 @@ class vtkPolyData;
 class vtkRaystageEntryExitPoints;
 class vtkRaystageProxyGeometry;
 class vtkShaderProgram;
+class vtkShaderProperty;
 class vtkTextureObject;
 class vtkVolumeProperty;
 struct vtkRaystageShaderConfiguration;
@@ -127,8 +128,8 @@ protected:
   bool UploadTransferFunction(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
   bool UpdateProxyTriangles(vtkImageData* image);
   vtkOpenGLQuadHelper* ReadyRayTraversalProgram(vtkOpenGLRenderWindow* window, vtkVolume* vol);
-  void SetRayTraversalUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol,
-    vtkMatrix4x4* textureToWorld, vtkMatrix4x4* clipToTexture);
+  void SetRayTraversalUniforms(vtkShaderProgram* program, const int viewportSize[2],
+    vtkVolume* vol, vtkMatrix4x4* textureToWorld, vtkMatrix4x4* clipToTexture);
   vtkRaystageShaderConfiguration GetShaderConfiguration() const;
   /// vtkErrorMacro, once per distinct message (not every frame).
   void ReportError(const std::string& message);
@@ -166,6 +167,10 @@ protected:
   // Ray-traversal programs by fragment source.
   std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Programs;
   vtkOpenGLQuadHelper* LastGoodProgram = nullptr;
+  // What the current program was built from (skips composing on unchanged frames).
+  std::string ProgramKey;
+  vtkShaderProperty* ProgramShaderProperty = nullptr; // identity only
+  vtkMTimeType ProgramShaderPropertyTime = 0;
 
 private:
   vtkRaystageMapper(const vtkRaystageMapper&) = delete;

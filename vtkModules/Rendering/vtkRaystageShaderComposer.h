@@ -24,6 +24,13 @@ struct vtkRaystageShaderConfiguration
   std::string Shading = "none";
   std::string Compositing = "dvr";
   std::string Output = "final";
+
+  /// One string naming the whole configuration.
+  std::string Key() const
+  {
+    return RayStart + "|" + Gradient + "|" + Classification + "|" + Shading + "|" + Compositing +
+      "|" + Output;
+  }
 };
 
 class vtkRaystageShaderComposer
