@@ -40,6 +40,12 @@ endforeach ()
 set_tests_properties(cxx.TestRaystageRealData PROPERTIES SKIP_RETURN_CODE 125)
 
 # The math core alone: no VTK, no GL.
-add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx)
+add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
+  TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx)
 target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
 add_test(NAME core.TestConvexProxy COMMAND RaystageCoreTests TestConvexProxy)
+foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
+    TestImageMetrics)
+  add_test(NAME core.${test} COMMAND RaystageCoreTests ${test})
+  set_tests_properties(core.${test} PROPERTIES WORKING_DIRECTORY "${temporary}")
+endforeach ()

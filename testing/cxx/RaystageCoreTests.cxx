@@ -3,6 +3,10 @@
 #include <cstring>
 
 int TestConvexProxy(int argc, char* argv[]);
+int TestReferenceAnalytic(int argc, char* argv[]);
+int TestReferenceConvergence(int argc, char* argv[]);
+int TestExrRoundTrip(int argc, char* argv[]);
+int TestImageMetrics(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
 {
@@ -11,7 +15,10 @@ int main(int argc, char* argv[])
     const char* Name;
     int (*Run)(int, char*[]);
   };
-  const Entry tests[] = { { "TestConvexProxy", TestConvexProxy } };
+  const Entry tests[] = { { "TestConvexProxy", TestConvexProxy },
+    { "TestReferenceAnalytic", TestReferenceAnalytic },
+    { "TestReferenceConvergence", TestReferenceConvergence },
+    { "TestExrRoundTrip", TestExrRoundTrip }, { "TestImageMetrics", TestImageMetrics } };
   for (const Entry& test : tests)
   {
     if (argc > 1 && std::strcmp(argv[1], test.Name) == 0)
@@ -19,6 +26,11 @@ int main(int argc, char* argv[])
       return test.Run(argc - 1, argv + 1);
     }
   }
-  std::fprintf(stderr, "usage: RaystageCoreTests TestConvexProxy\n");
+  std::fprintf(stderr, "usage: RaystageCoreTests <test>; tests:");
+  for (const Entry& test : tests)
+  {
+    std::fprintf(stderr, " %s", test.Name);
+  }
+  std::fprintf(stderr, "\n");
   return 2;
 }
