@@ -6,8 +6,10 @@ paraview_add_plugin(Raystage
     Raystage::ProxyGeometry
     Raystage::Rendering
     Raystage::ParaView
+    Raystage::Reference
   MODULE_FILES
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/ProxyGeometry/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/Rendering/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/ParaView/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/Reference/vtk.module"
   XML_DOCUMENTATION OFF)

@@ -10,6 +10,8 @@ set(plain_tests
   TestRaystageMatchesStock
   TestRaystageInputTypes
   TestRaystageShaderReplacement
+  TestRaystageMatchesReference
+  TestReferenceRendererInputs
   TestRaystageRealData)
 
 set(test_sources)
@@ -24,6 +26,8 @@ set(test_modules
 add_executable(RaystageCxxTests ${driver_sources})
 target_link_libraries(RaystageCxxTests PRIVATE
   RaystageTestUtilities Raystage::Rendering Raystage::ProxyGeometry ${test_modules})
+# The CPU reference renderer and its VTK helpers (mapper-vs-reference tests).
+target_link_libraries(RaystageCxxTests PRIVATE Raystage::Reference)
 vtk_module_autoinit(TARGETS RaystageCxxTests MODULES ${test_modules} Raystage::Rendering)
 
 set(baselines "${PROJECT_SOURCE_DIR}/testing/baselines")

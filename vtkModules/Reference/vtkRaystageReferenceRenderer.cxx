@@ -1,0 +1,271 @@
+#include "vtkRaystageReferenceRenderer.h"
+
+#include "vtkRaystageProxyGeometry.h"
+#include "vtkRaystageReferenceUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRenderer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include "ReferenceRenderer.h"
+
+#include <algorithm>
+#include <string>
+
+vtkStandardNewMacro(vtkRaystageReferenceRenderer);
+vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, VolumeProperty, vtkVolumeProperty);
+vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, Camera, vtkCamera);
+vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, VolumeMatrix, vtkMatrix4x4);
+
+vtkRaystageReferenceRenderer::vtkRaystageReferenceRenderer()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+  // The point scalars unless SetInputArrayToProcess chooses another array.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkRaystageReferenceRenderer::~vtkRaystageReferenceRenderer()
+{
+  this->SetVolumeProperty(nullptr);
+  this->SetCamera(nullptr);
+  this->SetVolumeMatrix(nullptr);
+}
+
+void vtkRaystageReferenceRenderer::SetVolume(vtkVolume* volume)
+{
+  if (!volume)
+  {
+    return;
+  }
+  this->SetVolumeProperty(volume->GetProperty());
+  vtkNew<vtkMatrix4x4> matrix;
+  matrix->DeepCopy(volume->GetMatrix());
+  this->SetVolumeMatrix(matrix);
+}
+
+void vtkRaystageReferenceRenderer::SetFromRenderer(vtkRenderer* renderer)
+{
+  if (!renderer)
+  {
+    return;
+  }
+  this->SetCamera(renderer->GetActiveCamera());
+  int size[2], origin[2];
+  renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  this->SetWidth(size[0]);
+  this->SetHeight(size[1]);
+}
+
+vtkMTimeType vtkRaystageReferenceRenderer::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (this->VolumeProperty)
+  {
+    time = std::max(time, this->VolumeProperty->GetMTime());
+    if (this->VolumeProperty->GetScalarOpacity(0))
+    {
+      time = std::max(time, this->VolumeProperty->GetScalarOpacity(0)->GetMTime());
+    }
+    vtkObject* color = this->VolumeProperty->GetColorChannels(0) == 3
+      ? static_cast<vtkObject*>(this->VolumeProperty->GetRGBTransferFunction(0))
+      : static_cast<vtkObject*>(this->VolumeProperty->GetGrayTransferFunction(0));
+    time = color ? std::max(time, color->GetMTime()) : time;
+  }
+  time = this->Camera ? std::max(time, this->Camera->GetMTime()) : time;
+  time = this->VolumeMatrix ? std::max(time, this->VolumeMatrix->GetMTime()) : time;
+  return time;
+}
+
+int vtkRaystageReferenceRenderer::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkRaystageReferenceRenderer::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, this->Width - 1, 0, this->Height - 1, 0, 0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  const double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 4);
+  return 1;
+}
+
+int vtkRaystageReferenceRenderer::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The output is an image of the view, not a piece of the input: ask for all of it.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  return 1;
+}
+
+vtkDataArray* vtkRaystageReferenceRenderer::SelectScalars(
+  vtkImageData* image, vtkInformationVector** inputVector)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  if (image->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro(<< "the input image is empty.");
+    return nullptr;
+  }
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    vtkErrorMacro(<< "renders 3D images; the input has dimensions " << dims[0] << " x "
+                  << dims[1] << " x " << dims[2] << ".");
+    return nullptr;
+  }
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  if (!scalars)
+  {
+    vtkErrorMacro(<< "the input has no point scalars to render.");
+    return nullptr;
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS ||
+    scalars->GetNumberOfTuples() != image->GetNumberOfPoints())
+  {
+    vtkErrorMacro(<< "renders point data; '" << (scalars->GetName() ? scalars->GetName() : "")
+                  << "' is not a point array of the image.");
+    return nullptr;
+  }
+  const int components = scalars->GetNumberOfComponents();
+  if (components > 1 && this->VectorMode == NO_VECTOR_MODE)
+  {
+    vtkErrorMacro(<< "the scalars have " << components
+                  << " components; choose a component or the magnitude (VectorMode).");
+    return nullptr;
+  }
+  if (this->VectorMode == COMPONENT && this->VectorComponent >= components)
+  {
+    vtkErrorMacro(<< "component " << this->VectorComponent << " does not exist in an array of "
+                  << components << " components.");
+    return nullptr;
+  }
+  return scalars;
+}
+
+int vtkRaystageReferenceRenderer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  output->Initialize();
+  this->LastConvergenceRMSE = 0.0;
+  this->LastSamplesPerVoxel = 0.0;
+  this->LastConverged = false;
+  if (!input || !output)
+  {
+    vtkErrorMacro(<< "needs a vtkImageData input.");
+    return 0;
+  }
+  if (!this->Camera || !this->VolumeProperty)
+  {
+    vtkErrorMacro(<< "needs a camera and a volume property.");
+    return 0;
+  }
+  vtkDataArray* scalars = this->SelectScalars(input, inputVector);
+  if (!scalars)
+  {
+    return 0;
+  }
+  raystage::ReferenceTransferFunction transferFunction;
+  std::string error;
+  if (!vtkRaystageReferenceUtilities::MakeTransferFunction(
+        this->VolumeProperty, transferFunction, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  const bool magnitude = scalars->GetNumberOfComponents() > 1 && this->VectorMode == MAGNITUDE;
+  const int component = scalars->GetNumberOfComponents() > 1 ? this->VectorComponent : 0;
+  const raystage::ReferenceVolume volume =
+    vtkRaystageReferenceUtilities::MakeVolume(dims, scalars, magnitude, component);
+
+  // texture -> data -> world, as vtkRaystageMapper composes it.
+  vtkNew<vtkMatrix4x4> textureToData, textureToWorld;
+  vtkRaystageProxyGeometry::ComputeTextureToData(input, textureToData);
+  if (this->VolumeMatrix)
+  {
+    vtkMatrix4x4::Multiply4x4(this->VolumeMatrix, textureToData, textureToWorld);
+  }
+  else
+  {
+    textureToWorld->DeepCopy(textureToData);
+  }
+  const raystage::ReferenceCamera camera = vtkRaystageReferenceUtilities::MakeCamera(
+    this->Camera, this->Width, this->Height, textureToWorld);
+
+  raystage::ReferenceSettings settings;
+  settings.SamplesPerVoxel = this->SamplesPerVoxel;
+  settings.Automatic = this->AutomaticConvergence;
+  settings.Tolerance = this->ConvergenceTolerance;
+  settings.MaximumSamplesPerVoxel = this->MaximumSamplesPerVoxel;
+  settings.Threads = this->NumberOfThreads;
+  const raystage::ReferenceResult result =
+    raystage::RenderReference(volume, transferFunction, camera, settings);
+  if (!result.Error.empty())
+  {
+    vtkErrorMacro(<< result.Error);
+    return 0;
+  }
+  if (this->AutomaticConvergence && !result.Converged)
+  {
+    vtkWarningMacro(<< "not converged at the cap of " << result.SamplesPerVoxel
+                    << " samples per voxel: halving the step still changes the image by RMSE "
+                    << result.ConvergenceRMSE << " (tolerance " << this->ConvergenceTolerance
+                    << ").");
+  }
+  this->LastConvergenceRMSE = result.ConvergenceRMSE;
+  this->LastSamplesPerVoxel = result.SamplesPerVoxel;
+  this->LastConverged = result.Converged;
+  this->LastRenderSeconds = result.Seconds;
+  output->ShallowCopy(vtkRaystageReferenceUtilities::ToImageData(result.Image));
+  return 1;
+}
+
+void vtkRaystageReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "VolumeProperty: " << this->VolumeProperty << "\n";
+  os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "VolumeMatrix: " << this->VolumeMatrix << "\n";
+  os << indent << "Width: " << this->Width << "\n";
+  os << indent << "Height: " << this->Height << "\n";
+  os << indent << "SamplesPerVoxel: " << this->SamplesPerVoxel << "\n";
+  os << indent << "AutomaticConvergence: " << this->AutomaticConvergence << "\n";
+  os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
+  os << indent << "MaximumSamplesPerVoxel: " << this->MaximumSamplesPerVoxel << "\n";
+  os << indent << "VectorMode: " << this->VectorMode << "\n";
+  os << indent << "VectorComponent: " << this->VectorComponent << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "LastConvergenceRMSE: " << this->LastConvergenceRMSE << "\n";
+  os << indent << "LastSamplesPerVoxel: " << this->LastSamplesPerVoxel << "\n";
+  os << indent << "LastConverged: " << this->LastConverged << "\n";
+  os << indent << "LastRenderSeconds: " << this->LastRenderSeconds << "\n";
+}

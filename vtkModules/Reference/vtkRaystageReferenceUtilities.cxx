@@ -1,0 +1,196 @@
+#include "vtkRaystageReferenceUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtkRaystageReferenceUtilities
+{
+glm::dmat4 ToGlm(vtkMatrix4x4* matrix)
+{
+  glm::dmat4 m(1.0);
+  if (matrix)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        m[c][r] = matrix->GetElement(r, c);
+      }
+    }
+  }
+  return m;
+}
+
+bool ToFloatImage(vtkImageData* image, raystage::FloatImage& out)
+{
+  out = raystage::FloatImage();
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  int dims[3];
+  if (!scalars)
+  {
+    return false;
+  }
+  image->GetDimensions(dims);
+  const int components = scalars->GetNumberOfComponents();
+  if (dims[2] != 1 || (components != 3 && components != 4) ||
+    scalars->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
+  {
+    return false;
+  }
+  const double scale = scalars->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
+  out = raystage::FloatImage(dims[0], dims[1]);
+  for (vtkIdType p = 0; p < scalars->GetNumberOfTuples(); ++p)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out.Pixels[4 * p + c] =
+        c < components ? static_cast<float>(scale * scalars->GetComponent(p, c)) : 1.0f;
+    }
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkImageData> ToImageData(const raystage::FloatImage& image)
+{
+  auto result = vtkSmartPointer<vtkImageData>::New();
+  result->SetDimensions(image.Width, image.Height, 1);
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(image.Width) * image.Height);
+  std::copy(image.Pixels.begin(), image.Pixels.end(), rgba->GetPointer(0));
+  result->GetPointData()->SetScalars(rgba);
+  return result;
+}
+
+vtkSmartPointer<vtkImageData> ToImageDataRGB8(
+  const std::vector<unsigned char>& rgb, int width, int height)
+{
+  auto result = vtkSmartPointer<vtkImageData>::New();
+  result->SetDimensions(width, height, 1);
+  vtkNew<vtkUnsignedCharArray> pixels;
+  pixels->SetName("RGB");
+  pixels->SetNumberOfComponents(3);
+  pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  std::copy_n(rgb.begin(), std::min<std::size_t>(rgb.size(), 3 * static_cast<std::size_t>(width) * height),
+    pixels->GetPointer(0));
+  result->GetPointData()->SetScalars(pixels);
+  return result;
+}
+
+bool ReadFramebuffer(vtkRenderWindow* window, raystage::FloatImage& out)
+{
+  out = raystage::FloatImage();
+  if (!window)
+  {
+    return false;
+  }
+  const int* size = window->GetSize();
+  vtkNew<vtkFloatArray> pixels;
+  if (size[0] <= 0 || size[1] <= 0 ||
+    !window->GetRGBAPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels))
+  {
+    return false;
+  }
+  out = raystage::FloatImage(size[0], size[1]);
+  if (pixels->GetNumberOfValues() != static_cast<vtkIdType>(out.Pixels.size()))
+  {
+    out = raystage::FloatImage();
+    return false;
+  }
+  std::copy_n(pixels->GetPointer(0), out.Pixels.size(), out.Pixels.begin());
+  return true;
+}
+
+raystage::ReferenceCamera MakeCamera(
+  vtkCamera* camera, int width, int height, vtkMatrix4x4* textureToWorld)
+{
+  const double aspect = static_cast<double>(width) / static_cast<double>(height);
+  return raystage::ReferenceCamera::FromWorldToClip(width, height,
+    ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1)), ToGlm(textureToWorld));
+}
+
+bool MakeTransferFunction(
+  vtkVolumeProperty* property, raystage::ReferenceTransferFunction& out, std::string& error)
+{
+  vtkPiecewiseFunction* opacity = property ? property->GetScalarOpacity(0) : nullptr;
+  const bool rgb = property && property->GetColorChannels(0) == 3;
+  vtkColorTransferFunction* color = rgb ? property->GetRGBTransferFunction(0) : nullptr;
+  vtkPiecewiseFunction* gray = property && !rgb ? property->GetGrayTransferFunction(0) : nullptr;
+  if (!opacity || (!color && !gray))
+  {
+    error = "the volume property has no scalar opacity or colour function";
+    return false;
+  }
+  const double* opacityRange = opacity->GetRange();
+  const double* colorRange = color ? color->GetRange() : gray->GetRange();
+  const double lo = std::min(opacityRange[0], colorRange[0]);
+  double hi = std::max(opacityRange[1], colorRange[1]);
+  if (!(hi > lo))
+  {
+    hi = lo + 1.0; // as vtkRaystageMapper: a single point still gives a constant table
+  }
+  const int n = TransferFunctionTableSize;
+  std::vector<double> colors(3 * n), alphas(n);
+  if (color)
+  {
+    color->GetTable(lo, hi, n, colors.data());
+  }
+  else
+  {
+    gray->GetTable(lo, hi, n, alphas.data()); // reuse as scratch for the gray values
+    for (int i = 0; i < n; ++i)
+    {
+      colors[3 * i] = colors[3 * i + 1] = colors[3 * i + 2] = alphas[i];
+    }
+  }
+  opacity->GetTable(lo, hi, n, alphas.data());
+  std::vector<glm::dvec4> table(n);
+  for (int i = 0; i < n; ++i)
+  {
+    table[i] = glm::dvec4(colors[3 * i], colors[3 * i + 1], colors[3 * i + 2],
+      std::isfinite(alphas[i]) ? std::min(1.0, std::max(0.0, alphas[i])) : 0.0);
+  }
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+  out = raystage::ReferenceTransferFunction(lo, hi, table, unitDistance > 0.0 ? unitDistance : 1.0);
+  return true;
+}
+
+raystage::ReferenceVolume MakeVolume(
+  const int dimensions[3], vtkDataArray* scalars, bool magnitude, int component)
+{
+  const vtkIdType count = scalars->GetNumberOfTuples();
+  const int components = scalars->GetNumberOfComponents();
+  std::vector<double> values(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    if (!magnitude)
+    {
+      values[i] = scalars->GetComponent(i, component);
+      continue;
+    }
+    double sum = 0.0;
+    for (int c = 0; c < components; ++c)
+    {
+      const double v = scalars->GetComponent(i, c);
+      sum += v * v;
+    }
+    values[i] = std::sqrt(sum);
+  }
+  return raystage::ReferenceVolume(
+    glm::ivec3(dimensions[0], dimensions[1], dimensions[2]), std::move(values));
+}
+} // namespace vtkRaystageReferenceUtilities

@@ -1,0 +1,84 @@
+/**
+ * @file vtkRaystageReferenceUtilities.h
+ * @brief Adapters between VTK and the reference renderer of RaystageCore:
+ * float RGBA images to and from vtkImageData and the framebuffer, cameras,
+ * transfer functions and volumes.
+ *
+ * Tests and benchmarks use these to compare vtkRaystageMapper's framebuffer with
+ * vtkRaystageReferenceRenderer's output through raystage::CompareImages.
+ */
+#ifndef vtkRaystageReferenceUtilities_h
+#define vtkRaystageReferenceUtilities_h
+
+#include "RaystageReferenceModule.h" // for export macro
+#include "vtkSmartPointer.h"         // for return values
+
+#include "FloatImage.h"        // RaystageCore
+#include "ReferenceRenderer.h" // RaystageCore
+
+#include <string>
+#include <vector>
+
+class vtkCamera;
+class vtkDataArray;
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkRenderWindow;
+class vtkVolumeProperty;
+
+namespace vtkRaystageReferenceUtilities
+{
+/// Row-major vtkMatrix4x4 to column-major glm::dmat4 (null: identity).
+RAYSTAGEREFERENCE_EXPORT glm::dmat4 ToGlm(vtkMatrix4x4* matrix);
+
+/**
+ * The point scalars of a 2D image as float RGBA: 4 components taken as they are
+ * (unsigned char divided by 255), 3 components with alpha 1. False (and `out`
+ * empty) for anything else.
+ */
+RAYSTAGEREFERENCE_EXPORT bool ToFloatImage(vtkImageData* image, raystage::FloatImage& out);
+
+/// A W x H x 1 image with a 4-component float point array "RGBA" (the scalars).
+RAYSTAGEREFERENCE_EXPORT vtkSmartPointer<vtkImageData> ToImageData(const raystage::FloatImage& image);
+
+/// 8-bit RGB pixels (3 a pixel, row 0 at the bottom) as an image for vtkPNGWriter.
+RAYSTAGEREFERENCE_EXPORT vtkSmartPointer<vtkImageData> ToImageDataRGB8(
+  const std::vector<unsigned char>& rgb, int width, int height);
+
+/**
+ * The window's back buffer as float RGBA (vtkRenderWindow::GetRGBAPixelData),
+ * row 0 at the bottom. Render first. The alpha channel only holds the volume's
+ * accumulated opacity when the window has AlphaBitPlanes on and the background
+ * alpha is 0.
+ */
+RAYSTAGEREFERENCE_EXPORT bool ReadFramebuffer(vtkRenderWindow* window, raystage::FloatImage& out);
+
+/**
+ * The reference camera of a VTK camera for a width x height image: worldToClip
+ * is camera->GetCompositeProjectionTransformMatrix(width / height, -1, 1), as
+ * vtkRaystageMapper uses.
+ */
+RAYSTAGEREFERENCE_EXPORT raystage::ReferenceCamera MakeCamera(
+  vtkCamera* camera, int width, int height, vtkMatrix4x4* textureToWorld);
+
+/// Entries of the reference transfer-function table.
+constexpr int TransferFunctionTableSize = 65536;
+
+/**
+ * Component 0 of the property as a dense table (colour or gray, and scalar
+ * opacity) over the union of the functions' ranges, as vtkRaystageMapper builds
+ * its (coarser) table; end values hold beyond it.
+ */
+RAYSTAGEREFERENCE_EXPORT bool MakeTransferFunction(vtkVolumeProperty* property,
+  raystage::ReferenceTransferFunction& out, std::string& error);
+
+/**
+ * One double per point of a 3D image: component `component` of `scalars`, or
+ * its magnitude when `magnitude` is set.
+ */
+RAYSTAGEREFERENCE_EXPORT raystage::ReferenceVolume MakeVolume(
+  const int dimensions[3], vtkDataArray* scalars, bool magnitude, int component);
+} // namespace vtkRaystageReferenceUtilities
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRaystageReferenceUtilities.h
