@@ -45,9 +45,10 @@ set_tests_properties(cxx.TestRaystageRealData PROPERTIES SKIP_RETURN_CODE 125)
 
 # The math core alone: no VTK, no GL.
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
-  TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx)
+  TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx)
 target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
 add_test(NAME core.TestConvexProxy COMMAND RaystageCoreTests TestConvexProxy)
+add_test(NAME core.TestBlockGrid COMMAND RaystageCoreTests TestBlockGrid)
 foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
     TestImageMetrics)
   add_test(NAME core.${test} COMMAND RaystageCoreTests ${test})

@@ -7,6 +7,7 @@ int TestReferenceAnalytic(int argc, char* argv[]);
 int TestReferenceConvergence(int argc, char* argv[]);
 int TestExrRoundTrip(int argc, char* argv[]);
 int TestImageMetrics(int argc, char* argv[]);
+int TestBlockGrid(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
 {
@@ -18,7 +19,8 @@ int main(int argc, char* argv[])
   const Entry tests[] = { { "TestConvexProxy", TestConvexProxy },
     { "TestReferenceAnalytic", TestReferenceAnalytic },
     { "TestReferenceConvergence", TestReferenceConvergence },
-    { "TestExrRoundTrip", TestExrRoundTrip }, { "TestImageMetrics", TestImageMetrics } };
+    { "TestExrRoundTrip", TestExrRoundTrip }, { "TestImageMetrics", TestImageMetrics },
+    { "TestBlockGrid", TestBlockGrid } };
   for (const Entry& test : tests)
   {
     if (argc > 1 && std::strcmp(argv[1], test.Name) == 0)

@@ -1,10 +1,13 @@
 # RaystageCore: plain C++ (GLM) algorithms with no VTK or OpenGL inside.
 add_library(RaystageCore STATIC
   AnalyticVolumes.cxx
+  BlockClassification.cxx
+  BlockMinMaxGrid.cxx
   ConvexProxy.cxx
   ExrImageIO.cxx
   ImageMetrics.cxx
-  ReferenceRenderer.cxx)
+  ReferenceRenderer.cxx
+  TightProxy.cxx)
 target_include_directories(RaystageCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(RaystageCore PUBLIC glm::glm)
 # EXR float image I/O for the reference renderer; std::thread for its workers.
