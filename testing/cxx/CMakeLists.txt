@@ -12,7 +12,8 @@ set(plain_tests
   TestRaystageShaderReplacement
   TestRaystageMatchesReference
   TestReferenceRendererInputs
-  TestRaystageRealData)
+  TestRaystageRealData
+  TestRaystageGradient)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -25,7 +26,8 @@ set(test_modules
   VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::InteractionStyle VTK::RenderingFreeType)
 add_executable(RaystageCxxTests ${driver_sources})
 target_link_libraries(RaystageCxxTests PRIVATE
-  RaystageTestUtilities Raystage::Rendering Raystage::ProxyGeometry ${test_modules})
+  RaystageTestUtilities Raystage::Rendering Raystage::ProxyGeometry Raystage::Filters
+  VTK::ImagingCore ${test_modules})
 # The CPU reference renderer and its VTK helpers (mapper-vs-reference tests).
 target_link_libraries(RaystageCxxTests PRIVATE Raystage::Reference)
 vtk_module_autoinit(TARGETS RaystageCxxTests MODULES ${test_modules} Raystage::Rendering)

@@ -2,7 +2,8 @@
 find_program(PVPYTHON_EXECUTABLE NAMES pvpython REQUIRED)
 set(python_tests
   TestRaystagePipeline
-  TestRaystageVsStockVolume)
+  TestRaystageVsStockVolume
+  TestRaystageGradientFilter)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)

@@ -1,0 +1,427 @@
+// vtkRaystageGradient: exact on a linear field everywhere (boundary included)
+// with non-unit spacing, a non-zero origin and a rotated direction matrix; exact
+// in the interior on a quadratic field; uint8 and 2D input; the magnitude array;
+// bad input (3 components, empty image, no scalars, cell data only, bit array)
+// reported through VTK's error output, the input passed through without a
+// gradient array, no crash.
+#include "vtkBitArray.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkOutputWindow.h"
+#include "vtkPointData.h"
+#include "vtkRTAnalyticSource.h"
+#include "vtkRaystageGradient.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+namespace
+{
+struct ErrorCatcher
+{
+  int Count = 0;
+  std::string Last;
+
+  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ErrorCatcher*>(clientData);
+    ++self->Count;
+    self->Last = callData ? static_cast<const char*>(callData) : "";
+  }
+};
+
+int Failures = 0;
+
+void Check(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    std::printf("FAILED: %s\n", what.c_str());
+    ++Failures;
+  }
+}
+
+// An image with the given geometry and a one-component double array "f" (the
+// active scalars) holding field(world position).
+vtkSmartPointer<vtkImageData> MakeImage(const int extent[6], const double spacing[3],
+  const double origin[3], const double direction[9],
+  const std::function<double(const double*)>& field)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetExtent(const_cast<int*>(extent));
+  image->SetSpacing(spacing[0], spacing[1], spacing[2]);
+  image->SetOrigin(origin[0], origin[1], origin[2]);
+  image->SetDirectionMatrix(direction);
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("f");
+  values->SetNumberOfTuples(image->GetNumberOfPoints());
+  vtkIdType p = 0;
+  for (int k = extent[4]; k <= extent[5]; ++k)
+  {
+    for (int j = extent[2]; j <= extent[3]; ++j)
+    {
+      for (int i = extent[0]; i <= extent[1]; ++i, ++p)
+      {
+        double x[3];
+        image->TransformIndexToPhysicalPoint(i, j, k, x);
+        values->SetValue(p, field(x));
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+// The largest |computed - expected| over the points (interior only if asked),
+// relative to max(1, |expected|).
+double MaxError(vtkImageData* output, const char* name,
+  const std::function<void(const double*, double*)>& expected, bool interiorOnly)
+{
+  vtkDataArray* gradient = output->GetPointData()->GetArray(name);
+  if (!gradient || gradient->GetNumberOfComponents() != 3 ||
+    gradient->GetNumberOfTuples() != output->GetNumberOfPoints())
+  {
+    return 1e30;
+  }
+  int extent[6];
+  output->GetExtent(extent);
+  double worst = 0.0;
+  vtkIdType p = 0;
+  for (int k = extent[4]; k <= extent[5]; ++k)
+  {
+    for (int j = extent[2]; j <= extent[3]; ++j)
+    {
+      for (int i = extent[0]; i <= extent[1]; ++i, ++p)
+      {
+        const bool interior = i > extent[0] && i < extent[1] && j > extent[2] && j < extent[3] &&
+          k > extent[4] && k < extent[5];
+        if (interiorOnly && !interior)
+        {
+          continue;
+        }
+        double x[3], e[3], g[3];
+        output->TransformIndexToPhysicalPoint(i, j, k, x);
+        expected(x, e);
+        gradient->GetTuple(p, g);
+        const double scale = std::max(1.0, vtkMath::Norm(e));
+        for (int a = 0; a < 3; ++a)
+        {
+          worst = std::max(worst, std::abs(g[a] - e[a]) / scale);
+        }
+      }
+    }
+  }
+  return worst;
+}
+
+// A rotation about a skew axis (row-major 3x3).
+void Rotation(double result[9])
+{
+  double axis[3] = { 1.0, 2.0, -0.5 };
+  vtkMath::Normalize(axis);
+  const double angle = 0.7;
+  const double c = std::cos(angle), s = std::sin(angle), t = 1.0 - c;
+  const double x = axis[0], y = axis[1], z = axis[2];
+  const double m[9] = { t * x * x + c, t * x * y - s * z, t * x * z + s * y, t * x * y + s * z,
+    t * y * y + c, t * y * z - s * x, t * x * z - s * y, t * y * z + s * x, t * z * z + c };
+  std::copy(m, m + 9, result);
+}
+
+struct Run
+{
+  vtkNew<vtkRaystageGradient> Filter;
+  ErrorCatcher Errors;
+  vtkNew<vtkCallbackCommand> Callback;
+
+  Run()
+  {
+    this->Callback->SetCallback(&ErrorCatcher::OnError);
+    this->Callback->SetClientData(&this->Errors);
+    this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  }
+
+  vtkImageData* Update(vtkImageData* input)
+  {
+    this->Errors = ErrorCatcher();
+    this->Filter->SetInputData(input);
+    this->Filter->Update();
+    return this->Filter->GetOutput();
+  }
+};
+} // namespace
+
+int TestRaystageGradient(int, char*[])
+{
+  vtkOutputWindow::GetInstance()->SetDisplayModeToNever(); // errors are expected here
+
+  const int extent[6] = { -2, 7, 1, 9, 0, 6 };
+  const double spacing[3] = { 0.5, 2.0, 0.25 };
+  const double origin[3] = { 1.5, -4.0, 2.25 };
+  double rotated[9];
+  Rotation(rotated);
+
+  // 1. Linear field: exact everywhere (one-sided differences are exact too).
+  {
+    Run run;
+    auto image = MakeImage(extent, spacing, origin, rotated,
+      [](const double* x) { return 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2]; });
+    run.Filter->ComputeMagnitudeOn();
+    vtkImageData* output = run.Update(image);
+    const double error = MaxError(
+      output, "Gradient",
+      [](const double*, double* g) {
+        g[0] = 2.0;
+        g[1] = -3.0;
+        g[2] = 0.5;
+      },
+      false);
+    std::printf("linear, rotated: max error %g\n", error);
+    Check(run.Errors.Count == 0, "linear field: unexpected error " + run.Errors.Last);
+    Check(error < 1e-5, "linear field gradient not exact");
+    Check(output->GetPointData()->GetScalars() &&
+        std::string(output->GetPointData()->GetScalars()->GetName()) == "f",
+      "the input scalars are not passed through as the active scalars");
+    vtkDataArray* gradient = output->GetPointData()->GetArray("Gradient");
+    Check(gradient && gradient->GetDataType() == VTK_FLOAT, "the gradient is not a float array");
+    vtkDataArray* magnitude = output->GetPointData()->GetArray("GradientMagnitude");
+    Check(magnitude && magnitude->GetNumberOfComponents() == 1, "no GradientMagnitude array");
+    if (magnitude)
+    {
+      double range[2];
+      magnitude->GetRange(range);
+      const double expected = std::sqrt(4.0 + 9.0 + 0.25);
+      Check(std::abs(range[0] - expected) < 1e-5 && std::abs(range[1] - expected) < 1e-5,
+        "GradientMagnitude is not |gradient|");
+    }
+    Check(image->GetPointData()->GetArray("Gradient") == nullptr, "the input was modified");
+
+    // Without ComputeMagnitude, with another name.
+    run.Filter->ComputeMagnitudeOff();
+    run.Filter->SetResultArrayName("Grad");
+    output = run.Update(image);
+    Check(output->GetPointData()->GetArray("Grad") != nullptr, "ResultArrayName is not used");
+    Check(output->GetPointData()->GetArray("GradientMagnitude") == nullptr,
+      "GradientMagnitude without ComputeMagnitude");
+  }
+
+  // 2. Quadratic field: central differences are exact in the interior.
+  {
+    Run run;
+    auto image = MakeImage(extent, spacing, origin, rotated, [](const double* x) {
+      return x[0] * x[0] + 2.0 * x[1] * x[1] - x[2] * x[2] + x[0] * x[1] - 3.0 * x[1] * x[2] + x[0];
+    });
+    vtkImageData* output = run.Update(image);
+    const auto expected = [](const double* x, double* g) {
+      g[0] = 2.0 * x[0] + x[1] + 1.0;
+      g[1] = 4.0 * x[1] + x[0] - 3.0 * x[2];
+      g[2] = -2.0 * x[2] - 3.0 * x[1];
+    };
+    const double interior = MaxError(output, "Gradient", expected, true);
+    const double everywhere = MaxError(output, "Gradient", expected, false);
+    std::printf("quadratic, rotated: interior max error %g (everywhere %g)\n", interior, everywhere);
+    Check(run.Errors.Count == 0, "quadratic field: unexpected error " + run.Errors.Last);
+    Check(interior < 1e-5, "quadratic field interior gradient not exact");
+    Check(everywhere > 1e-3, "boundary unexpectedly exact on a quadratic: one-sided differences?");
+  }
+
+  // 3. uint8 input, axis-aligned; and a 2D image (zero along the flat axis).
+  {
+    Run run;
+    for (const int nz : { 5, 1 })
+    {
+      vtkNew<vtkImageData> image;
+      image->SetDimensions(6, 7, nz);
+      image->SetSpacing(1.0, 0.5, 2.0);
+      vtkNew<vtkUnsignedCharArray> values;
+      values->SetName("u8");
+      values->SetNumberOfTuples(image->GetNumberOfPoints());
+      vtkIdType p = 0;
+      for (int k = 0; k < nz; ++k)
+      {
+        for (int j = 0; j < 7; ++j)
+        {
+          for (int i = 0; i < 6; ++i, ++p)
+          {
+            values->SetValue(p, static_cast<unsigned char>(3 * i + 5 * j + 7 * k));
+          }
+        }
+      }
+      image->GetPointData()->SetScalars(values);
+      vtkImageData* output = run.Update(image);
+      const double gz = nz > 1 ? 3.5 : 0.0;
+      const double error = MaxError(
+        output, "Gradient",
+        [gz](const double*, double* g) {
+          g[0] = 3.0;
+          g[1] = 10.0;
+          g[2] = gz;
+        },
+        false);
+      std::printf("uint8, %s: max error %g\n", nz > 1 ? "3D" : "2D", error);
+      Check(run.Errors.Count == 0, "uint8 input: unexpected error " + run.Errors.Last);
+      Check(error < 1e-5, nz > 1 ? "uint8 gradient wrong" : "2D uint8 gradient wrong");
+    }
+  }
+
+  // 4. A named, non-active array chosen with SetInputArrayToProcess.
+  {
+    Run run;
+    auto image = MakeImage(extent, spacing, origin, rotated, [](const double*) { return 1.0; });
+    vtkNew<vtkFloatArray> other;
+    other->SetName("other");
+    other->SetNumberOfTuples(image->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      image->GetPoint(p, x);
+      other->SetValue(p, static_cast<float>(-x[0] + 4.0 * x[2]));
+    }
+    image->GetPointData()->AddArray(other);
+    run.Filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "other");
+    vtkImageData* output = run.Update(image);
+    const double error = MaxError(
+      output, "Gradient",
+      [](const double*, double* g) {
+        g[0] = -1.0;
+        g[1] = 0.0;
+        g[2] = 4.0;
+      },
+      false);
+    std::printf("named float array: max error %g\n", error);
+    Check(run.Errors.Count == 0, "named array: unexpected error " + run.Errors.Last);
+    Check(error < 1e-4, "gradient of the named array wrong");
+  }
+
+  // 5. An empty array name (ParaView's value before it knows the arrays) means
+  //    the active point scalars.
+  {
+    Run run;
+    auto image = MakeImage(extent, spacing, origin, rotated, [](const double* x) { return x[1]; });
+    run.Filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "");
+    vtkImageData* output = run.Update(image);
+    const double error = MaxError(
+      output, "Gradient",
+      [](const double*, double* g) {
+        g[0] = 0.0;
+        g[1] = 1.0;
+        g[2] = 0.0;
+      },
+      false);
+    Check(run.Errors.Count == 0, "empty array name: unexpected error " + run.Errors.Last);
+    Check(error < 1e-5, "empty array name: not the gradient of the active scalars");
+  }
+
+  // 6. A piece: the requested extent is grown by one point, so the points of a
+  //    sub-extent get the same (central) differences as in the whole image.
+  {
+    vtkNew<vtkRTAnalyticSource> source;
+    source->SetWholeExtent(-8, 8, -8, 8, -8, 8);
+    vtkNew<vtkRaystageGradient> whole;
+    whole->SetInputConnection(source->GetOutputPort());
+    whole->Update();
+    vtkNew<vtkRTAnalyticSource> pieceSource; // its own, so it makes only the requested piece
+    pieceSource->SetWholeExtent(-8, 8, -8, 8, -8, 8);
+    vtkNew<vtkRaystageGradient> piece;
+    piece->SetInputConnection(pieceSource->GetOutputPort());
+    const int sub[6] = { -2, 3, 0, 8, -8, -4 };
+    piece->UpdateExtent(sub);
+    vtkImageData* a = whole->GetOutput();
+    vtkImageData* b = piece->GetOutput();
+    vtkDataArray* ga = a->GetPointData()->GetArray("Gradient");
+    vtkDataArray* gb = b->GetPointData()->GetArray("Gradient");
+    double worst = ga && gb ? 0.0 : 1e30;
+    for (int k = sub[4]; ga && gb && k <= sub[5]; ++k)
+    {
+      for (int j = sub[2]; j <= sub[3]; ++j)
+      {
+        for (int i = sub[0]; i <= sub[1]; ++i)
+        {
+          int ijk[3] = { i, j, k };
+          const vtkIdType pa = a->ComputePointId(ijk), pb = b->ComputePointId(ijk);
+          for (int c = 0; c < 3; ++c)
+          {
+            worst = std::max(worst, std::abs(ga->GetComponent(pa, c) - gb->GetComponent(pb, c)));
+          }
+        }
+      }
+    }
+    const int* got = b->GetExtent();
+    std::printf("sub-extent vs whole: max difference %g (piece extent %d %d %d %d %d %d)\n", worst,
+      got[0], got[1], got[2], got[3], got[4], got[5]);
+    Check(got[1] - got[0] < 16, "the piece was not streamed: whole extent produced");
+    Check(worst < 1e-4, "a sub-extent's gradient differs from the whole image's");
+  }
+
+  // 7. Bad input: an error each, no gradient array, no crash.
+  const auto expectError = [](vtkImageData* image, const char* what) {
+    Run run;
+    vtkImageData* output = run.Update(image);
+    std::printf("%s: %d error(s): %s\n", what, run.Errors.Count, run.Errors.Last.c_str());
+    Check(run.Errors.Count >= 1, std::string(what) + ": no error reported");
+    Check(!output || output->GetPointData()->GetArray("Gradient") == nullptr,
+      std::string(what) + ": a gradient array was produced");
+    Check(output && output->GetNumberOfPoints() == image->GetNumberOfPoints() &&
+        output->GetPointData()->GetNumberOfArrays() == image->GetPointData()->GetNumberOfArrays(),
+      std::string(what) + ": the input is not passed through");
+  };
+  {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(4, 4, 4);
+    vtkNew<vtkFloatArray> vectors;
+    vectors->SetName("v");
+    vectors->SetNumberOfComponents(3);
+    vectors->SetNumberOfTuples(image->GetNumberOfPoints());
+    vectors->Fill(1.0);
+    image->GetPointData()->SetScalars(vectors);
+    expectError(image, "3-component scalars");
+  }
+  {
+    vtkNew<vtkImageData> image;
+    expectError(image, "empty image");
+  }
+  {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(4, 4, 4);
+    expectError(image, "no scalars");
+  }
+  {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(4, 4, 4);
+    vtkNew<vtkFloatArray> cells;
+    cells->SetName("c");
+    cells->SetNumberOfTuples(image->GetNumberOfCells());
+    cells->Fill(2.0);
+    image->GetCellData()->SetScalars(cells);
+    expectError(image, "cell data only");
+  }
+  {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(4, 4, 4);
+    vtkNew<vtkBitArray> bits;
+    bits->SetName("b");
+    bits->SetNumberOfTuples(image->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+    {
+      bits->SetValue(p, static_cast<int>(p % 2));
+    }
+    image->GetPointData()->SetScalars(bits);
+    expectError(image, "bit array");
+  }
+
+  if (Failures)
+  {
+    std::printf("TestRaystageGradient: %d failure(s)\n", Failures);
+    return EXIT_FAILURE;
+  }
+  std::printf("TestRaystageGradient: passed\n");
+  return EXIT_SUCCESS;
+}
