@@ -13,6 +13,10 @@
 #include "RaystageReferenceModule.h" // for export macro
 #include "vtkSmartPointer.h"         // for return values
 
+// Plain C++ (GLM) API: hidden from VTK's wrapping tools, whose parser would
+// otherwise wade through all of GLM (vtkWrapHierarchy ran for many minutes).
+#ifndef __VTK_WRAP__
+
 #include "FloatImage.h"        // RaystageCore
 #include "ReferenceRenderer.h" // RaystageCore
 
@@ -80,5 +84,6 @@ RAYSTAGEREFERENCE_EXPORT raystage::ReferenceVolume MakeVolume(
   const int dimensions[3], vtkDataArray* scalars, bool magnitude, int component);
 } // namespace vtkRaystageReferenceUtilities
 
+#endif // __VTK_WRAP__
 #endif
 // VTK-HeaderTest-Exclude: vtkRaystageReferenceUtilities.h
