@@ -4,7 +4,9 @@
 // - a front face: its texture coordinate, unless opaque scene geometry hides it
 //   (then the pixel has no ray: alpha 0);
 // - a back face: the camera is inside the (convex) proxy, so the ray starts on
-//   the near plane: the near-plane cap.
+//   the near plane: the near-plane cap. Where the near-plane point is outside
+//   the box (a back face rasterised at a silhouette pixel that no front face
+//   covers), there is no ray.
 // Output: rgb = texture coordinate, a = 1 where a ray starts.
 in vec3 textureCoordVS;
 uniform sampler2D in_sceneDepth;
@@ -20,6 +22,10 @@ void main()
   }
   else
   {
-    gl_FragData[0] = vec4(clamp(rs_unproject(gl_FragCoord.xy, 0.0), 0.0, 1.0), 1.0);
+    vec3 nearPoint = rs_unproject(gl_FragCoord.xy, 0.0);
+    const float slack = 1e-4; // texture-space tolerance for rounding of the near plane
+    bool inside = all(greaterThanEqual(nearPoint, vec3(-slack))) &&
+      all(lessThanEqual(nearPoint, vec3(1.0 + slack)));
+    gl_FragData[0] = inside ? vec4(clamp(nearPoint, 0.0, 1.0), 1.0) : vec4(0.0);
   }
 }

@@ -5,32 +5,59 @@
 // One full-screen pass. Each pixel reads its entry and exit points (texture
 // coordinates written by the entry/exit stage), marches from entry to exit and
 // composites. The skeleton only walks the ray; everything a technique decides is
-// a slot, filled at program-build time with one file of shaders/<slot>/:
+// a slot, filled at program-build time with exactly one file of shaders/<slot>/
+// (or the user's override text for that slot). Slots are filled in this order,
+// and a module may use what the skeleton and the modules before it define.
 //
 //   //RAYSTAGE::RayStart        shaders/raystart/*.glsl
 //       must define  float rs_rayStartOffset();
-//       the first sample's offset in [0,1) steps (midpoint: 0.5; jitter: random).
+//           the first sample's offset in [0,1) steps (midpoint: 0.5; jitter: random).
+//
 //   //RAYSTAGE::Gradient        shaders/gradient/*.glsl
-//       may define   vec3 rs_gradient(vec3 t);  (gradient of the scalar, texture space)
-//       "none" defines nothing: modules that need a gradient must not be chosen with it.
+//       must define  vec3 rs_gradient(vec3 t);
+//           the gradient of the scalar at texture position t, in world space and
+//           data units per world length (what RaystageGradient stores).
+//       "none" defines nothing. It is chosen whenever no module needs a gradient,
+//       so a gradient is compiled in only for shading, 2D classification and the
+//       first-hit normal.
+//       may read     rs_sampleVolume, in_volumeDimensions, in_gradientToWorld.
+//
 //   //RAYSTAGE::Classification  shaders/classification/*.glsl
 //       must define  vec4 rs_classify(float value, vec3 t);
-//       colour and opacity (not premultiplied) of a sample, opacity per unit distance.
+//           colour (not premultiplied) and opacity per unit distance of one sample.
+//                    vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray);
+//           colour (not premultiplied) and opacity of the step of world length
+//           ray.stepWorld that ends at sample t (value) and starts at the sample
+//           before it (previous): rs_stepOpacity(rs_classify(...).a, ray) for
+//           per-sample classification, the pre-integrated segment otherwise.
+//       may read     rs_gradient (when one is compiled in), rs_stepOpacity.
+//
 //   //RAYSTAGE::Shading         shaders/shading/*.glsl
 //       must define  vec3 rs_shade(vec3 color, vec3 t, rs_Ray ray);
+//           the lit colour of a sample. Lights: in_numLights directional lights
+//           in_lightDirection[i] (world, towards the light), in_lightColor[i];
+//           material in_ambient, in_diffuse, in_specular, in_specularPower.
+//       "none" returns the colour; it is chosen whenever the compositing does not shade.
+//
 //   //RAYSTAGE::Compositing     shaders/compositing/*.glsl
 //       must define  void rs_compositeBegin(inout vec4 acc);
 //                    bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray);
-//                         (false ends the ray: early termination lives here)
+//                         (false ends the ray: early termination lives here, and
+//                         only in the modules that allow it)
 //                    vec4 rs_compositeEnd(vec4 acc, rs_Ray ray);
-//                         (premultiplied RGBA blended over the framebuffer)
+//                         (premultiplied RGBA, blended over the framebuffer)
+//       may read     rs_classify, rs_classifyStep, rs_shade, rs_gradient (when
+//                    compiled in), in_unitDistance, in_earlyRayTermination.
+//
 //   //RAYSTAGE::Output          shaders/output/*.glsl
 //       must define  vec4 rs_output(rs_Ray ray);
 //       "final" returns rs_march(ray); the debug views show a stage's image.
 //
-// Every module may read: the uniforms below, rs_Ray, rs_sampleVolume(t), and
-// what the modules before it define (slots are filled in the order above).
 // Samples sit at entry + (i + rs_rayStartOffset()) * step, i = 0 .. numSteps-1.
+// Values are the scalars normalised to [0,1] over the data range
+// (value = (scalar - in_dataRange.x) / (in_dataRange.y - in_dataRange.x)).
+// Each module is preceded by a #line directive: compile errors name the module
+// by source-string number (1 RayStart ... 6 Output) and count lines from its start.
 
 in vec2 texCoord; // from vtkOpenGLQuadHelper: [0,1] across the viewport
 
@@ -38,9 +65,12 @@ uniform sampler2D in_entryPoints;
 uniform sampler2D in_exitPoints;
 uniform sampler3D in_volume;          // scalars normalised to [0,1] over the data range
 uniform vec3 in_volumeDimensions;     // points per axis
+uniform vec2 in_dataRange;            // the scalar range the volume is normalised over
 uniform float in_samplingRate;        // samples per voxel along the ray
 uniform mat3 in_textureToWorldLinear; // texture-space direction -> world-space vector
+uniform mat3 in_gradientToWorld;      // d(value)/d(texture) -> d(scalar)/d(world)
 uniform int in_maxSteps;
+uniform float in_unitDistance;        // world length the opacities are given for
 
 //RAYSTAGE::Unproject
 
@@ -58,6 +88,13 @@ float rs_sampleVolume(vec3 t)
 {
   // Texture coordinate 0 and 1 are the first and last point centres.
   return texture(in_volume, (t * (in_volumeDimensions - 1.0) + 0.5) / in_volumeDimensions).r;
+}
+
+// Opacity of one step for an opacity a given per in_unitDistance:
+// 1 - (1 - a)^(stepWorld / unitDistance).
+float rs_stepOpacity(float a, rs_Ray ray)
+{
+  return 1.0 - pow(1.0 - clamp(a, 0.0, 1.0), ray.stepWorld / in_unitDistance);
 }
 
 //RAYSTAGE::RayStart
@@ -107,5 +144,5 @@ void main()
   ray.step = ray.numSteps > 0 ? span / float(ray.numSteps) : vec3(0.0);
   ray.stepWorld = ray.numSteps > 0 ? length(spanWorld) / float(ray.numSteps) : 0.0;
   ray.viewDirWorld = length(spanWorld) > 0.0 ? normalize(spanWorld) : vec3(0.0, 0.0, -1.0);
-  gl_FragData[0] = rs_output(ray);
+  fragOutput0 = rs_output(ray);
 }

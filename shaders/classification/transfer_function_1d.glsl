@@ -11,3 +11,9 @@ vec4 rs_classify(float value, vec3 t)
   float u = clamp(value * in_valueToTable.x + in_valueToTable.y, 0.0, 1.0);
   return texture(in_transferFunction1D, vec2((u * (in_tableSize - 1.0) + 0.5) / in_tableSize, 0.5));
 }
+
+vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
+{
+  vec4 c = rs_classify(value, t);
+  return vec4(c.rgb, rs_stepOpacity(c.a, ray));
+}

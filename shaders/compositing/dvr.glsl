@@ -1,22 +1,28 @@
 // Compositing: direct volume rendering, front to back, emission-absorption.
-// Opacity is given per in_unitDistance (ParaView's ScalarOpacityUnitDistance) and
-// corrected for the step: alpha' = 1 - (1 - alpha)^(stepWorld / unitDistance).
-// The ray ends once the accumulated opacity reaches in_earlyRayTermination.
-uniform float in_unitDistance;
+// rs_classifyStep gives each step's colour and opacity (opacity corrected for
+// the step length, or pre-integrated); the ray ends once the accumulated
+// opacity reaches in_earlyRayTermination.
 uniform float in_earlyRayTermination;
+float rs_previousValue;
 
 void rs_compositeBegin(inout vec4 acc)
 {
   acc = vec4(0.0);
+  rs_previousValue = -1.0; // none yet
 }
 
 bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
 {
-  vec4 c = rs_classify(value, t);
-  float alpha = 1.0 - pow(1.0 - clamp(c.a, 0.0, 1.0), ray.stepWorld / in_unitDistance);
+  float previous = rs_previousValue < 0.0 ? value : rs_previousValue;
+  rs_previousValue = value;
+  vec4 c = rs_classifyStep(previous, value, t, ray);
+  if (c.a <= 0.0)
+  {
+    return true; // nothing to add, and no shading to pay for
+  }
   vec3 color = rs_shade(c.rgb, t, ray);
-  acc.rgb += (1.0 - acc.a) * alpha * color;
-  acc.a += (1.0 - acc.a) * alpha;
+  acc.rgb += (1.0 - acc.a) * c.a * color;
+  acc.a += (1.0 - acc.a) * c.a;
   return acc.a < in_earlyRayTermination;
 }
 

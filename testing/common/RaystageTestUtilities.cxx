@@ -7,6 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -227,5 +228,27 @@ std::string SharedDataDirectory()
 {
   const std::string dir = std::string(RAYSTAGE_SOURCE_DIR) + "/../shared/data";
   return vtksys::SystemTools::FileIsDirectory(dir) ? dir : std::string();
+}
+double CompareWithBaseline(vtkImageData* capture, const std::string& name)
+{
+  WritePNG(capture, name + ".png");
+  const std::string path = std::string(RAYSTAGE_SOURCE_DIR) + "/testing/baselines/" + name + ".png";
+  if (!vtksys::SystemTools::FileExists(path))
+  {
+    return -1.0;
+  }
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* baseline = reader->GetOutput();
+  int a[3], b[3];
+  capture->GetDimensions(a);
+  baseline->GetDimensions(b);
+  if (a[0] != b[0] || a[1] != b[1] ||
+    baseline->GetNumberOfScalarComponents() != capture->GetNumberOfScalarComponents())
+  {
+    return -1.0;
+  }
+  return RMSE255(capture, baseline);
 }
 } // namespace raystage_test

@@ -74,6 +74,14 @@ double MillisecondsPerFrame(vtkRenderWindow* window, int frames);
 /// Writes a capture as PNG.
 void WritePNG(vtkImageData* image, const std::string& path);
 
+/**
+ * Compares a capture with testing/baselines/<name>.png: returns the RMSE in
+ * units of 1/255, or -1 when the baseline is missing or of another size. The
+ * capture is always written to <name>.png in the working directory, so a new
+ * or changed baseline can be looked at and copied in.
+ */
+double CompareWithBaseline(vtkImageData* capture, const std::string& name);
+
 /// The shared real data folder (../shared/data next to the checkout), or "" if absent.
 std::string SharedDataDirectory();
 } // namespace raystage_test

@@ -56,8 +56,8 @@ int TestRaystageShaderReplacement(int, char*[])
   int failures = 0;
 
   auto plain = raystage_test::Capture(window);
-  const std::string red = "gl_FragData[0] = vec4(1.0, 0.0, 0.0, 1.0);";
-  shaderProperty->AddFragmentShaderReplacement("gl_FragData[0] = rs_output(ray);", true, red, false);
+  const std::string red = "fragOutput0 = vec4(1.0, 0.0, 0.0, 1.0);";
+  shaderProperty->AddFragmentShaderReplacement("fragOutput0 = rs_output(ray);", true, red, false);
   auto replaced = raystage_test::Capture(window);
   double rgb[3];
   CenterPixel(replaced, rgb);
@@ -72,7 +72,7 @@ int TestRaystageShaderReplacement(int, char*[])
 
   shaderProperty->ClearAllFragmentShaderReplacements();
   shaderProperty->AddFragmentShaderReplacement(
-    "gl_FragData[0] = rs_output(ray);", true, "gl_FragData[0] = rs_output(ray) +;", false);
+    "fragOutput0 = rs_output(ray);", true, "fragOutput0 = rs_output(ray) +;", false);
   const int before = errors;
   auto broken = raystage_test::Capture(window);
   const double kept = raystage_test::RMSE255(broken, replaced);

@@ -6,6 +6,7 @@ add_library(RaystageCore STATIC
   ConvexProxy.cxx
   ExrImageIO.cxx
   ImageMetrics.cxx
+  PreIntegration.cxx
   ReferenceRenderer.cxx
   TightProxy.cxx)
 target_include_directories(RaystageCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -36,3 +36,5 @@ vtk_module_add_module(Raystage::Rendering
     "${CMAKE_CURRENT_BINARY_DIR}/vtkRaystageShaderLibrary.cxx"
     ${shader_sources})
 vtk_module_include(Raystage::Rendering PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+# Pre-integration tables come from the plain C++ core.
+vtk_module_link(Raystage::Rendering PRIVATE RaystageCore)

@@ -28,12 +28,19 @@
 #include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
 #include "vtkTextureObject.h"
+#include "vtkContourValues.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkShader.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
+#include "PreIntegration.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -45,6 +52,72 @@ namespace
 constexpr int TableSize = 4096;
 // Upper bound on samples per ray, a guard against absurd sampling rates.
 constexpr int MaxStepsPerRay = 16384;
+// Entries per axis of the pre-integration table.
+constexpr int PreIntegrationSize = 256;
+// Isosurfaces and lights the shaders take (their uniform arrays' sizes).
+constexpr int MaxIsoValues = 8;
+constexpr int MaxLights = 8;
+
+// File names of each mode, in the order of the mapper's enums.
+const char* const GradientFiles[] = { "none", "forward_difference", "backward_difference",
+  "central_difference", "sobel", "precomputed" };
+const char* const ClassificationFiles[] = { "intensity", "transfer_function_1d",
+  "transfer_function_2d", "pre_integrated" };
+const char* const ShadingFiles[] = { "none", "lambert", "phong", "blinn_phong" };
+const char* const CompositingFiles[] = { "dvr", "mip", "minip", "average", "additive", "iso",
+  "first_hit_point", "first_hit_normal", "mida" };
+const char* const OutputFiles[] = { "final", "entry_points", "exit_points", "ray_length" };
+
+bool CompositingShades(int mode)
+{
+  return mode == vtkRaystageMapper::DVR || mode == vtkRaystageMapper::ISO ||
+    mode == vtkRaystageMapper::MIDA;
+}
+
+bool Mentions(const char* text, const char* word)
+{
+  return text && std::strstr(text, word) != nullptr;
+}
+
+std::string TextOrEmpty(const char* text)
+{
+  return text ? text : "";
+}
+
+// The 3x3 inverse transpose of a matrix's linear part, column-major for GLSL,
+// scaled: what takes a gradient (a covector) from the matrix's input space to
+// its output space.
+void InverseTransposeLinear(vtkMatrix4x4* m, double scale, float out[9])
+{
+  vtkNew<vtkMatrix3x3> linear;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      linear->SetElement(r, c, m->GetElement(r, c));
+    }
+  }
+  linear->Invert();
+  linear->Transpose();
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      out[c * 3 + r] = static_cast<float>(scale * linear->GetElement(r, c));
+    }
+  }
+}
+
+void SetLinearTextureParameters(vtkTextureObject* texture, vtkOpenGLRenderWindow* window)
+{
+  texture->ReleaseGraphicsResources(window);
+  texture->SetContext(window);
+  texture->SetMinificationFilter(vtkTextureObject::Linear);
+  texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+}
 
 // Reads one scalar per tuple (a component or the magnitude) as double.
 struct ScalarReader
@@ -114,9 +187,17 @@ void AppendFan(vtkDataArray* tcoords, vtkIdType count, const vtkIdType* ids, std
 vtkRaystageMapper::vtkRaystageMapper()
 {
   this->SetNumberOfInputPorts(2);
+  this->SetGradientArrayName("Gradient");
 }
 
-vtkRaystageMapper::~vtkRaystageMapper() = default;
+vtkRaystageMapper::~vtkRaystageMapper()
+{
+  this->SetGradientArrayName(nullptr);
+  this->SetGradientShader(nullptr);
+  this->SetClassificationShader(nullptr);
+  this->SetShadingShader(nullptr);
+  this->SetCompositingShader(nullptr);
+}
 
 int vtkRaystageMapper::FillInputPortInformation(int port, vtkInformation* info)
 {
@@ -137,6 +218,15 @@ void vtkRaystageMapper::SetProxyGeometryConnection(vtkAlgorithmOutput* output)
 void vtkRaystageMapper::SetProxyGeometryData(vtkPolyData* proxy)
 {
   this->SetInputDataObject(1, proxy);
+}
+
+void vtkRaystageMapper::ReportConfigurationNote(const std::string& message)
+{
+  if (!message.empty() && message != this->LastConfigurationNote)
+  {
+    vtkWarningMacro(<< message);
+  }
+  this->LastConfigurationNote = message;
 }
 
 void vtkRaystageMapper::ReportError(const std::string& message)
@@ -233,13 +323,7 @@ bool vtkRaystageMapper::UploadVolume(
     }
   });
 
-  this->VolumeTexture->ReleaseGraphicsResources(window);
-  this->VolumeTexture->SetContext(window);
-  this->VolumeTexture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->VolumeTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-  this->VolumeTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->VolumeTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->VolumeTexture->SetWrapR(vtkTextureObject::ClampToEdge);
+  SetLinearTextureParameters(this->VolumeTexture, window);
   if (!this->VolumeTexture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1],
         this->Dimensions[2], 1, VTK_FLOAT, values.data()))
   {
@@ -297,14 +381,159 @@ bool vtkRaystageMapper::UploadTransferFunction(
     }
     table[4 * i + 3] = std::isfinite(alpha[i]) ? std::min(std::max(alpha[i], 0.f), 1.f) : 0.f;
   }
-  this->TransferFunctionTexture->ReleaseGraphicsResources(window);
-  this->TransferFunctionTexture->SetContext(window);
-  this->TransferFunctionTexture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->TransferFunctionTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-  this->TransferFunctionTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->TransferFunctionTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+  SetLinearTextureParameters(this->TransferFunctionTexture, window);
   this->TransferFunctionTexture->Create2DFromRaw(TableSize, 1, 4, VTK_FLOAT, table.data());
   this->TransferFunctionTime = time;
+  this->TransferFunctionTable = std::move(table);
+  return true;
+}
+
+bool vtkRaystageMapper::UploadTransferFunction2D(
+  vtkOpenGLRenderWindow* window, vtkVolumeProperty* property)
+{
+  vtkImageData* function = property->GetTransferFunction2D();
+  vtkDataArray* rgba = function ? function->GetPointData()->GetScalars() : nullptr;
+  if (!rgba || rgba->GetNumberOfComponents() != 4)
+  {
+    return false;
+  }
+  const vtkMTimeType time = std::max(function->GetMTime(), rgba->GetMTime());
+  if (this->TransferFunction2DTexture->GetHandle() && time <= this->TransferFunction2DTime)
+  {
+    return true;
+  }
+  int dims[3];
+  double origin[3], spacing[3];
+  function->GetDimensions(dims);
+  function->GetOrigin(origin);
+  function->GetSpacing(spacing);
+  std::vector<float> texels(4 * static_cast<size_t>(dims[0]) * dims[1]);
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(texels.size() / 4); ++i)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const double v = rgba->GetComponent(i, c);
+      texels[4 * i + c] = std::isfinite(v) ? static_cast<float>(std::min(std::max(v, 0.0), 1.0)) : 0.f;
+    }
+  }
+  SetLinearTextureParameters(this->TransferFunction2DTexture, window);
+  this->TransferFunction2DTexture->Create2DFromRaw(dims[0], dims[1], 4, VTK_FLOAT, texels.data());
+  const double range = this->DataRange[1] - this->DataRange[0];
+  if (spacing[0] == 1.0 && spacing[1] == 1.0 && origin[0] == 0.0 && origin[1] == 0.0)
+  {
+    // An image without geometry: VTK's GPU mapper convention, value over the
+    // data range and gradient magnitude over a quarter of it.
+    this->ValueTo2D[0] = 1.0;
+    this->ValueTo2D[1] = 0.0;
+    this->GradientTo2D[0] = range > 0 ? 1.0 / (0.25 * range) : 1.0;
+    this->GradientTo2D[1] = 0.0;
+  }
+  else
+  {
+    // ParaView's vtkPVTransferFunction2D: pixel i covers [o + i s, o + (i + 1) s].
+    const double width = dims[0] * spacing[0], height = dims[1] * spacing[1];
+    this->ValueTo2D[0] = range / width;
+    this->ValueTo2D[1] = (this->DataRange[0] - origin[0]) / width;
+    this->GradientTo2D[0] = 1.0 / height;
+    this->GradientTo2D[1] = -origin[1] / height;
+  }
+  this->TransferFunction2DTime = time;
+  return true;
+}
+
+bool vtkRaystageMapper::UploadPreIntegration(
+  vtkOpenGLRenderWindow* window, double stepLength, double unitDistance)
+{
+  if (this->PreIntegrationTexture->GetHandle() &&
+    this->PreIntegrationTime >= this->TransferFunctionTime &&
+    this->PreIntegrationStep == stepLength && this->PreIntegrationUnitDistance == unitDistance)
+  {
+    return true;
+  }
+  raystage::TransferFunctionTable tf;
+  tf.Entries.resize(TableSize);
+  for (int i = 0; i < TableSize; ++i)
+  {
+    tf.Entries[i] = glm::vec4(this->TransferFunctionTable[4 * i], this->TransferFunctionTable[4 * i + 1],
+      this->TransferFunctionTable[4 * i + 2], this->TransferFunctionTable[4 * i + 3]);
+  }
+  const std::vector<glm::vec4> table =
+    raystage::ComputePreIntegrationTable(tf, PreIntegrationSize, stepLength, unitDistance);
+  SetLinearTextureParameters(this->PreIntegrationTexture, window);
+  this->PreIntegrationTexture->Create2DFromRaw(
+    PreIntegrationSize, PreIntegrationSize, 4, VTK_FLOAT, const_cast<glm::vec4*>(table.data()));
+  this->PreIntegrationTime = this->TransferFunctionTime;
+  this->PreIntegrationStep = stepLength;
+  this->PreIntegrationUnitDistance = unitDistance;
+  return true;
+}
+
+bool vtkRaystageMapper::UploadGradientVolume(vtkOpenGLRenderWindow* window, vtkImageData* image)
+{
+  vtkDataArray* gradients = this->GradientArrayName
+    ? image->GetPointData()->GetArray(this->GradientArrayName)
+    : nullptr;
+  if (!gradients || gradients->GetNumberOfComponents() != 3 ||
+    gradients->GetNumberOfTuples() != image->GetNumberOfPoints())
+  {
+    return false;
+  }
+  if (this->GradientTexture->GetHandle() && gradients == this->UploadedGradients &&
+    gradients->GetMTime() <= this->GradientUploadTime)
+  {
+    return true;
+  }
+  const vtkIdType count = gradients->GetNumberOfTuples();
+  std::vector<float> values(3 * count);
+  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double v = gradients->GetComponent(i, c);
+        values[3 * i + c] = std::isfinite(v) ? static_cast<float>(v) : 0.f;
+      }
+    }
+  });
+  SetLinearTextureParameters(this->GradientTexture, window);
+  if (!this->GradientTexture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1],
+        this->Dimensions[2], 3, VTK_FLOAT, values.data()))
+  {
+    return false;
+  }
+  this->UploadedGradients = gradients;
+  this->GradientUploadTime = gradients->GetMTime();
+  return true;
+}
+
+bool vtkRaystageMapper::UploadModuleTextures(vtkOpenGLRenderWindow* window, vtkImageData* image,
+  vtkVolume* vol, vtkMatrix4x4* textureToWorld, const vtkRaystageShaderConfiguration& config)
+{
+  if (config.Classification == "transfer_function_2d" &&
+    !this->UploadTransferFunction2D(window, vol->GetProperty()))
+  {
+    return false;
+  }
+  if (config.Gradient == "precomputed" && !this->UploadGradientVolume(window, image))
+  {
+    return false;
+  }
+  if (config.Classification == "pre_integrated")
+  {
+    // The table is made for the nominal step: the world size of a voxel (the
+    // geometric mean over the axes) over the sampling rate.
+    double voxelVolume = 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double length = std::sqrt(std::pow(textureToWorld->GetElement(0, axis), 2) +
+        std::pow(textureToWorld->GetElement(1, axis), 2) +
+        std::pow(textureToWorld->GetElement(2, axis), 2));
+      voxelVolume *= length / std::max(this->Dimensions[axis] - 1, 1);
+    }
+    const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
+    this->UploadPreIntegration(window, std::cbrt(voxelVolume) / this->SamplingRate,
+      unitDistance > 0 ? unitDistance : 1.0);
+  }
   return true;
 }
 
@@ -347,21 +576,74 @@ bool vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image)
   return true;
 }
 
-vtkRaystageShaderConfiguration vtkRaystageMapper::GetShaderConfiguration() const
+vtkRaystageShaderConfiguration vtkRaystageMapper::GetShaderConfiguration(
+  vtkImageData* image, vtkVolume* vol)
 {
   vtkRaystageShaderConfiguration config;
+  std::string note;
   config.RayStart = this->Jittering ? "jittered" : "midpoint";
-  static const char* const outputs[] = { "final", "entry_points", "exit_points", "ray_length" };
-  config.Output = outputs[this->DebugOutput];
+  config.Output = OutputFiles[this->DebugOutput];
+  config.Compositing = CompositingFiles[this->CompositingMode];
+  config.Classification = ClassificationFiles[this->ClassificationMode];
+  if (this->ClassificationMode == TRANSFER_FUNCTION_2D)
+  {
+    vtkImageData* function = vol->GetProperty()->GetTransferFunction2D();
+    vtkDataArray* rgba = function ? function->GetPointData()->GetScalars() : nullptr;
+    if (!rgba || rgba->GetNumberOfComponents() != 4)
+    {
+      note += "Raystage: TransferFunction2D classification needs an RGBA 2D transfer function "
+              "(vtkVolumeProperty::SetTransferFunction2D); using the 1D transfer function. ";
+      config.Classification = "transfer_function_1d";
+    }
+  }
+  const bool shades = CompositingShades(this->CompositingMode);
+  config.Shading = shades ? ShadingFiles[this->ShadingMode] : "none";
+
+  config.Overrides[static_cast<int>(vtkRaystageSlot::Gradient)] = TextOrEmpty(this->GradientShader);
+  config.Overrides[static_cast<int>(vtkRaystageSlot::Classification)] =
+    TextOrEmpty(this->ClassificationShader);
+  config.Overrides[static_cast<int>(vtkRaystageSlot::Shading)] =
+    shades ? TextOrEmpty(this->ShadingShader) : "";
+  config.Overrides[static_cast<int>(vtkRaystageSlot::Compositing)] =
+    TextOrEmpty(this->CompositingShader);
+
+  // A gradient is compiled in only when a module reads one.
+  const bool needsGradient = config.Shading != "none" ||
+    config.Classification == "transfer_function_2d" || this->CompositingMode == FIRST_HIT_NORMAL ||
+    Mentions(this->ClassificationShader, "rs_gradient") ||
+    Mentions(this->CompositingShader, "rs_gradient") ||
+    (shades && Mentions(this->ShadingShader, "rs_gradient"));
+  config.Gradient = "none";
+  if (needsGradient)
+  {
+    int mode = this->GradientMode;
+    if (mode == GRADIENT_NONE)
+    {
+      note += "Raystage: GradientMode None, but the shading, classification or compositing needs "
+              "a gradient; using central differences. ";
+      mode = CENTRAL_DIFFERENCE;
+    }
+    vtkDataArray* gradients = this->GradientArrayName
+      ? image->GetPointData()->GetArray(this->GradientArrayName)
+      : nullptr;
+    if (mode == PRECOMPUTED && (!gradients || gradients->GetNumberOfComponents() != 3))
+    {
+      note += std::string("Raystage: GradientMode Precomputed needs a 3-component point array '") +
+        (this->GradientArrayName ? this->GradientArrayName : "") +
+        "' (apply RaystageGradient); using central differences. ";
+      mode = CENTRAL_DIFFERENCE;
+    }
+    config.Gradient = GradientFiles[mode];
+  }
+  this->ReportConfigurationNote(note);
   return config;
 }
 
-vtkOpenGLQuadHelper* vtkRaystageMapper::ReadyRayTraversalProgram(
-  vtkOpenGLRenderWindow* window, vtkVolume* vol)
+vtkOpenGLQuadHelper* vtkRaystageMapper::ReadyRayTraversalProgram(vtkOpenGLRenderWindow* window,
+  vtkVolume* vol, const vtkRaystageShaderConfiguration& config)
 {
   // Compose only when the configuration or the user's replacements changed;
   // otherwise the last outcome (program, or fallback after a failure) stands.
-  const vtkRaystageShaderConfiguration config = this->GetShaderConfiguration();
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   const vtkMTimeType propertyTime = shaderProperty ? shaderProperty->GetMTime() : 0;
   const std::string key = config.Key();
@@ -374,30 +656,56 @@ vtkOpenGLQuadHelper* vtkRaystageMapper::ReadyRayTraversalProgram(
   this->ProgramShaderProperty = shaderProperty;
   this->ProgramShaderPropertyTime = propertyTime;
 
-  std::string error;
-  std::string source = vtkRaystageShaderComposer::ComposeRayTraversal(config, error);
-  if (source.empty())
+  vtkRaystageComposedShader composed = vtkRaystageShaderComposer::ComposeRayTraversal(config);
+  if (!composed.Error.empty())
   {
-    this->ReportError("Raystage: " + error);
+    this->ReportError("Raystage: " + composed.Error);
     return this->LastGoodProgram;
   }
+  std::string& source = composed.Source;
   vtkRaystageShaderComposer::ApplyUserReplacements(source, shaderProperty);
   auto found = this->Programs.find(source);
   if (found == this->Programs.end())
   {
-    auto helper = std::unique_ptr<vtkOpenGLQuadHelper>(
-      new vtkOpenGLQuadHelper(window, nullptr, source.c_str(), ""));
-    found = this->Programs.emplace(source, std::move(helper)).first;
+    found = this->Programs.emplace(source, this->BuildProgram(window, composed)).first;
   }
   vtkOpenGLQuadHelper* helper = found->second.get();
-  if (!helper->Program)
+  if (!helper || !helper->Program)
   {
-    this->ReportError("Raystage: the ray-traversal program does not compile; keeping the last "
-                      "program that did.");
     return this->LastGoodProgram;
   }
   this->FragmentShaderSource = source;
   this->LastGoodProgram = helper;
+  return helper;
+}
+
+std::unique_ptr<vtkOpenGLQuadHelper> vtkRaystageMapper::BuildProgram(
+  vtkOpenGLRenderWindow* window, const vtkRaystageComposedShader& composed)
+{
+  ++this->NumberOfProgramBuilds;
+  // Compile the fragment shader alone first: its log, read against the
+  // modules' #line numbering, says which slot and line are wrong (VTK's shader
+  // cache would only dump the whole text).
+  vtkNew<vtkShader> probe;
+  probe->SetType(vtkShader::Fragment);
+  probe->SetSource(composed.Source);
+  const bool compiled = probe->Compile();
+  const std::string log = probe->GetError();
+  probe->Cleanup();
+  if (!compiled)
+  {
+    this->ReportError("Raystage: the ray-traversal program does not compile; keeping the last "
+                      "program that did.\n" +
+      vtkRaystageShaderComposer::DescribeCompileLog(log, composed.SourceNames));
+    return nullptr;
+  }
+  auto helper = std::unique_ptr<vtkOpenGLQuadHelper>(
+    new vtkOpenGLQuadHelper(window, nullptr, composed.Source.c_str(), ""));
+  if (!helper->Program)
+  {
+    this->ReportError("Raystage: the ray-traversal program does not link; keeping the last "
+                      "program that did.");
+  }
   return helper;
 }
 
@@ -438,6 +746,118 @@ void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program, const
   program->SetUniformi("in_exitPoints", this->EntryExitPoints->GetExitTexture()->GetTextureUnit());
   program->SetUniformi("in_volume", this->VolumeTexture->GetTextureUnit());
   program->SetUniformi("in_transferFunction1D", this->TransferFunctionTexture->GetTextureUnit());
+  const float dataRange[2] = { static_cast<float>(this->DataRange[0]),
+    static_cast<float>(this->DataRange[1]) };
+  program->SetUniform2f("in_dataRange", dataRange);
+  // Texture-space derivatives of the normalised value -> world gradient of the scalar.
+  float gradientToWorld[9];
+  InverseTransposeLinear(textureToWorld, this->DataRange[1] - this->DataRange[0], gradientToWorld);
+  program->SetUniformMatrix3x3("in_gradientToWorld", gradientToWorld);
+}
+
+void vtkRaystageMapper::SetModuleUniforms(
+  vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol, vtkMatrix4x4* textureToWorld)
+{
+  vtkVolumeProperty* property = vol->GetProperty();
+  if (this->TransferFunction2DTexture->GetHandle())
+  {
+    program->SetUniformi(
+      "in_transferFunction2D", this->TransferFunction2DTexture->GetTextureUnit());
+    const float valueTo2D[2] = { static_cast<float>(this->ValueTo2D[0]),
+      static_cast<float>(this->ValueTo2D[1]) };
+    const float gradientTo2D[2] = { static_cast<float>(this->GradientTo2D[0]),
+      static_cast<float>(this->GradientTo2D[1]) };
+    program->SetUniform2f("in_valueTo2D", valueTo2D);
+    program->SetUniform2f("in_gradientTo2D", gradientTo2D);
+  }
+  if (this->PreIntegrationTexture->GetHandle())
+  {
+    program->SetUniformi("in_preIntegration", this->PreIntegrationTexture->GetTextureUnit());
+    program->SetUniformf("in_preIntegrationSize", static_cast<float>(PreIntegrationSize));
+    program->SetUniformf("in_preIntegrationStep", static_cast<float>(this->PreIntegrationStep));
+  }
+  if (this->GradientTexture->GetHandle())
+  {
+    program->SetUniformi("in_gradientVolume", this->GradientTexture->GetTextureUnit());
+    float precomputedToWorld[9];
+    InverseTransposeLinear(vol->GetMatrix(), 1.0, precomputedToWorld);
+    program->SetUniformMatrix3x3("in_precomputedToWorld", precomputedToWorld);
+  }
+  (void)textureToWorld;
+
+  // Isosurfaces, normalised like the volume.
+  float isoValues[MaxIsoValues] = { 0 };
+  vtkContourValues* contours = property->GetIsoSurfaceValues();
+  const int isoCount = std::min(contours->GetNumberOfContours(), MaxIsoValues);
+  const double range = this->DataRange[1] - this->DataRange[0];
+  for (int i = 0; i < isoCount; ++i)
+  {
+    isoValues[i] = static_cast<float>(
+      range > 0 ? (contours->GetValue(i) - this->DataRange[0]) / range : 0.0);
+  }
+  program->SetUniform1fv("in_isoValues", MaxIsoValues, isoValues);
+  program->SetUniformi("in_numIsoValues", isoCount);
+
+  program->SetUniformf("in_ambient", static_cast<float>(property->GetAmbient()));
+  program->SetUniformf("in_diffuse", static_cast<float>(property->GetDiffuse()));
+  program->SetUniformf("in_specular", static_cast<float>(property->GetSpecular()));
+  program->SetUniformf("in_specularPower", static_cast<float>(property->GetSpecularPower()));
+  this->SetLightUniforms(program, ren);
+}
+
+void vtkRaystageMapper::SetLightUniforms(vtkShaderProgram* program, vtkRenderer* ren)
+{
+  float directions[MaxLights][3] = { { 0 } };
+  float colors[MaxLights][3] = { { 0 } };
+  int count = 0;
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || count == MaxLights)
+    {
+      continue;
+    }
+    // Every light acts as a directional light along position -> focal point.
+    double position[3], focal[3];
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focal);
+    double towards[3] = { position[0] - focal[0], position[1] - focal[1], position[2] - focal[2] };
+    if (vtkMath::Normalize(towards) == 0.0)
+    {
+      continue;
+    }
+    const double* color = light->GetDiffuseColor();
+    for (int c = 0; c < 3; ++c)
+    {
+      directions[count][c] = static_cast<float>(towards[c]);
+      colors[count][c] = static_cast<float>(color[c] * light->GetIntensity());
+    }
+    ++count;
+  }
+  program->SetUniform3fv("in_lightDirection", MaxLights, directions);
+  program->SetUniform3fv("in_lightColor", MaxLights, colors);
+  program->SetUniformi("in_numLights", count);
+}
+
+std::vector<vtkTextureObject*> vtkRaystageMapper::ModuleTextures(
+  const vtkRaystageShaderConfiguration& config)
+{
+  std::vector<vtkTextureObject*> textures;
+  if (config.Classification == "transfer_function_2d")
+  {
+    textures.push_back(this->TransferFunction2DTexture);
+  }
+  if (config.Classification == "pre_integrated")
+  {
+    textures.push_back(this->PreIntegrationTexture);
+  }
+  if (config.Gradient == "precomputed")
+  {
+    textures.push_back(this->GradientTexture);
+  }
+  return textures;
 }
 
 void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
@@ -486,11 +906,18 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkMatrix4x4::Multiply4x4(camera->GetViewTransformMatrix(), textureToWorld, textureToView);
   const bool mirrored = LinearDeterminant(textureToView) < 0.0;
 
+  vtkRaystageShaderConfiguration config = this->GetShaderConfiguration(image, vol);
+  if (!this->UploadModuleTextures(window, image, vol, textureToWorld, config))
+  {
+    this->ReportError("Raystage: could not upload the textures of the " + config.Classification +
+      " classification / " + config.Gradient + " gradient.");
+    return;
+  }
   if (!this->EntryExitPoints->Render(ren, textureToClip, mirrored))
   {
     return;
   }
-  vtkOpenGLQuadHelper* quad = this->ReadyRayTraversalProgram(window, vol);
+  vtkOpenGLQuadHelper* quad = this->ReadyRayTraversalProgram(window, vol, config);
   if (!quad)
   {
     return;
@@ -518,8 +945,18 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->EntryExitPoints->GetExitTexture()->Activate();
   this->VolumeTexture->Activate();
   this->TransferFunctionTexture->Activate();
+  const std::vector<vtkTextureObject*> moduleTextures = this->ModuleTextures(config);
+  for (vtkTextureObject* texture : moduleTextures)
+  {
+    texture->Activate();
+  }
   this->SetRayTraversalUniforms(quad->Program, size, vol, textureToWorld, clipToTexture);
+  this->SetModuleUniforms(quad->Program, ren, vol, textureToWorld);
   quad->Render();
+  for (vtkTextureObject* texture : moduleTextures)
+  {
+    texture->Deactivate();
+  }
   this->TransferFunctionTexture->Deactivate();
   this->VolumeTexture->Deactivate();
   this->EntryExitPoints->GetExitTexture()->Deactivate();
@@ -530,10 +967,16 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->VolumeTexture->ReleaseGraphicsResources(window);
   this->TransferFunctionTexture->ReleaseGraphicsResources(window);
+  this->TransferFunction2DTexture->ReleaseGraphicsResources(window);
+  this->PreIntegrationTexture->ReleaseGraphicsResources(window);
+  this->GradientTexture->ReleaseGraphicsResources(window);
   this->EntryExitPoints->ReleaseGraphicsResources(window);
   for (auto& entry : this->Programs)
   {
-    entry.second->ReleaseGraphicsResources(window);
+    if (entry.second) // nullptr: a program that did not compile
+    {
+      entry.second->ReleaseGraphicsResources(window);
+    }
   }
   this->Programs.clear();
   this->LastGoodProgram = nullptr;
@@ -542,6 +985,10 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->UploadedScalars = nullptr;
   this->VolumeUploadTime = 0;
   this->TransferFunctionTime = 0;
+  this->TransferFunction2DTime = 0;
+  this->PreIntegrationTime = 0;
+  this->PreIntegrationStep = 0;
+  this->UploadedGradients = nullptr;
   this->ProxyTime = 0;
   this->Superclass::ReleaseGraphicsResources(window);
 }
@@ -555,5 +1002,20 @@ void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DebugOutput: " << this->DebugOutput << "\n";
   os << indent << "VectorMode: " << this->VectorMode << "\n";
   os << indent << "VectorComponent: " << this->VectorComponent << "\n";
+  os << indent << "GradientMode: " << GradientFiles[this->GradientMode] << "\n";
+  os << indent << "ClassificationMode: " << ClassificationFiles[this->ClassificationMode] << "\n";
+  os << indent << "ShadingMode: " << ShadingFiles[this->ShadingMode] << "\n";
+  os << indent << "CompositingMode: " << CompositingFiles[this->CompositingMode] << "\n";
+  os << indent << "GradientArrayName: " << (this->GradientArrayName ? this->GradientArrayName : "(none)")
+     << "\n";
+  for (const auto& entry : { std::make_pair("GradientShader", this->GradientShader),
+         std::make_pair("ClassificationShader", this->ClassificationShader),
+         std::make_pair("ShadingShader", this->ShadingShader),
+         std::make_pair("CompositingShader", this->CompositingShader) })
+  {
+    os << indent << entry.first << ": " << (entry.second && *entry.second ? "(override)" : "(built in)")
+       << "\n";
+  }
   os << indent << "Programs cached: " << this->Programs.size() << "\n";
+  os << indent << "NumberOfProgramBuilds: " << this->NumberOfProgramBuilds << "\n";
 }

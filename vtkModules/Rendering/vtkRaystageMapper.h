@@ -8,13 +8,24 @@
  * port 1, or the plain box of the volume when port 1 is empty.
  *
  * The fragment program is the skeleton shaders/raycast.glsl with one file per
- * slot (ray start, gradient, classification, shading, compositing, output); the
- * volume's vtkOpenGLShaderProperty fragment replacements are applied on top.
- * Programs are cached by their text, so returning to a used configuration
- * compiles nothing.
+ * slot: ray start, gradient (GradientMode), classification (ClassificationMode),
+ * shading (ShadingMode), compositing (CompositingMode) and output (DebugOutput).
+ * Only what the configuration needs is compiled in: a gradient only for
+ * shading, 2D classification and the first-hit normal; shading only for the
+ * compositing modes that shade (DVR, ISO, MIDA); early ray termination only in
+ * the compositing modes that allow it. The volume's vtkOpenGLShaderProperty
+ * fragment replacements are applied on top, and each slot's module can be
+ * replaced by user GLSL (GradientShader, ClassificationShader, ShadingShader,
+ * CompositingShader). Programs are cached by their text: returning to a used
+ * configuration compiles nothing (GetNumberOfProgramBuilds counts builds). A
+ * program that does not compile is reported with the slot and the line within
+ * the module, and the last program that compiled keeps rendering.
  *
- * Supported: 1D colour/opacity transfer function with ParaView's scalar opacity
- * unit distance, opacity correction for the step, early ray termination, jitter.
+ * Colour and opacity come from the volume property: the 1D colour/opacity
+ * transfer function with ParaView's scalar opacity unit distance, its 2D
+ * transfer function (vtkVolumeProperty::SetTransferFunction2D), its
+ * isosurface values (ISO), and Ambient, Diffuse, Specular, SpecularPower with
+ * the renderer's lights (as directional lights) for shading.
  * Scalars: any numeric point array with one component, or one component or the
  * magnitude of a multi-component array (VectorMode). Unsupported input (cell
  * data, bit arrays, empty or 2D images, vectors without a mode) is reported
@@ -30,6 +41,7 @@
 #include <map>    // for std::map
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkAlgorithmOutput;
 class vtkDataArray;
@@ -44,6 +56,7 @@ class vtkShaderProgram;
 class vtkShaderProperty;
 class vtkTextureObject;
 class vtkVolumeProperty;
+struct vtkRaystageComposedShader;
 struct vtkRaystageShaderConfiguration;
 
 class RAYSTAGERENDERING_EXPORT vtkRaystageMapper : public vtkVolumeMapper
@@ -59,6 +72,45 @@ public:
     ENTRY_POINTS = 1,
     EXIT_POINTS = 2,
     RAY_LENGTH = 3
+  };
+
+  enum GradientModeType
+  {
+    GRADIENT_NONE = 0,       ///< no gradient: shading and 2D classification fall back to central
+    FORWARD_DIFFERENCE = 1,  ///< one-sided, 3 extra samples
+    BACKWARD_DIFFERENCE = 2, ///< one-sided, 3 extra samples
+    CENTRAL_DIFFERENCE = 3,  ///< 6 extra samples (default)
+    SOBEL = 4,               ///< 3D Sobel operator, 26 extra samples, smoother
+    PRECOMPUTED = 5          ///< the GradientArrayName point array (RaystageGradient)
+  };
+
+  enum ClassificationModeType
+  {
+    INTENSITY = 0,            ///< no transfer function: grey level and opacity = value
+    TRANSFER_FUNCTION_1D = 1, ///< colour and scalar opacity of the value (default)
+    TRANSFER_FUNCTION_2D = 2, ///< value x gradient magnitude, the property's 2D function
+    PRE_INTEGRATED = 3        ///< 1D, integrated between samples
+  };
+
+  enum ShadingModeType
+  {
+    SHADING_NONE = 0, ///< emission only (default)
+    LAMBERT = 1,
+    PHONG = 2,
+    BLINN_PHONG = 3
+  };
+
+  enum CompositingModeType
+  {
+    DVR = 0, ///< emission-absorption, front to back (default)
+    MIP = 1,
+    MINIP = 2,
+    AVERAGE = 3,
+    ADDITIVE = 4,
+    ISO = 5,              ///< the property's isosurface values, bisection-refined, shaded
+    FIRST_HIT_POINT = 6,  ///< texture coordinate of the first non-transparent sample
+    FIRST_HIT_NORMAL = 7, ///< normal there
+    MIDA = 8              ///< maximum intensity difference accumulation
   };
 
   enum VectorModeType
@@ -94,6 +146,41 @@ public:
   ///@}
 
   ///@{
+  /// The ray-traversal modules; see the enums.
+  vtkSetClampMacro(GradientMode, int, GRADIENT_NONE, PRECOMPUTED);
+  vtkGetMacro(GradientMode, int);
+  vtkSetClampMacro(ClassificationMode, int, INTENSITY, PRE_INTEGRATED);
+  vtkGetMacro(ClassificationMode, int);
+  vtkSetClampMacro(ShadingMode, int, SHADING_NONE, BLINN_PHONG);
+  vtkGetMacro(ShadingMode, int);
+  vtkSetClampMacro(CompositingMode, int, DVR, MIDA);
+  vtkGetMacro(CompositingMode, int);
+  ///@}
+
+  ///@{
+  /// The 3-component point array the PRECOMPUTED gradient reads (default "Gradient").
+  vtkSetStringMacro(GradientArrayName);
+  vtkGetStringMacro(GradientArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * User GLSL in place of a slot's module (nullptr or empty: the built-in
+   * module). It must define what the slot's contract in shaders/raycast.glsl
+   * says. A change rebuilds the program at the next render; text that does not
+   * compile is reported with its line and the last good program keeps rendering.
+   */
+  vtkSetStringMacro(GradientShader);
+  vtkGetStringMacro(GradientShader);
+  vtkSetStringMacro(ClassificationShader);
+  vtkGetStringMacro(ClassificationShader);
+  vtkSetStringMacro(ShadingShader);
+  vtkGetStringMacro(ShadingShader);
+  vtkSetStringMacro(CompositingShader);
+  vtkGetStringMacro(CompositingShader);
+  ///@}
+
+  ///@{
   /// How a multi-component array becomes one scalar.
   vtkSetClampMacro(VectorMode, int, NO_VECTOR_MODE, COMPONENT);
   vtkGetMacro(VectorMode, int);
@@ -109,6 +196,12 @@ public:
 
   /// The ray-traversal fragment shader of the last render, as compiled.
   const std::string& GetFragmentShaderSource() const { return this->FragmentShaderSource; }
+
+  /// Ray-traversal programs built (compiled) so far, failed ones included.
+  vtkGetMacro(NumberOfProgramBuilds, int);
+
+  /// Ray-traversal programs in the cache.
+  int GetNumberOfCachedPrograms() const { return static_cast<int>(this->Programs.size()); }
 
   /// The entry/exit stage, for reading its textures after a render.
   vtkRaystageEntryExitPoints* GetEntryExitPoints() { return this->EntryExitPoints; }
@@ -126,11 +219,30 @@ protected:
   vtkDataArray* SelectScalars(vtkImageData* image);
   bool UploadVolume(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkDataArray* scalars);
   bool UploadTransferFunction(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
+  bool UploadTransferFunction2D(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
+  bool UploadPreIntegration(vtkOpenGLRenderWindow* window, double stepLength, double unitDistance);
+  bool UploadGradientVolume(vtkOpenGLRenderWindow* window, vtkImageData* image);
+  /// Uploads what the configuration's modules read (2D function, table, gradients).
+  bool UploadModuleTextures(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkVolume* vol,
+    vtkMatrix4x4* textureToWorld, const vtkRaystageShaderConfiguration& config);
   bool UpdateProxyTriangles(vtkImageData* image);
-  vtkOpenGLQuadHelper* ReadyRayTraversalProgram(vtkOpenGLRenderWindow* window, vtkVolume* vol);
+  /// The program for the configuration: cached, built, or the last good one.
+  vtkOpenGLQuadHelper* ReadyRayTraversalProgram(vtkOpenGLRenderWindow* window, vtkVolume* vol,
+    const vtkRaystageShaderConfiguration& config);
+  /// Compiles a composed program; nullptr (after reporting where) if it does not compile.
+  std::unique_ptr<vtkOpenGLQuadHelper> BuildProgram(
+    vtkOpenGLRenderWindow* window, const vtkRaystageComposedShader& composed);
   void SetRayTraversalUniforms(vtkShaderProgram* program, const int viewportSize[2],
     vtkVolume* vol, vtkMatrix4x4* textureToWorld, vtkMatrix4x4* clipToTexture);
-  vtkRaystageShaderConfiguration GetShaderConfiguration() const;
+  void SetModuleUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol,
+    vtkMatrix4x4* textureToWorld);
+  void SetLightUniforms(vtkShaderProgram* program, vtkRenderer* ren);
+  /// The textures the configuration's modules read, beyond the volume and 1D table.
+  std::vector<vtkTextureObject*> ModuleTextures(const vtkRaystageShaderConfiguration& config);
+  /// The slot files this frame needs (what is not needed is "none").
+  vtkRaystageShaderConfiguration GetShaderConfiguration(vtkImageData* image, vtkVolume* vol);
+  /// A warning about the configuration (a fallback), once per distinct message.
+  void ReportConfigurationNote(const std::string& message);
   /// vtkErrorMacro, once per distinct message (not every frame).
   void ReportError(const std::string& message);
 
@@ -140,6 +252,17 @@ protected:
   int DebugOutput = FINAL;
   int VectorMode = NO_VECTOR_MODE;
   int VectorComponent = 0;
+  int GradientMode = CENTRAL_DIFFERENCE;
+  int ClassificationMode = TRANSFER_FUNCTION_1D;
+  int ShadingMode = SHADING_NONE;
+  int CompositingMode = DVR;
+  char* GradientArrayName = nullptr;
+  char* GradientShader = nullptr;
+  char* ClassificationShader = nullptr;
+  char* ShadingShader = nullptr;
+  char* CompositingShader = nullptr;
+  int NumberOfProgramBuilds = 0;
+  std::string LastConfigurationNote;
 
   std::string FragmentShaderSource;
   std::string LastError;
@@ -157,6 +280,24 @@ protected:
   vtkNew<vtkTextureObject> TransferFunctionTexture;
   vtkMTimeType TransferFunctionTime = 0;
   double TableRange[2] = { 0, 1 };
+
+  // 2D transfer function and its mapping from (value, gradient magnitude).
+  vtkNew<vtkTextureObject> TransferFunction2DTexture;
+  vtkMTimeType TransferFunction2DTime = 0;
+  double ValueTo2D[2] = { 1, 0 };
+  double GradientTo2D[2] = { 1, 0 };
+
+  // Pre-integration table for the 1D function at PreIntegrationStep.
+  vtkNew<vtkTextureObject> PreIntegrationTexture;
+  vtkMTimeType PreIntegrationTime = 0;
+  double PreIntegrationStep = 0;
+  double PreIntegrationUnitDistance = 0;
+  std::vector<float> TransferFunctionTable; // RGBA, the 1D table as uploaded
+
+  // Precomputed gradients (GradientArrayName).
+  vtkNew<vtkTextureObject> GradientTexture;
+  vtkMTimeType GradientUploadTime = 0;
+  vtkDataArray* UploadedGradients = nullptr; // identity only
 
   // Proxy geometry.
   vtkNew<vtkRaystageProxyGeometry> DefaultProxy;

@@ -1,0 +1,11 @@
+// Classification: intensity, no transfer function. The normalised value is the
+// grey level and the opacity (per unit distance): an X-ray-like default view.
+vec4 rs_classify(float value, vec3 t)
+{
+  return vec4(vec3(value), value);
+}
+
+vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
+{
+  return vec4(vec3(value), rs_stepOpacity(value, ray));
+}

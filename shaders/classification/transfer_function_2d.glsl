@@ -1,0 +1,21 @@
+// Classification: 2D transfer function over (value, gradient magnitude), the
+// RGBA image of vtkVolumeProperty::GetTransferFunction2D() (ParaView's
+// TransferFunction2D). in_valueTo2D maps the normalised value and in_gradientTo2D
+// the gradient magnitude (data units per world length) to texture coordinates,
+// from the image's origin and spacing (pixel i covers [o + i s, o + (i + 1) s]).
+uniform sampler2D in_transferFunction2D;
+uniform vec2 in_valueTo2D;
+uniform vec2 in_gradientTo2D;
+
+vec4 rs_classify(float value, vec3 t)
+{
+  float x = value * in_valueTo2D.x + in_valueTo2D.y;
+  float y = length(rs_gradient(t)) * in_gradientTo2D.x + in_gradientTo2D.y;
+  return texture(in_transferFunction2D, clamp(vec2(x, y), 0.0, 1.0));
+}
+
+vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
+{
+  vec4 c = rs_classify(value, t);
+  return vec4(c.rgb, rs_stepOpacity(c.a, ray));
+}

@@ -1,0 +1,24 @@
+// Compositing: maximum intensity projection. The largest value along the ray,
+// classified once (colour, and opacity as its alpha). Every sample can raise
+// the maximum, so there is no early termination.
+void rs_compositeBegin(inout vec4 acc)
+{
+  acc = vec4(-1.0); // x: the maximum so far (values are in [0,1])
+}
+
+bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
+{
+  acc.x = max(acc.x, value);
+  return true;
+}
+
+vec4 rs_compositeEnd(vec4 acc, rs_Ray ray)
+{
+  if (acc.x < 0.0)
+  {
+    return vec4(0.0);
+  }
+  vec4 c = rs_classify(acc.x, ray.entry);
+  float alpha = clamp(c.a, 0.0, 1.0);
+  return vec4(c.rgb * alpha, alpha);
+}
