@@ -186,6 +186,17 @@ double RMSE255(vtkImageData* a, vtkImageData* b)
   return std::sqrt(sum / static_cast<double>(n));
 }
 
+void CenterPixel(vtkImageData* image, double rgb[3])
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const vtkIdType id = (dims[1] / 2) * dims[0] + dims[0] / 2;
+  for (int c = 0; c < 3; ++c)
+  {
+    rgb[c] = image->GetPointData()->GetScalars()->GetComponent(id, c);
+  }
+}
+
 double MeanDifferenceFrom(vtkImageData* image, const double rgb[3])
 {
   vtkDataArray* p = image->GetPointData()->GetScalars();

@@ -65,6 +65,9 @@ vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window);
 /// Root-mean-square difference of two RGB captures, in units of 1/255.
 double RMSE255(vtkImageData* a, vtkImageData* b);
 
+/// The RGB of the centre pixel of a capture (0-255).
+void CenterPixel(vtkImageData* image, double rgb[3]);
+
 /// Mean of all channels (to tell an image from a blank one), in units of 1/255.
 double MeanDifferenceFrom(vtkImageData* image, const double rgb[3]);
 

@@ -11,6 +11,8 @@ set(plain_tests
   TestRaystageInputTypes
   TestRaystageShaderReplacement
   TestRaystageModules
+  TestRaystageShaderOverrides
+  TestRaystageProgramCache
   TestRaystageMatchesReference
   TestReferenceRendererInputs
   TestRaystageRealData

@@ -26,17 +26,6 @@ void CountError(vtkObject*, unsigned long, void* clientData, void*)
 {
   ++*static_cast<int*>(clientData);
 }
-
-void CenterPixel(vtkImageData* image, double rgb[3])
-{
-  int dims[3];
-  image->GetDimensions(dims);
-  const vtkIdType id = (dims[1] / 2) * dims[0] + dims[0] / 2;
-  for (int c = 0; c < 3; ++c)
-  {
-    rgb[c] = image->GetPointData()->GetScalars()->GetComponent(id, c);
-  }
-}
 } // namespace
 
 int TestRaystageShaderReplacement(int, char*[])
@@ -60,7 +49,7 @@ int TestRaystageShaderReplacement(int, char*[])
   shaderProperty->AddFragmentShaderReplacement("fragOutput0 = rs_output(ray);", true, red, false);
   auto replaced = raystage_test::Capture(window);
   double rgb[3];
-  CenterPixel(replaced, rgb);
+  raystage_test::CenterPixel(replaced, rgb);
   const bool inSource = mapper->GetFragmentShaderSource().find(red) != std::string::npos;
   std::printf("valid replacement: centre pixel (%g, %g, %g), in source %d\n", rgb[0], rgb[1], rgb[2],
     inSource);

@@ -1,0 +1,91 @@
+// A slot's module replaced by user GLSL (vtkRaystageMapper::SetCompositingShader,
+// the representation's CompositingShader): a valid override shows in the image;
+// a broken one is reported with the slot and the line within the user's text,
+// and the last good program keeps rendering; clearing it restores the module.
+#include "RaystageTestUtilities.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkImageData.h"
+#include "vtkOutputWindow.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRenderWindow.h"
+
+#include <cstdio>
+#include <string>
+
+namespace
+{
+// Writes red wherever a ray runs.
+const char* const RedCompositing = "void rs_compositeBegin(inout vec4 acc) { acc = vec4(0.0); }\n"
+                                   "bool rs_compositeSample(inout vec4 acc, float value, vec3 t, "
+                                   "rs_Ray ray) { return false; }\n"
+                                   "vec4 rs_compositeEnd(vec4 acc, rs_Ray ray) { return vec4(1.0, "
+                                   "0.0, 0.0, 1.0); }\n";
+// The same with a typo on line 3 of the user's text.
+const char* const BrokenCompositing = "void rs_compositeBegin(inout vec4 acc) { acc = vec4(0.0); }\n"
+                                      "bool rs_compositeSample(inout vec4 acc, float value, vec3 t, "
+                                      "rs_Ray ray) { return false; }\n"
+                                      "vec4 rs_compositeEnd(vec4 acc, rs_Ray ray) { return vec4(1.0, "
+                                      "0.0, 0.0 1.0); }\n";
+
+void KeepMessage(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  *static_cast<std::string*>(clientData) += static_cast<const char*>(callData);
+}
+} // namespace
+
+int TestRaystageShaderOverrides(int, char*[])
+{
+  vtkOutputWindow::GetInstance()->SetDisplayModeToNever(); // a compile error is expected
+  auto image = raystage_test::MakeMarschnerLobb(33);
+  vtkNew<vtkRaystageMapper> mapper;
+  std::string errors;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetCallback(KeepMessage);
+  onError->SetClientData(&errors);
+  mapper->AddObserver(vtkCommand::ErrorEvent, onError);
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 160, 30, 20);
+  int failures = 0;
+  auto plain = raystage_test::Capture(window);
+
+  mapper->SetCompositingShader(RedCompositing);
+  auto red = raystage_test::Capture(window);
+  double rgb[3];
+  raystage_test::CenterPixel(red, rgb);
+  const bool inSource =
+    mapper->GetFragmentShaderSource().find("the CompositingShader override") != std::string::npos;
+  std::printf("valid override: centre pixel (%g, %g, %g), named in the source: %d\n", rgb[0],
+    rgb[1], rgb[2], inSource);
+  if (rgb[0] < 250 || rgb[1] > 5 || rgb[2] > 5 || !inSource)
+  {
+    std::printf("FAILED: the red compositing override does not show\n");
+    ++failures;
+  }
+
+  const int buildsBefore = mapper->GetNumberOfProgramBuilds();
+  mapper->SetCompositingShader(BrokenCompositing);
+  auto broken = raystage_test::Capture(window);
+  auto brokenAgain = raystage_test::Capture(window);
+  const double kept = raystage_test::RMSE255(broken, red);
+  std::printf("broken override: RMSE to the last good image %.3f/255, builds +%d, message:\n%s\n",
+    kept, mapper->GetNumberOfProgramBuilds() - buildsBefore, errors.c_str());
+  if (kept > 0.01 || errors.find("the CompositingShader override, line 3") == std::string::npos ||
+    mapper->GetNumberOfProgramBuilds() - buildsBefore != 1)
+  {
+    std::printf("FAILED: a broken override must be reported once with its line and keep the "
+                "last good image\n");
+    ++failures;
+  }
+
+  mapper->SetCompositingShader(nullptr);
+  auto restored = raystage_test::Capture(window);
+  const double back = raystage_test::RMSE255(restored, plain);
+  std::printf("override cleared: RMSE to the original %.3f/255\n", back);
+  if (back > 0.01)
+  {
+    std::printf("FAILED: clearing the override must restore the built-in module\n");
+    ++failures;
+  }
+  std::printf("%s\n", failures ? "FAILED" : "PASSED");
+  return failures ? 1 : 0;
+}
