@@ -49,11 +49,22 @@
 //       may read     rs_classify, rs_classifyStep, rs_shade, rs_gradient (when
 //                    compiled in), in_unitDistance, in_earlyRayTermination.
 //
+//   //RAYSTAGE::Skipping        shaders/skipping/*.glsl
+//       must define  int rs_emptySteps(vec3 t, rs_Ray ray);
+//           how many steps from sample t on are known to be invisible (0: sample t).
+//                    void rs_countSample(vec3 t);
+//           statistics of a sample taken (counts only when RS_STATISTICS is defined).
+//       "none" samples every step; "empty_blocks" jumps over empty blocks.
+//
 //   //RAYSTAGE::Output          shaders/output/*.glsl
 //       must define  vec4 rs_output(rs_Ray ray);
 //       "final" returns rs_march(ray); the debug views show a stage's image.
 //
-// Samples sit at entry + (i + rs_rayStartOffset()) * step, i = 0 .. numSteps-1.
+// The sample lattice belongs to the whole box: samples sit at
+// origin + (i + rs_rayStartOffset()) * step, with origin and step from the ray's
+// intersection with the box, and the ray takes those with firstStep <= i <=
+// lastStep that lie between its entry and exit point. A proxy geometry (clipped,
+// cropped or tight) only moves entry and exit; it never shifts the samples.
 // Values are the scalars normalised to [0,1] over the data range
 // (value = (scalar - in_dataRange.x) / (in_dataRange.y - in_dataRange.x)).
 // Each module is preceded by a #line directive: compile errors name the module
@@ -71,6 +82,15 @@ uniform mat3 in_textureToWorldLinear; // texture-space direction -> world-space 
 uniform mat3 in_gradientToWorld;      // d(value)/d(texture) -> d(scalar)/d(world)
 uniform int in_maxSteps;
 uniform float in_unitDistance;        // world length the opacities are given for
+uniform float in_sampleCountScale;    // samples shown white by the sample-count view
+
+// Statistics, counted only in the statistics and sample-count outputs.
+int rs_raySamples = 0;
+int rs_occupiedSamples = 0;
+int rs_textureSamples = 0;
+// True for the first sample after a skip: modules that pair a sample with the
+// one before it (pre-integration) treat it as the first of the ray.
+bool rs_resumed = false;
 
 //RAYSTAGE::Unproject
 
@@ -78,14 +98,19 @@ struct rs_Ray
 {
   vec3 entry;      // texture coordinates
   vec3 exit;
+  vec3 origin;     // where the ray enters the box: the sample lattice's origin
   vec3 step;       // texture-space step between samples
   float stepWorld; // world-space length of one step
-  int numSteps;
+  int firstStep;   // the samples taken: firstStep <= i <= lastStep
+  int lastStep;
   vec3 viewDirWorld; // unit direction of the ray, world space
 };
 
 float rs_sampleVolume(vec3 t)
 {
+#ifdef RS_STATISTICS
+  rs_textureSamples += 1;
+#endif
   // Texture coordinate 0 and 1 are the first and last point centres.
   return texture(in_volume, (t * (in_volumeDimensions - 1.0) + 0.5) / in_volumeDimensions).r;
 }
@@ -107,18 +132,30 @@ float rs_stepOpacity(float a, rs_Ray ray)
 
 //RAYSTAGE::Compositing
 
+//RAYSTAGE::Skipping
+
 vec4 rs_march(rs_Ray ray)
 {
   vec4 acc;
   rs_compositeBegin(acc);
-  vec3 t = ray.entry + rs_rayStartOffset() * ray.step;
-  for (int i = 0; i < ray.numSteps; ++i)
+  float offset = rs_rayStartOffset();
+  for (int i = ray.firstStep; i <= ray.lastStep; ++i)
   {
+    // From the origin each time: no drift over thousands of steps.
+    vec3 t = ray.origin + (float(i) + offset) * ray.step;
+    int skip = rs_emptySteps(t, ray);
+    if (skip > 0)
+    {
+      i += skip - 1;
+      rs_resumed = true;
+      continue;
+    }
+    rs_countSample(t);
     if (!rs_compositeSample(acc, rs_sampleVolume(t), t, ray))
     {
       break;
     }
-    t += ray.step;
+    rs_resumed = false;
   }
   return rs_compositeEnd(acc, ray);
 }
@@ -138,11 +175,26 @@ void main()
   ray.entry = entry.xyz;
   ray.exit = exit.xyz;
   vec3 span = exit.xyz - entry.xyz;
-  float voxels = length(span * (in_volumeDimensions - 1.0));
+  // The ray's line through the whole box [0,1]^3 (slab test): s in [sIn, sOut],
+  // point = entry + s * span; the sample lattice is laid over that segment.
+  vec3 safeSpan = mix(span, vec3(1e-20), lessThan(abs(span), vec3(1e-20)));
+  vec3 s0 = (vec3(0.0) - entry.xyz) / safeSpan;
+  vec3 s1 = (vec3(1.0) - entry.xyz) / safeSpan;
+  vec3 sNear = min(s0, s1), sFar = max(s0, s1);
+  float sIn = min(0.0, max(sNear.x, max(sNear.y, sNear.z)));
+  float sOut = max(1.0, min(sFar.x, min(sFar.y, sFar.z)));
+  vec3 boxSpan = (sOut - sIn) * span;
+  float voxels = length(boxSpan * (in_volumeDimensions - 1.0));
+  int numSteps = min(int(ceil(voxels * in_samplingRate)), in_maxSteps);
+  float stepsPerS = float(numSteps) / max(sOut - sIn, 1e-20);
+  float offset = rs_rayStartOffset();
+  ray.origin = entry.xyz + sIn * span;
+  ray.step = numSteps > 0 ? boxSpan / float(numSteps) : vec3(0.0);
+  ray.stepWorld = numSteps > 0 ? length(in_textureToWorldLinear * boxSpan) / float(numSteps) : 0.0;
+  // The lattice samples between entry (s = 0) and exit (s = 1).
+  ray.firstStep = max(0, int(ceil((0.0 - sIn) * stepsPerS - offset)));
+  ray.lastStep = min(numSteps - 1, int(floor((1.0 - sIn) * stepsPerS - offset)));
   vec3 spanWorld = in_textureToWorldLinear * span;
-  ray.numSteps = min(int(ceil(voxels * in_samplingRate)), in_maxSteps);
-  ray.step = ray.numSteps > 0 ? span / float(ray.numSteps) : vec3(0.0);
-  ray.stepWorld = ray.numSteps > 0 ? length(spanWorld) / float(ray.numSteps) : 0.0;
   ray.viewDirWorld = length(spanWorld) > 0.0 ? normalize(spanWorld) : vec3(0.0, 0.0, -1.0);
   fragOutput0 = rs_output(ray);
 }

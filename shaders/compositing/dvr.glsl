@@ -13,7 +13,7 @@ void rs_compositeBegin(inout vec4 acc)
 
 bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
 {
-  float previous = rs_previousValue < 0.0 ? value : rs_previousValue;
+  float previous = rs_previousValue < 0.0 || rs_resumed ? value : rs_previousValue;
   rs_previousValue = value;
   vec4 c = rs_classifyStep(previous, value, t, ray);
   if (c.a <= 0.0)

@@ -1,8 +1,14 @@
 #include "vtkRaystageProxyGeometry.h"
 
+#include "BlockClassification.h"
+#include "BlockMinMaxGrid.h"
 #include "ConvexProxy.h"
+#include "TightProxy.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -17,13 +23,57 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 vtkStandardNewMacro(vtkRaystageProxyGeometry);
 vtkCxxSetObjectMacro(vtkRaystageProxyGeometry, ClipPlanes, vtkPlaneCollection);
 vtkCxxSetObjectMacro(vtkRaystageProxyGeometry, ClipPlane, vtkPlane);
+vtkCxxSetObjectMacro(vtkRaystageProxyGeometry, TexturePlanes, vtkDoubleArray);
+vtkCxxSetObjectMacro(vtkRaystageProxyGeometry, OpacityFunction, vtkPiecewiseFunction);
 
 namespace
 {
+// Blocks of the tight hull: as vtkRaystageMapper's empty-space skipping.
+constexpr int TightBlockSize = 8;
+constexpr int TightTableSize = 4096;
+
+// The planes of the hull of the blocks that can be visible under the opacity
+// function, from the image's active point scalars (first component) normalised
+// over their range; no planes if the image has no usable scalars.
+std::vector<raystage::Plane> VisibleBlockPlanes(vtkImageData* image, vtkPiecewiseFunction* opacity)
+{
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (!scalars || scalars->GetNumberOfTuples() != image->GetNumberOfPoints())
+  {
+    return {};
+  }
+  double range[2];
+  scalars->GetRange(range, 0);
+  const double width = range[1] > range[0] ? range[1] - range[0] : 1.0;
+  std::vector<float> values(scalars->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+  {
+    const double v = scalars->GetComponent(i, 0);
+    values[i] = std::isfinite(v) ? static_cast<float>((v - range[0]) / width) : 0.f;
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  raystage::BlockGridOptions options;
+  options.BlockSize = TightBlockSize;
+  const raystage::BlockMinMaxGrid grid =
+    raystage::BlockMinMaxGrid::Build(values.data(), glm::ivec3(dims[0], dims[1], dims[2]), options);
+  std::vector<float> table(TightTableSize);
+  opacity->GetTable(range[0], range[0] + width, TightTableSize, table.data());
+  const raystage::BlockOccupancy occupancy =
+    raystage::ClassifyBlocks(grid, raystage::OpacityTable1D(std::move(table)));
+  if (occupancy.OccupiedBlocks == 0)
+  {
+    return { raystage::Plane{ glm::dvec3(-1.0, 0.0, 0.0), -2.0 } }; // nothing can be seen
+  }
+  return raystage::ComputeTightProxyPlanes(occupancy);
+}
+
 // The affine map from texture space [0,1]^3 to world space for an image.
 struct TextureToWorld
 {
@@ -96,6 +146,8 @@ vtkRaystageProxyGeometry::~vtkRaystageProxyGeometry()
 {
   this->SetClipPlanes(nullptr);
   this->SetClipPlane(nullptr);
+  this->SetTexturePlanes(nullptr);
+  this->SetOpacityFunction(nullptr);
 }
 
 vtkMTimeType vtkRaystageProxyGeometry::GetMTime()
@@ -114,6 +166,14 @@ vtkMTimeType vtkRaystageProxyGeometry::GetMTime()
     {
       mtime = std::max(mtime, plane->GetMTime());
     }
+  }
+  if (this->TexturePlanes)
+  {
+    mtime = std::max(mtime, this->TexturePlanes->GetMTime());
+  }
+  if (this->Tight && this->OpacityFunction)
+  {
+    mtime = std::max(mtime, this->OpacityFunction->GetMTime());
   }
   return mtime;
 }
@@ -161,6 +221,22 @@ int vtkRaystageProxyGeometry::RequestData(
   {
     proxy.Clip(textureToWorld.ToTexture(this->ClipPlane));
   }
+  if (this->TexturePlanes && this->TexturePlanes->GetNumberOfComponents() == 4)
+  {
+    for (vtkIdType i = 0; i < this->TexturePlanes->GetNumberOfTuples(); ++i)
+    {
+      double p[4];
+      this->TexturePlanes->GetTuple(i, p);
+      proxy.Clip(raystage::Plane{ glm::dvec3(p[0], p[1], p[2]), p[3] });
+    }
+  }
+  if (this->Tight && this->OpacityFunction)
+  {
+    for (const raystage::Plane& plane : VisibleBlockPlanes(input, this->OpacityFunction))
+    {
+      proxy.Clip(plane);
+    }
+  }
 
   const raystage::TriangleMesh mesh = proxy.Triangulate();
   vtkNew<vtkPoints> points;
@@ -190,12 +266,36 @@ int vtkRaystageProxyGeometry::RequestData(
   return 1;
 }
 
+bool vtkRaystageProxyGeometry::HasTexturePlanes(vtkDoubleArray* planes) const
+{
+  if (!planes || !this->TexturePlanes)
+  {
+    return planes == this->TexturePlanes;
+  }
+  if (planes->GetNumberOfValues() != this->TexturePlanes->GetNumberOfValues())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < planes->GetNumberOfValues(); ++i)
+  {
+    if (planes->GetValue(i) != this->TexturePlanes->GetValue(i))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 void vtkRaystageProxyGeometry::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CropBox: (" << this->CropBox[0] << ", " << this->CropBox[1] << ", "
      << this->CropBox[2] << ", " << this->CropBox[3] << ", " << this->CropBox[4] << ", "
      << this->CropBox[5] << ")\n";
+  os << indent << "TexturePlanes: "
+     << (this->TexturePlanes ? this->TexturePlanes->GetNumberOfTuples() : 0) << "\n";
+  os << indent << "Tight: " << this->Tight << "\n";
+  os << indent << "OpacityFunction: " << this->OpacityFunction << "\n";
   os << indent << "ClipPlanes: " << this->ClipPlanes << "\n";
   os << indent << "ClipPlane: " << this->ClipPlane << "\n";
   os << indent << "UseClipPlane: " << this->UseClipPlane << "\n";

@@ -7,7 +7,10 @@
  * position of each vertex in the volume's texture space [0,1]^3 (0 at the first
  * point of the extent, 1 at the last). The mesh is the box of the volume, cut by
  * an optional axis-aligned crop box (texture space) and by clip planes (world
- * space); every cut is capped so the mesh stays closed and convex.
+ * space) and texture-space planes; every cut is capped so the mesh stays closed
+ * and convex. With Tight on, the box shrinks to a hull of the blocks of 8^3
+ * voxels that can be visible under OpacityFunction (the input's scalars, one
+ * component): the rays then start and end where the volume can be seen.
  *
  * vtkRaystageMapper takes this output on its input port 1: the rasterised front
  * and back faces become the entry and exit points of the rays.
@@ -18,7 +21,9 @@
 #include "RaystageProxyGeometryModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkDoubleArray;
 class vtkImageData;
+class vtkPiecewiseFunction;
 class vtkMatrix4x4;
 class vtkPlane;
 class vtkPlaneCollection;
@@ -59,6 +64,30 @@ public:
   vtkBooleanMacro(UseClipPlane, bool);
   ///@}
 
+  ///@{
+  /**
+   * Clip planes in texture space, one 4-tuple (nx, ny, nz, d) per plane; the
+   * side where n . t + d >= 0 is kept. nullptr: none.
+   */
+  virtual void SetTexturePlanes(vtkDoubleArray*);
+  vtkGetObjectMacro(TexturePlanes, vtkDoubleArray);
+  /// True if the current texture planes hold the same values as `planes`.
+  bool HasTexturePlanes(vtkDoubleArray* planes) const;
+  ///@}
+
+  ///@{
+  /**
+   * Tight: clip to the hull (26 directions) of the blocks whose value range can
+   * have opacity under OpacityFunction (over the scalars' range). Off by
+   * default; without an opacity function Tight does nothing.
+   */
+  vtkSetMacro(Tight, bool);
+  vtkGetMacro(Tight, bool);
+  vtkBooleanMacro(Tight, bool);
+  virtual void SetOpacityFunction(vtkPiecewiseFunction*);
+  vtkGetObjectMacro(OpacityFunction, vtkPiecewiseFunction);
+  ///@}
+
   /// Includes the clip planes' modification times.
   vtkMTimeType GetMTime() override;
 
@@ -83,6 +112,9 @@ protected:
   vtkPlaneCollection* ClipPlanes = nullptr;
   vtkPlane* ClipPlane = nullptr;
   bool UseClipPlane = false;
+  vtkDoubleArray* TexturePlanes = nullptr;
+  bool Tight = false;
+  vtkPiecewiseFunction* OpacityFunction = nullptr;
 
 private:
   vtkRaystageProxyGeometry(const vtkRaystageProxyGeometry&) = delete;

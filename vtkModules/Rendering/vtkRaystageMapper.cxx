@@ -36,7 +36,13 @@
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
+#include "BlockClassification.h"
+#include "BlockMinMaxGrid.h"
 #include "PreIntegration.h"
+#include "TightProxy.h"
+#include "vtkDoubleArray.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderTimer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,6 +58,8 @@ namespace
 constexpr int TableSize = 4096;
 // Upper bound on samples per ray, a guard against absurd sampling rates.
 constexpr int MaxStepsPerRay = 16384;
+// Voxels per block and axis of the empty-space-skipping grid.
+constexpr int BlockSize = 8;
 // Entries per axis of the pre-integration table.
 constexpr int PreIntegrationSize = 256;
 // Isosurfaces and lights the shaders take (their uniform arrays' sizes).
@@ -66,7 +74,8 @@ const char* const ClassificationFiles[] = { "intensity", "transfer_function_1d",
 const char* const ShadingFiles[] = { "none", "lambert", "phong", "blinn_phong" };
 const char* const CompositingFiles[] = { "dvr", "mip", "minip", "average", "additive", "iso",
   "first_hit_point", "first_hit_normal", "mida" };
-const char* const OutputFiles[] = { "final", "entry_points", "exit_points", "ray_length" };
+const char* const OutputFiles[] = { "final", "entry_points", "exit_points", "ray_length",
+  "sample_count" };
 
 bool CompositingShades(int mode)
 {
@@ -332,6 +341,13 @@ bool vtkRaystageMapper::UploadVolume(
       std::to_string(this->Dimensions[2]) + ").");
     return false;
   }
+  // The block grid for empty-space skipping, once per volume.
+  raystage::BlockGridOptions options;
+  options.BlockSize = BlockSize;
+  this->BlockGrid.reset(new raystage::BlockMinMaxGrid(raystage::BlockMinMaxGrid::Build(values.data(),
+    glm::ivec3(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2]), options)));
+  this->OccupancyKey.clear();
+  ++this->Statistics.VolumeUploads;
   this->VolumeUploadTime = dataTime;
   this->UploadedScalars = scalars;
   this->UploadedVectorMode = mode;
@@ -385,6 +401,7 @@ bool vtkRaystageMapper::UploadTransferFunction(
   this->TransferFunctionTexture->Create2DFromRaw(TableSize, 1, 4, VTK_FLOAT, table.data());
   this->TransferFunctionTime = time;
   this->TransferFunctionTable = std::move(table);
+  ++this->Statistics.TransferFunctionUploads;
   return true;
 }
 
@@ -531,13 +548,13 @@ bool vtkRaystageMapper::UploadModuleTextures(vtkOpenGLRenderWindow* window, vtkI
       voxelVolume *= length / std::max(this->Dimensions[axis] - 1, 1);
     }
     const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
-    this->UploadPreIntegration(window, std::cbrt(voxelVolume) / this->SamplingRate,
+    this->UploadPreIntegration(window, std::cbrt(voxelVolume) / this->SamplingRateInUse,
       unitDistance > 0 ? unitDistance : 1.0);
   }
   return true;
 }
 
-bool vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image)
+bool vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, bool tight)
 {
   vtkPolyData* proxy = this->GetNumberOfInputConnections(1) > 0
     ? vtkPolyData::SafeDownCast(this->GetInputDataObject(1, 0))
@@ -552,8 +569,26 @@ bool vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image)
   }
   if (!tcoords || tcoords->GetNumberOfComponents() != 3)
   {
-    // No proxy connected (or an unusable one): the plain box of the volume.
+    // No proxy connected (or an unusable one): the box of the volume, or with
+    // empty-space skipping the hull of the blocks that can be visible.
     this->DefaultProxy->SetInputData(image);
+    if (tight)
+    {
+      vtkNew<vtkDoubleArray> planes;
+      planes->SetNumberOfComponents(4);
+      for (size_t i = 0; i + 3 < this->TightPlanes.size(); i += 4)
+      {
+        planes->InsertNextTuple(&this->TightPlanes[i]);
+      }
+      if (!this->DefaultProxy->HasTexturePlanes(planes))
+      {
+        this->DefaultProxy->SetTexturePlanes(planes);
+      }
+    }
+    else if (this->DefaultProxy->GetTexturePlanes())
+    {
+      this->DefaultProxy->SetTexturePlanes(nullptr);
+    }
     this->DefaultProxy->Update();
     proxy = this->DefaultProxy->GetOutput();
     tcoords = proxy->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
@@ -574,6 +609,107 @@ bool vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image)
     this->UploadedProxy = proxy;
   }
   return true;
+}
+
+bool vtkRaystageMapper::CanSkipEmptySpace(const vtkRaystageShaderConfiguration& config) const
+{
+  // Only where invisible samples add nothing: not MIP, MinIP, Average (they
+  // read every value), ISO (a crossing may lie between invisible samples),
+  // MIDA (its maximum counts invisible values); not with user modules, which
+  // may read anything; not for 2D classification, whose block ranges would
+  // need the gradient magnitude.
+  const bool compositingAllows = config.Compositing == "dvr" || config.Compositing == "additive" ||
+    config.Compositing == "first_hit_point" || config.Compositing == "first_hit_normal";
+  const bool classificationAllows = config.Classification == "transfer_function_1d" ||
+    config.Classification == "pre_integrated" || config.Classification == "intensity";
+  const auto classificationOverride = static_cast<int>(vtkRaystageSlot::Classification);
+  const auto compositingOverride = static_cast<int>(vtkRaystageSlot::Compositing);
+  return this->EmptySpaceSkipping && compositingAllows && classificationAllows &&
+    config.Overrides[classificationOverride].empty() && config.Overrides[compositingOverride].empty();
+}
+
+bool vtkRaystageMapper::UpdateOccupancy(
+  vtkOpenGLRenderWindow* window, vtkVolume* vol, const vtkRaystageShaderConfiguration& config)
+{
+  if (!this->BlockGrid)
+  {
+    return false;
+  }
+  double valueToTable[2];
+  this->ValueToTable(valueToTable);
+  const std::string key = config.Classification + "|" + std::to_string(this->TransferFunctionTime) +
+    "|" + std::to_string(valueToTable[0]) + "|" + std::to_string(valueToTable[1]);
+  if (key == this->OccupancyKey && this->BlockDistanceTexture->GetHandle())
+  {
+    return true;
+  }
+  // Opacity per table entry: the 1D table, or the value itself (intensity).
+  std::vector<float> opacities(TableSize);
+  raystage::TableMapping mapping{ valueToTable[0], valueToTable[1] };
+  for (int i = 0; i < TableSize; ++i)
+  {
+    opacities[i] = this->TransferFunctionTable[4 * i + 3];
+  }
+  if (config.Classification == "intensity")
+  {
+    for (int i = 0; i < TableSize; ++i)
+    {
+      opacities[i] = static_cast<float>(i) / (TableSize - 1);
+    }
+    mapping = raystage::TableMapping{ 1.0, 0.0 };
+  }
+  const raystage::OpacityTable1D table(std::move(opacities), mapping);
+  raystage::BlockOccupancy occupancy = config.Classification == "pre_integrated"
+    ? raystage::ClassifyBlocksPreIntegrated(*this->BlockGrid, table, PreIntegrationSize)
+    : raystage::ClassifyBlocks(*this->BlockGrid, table);
+  if (config.Classification == "transfer_function_2d")
+  {
+    // Not classified by gradient magnitude: every block counts as visible.
+    std::fill(occupancy.Occupied.begin(), occupancy.Occupied.end(), 1);
+    occupancy.OccupiedBlocks = occupancy.Occupied.size();
+    occupancy.EmptyBlocks = 0;
+  }
+  std::vector<uint8_t> distance = raystage::ComputeEmptyBlockDistance(occupancy);
+  const glm::ivec3 blocks = occupancy.Layout.BlockDims;
+  this->BlockDistanceTexture->ReleaseGraphicsResources(window);
+  this->BlockDistanceTexture->SetContext(window);
+  this->BlockDistanceTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->BlockDistanceTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  this->BlockDistanceTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->BlockDistanceTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->BlockDistanceTexture->SetWrapR(vtkTextureObject::ClampToEdge);
+  if (!this->BlockDistanceTexture->Create3DFromRaw(
+        blocks.x, blocks.y, blocks.z, 1, VTK_UNSIGNED_CHAR, distance.data()))
+  {
+    return false;
+  }
+  this->BlockGridDimensions[0] = blocks.x;
+  this->BlockGridDimensions[1] = blocks.y;
+  this->BlockGridDimensions[2] = blocks.z;
+  this->TightPlanes.clear();
+  for (const raystage::Plane& plane : raystage::ComputeTightProxyPlanes(occupancy))
+  {
+    this->TightPlanes.insert(this->TightPlanes.end(),
+      { plane.Normal.x, plane.Normal.y, plane.Normal.z, plane.Offset });
+  }
+  if (occupancy.OccupiedBlocks == 0)
+  {
+    // Nothing visible: a proxy of nothing (one plane cutting all of the box away).
+    this->TightPlanes = { -1.0, 0.0, 0.0, -2.0 };
+  }
+  this->Statistics.EmptyBlockFraction = occupancy.GetEmptyFraction();
+  ++this->Statistics.OccupancyUpdates;
+  this->OccupancyKey = key;
+  (void)vol;
+  return true;
+}
+
+void vtkRaystageMapper::ValueToTable(double valueToTable[2]) const
+{
+  // normalised value n -> table coordinate u = (lo + n (hi - lo) - tableLo) / tableRange
+  const double tableWidth = this->TableRange[1] - this->TableRange[0];
+  valueToTable[0] = (this->DataRange[1] - this->DataRange[0]) / tableWidth;
+  valueToTable[1] = (this->DataRange[0] - this->TableRange[0]) / tableWidth;
 }
 
 vtkRaystageShaderConfiguration vtkRaystageMapper::GetShaderConfiguration(
@@ -635,6 +771,7 @@ vtkRaystageShaderConfiguration vtkRaystageMapper::GetShaderConfiguration(
     }
     config.Gradient = GradientFiles[mode];
   }
+  config.Skipping = this->CanSkipEmptySpace(config) ? "empty_blocks" : "none";
   this->ReportConfigurationNote(note);
   return config;
 }
@@ -642,40 +779,48 @@ vtkRaystageShaderConfiguration vtkRaystageMapper::GetShaderConfiguration(
 vtkOpenGLQuadHelper* vtkRaystageMapper::ReadyRayTraversalProgram(vtkOpenGLRenderWindow* window,
   vtkVolume* vol, const vtkRaystageShaderConfiguration& config)
 {
-  // Compose only when the configuration or the user's replacements changed;
-  // otherwise the last outcome (program, or fallback after a failure) stands.
-  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
-  const vtkMTimeType propertyTime = shaderProperty ? shaderProperty->GetMTime() : 0;
-  const std::string key = config.Key();
-  if (key == this->ProgramKey && shaderProperty == this->ProgramShaderProperty &&
-    propertyTime == this->ProgramShaderPropertyTime)
+  vtkOpenGLQuadHelper* helper = this->FindOrBuildProgram(window, vol, config);
+  if (!helper || !helper->Program)
   {
-    return this->LastGoodProgram;
+    return this->LastGoodProgram; // reported when it was built
   }
-  this->ProgramKey = key;
-  this->ProgramShaderProperty = shaderProperty;
-  this->ProgramShaderPropertyTime = propertyTime;
+  this->FragmentShaderSource = this->ProgramSources[helper];
+  this->LastGoodProgram = helper;
+  return helper;
+}
 
+vtkOpenGLQuadHelper* vtkRaystageMapper::FindOrBuildProgram(vtkOpenGLRenderWindow* window,
+  vtkVolume* vol, const vtkRaystageShaderConfiguration& config)
+{
+  // Compose only for a configuration (or user replacement) not seen before.
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  const std::string key = config.Key() + "#" +
+    std::to_string(reinterpret_cast<uintptr_t>(shaderProperty)) + "#" +
+    std::to_string(shaderProperty ? shaderProperty->GetMTime() : 0);
+  auto known = this->ProgramsByKey.find(key);
+  if (known != this->ProgramsByKey.end())
+  {
+    return known->second;
+  }
   vtkRaystageComposedShader composed = vtkRaystageShaderComposer::ComposeRayTraversal(config);
   if (!composed.Error.empty())
   {
     this->ReportError("Raystage: " + composed.Error);
-    return this->LastGoodProgram;
+    this->ProgramsByKey[key] = nullptr;
+    return nullptr;
   }
-  std::string& source = composed.Source;
-  vtkRaystageShaderComposer::ApplyUserReplacements(source, shaderProperty);
-  auto found = this->Programs.find(source);
+  vtkRaystageShaderComposer::ApplyUserReplacements(composed.Source, shaderProperty);
+  auto found = this->Programs.find(composed.Source);
   if (found == this->Programs.end())
   {
-    found = this->Programs.emplace(source, this->BuildProgram(window, composed)).first;
+    found = this->Programs.emplace(composed.Source, this->BuildProgram(window, composed)).first;
   }
   vtkOpenGLQuadHelper* helper = found->second.get();
-  if (!helper || !helper->Program)
+  if (helper)
   {
-    return this->LastGoodProgram;
+    this->ProgramSources[helper] = found->first;
   }
-  this->FragmentShaderSource = source;
-  this->LastGoodProgram = helper;
+  this->ProgramsByKey[key] = helper;
   return helper;
 }
 
@@ -729,17 +874,26 @@ void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program, const
   const float dims[3] = { static_cast<float>(this->Dimensions[0]),
     static_cast<float>(this->Dimensions[1]), static_cast<float>(this->Dimensions[2]) };
   program->SetUniform3f("in_volumeDimensions", dims);
-  program->SetUniformf("in_samplingRate", static_cast<float>(this->SamplingRate));
+  program->SetUniformf("in_samplingRate", static_cast<float>(this->SamplingRateInUse));
+  const int largest = std::max(this->Dimensions[0], std::max(this->Dimensions[1], this->Dimensions[2]));
+  program->SetUniformf("in_sampleCountScale",
+    static_cast<float>(std::sqrt(3.0) * largest * this->SamplingRateInUse));
+  if (this->BlockDistanceTexture->GetHandle())
+  {
+    program->SetUniformi("in_blockDistance", this->BlockDistanceTexture->GetTextureUnit());
+    const float blocks[3] = { static_cast<float>(this->BlockGridDimensions[0]),
+      static_cast<float>(this->BlockGridDimensions[1]),
+      static_cast<float>(this->BlockGridDimensions[2]) };
+    program->SetUniform3f("in_blockGridDimensions", blocks);
+    program->SetUniformf("in_blockSize", static_cast<float>(BlockSize));
+  }
   program->SetUniformi("in_maxSteps", MaxStepsPerRay);
   program->SetUniformf("in_earlyRayTermination", static_cast<float>(this->EarlyRayTermination));
   const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
   program->SetUniformf("in_unitDistance", static_cast<float>(unitDistance > 0 ? unitDistance : 1));
-  // normalised value n -> table coordinate u = (lo + n (hi - lo) - tableLo) / tableRange
-  const double tableWidth = this->TableRange[1] - this->TableRange[0];
-  const float valueToTable[2] = {
-    static_cast<float>((this->DataRange[1] - this->DataRange[0]) / tableWidth),
-    static_cast<float>((this->DataRange[0] - this->TableRange[0]) / tableWidth)
-  };
+  double toTable[2];
+  this->ValueToTable(toTable);
+  const float valueToTable[2] = { static_cast<float>(toTable[0]), static_cast<float>(toTable[1]) };
   program->SetUniform2f("in_valueToTable", valueToTable);
   program->SetUniformf("in_tableSize", static_cast<float>(TableSize));
   program->SetUniformi("in_entryPoints", this->EntryExitPoints->GetEntryTexture()->GetTextureUnit());
@@ -886,12 +1040,24 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   vtkDataArray* scalars = this->SelectScalars(image);
   if (!scalars || !this->UploadVolume(window, image, scalars) ||
-    !this->UploadTransferFunction(window, vol->GetProperty()) ||
-    !this->UpdateProxyTriangles(image))
+    !this->UploadTransferFunction(window, vol->GetProperty()))
   {
     return;
   }
   this->LastError.clear();
+  this->ReadTimers();
+
+  // Coarser sampling while the view is interacted with.
+  this->Statistics.Interactive = window->GetDesiredUpdateRate() >= this->InteractiveUpdateRate;
+  this->SamplingRateInUse =
+    this->Statistics.Interactive ? this->InteractiveSamplingRate : this->SamplingRate;
+  this->Statistics.SamplingRate = this->SamplingRateInUse;
+
+  const vtkRaystageShaderConfiguration config = this->GetShaderConfiguration(image, vol);
+  const bool skipping = config.Skipping == "empty_blocks";
+  this->Statistics.EmptySpaceSkipped = skipping;
+  this->UpdateOccupancy(window, vol, config);
+  this->UpdateProxyTriangles(image, skipping && !this->TightPlanes.empty());
 
   // texture -> data -> world -> clip, composed in double so huge or tiny
   // coordinates cancel before anything reaches the GPU in float.
@@ -906,61 +1072,178 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkMatrix4x4::Multiply4x4(camera->GetViewTransformMatrix(), textureToWorld, textureToView);
   const bool mirrored = LinearDeterminant(textureToView) < 0.0;
 
-  vtkRaystageShaderConfiguration config = this->GetShaderConfiguration(image, vol);
   if (!this->UploadModuleTextures(window, image, vol, textureToWorld, config))
   {
     this->ReportError("Raystage: could not upload the textures of the " + config.Classification +
       " classification / " + config.Gradient + " gradient.");
     return;
   }
-  if (!this->EntryExitPoints->Render(ren, textureToClip, mirrored))
+  int size[2], origin[2];
+  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  // Lazy entry/exit: redrawn only when what they depend on changed.
+  std::vector<double> entryExitKey = this->MakeEntryExitKey(ren, vol, textureToClip, size, origin);
+  this->Statistics.EntryExitRedrawn = entryExitKey != this->EntryExitKey;
+  if (this->Statistics.EntryExitRedrawn)
   {
-    return;
+    this->EntryExitTimer->ReusableStart();
+    const bool drawn = this->EntryExitPoints->Render(ren, textureToClip, mirrored);
+    this->EntryExitTimer->ReusableStop();
+    if (!drawn)
+    {
+      this->EntryExitKey.clear();
+      return;
+    }
+    this->EntryExitKey = std::move(entryExitKey);
+    ++this->Statistics.EntryExitRenders;
   }
   vtkOpenGLQuadHelper* quad = this->ReadyRayTraversalProgram(window, vol, config);
   if (!quad)
   {
     return;
   }
-  window->GetShaderCache()->ReadyShaderProgram(quad->Program);
-
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
   vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(state);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
   vtkOpenGLState::ScopedglViewport savedViewport(state);
-  int size[2], origin[2];
-  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
   state->vtkglViewport(origin[0], origin[1], size[0], size[1]);
   state->vtkglEnable(GL_BLEND);
   // The program writes premultiplied colour: composite it over the scene.
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  this->RayTraversalTimer->ReusableStart();
+  this->DrawRayTraversal(window, ren, vol, quad, config, size, textureToWorld, clipToTexture);
+  this->RayTraversalTimer->ReusableStop();
+  if (this->CollectStatistics)
+  {
+    this->RunStatisticsPass(window, ren, vol, config, textureToWorld, clipToTexture, size);
+  }
+}
+
+std::vector<double> vtkRaystageMapper::MakeEntryExitKey(vtkRenderer* ren, vtkVolume* vol,
+  vtkMatrix4x4* textureToClip, const int size[2], const int origin[2])
+{
+  // Everything the entry/exit textures depend on: the camera and volume
+  // (textureToClip), the viewport, the proxy, and the opaque scene whose depth
+  // clips the rays (the other visible props' redraw times).
+  std::vector<double> key(textureToClip->GetData(), textureToClip->GetData() + 16);
+  key.insert(key.end(), { static_cast<double>(size[0]), static_cast<double>(size[1]),
+                          static_cast<double>(origin[0]), static_cast<double>(origin[1]),
+                          static_cast<double>(this->ProxyTime) });
+  vtkMTimeType scene = 0;
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    if (prop != vol && prop->GetVisibility())
+    {
+      scene = std::max(scene, prop->GetRedrawMTime());
+    }
+  }
+  key.push_back(static_cast<double>(scene));
+  key.push_back(static_cast<double>(props->GetNumberOfItems()));
+  return key;
+}
+
+void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+  vtkVolume* vol, vtkOpenGLQuadHelper* quad, const vtkRaystageShaderConfiguration& config,
+  const int size[2], vtkMatrix4x4* textureToWorld, vtkMatrix4x4* clipToTexture)
+{
+  window->GetShaderCache()->ReadyShaderProgram(quad->Program);
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_CULL_FACE);
   state->vtkglDepthMask(GL_FALSE);
 
-  this->EntryExitPoints->GetEntryTexture()->Activate();
-  this->EntryExitPoints->GetExitTexture()->Activate();
-  this->VolumeTexture->Activate();
-  this->TransferFunctionTexture->Activate();
-  const std::vector<vtkTextureObject*> moduleTextures = this->ModuleTextures(config);
-  for (vtkTextureObject* texture : moduleTextures)
+  std::vector<vtkTextureObject*> textures = this->ModuleTextures(config);
+  textures.insert(textures.end(),
+    { this->EntryExitPoints->GetEntryTexture(), this->EntryExitPoints->GetExitTexture(),
+      this->VolumeTexture.Get(), this->TransferFunctionTexture.Get() });
+  if (this->BlockDistanceTexture->GetHandle())
+  {
+    textures.push_back(this->BlockDistanceTexture);
+  }
+  for (vtkTextureObject* texture : textures)
   {
     texture->Activate();
   }
   this->SetRayTraversalUniforms(quad->Program, size, vol, textureToWorld, clipToTexture);
   this->SetModuleUniforms(quad->Program, ren, vol, textureToWorld);
   quad->Render();
-  for (vtkTextureObject* texture : moduleTextures)
+  for (vtkTextureObject* texture : textures)
   {
     texture->Deactivate();
   }
-  this->TransferFunctionTexture->Deactivate();
-  this->VolumeTexture->Deactivate();
-  this->EntryExitPoints->GetExitTexture()->Deactivate();
-  this->EntryExitPoints->GetEntryTexture()->Deactivate();
+}
+
+void vtkRaystageMapper::RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+  vtkVolume* vol, const vtkRaystageShaderConfiguration& config, vtkMatrix4x4* textureToWorld,
+  vtkMatrix4x4* clipToTexture, const int size[2])
+{
+  vtkRaystageShaderConfiguration counting = config;
+  counting.Output = "statistics";
+  vtkOpenGLQuadHelper* quad = this->FindOrBuildProgram(window, vol, counting);
+  if (!quad || !quad->Program)
+  {
+    return;
+  }
+  int textureSize[2] = { static_cast<int>(this->StatisticsTexture->GetWidth()),
+    static_cast<int>(this->StatisticsTexture->GetHeight()) };
+  if (!this->StatisticsTexture->GetHandle() || textureSize[0] != size[0] ||
+    textureSize[1] != size[1])
+  {
+    this->StatisticsTexture->ReleaseGraphicsResources(window);
+    this->StatisticsTexture->SetContext(window);
+    this->StatisticsTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->StatisticsTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->StatisticsTexture->Allocate2D(size[0], size[1], 4, VTK_FLOAT);
+  }
+  vtkOpenGLState* state = window->GetState();
+  state->PushFramebufferBindings();
+  this->StatisticsFramebuffer->SetContext(window);
+  this->StatisticsFramebuffer->Bind();
+  this->StatisticsFramebuffer->AddColorAttachment(0, this->StatisticsTexture);
+  this->StatisticsFramebuffer->ActivateDrawBuffers(1);
+  this->StatisticsFramebuffer->ActivateReadBuffer(0);
+  {
+    vtkOpenGLState::ScopedglViewport savedViewport(state);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglClearColor savedClear(state);
+    state->vtkglViewport(0, 0, size[0], size[1]);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+    this->DrawRayTraversal(window, ren, vol, quad, counting, size, textureToWorld, clipToTexture);
+  }
+  std::vector<float> counts(4 * static_cast<size_t>(size[0]) * size[1]);
+  glReadPixels(0, 0, size[0], size[1], GL_RGBA, GL_FLOAT, counts.data());
+  state->PopFramebufferBindings();
+
+  vtkRaystageFrameStatistics& stats = this->Statistics;
+  stats.RaysCast = stats.SamplesTaken = stats.SamplesInNonEmptyBlocks = stats.TextureSamples = 0;
+  for (size_t i = 0; i < counts.size(); i += 4)
+  {
+    stats.SamplesTaken += static_cast<vtkIdType>(counts[i]);
+    stats.SamplesInNonEmptyBlocks += static_cast<vtkIdType>(counts[i + 1]);
+    stats.TextureSamples += static_cast<vtkIdType>(counts[i + 2]);
+    stats.RaysCast += counts[i + 3] > 0.5f ? 1 : 0;
+  }
+}
+
+void vtkRaystageMapper::ReadTimers()
+{
+  // Results of earlier frames, read without waiting for the GPU.
+  if (!this->EntryExitTimer)
+  {
+    this->EntryExitTimer.reset(new vtkOpenGLRenderTimer);
+    this->RayTraversalTimer.reset(new vtkOpenGLRenderTimer);
+    return;
+  }
+  this->Statistics.EntryExitMilliseconds = 1000.0 * this->EntryExitTimer->GetReusableElapsedSeconds();
+  this->Statistics.RayTraversalMilliseconds =
+    1000.0 * this->RayTraversalTimer->GetReusableElapsedSeconds();
 }
 
 void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
@@ -979,9 +1262,19 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
     }
   }
   this->Programs.clear();
+  this->ProgramsByKey.clear();
+  this->ProgramSources.clear();
   this->LastGoodProgram = nullptr;
-  this->ProgramKey.clear();
-  this->ProgramShaderProperty = nullptr;
+  this->BlockDistanceTexture->ReleaseGraphicsResources(window);
+  this->StatisticsTexture->ReleaseGraphicsResources(window);
+  this->StatisticsFramebuffer->ReleaseGraphicsResources(window);
+  if (this->EntryExitTimer)
+  {
+    this->EntryExitTimer->ReleaseGraphicsResources();
+    this->RayTraversalTimer->ReleaseGraphicsResources();
+  }
+  this->OccupancyKey.clear();
+  this->EntryExitKey.clear();
   this->UploadedScalars = nullptr;
   this->VolumeUploadTime = 0;
   this->TransferFunctionTime = 0;

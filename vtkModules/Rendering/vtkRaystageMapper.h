@@ -56,8 +56,42 @@ class vtkShaderProgram;
 class vtkShaderProperty;
 class vtkTextureObject;
 class vtkVolumeProperty;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLRenderTimer;
+namespace raystage
+{
+class BlockMinMaxGrid;
+}
 struct vtkRaystageComposedShader;
 struct vtkRaystageShaderConfiguration;
+
+/**
+ * @brief What the last frame cost, and what the lazy passes saved
+ * (vtkRaystageMapper::GetLastFrameStatistics).
+ *
+ * Ray and sample counts come from a separate statistics pass, run only while
+ * CollectStatistics is on; the GPU times from timer queries of the frame
+ * before (they are read without waiting). Counters are totals since the
+ * mapper was made.
+ */
+struct vtkRaystageFrameStatistics
+{
+  vtkIdType RaysCast = 0;              ///< pixels whose ray met the volume
+  vtkIdType SamplesTaken = 0;          ///< ray samples composited
+  vtkIdType SamplesInNonEmptyBlocks = 0; ///< of those, in blocks that can be visible
+  vtkIdType TextureSamples = 0;        ///< volume texture reads, gradients included
+  double EntryExitMilliseconds = -1;   ///< GPU time of the entry/exit passes (-1: not known)
+  double RayTraversalMilliseconds = -1; ///< GPU time of the ray-traversal pass
+  double SamplingRate = 0;             ///< samples per voxel used (interactive or still)
+  bool Interactive = false;            ///< the frame was rendered at InteractiveSamplingRate
+  bool EntryExitRedrawn = false;       ///< this frame redrew the entry/exit textures
+  bool EmptySpaceSkipped = false;      ///< this frame skipped empty blocks
+  double EmptyBlockFraction = 0;       ///< blocks empty under the current classification
+  int EntryExitRenders = 0;            ///< totals since construction
+  int VolumeUploads = 0;
+  int TransferFunctionUploads = 0;
+  int OccupancyUpdates = 0;
+};
 
 class RAYSTAGERENDERING_EXPORT vtkRaystageMapper : public vtkVolumeMapper
 {
@@ -71,7 +105,8 @@ public:
     FINAL = 0,
     ENTRY_POINTS = 1,
     EXIT_POINTS = 2,
-    RAY_LENGTH = 3
+    RAY_LENGTH = 3,
+    SAMPLE_COUNT = 4 ///< samples taken per ray, as a heat map
   };
 
   enum GradientModeType
@@ -141,9 +176,43 @@ public:
 
   ///@{
   /// Which image to show: the composited volume or an intermediate stage.
-  vtkSetClampMacro(DebugOutput, int, FINAL, RAY_LENGTH);
+  vtkSetClampMacro(DebugOutput, int, FINAL, SAMPLE_COUNT);
   vtkGetMacro(DebugOutput, int);
   ///@}
+
+  ///@{
+  /**
+   * Skip whole blocks of 8^3 voxels that cannot be visible under the current
+   * transfer function, along each ray and by a tight proxy around the others
+   * (when no proxy is connected). Exact: the image is the same with it off.
+   * Used for DVR, Additive and the first-hit modes; MIP, MinIP, Average, ISO and
+   * MIDA read invisible samples too, so they always sample every step.
+   */
+  vtkSetMacro(EmptySpaceSkipping, bool);
+  vtkGetMacro(EmptySpaceSkipping, bool);
+  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Samples per voxel while the view is interacted with (the render window's
+   * desired update rate is at least InteractiveUpdateRate); SamplingRate otherwise.
+   */
+  vtkSetClampMacro(InteractiveSamplingRate, double, 0.01, 64.0);
+  vtkGetMacro(InteractiveSamplingRate, double);
+  vtkSetClampMacro(InteractiveUpdateRate, double, 0.0, 1000.0);
+  vtkGetMacro(InteractiveUpdateRate, double);
+  ///@}
+
+  ///@{
+  /// Run the statistics pass after each frame (ray and sample counts; costs a second pass).
+  vtkSetMacro(CollectStatistics, bool);
+  vtkGetMacro(CollectStatistics, bool);
+  vtkBooleanMacro(CollectStatistics, bool);
+  ///@}
+
+  /// The last frame's statistics.
+  const vtkRaystageFrameStatistics& GetLastFrameStatistics() const { return this->Statistics; }
 
   ///@{
   /// The ray-traversal modules; see the enums.
@@ -225,7 +294,15 @@ protected:
   /// Uploads what the configuration's modules read (2D function, table, gradients).
   bool UploadModuleTextures(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkVolume* vol,
     vtkMatrix4x4* textureToWorld, const vtkRaystageShaderConfiguration& config);
-  bool UpdateProxyTriangles(vtkImageData* image);
+  /// Uploads the proxy's triangles; tight: the default proxy clipped to TightPlanes.
+  bool UpdateProxyTriangles(vtkImageData* image, bool tight);
+  /// One pass of a ray-traversal program into the bound framebuffer.
+  void DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
+    vtkOpenGLQuadHelper* quad, const vtkRaystageShaderConfiguration& config, const int size[2],
+    vtkMatrix4x4* textureToWorld, vtkMatrix4x4* clipToTexture);
+  /// The cached program of a configuration, composed and built if new; nullptr if it fails.
+  vtkOpenGLQuadHelper* FindOrBuildProgram(vtkOpenGLRenderWindow* window, vtkVolume* vol,
+    const vtkRaystageShaderConfiguration& config);
   /// The program for the configuration: cached, built, or the last good one.
   vtkOpenGLQuadHelper* ReadyRayTraversalProgram(vtkOpenGLRenderWindow* window, vtkVolume* vol,
     const vtkRaystageShaderConfiguration& config);
@@ -245,6 +322,42 @@ protected:
   void ReportConfigurationNote(const std::string& message);
   /// vtkErrorMacro, once per distinct message (not every frame).
   void ReportError(const std::string& message);
+
+  bool EmptySpaceSkipping = true;
+  double InteractiveSamplingRate = 1.0;
+  double InteractiveUpdateRate = 1.0;
+  bool CollectStatistics = false;
+  vtkRaystageFrameStatistics Statistics;
+  double SamplingRateInUse = 2.0; // this frame's: SamplingRate or InteractiveSamplingRate
+
+  // Empty-space skipping: the block grid of the uploaded volume, and the
+  // distance texture of the last classification.
+  std::unique_ptr<raystage::BlockMinMaxGrid> BlockGrid;
+  vtkNew<vtkTextureObject> BlockDistanceTexture;
+  std::string OccupancyKey; // what the distance texture was classified for
+  int BlockGridDimensions[3] = { 0, 0, 0 };
+  std::vector<double> TightPlanes; // texture space, 4 per plane; empty: none
+  bool UpdateOccupancy(vtkOpenGLRenderWindow* window, vtkVolume* vol,
+    const vtkRaystageShaderConfiguration& config);
+  /// The mapping of a normalised value to the 1D table's coordinate: u = n * [0] + [1].
+  void ValueToTable(double valueToTable[2]) const;
+  /// Whether the configuration's compositing is unchanged by skipping invisible samples.
+  bool CanSkipEmptySpace(const vtkRaystageShaderConfiguration& config) const;
+
+  // Lazy entry/exit passes: what the textures were drawn for.
+  std::vector<double> EntryExitKey;
+  std::vector<double> MakeEntryExitKey(vtkRenderer* ren, vtkVolume* vol,
+    vtkMatrix4x4* textureToClip, const int size[2], const int origin[2]);
+
+  // Statistics pass and GPU timers.
+  vtkNew<vtkOpenGLFramebufferObject> StatisticsFramebuffer;
+  vtkNew<vtkTextureObject> StatisticsTexture;
+  std::unique_ptr<vtkOpenGLRenderTimer> EntryExitTimer;
+  std::unique_ptr<vtkOpenGLRenderTimer> RayTraversalTimer;
+  void RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
+    const vtkRaystageShaderConfiguration& config, vtkMatrix4x4* textureToWorld,
+    vtkMatrix4x4* clipToTexture, const int size[2]);
+  void ReadTimers();
 
   double SamplingRate = 2.0;
   double EarlyRayTermination = 0.99;
@@ -308,10 +421,9 @@ protected:
   // Ray-traversal programs by fragment source.
   std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Programs;
   vtkOpenGLQuadHelper* LastGoodProgram = nullptr;
-  // What the current program was built from (skips composing on unchanged frames).
-  std::string ProgramKey;
-  vtkShaderProperty* ProgramShaderProperty = nullptr; // identity only
-  vtkMTimeType ProgramShaderPropertyTime = 0;
+  // Programs by configuration key (nullptr: failed), and each program's text.
+  std::map<std::string, vtkOpenGLQuadHelper*> ProgramsByKey;
+  std::map<vtkOpenGLQuadHelper*, std::string> ProgramSources;
 
 private:
   vtkRaystageMapper(const vtkRaystageMapper&) = delete;

@@ -11,7 +11,7 @@ namespace
 {
 const vtkRaystageSlot AllSlots[] = { vtkRaystageSlot::RayStart, vtkRaystageSlot::Gradient,
   vtkRaystageSlot::Classification, vtkRaystageSlot::Shading, vtkRaystageSlot::Compositing,
-  vtkRaystageSlot::Output };
+  vtkRaystageSlot::Output, vtkRaystageSlot::Skipping };
 
 // The GLSL version the skeleton is written for. The composer writes the
 // #version line itself (instead of leaving //VTK::System::Dec to VTK's shader
@@ -131,6 +131,8 @@ const std::string& vtkRaystageShaderConfiguration::Choice(vtkRaystageSlot slot) 
       return this->Shading;
     case vtkRaystageSlot::Compositing:
       return this->Compositing;
+    case vtkRaystageSlot::Skipping:
+      return this->Skipping;
     default:
       return this->Output;
   }
@@ -153,14 +155,14 @@ std::string vtkRaystageShaderConfiguration::Key() const
 const char* vtkRaystageShaderComposer::SlotName(vtkRaystageSlot slot)
 {
   static const char* const names[] = { "Skeleton", "RayStart", "Gradient", "Classification",
-    "Shading", "Compositing", "Output" };
+    "Shading", "Compositing", "Output", "Skipping" };
   return names[static_cast<int>(slot)];
 }
 
 const char* vtkRaystageShaderComposer::SlotFolder(vtkRaystageSlot slot)
 {
   static const char* const folders[] = { "", "raystart", "gradient", "classification", "shading",
-    "compositing", "output" };
+    "compositing", "output", "skipping" };
   return folders[static_cast<int>(slot)];
 }
 
@@ -176,10 +178,14 @@ vtkRaystageComposedShader vtkRaystageShaderComposer::ComposeRayTraversal(
   const vtkRaystageShaderConfiguration& config)
 {
   vtkRaystageComposedShader result;
-  result.SourceNames.assign(7, std::string());
+  result.SourceNames.assign(8, std::string());
   result.SourceNames[0] = "shaders/raycast.glsl";
   std::string source = ComposeFile("raycast");
-  vtkShaderProgram::Substitute(source, "//VTK::System::Dec\n", VersionLine, false);
+  // The statistics outputs count samples; every other program compiles the
+  // counting out.
+  const bool statistics = config.Output == "statistics" || config.Output == "sample_count";
+  vtkShaderProgram::Substitute(source, "//VTK::System::Dec\n",
+    std::string(VersionLine) + (statistics ? "#define RS_STATISTICS\n" : ""), false);
   vtkShaderProgram::Substitute(source, "//VTK::Output::Dec\n", "out vec4 fragOutput0;\n", false);
   for (vtkRaystageSlot slot : AllSlots)
   {

@@ -27,7 +27,8 @@ enum class vtkRaystageSlot
   Classification,
   Shading,
   Compositing,
-  Output
+  Output,
+  Skipping
 };
 
 /// One choice per slot of the skeleton; each names shaders/<slot>/<choice>.glsl.
@@ -39,8 +40,9 @@ struct vtkRaystageShaderConfiguration
   std::string Shading = "none";
   std::string Compositing = "dvr";
   std::string Output = "final";
+  std::string Skipping = "none";
   /// The user's GLSL for a slot, in place of the chosen file; empty: the file.
-  std::array<std::string, 7> Overrides;
+  std::array<std::string, 8> Overrides;
 
   const std::string& Choice(vtkRaystageSlot slot) const;
   /// One string naming the whole configuration, overrides included.
