@@ -117,6 +117,20 @@ void InverseTransposeLinear(vtkMatrix4x4* m, double scale, float out[9])
   }
 }
 
+// Intensity classification (opacity = value): a block can be seen unless all its values are 0.
+raystage::BlockOccupancy ClassifyByValue(const raystage::BlockMinMaxGrid& grid)
+{
+  raystage::BlockOccupancy occupancy;
+  occupancy.Layout = grid.GetLayout();
+  for (const raystage::ValueRange& range : grid.GetValueRanges())
+  {
+    occupancy.Occupied.push_back(range.Max > 0.0f ? 1 : 0);
+    occupancy.OccupiedBlocks += occupancy.Occupied.back();
+  }
+  occupancy.EmptyBlocks = occupancy.Occupied.size() - occupancy.OccupiedBlocks;
+  return occupancy;
+}
+
 void SetLinearTextureParameters(vtkTextureObject* texture, vtkOpenGLRenderWindow* window)
 {
   texture->ReleaseGraphicsResources(window);
@@ -643,25 +657,9 @@ bool vtkRaystageMapper::UpdateOccupancy(
   {
     return true;
   }
-  // Opacity per table entry: the 1D table, or the value itself (intensity).
-  std::vector<float> opacities(TableSize);
-  raystage::TableMapping mapping{ valueToTable[0], valueToTable[1] };
-  for (int i = 0; i < TableSize; ++i)
-  {
-    opacities[i] = this->TransferFunctionTable[4 * i + 3];
-  }
-  if (config.Classification == "intensity")
-  {
-    for (int i = 0; i < TableSize; ++i)
-    {
-      opacities[i] = static_cast<float>(i) / (TableSize - 1);
-    }
-    mapping = raystage::TableMapping{ 1.0, 0.0 };
-  }
-  const raystage::OpacityTable1D table(std::move(opacities), mapping);
-  raystage::BlockOccupancy occupancy = config.Classification == "pre_integrated"
-    ? raystage::ClassifyBlocksPreIntegrated(*this->BlockGrid, table, PreIntegrationSize)
-    : raystage::ClassifyBlocks(*this->BlockGrid, table);
+  raystage::BlockOccupancy occupancy = config.Classification == "intensity"
+    ? ClassifyByValue(*this->BlockGrid)
+    : this->ClassifyByTransferFunction(config.Classification == "pre_integrated");
   if (config.Classification == "transfer_function_2d")
   {
     // Not classified by gradient magnitude: every block counts as visible.
@@ -702,6 +700,22 @@ bool vtkRaystageMapper::UpdateOccupancy(
   this->OccupancyKey = key;
   (void)vol;
   return true;
+}
+
+raystage::BlockOccupancy vtkRaystageMapper::ClassifyByTransferFunction(bool preIntegrated) const
+{
+  double valueToTable[2];
+  this->ValueToTable(valueToTable);
+  std::vector<float> opacities(TableSize);
+  for (int i = 0; i < TableSize; ++i)
+  {
+    opacities[i] = this->TransferFunctionTable[4 * i + 3];
+  }
+  const raystage::OpacityTable1D table(
+    std::move(opacities), raystage::TableMapping{ valueToTable[0], valueToTable[1] });
+  return preIntegrated
+    ? raystage::ClassifyBlocksPreIntegrated(*this->BlockGrid, table, PreIntegrationSize)
+    : raystage::ClassifyBlocks(*this->BlockGrid, table);
 }
 
 void vtkRaystageMapper::ValueToTable(double valueToTable[2]) const

@@ -61,6 +61,7 @@ class vtkOpenGLRenderTimer;
 namespace raystage
 {
 class BlockMinMaxGrid;
+struct BlockOccupancy;
 }
 struct vtkRaystageComposedShader;
 struct vtkRaystageShaderConfiguration;
@@ -339,6 +340,8 @@ protected:
   std::vector<double> TightPlanes; // texture space, 4 per plane; empty: none
   bool UpdateOccupancy(vtkOpenGLRenderWindow* window, vtkVolume* vol,
     const vtkRaystageShaderConfiguration& config);
+  /// The blocks that can be visible under the 1D table (dilated for pre-integration).
+  raystage::BlockOccupancy ClassifyByTransferFunction(bool preIntegrated) const;
   /// The mapping of a normalised value to the 1D table's coordinate: u = n * [0] + [1].
   void ValueToTable(double valueToTable[2]) const;
   /// Whether the configuration's compositing is unchanged by skipping invisible samples.

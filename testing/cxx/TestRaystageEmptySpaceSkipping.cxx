@@ -1,0 +1,157 @@
+// Empty-space skipping is exact and saves samples: on a sparse volume (a few
+// blobs in emptiness) every classification and compositing mode that skips
+// gives the same image with skipping on and off (RMSE < 0.5/255), takes at most
+// 1.25 x the samples that fall in non-empty blocks, and far fewer samples than
+// without skipping. The SampleCount view is compared with its baseline.
+#include "RaystageTestUtilities.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPropCollection.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace
+{
+// n^3 on [-1,1]^3: three Gaussian blobs, cut to exactly zero where they fall below 1%.
+vtkSmartPointer<vtkImageData> MakeBlobs(int n)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetOrigin(-1, -1, -1);
+  const double h = 2.0 / (n - 1);
+  image->SetSpacing(h, h, h);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("blobs");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
+  const double centres[3][4] = { { -0.5, -0.4, 0.2, 0.18 }, { 0.45, 0.3, -0.3, 0.22 },
+    { 0.1, 0.55, 0.6, 0.12 } };
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    double x[3];
+    image->GetPoint(i, x);
+    double v = 0.0;
+    for (const auto& c : centres)
+    {
+      const double d2 = std::pow(x[0] - c[0], 2) + std::pow(x[1] - c[1], 2) + std::pow(x[2] - c[2], 2);
+      v += std::exp(-d2 / (2 * c[3] * c[3]));
+    }
+    values->SetValue(i, static_cast<float>(std::max(std::min(v, 1.0) - 0.01, 0.0) / 0.99));
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+void UseBlobTransferFunction(vtkVolumeProperty* property)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.2, 0.3, 0.9);
+  color->AddRGBPoint(0.5, 0.3, 0.9, 0.4);
+  color->AddRGBPoint(1.0, 1.0, 0.3, 0.1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(0.2, 0.0);
+  opacity->AddPoint(0.6, 0.3);
+  opacity->AddPoint(1.0, 0.8);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(0.05);
+}
+} // namespace
+
+int TestRaystageEmptySpaceSkipping(int, char*[])
+{
+  auto image = MakeBlobs(96);
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->CollectStatisticsOn();
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 200, 30, 20);
+  vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
+  vtkVolume* volume = vtkVolume::SafeDownCast(ren->GetViewProps()->GetLastProp());
+  UseBlobTransferFunction(volume->GetProperty());
+  volume->GetProperty()->SetAmbient(0.2);
+  volume->GetProperty()->SetDiffuse(0.8);
+
+  struct Mode
+  {
+    const char* Name;
+    int Classification;
+    int Compositing;
+    int Shading;
+  };
+  using M = vtkRaystageMapper;
+  const Mode modes[] = {
+    { "DVR 1D", M::TRANSFER_FUNCTION_1D, M::DVR, M::SHADING_NONE },
+    { "DVR 1D Phong", M::TRANSFER_FUNCTION_1D, M::DVR, M::PHONG },
+    { "DVR pre-integrated", M::PRE_INTEGRATED, M::DVR, M::SHADING_NONE },
+    { "DVR intensity", M::INTENSITY, M::DVR, M::SHADING_NONE },
+    { "Additive", M::TRANSFER_FUNCTION_1D, M::ADDITIVE, M::SHADING_NONE },
+    { "First-hit point", M::TRANSFER_FUNCTION_1D, M::FIRST_HIT_POINT, M::SHADING_NONE },
+    { "First-hit normal", M::TRANSFER_FUNCTION_1D, M::FIRST_HIT_NORMAL, M::SHADING_NONE },
+  };
+  int failures = 0;
+  std::printf("%-20s %8s %12s %12s %12s %8s %8s\n", "mode", "RMSE", "samples off", "samples on",
+    "in non-empty", "on/non", "empty");
+  for (const Mode& m : modes)
+  {
+    mapper->SetClassificationMode(m.Classification);
+    mapper->SetCompositingMode(m.Compositing);
+    mapper->SetShadingMode(m.Shading);
+    mapper->EmptySpaceSkippingOff();
+    auto off = raystage_test::Capture(window);
+    const vtkRaystageFrameStatistics statsOff = mapper->GetLastFrameStatistics();
+    mapper->EmptySpaceSkippingOn();
+    auto on = raystage_test::Capture(window);
+    const vtkRaystageFrameStatistics statsOn = mapper->GetLastFrameStatistics();
+    const double rmse = raystage_test::RMSE255(on, off);
+    const double ratio = statsOn.SamplesInNonEmptyBlocks > 0
+      ? static_cast<double>(statsOn.SamplesTaken) / statsOn.SamplesInNonEmptyBlocks
+      : 0.0;
+    std::printf("%-20s %8.3f %12lld %12lld %12lld %8.3f %7.1f%%\n", m.Name, rmse,
+      static_cast<long long>(statsOff.SamplesTaken), static_cast<long long>(statsOn.SamplesTaken),
+      static_cast<long long>(statsOn.SamplesInNonEmptyBlocks), ratio,
+      100.0 * statsOn.EmptyBlockFraction);
+    if (rmse >= 0.5 || !statsOn.EmptySpaceSkipped || statsOff.EmptySpaceSkipped ||
+      ratio > 1.25 || statsOn.SamplesTaken * 2 > statsOff.SamplesTaken ||
+      statsOn.EmptyBlockFraction < 0.5)
+    {
+      std::printf("FAILED: %s\n", m.Name);
+      ++failures;
+    }
+  }
+
+  // Modes that read invisible samples never skip.
+  mapper->SetClassificationMode(M::TRANSFER_FUNCTION_1D);
+  for (int compositing : { M::MIP, M::MINIP, M::AVERAGE, M::ISO, M::MIDA })
+  {
+    mapper->SetCompositingMode(compositing);
+    window->Render();
+    if (mapper->GetLastFrameStatistics().EmptySpaceSkipped)
+    {
+      std::printf("FAILED: compositing mode %d must not skip\n", compositing);
+      ++failures;
+    }
+  }
+
+  mapper->SetCompositingMode(M::DVR);
+  mapper->SetDebugOutput(M::SAMPLE_COUNT);
+  auto heat = raystage_test::Capture(window);
+  const double rmse = raystage_test::CompareWithBaseline(heat, "TestRaystageSampleCount");
+  std::printf("sample-count view: RMSE to baseline %.3f/255\n", rmse);
+  if (rmse < 0.0 || rmse > 2.0)
+  {
+    std::printf("FAILED: the sample-count view differs from its baseline\n");
+    ++failures;
+  }
+  std::printf("%s\n", failures ? "FAILED" : "PASSED");
+  return failures ? 1 : 0;
+}
