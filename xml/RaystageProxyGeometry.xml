@@ -8,7 +8,10 @@
         (texture space, 0 to 1 per axis) and a clip plane, with capped cuts. Points
         carry "TextureCoordinates", the volume texture coordinate of each vertex;
         shown as a surface coloured by it (MapScalars off) it is a picture of the
-        entry points. Connect it to a Raystage representation's ProxyGeometry.
+        entry points. With Tight on, the box shrinks to a hull of the 8^3-voxel
+        blocks that can be visible under OpacityFunction, so the rays start and
+        end where something can be seen. Connect it to a Raystage
+        representation's ProxyGeometry.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -43,6 +46,29 @@
           <ProxyPropertyWidget />
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="UseClipPlane" value="1" />
+        </Hints>
+      </ProxyProperty>
+      <IntVectorProperty name="Tight"
+                         command="SetTight"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Clip to the hull of the blocks whose values can have opacity under
+          OpacityFunction (the input's point scalars, first component).
+        </Documentation>
+      </IntVectorProperty>
+      <ProxyProperty name="OpacityFunction" command="SetOpacityFunction" label="Opacity Function">
+        <ProxyGroupDomain name="groups">
+          <Group name="piecewise_functions" />
+        </ProxyGroupDomain>
+        <Documentation>
+          The opacity transfer function the tight hull is made for, e.g.
+          GetOpacityTransferFunction('RTData') in pvpython.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Tight" value="1" />
         </Hints>
       </ProxyProperty>
     </SourceProxy>

@@ -26,30 +26,18 @@ namespace
 // n^3 on [-1,1]^3: three Gaussian blobs, cut to exactly zero where they fall below 1%.
 vtkSmartPointer<vtkImageData> MakeBlobs(int n)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetOrigin(-1, -1, -1);
-  const double h = 2.0 / (n - 1);
-  image->SetSpacing(h, h, h);
-  vtkNew<vtkFloatArray> values;
-  values->SetName("blobs");
-  values->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
-  const double centres[3][4] = { { -0.5, -0.4, 0.2, 0.18 }, { 0.45, 0.3, -0.3, 0.22 },
-    { 0.1, 0.55, 0.6, 0.12 } };
-  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
-  {
-    double x[3];
-    image->GetPoint(i, x);
+  return raystage_test::MakeAnalyticVolume(n, [](const double x[3]) {
+    const double centres[3][4] = { { -0.5, -0.4, 0.2, 0.18 }, { 0.45, 0.3, -0.3, 0.22 },
+      { 0.1, 0.55, 0.6, 0.12 } };
     double v = 0.0;
     for (const auto& c : centres)
     {
-      const double d2 = std::pow(x[0] - c[0], 2) + std::pow(x[1] - c[1], 2) + std::pow(x[2] - c[2], 2);
+      const double d2 =
+        std::pow(x[0] - c[0], 2) + std::pow(x[1] - c[1], 2) + std::pow(x[2] - c[2], 2);
       v += std::exp(-d2 / (2 * c[3] * c[3]));
     }
-    values->SetValue(i, static_cast<float>(std::max(std::min(v, 1.0) - 0.01, 0.0) / 0.99));
-  }
-  image->GetPointData()->SetScalars(values);
-  return image;
+    return std::max(std::min(v, 1.0) - 0.01, 0.0) / 0.99;
+  });
 }
 
 void UseBlobTransferFunction(vtkVolumeProperty* property)
