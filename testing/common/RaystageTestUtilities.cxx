@@ -5,7 +5,9 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
@@ -53,6 +55,26 @@ vtkSmartPointer<vtkImageData> MakeMarschnerLobb(
       }
     }
   }
+  return image;
+}
+
+vtkSmartPointer<vtkImageData> MakeAnalyticVolume(int n, const std::function<double(const double x[3])>& f)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetOrigin(-1, -1, -1);
+  const double h = 2.0 / (n - 1);
+  image->SetSpacing(h, h, h);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("values");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    double x[3];
+    image->GetPoint(i, x);
+    values->SetValue(i, static_cast<float>(f(x)));
+  }
+  image->GetPointData()->SetScalars(values);
   return image;
 }
 

@@ -7,6 +7,7 @@
 
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <string>
 
 class vtkImageData;
@@ -22,6 +23,9 @@ namespace raystage_test
 /// Marschner-Lobb sampled at n^3 points on [-1,1]^3 (float, values in [0,1]).
 vtkSmartPointer<vtkImageData> MakeMarschnerLobb(int n, int scalarType = 10 /* VTK_FLOAT */,
   double valueScale = 1.0, double valueShift = 0.0);
+
+/// f sampled at n^3 points on [-1,1]^3 (float scalars).
+vtkSmartPointer<vtkImageData> MakeAnalyticVolume(int n, const std::function<double(const double x[3])>& f);
 
 /// A colour/opacity transfer function over [lo, hi] with a few features.
 vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi, double unitDistance);
