@@ -4,12 +4,19 @@
 // block ranges include a one-voxel apron, so every sample in an empty block has
 // zero opacity (and, pre-integrated, every segment touching it).
 //RAYSTAGE::Include(skipping/block_grid)
+ivec3 rs_visibleBlock = ivec3(-1); // the last block found visible: no need to look again
+
 int rs_emptySteps(vec3 t, rs_Ray ray)
 {
   ivec3 block = rs_blockOf(t);
+  if (block == rs_visibleBlock)
+  {
+    return 0;
+  }
   int d = rs_blockDistance(block);
   if (d == 0)
   {
+    rs_visibleBlock = block;
     return 0;
   }
   vec3 voxel = t * (in_volumeDimensions - 1.0);

@@ -1067,10 +1067,14 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Statistics.Interactive ? this->InteractiveSamplingRate : this->SamplingRate;
   this->Statistics.SamplingRate = this->SamplingRateInUse;
 
-  const vtkRaystageShaderConfiguration config = this->GetShaderConfiguration(image, vol);
+  vtkRaystageShaderConfiguration config = this->GetShaderConfiguration(image, vol);
+  this->UpdateOccupancy(window, vol, config);
+  if (this->Statistics.EmptyBlockFraction == 0.0)
+  {
+    config.Skipping = "none"; // nothing to skip: do not pay for looking
+  }
   const bool skipping = config.Skipping == "empty_blocks";
   this->Statistics.EmptySpaceSkipped = skipping;
-  this->UpdateOccupancy(window, vol, config);
   this->UpdateProxyTriangles(image, skipping && !this->TightPlanes.empty());
 
   // texture -> data -> world -> clip, composed in double so huge or tiny
