@@ -1,6 +1,9 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="representations">
-    <RepresentationProxy name="RaystageVolumeRepresentation"
+    <!-- The tag makes the client-side proxy a vtkSMRaystageVolumeRepresentationProxy,
+         which keeps UseTransfer2D / ClassificationMode and IsosurfaceValues /
+         RaystageIsosurfaceValues in agreement (see that class). -->
+    <RaystageVolumeRepresentationProxy name="RaystageVolumeRepresentation"
                          class="vtkRaystageVolumeRepresentation"
                          processes="client|renderserver|dataserver"
                          base_proxygroup="representations"
@@ -62,7 +65,205 @@
         </EnumerationDomain>
         <Documentation>The image to show: the volume, or an intermediate stage.</Documentation>
       </IntVectorProperty>
-    </RepresentationProxy>
+      <InputProperty name="Input"
+                     command="SetInputConnection"
+                     override="1">
+        <DataTypeDomain composite_data_supported="0"
+                        name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain attribute_type="any"
+                          name="input_array_any">
+        </InputArrayDomain>
+        <InputArrayDomain attribute_type="point"
+                          name="input_array_gradient"
+                          number_of_components="3"
+                          optional="1">
+        </InputArrayDomain>
+        <Documentation>Set the input to the representation.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="GradientMode"
+                         command="SetGradientMode"
+                         number_of_elements="1"
+                         default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None" />
+          <Entry value="1" text="ForwardDifference" />
+          <Entry value="2" text="BackwardDifference" />
+          <Entry value="3" text="CentralDifference" />
+          <Entry value="4" text="Sobel" />
+          <Entry value="5" text="Precomputed" />
+        </EnumerationDomain>
+        <Documentation>
+          How the gradient is estimated where a module needs one (shading, 2D
+          classification, FirstHitNormal); without such a module no gradient code
+          is compiled in. Precomputed reads the GradientArrayName point array (the
+          RaystageGradient filter makes one).
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="GradientArrayName"
+                            command="SetGradientArrayName"
+                            number_of_elements="1"
+                            default_values="Gradient">
+        <ArrayListDomain name="array_list"
+                         attribute_type="Vectors"
+                         input_domain_name="input_array_gradient">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The 3-component point array the Precomputed gradient reads.
+        </Documentation>
+        <Hints>
+          <NoDefault />
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="GradientMode" value="5" />
+        </Hints>
+      </StringVectorProperty>
+      <IntVectorProperty name="ClassificationMode"
+                         command="SetClassificationMode"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Intensity" />
+          <Entry value="1" text="TransferFunction1D" />
+          <Entry value="2" text="TransferFunction2D" />
+          <Entry value="3" text="PreIntegrated" />
+        </EnumerationDomain>
+        <Documentation>
+          How a sample's value becomes colour and opacity: the value itself
+          (Intensity), the colour map and opacity function (TransferFunction1D),
+          the display's TransferFunction2D over value x gradient magnitude
+          (TransferFunction2D), or the 1D functions integrated between samples
+          (PreIntegrated). TransferFunction2D is the same setting as the colour
+          map editor's "Use 2D transfer function" (UseTransfer2D): changing one
+          changes the other.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ShadingMode"
+                         command="SetShadingMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None" />
+          <Entry value="1" text="Lambert" />
+          <Entry value="2" text="Phong" />
+          <Entry value="3" text="BlinnPhong" />
+        </EnumerationDomain>
+        <Documentation>
+          Local illumination with the display's Ambient, Diffuse, Specular,
+          SpecularPower and the view's lights, in the compositing modes that shade
+          (DVR, ISO, MIDA). This is Raystage's only shading switch: the Volume
+          representation's Shade does not apply.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CompositingMode"
+                         command="SetCompositingMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="DVR" />
+          <Entry value="1" text="MIP" />
+          <Entry value="2" text="MinIP" />
+          <Entry value="3" text="Average" />
+          <Entry value="4" text="Additive" />
+          <Entry value="5" text="ISO" />
+          <Entry value="6" text="FirstHitPoint" />
+          <Entry value="7" text="FirstHitNormal" />
+          <Entry value="8" text="MIDA" />
+        </EnumerationDomain>
+        <Documentation>
+          How the samples along a ray are combined. ISO shows the first hit of each
+          of the Isosurfaces (IsosurfaceValues). This is Raystage's only compositing
+          switch: the Volume representation's BlendMode does not apply.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RaystageIsosurfaceValues"
+                            label="Isosurfaces"
+                            number_of_elements="0"
+                            repeat_command="1"
+                            number_of_elements_per_command="1"
+                            animateable="1">
+        <ArrayRangeDomain name="scalar_range">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+            <Property function="ArraySelection" name="ColorArrayName" />
+          </RequiredProperties>
+        </ArrayRangeDomain>
+        <Documentation>
+          The isosurface values of CompositingMode ISO. Not a second copy: it is
+          the display's IsosurfaceValues (shared with the Volume representation,
+          whose panel hides it for Raystage), kept equal both ways by the client
+          proxy; the mapper reads IsosurfaceValues only.
+        </Documentation>
+        <Hints>
+          <NoDefault />
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="CompositingMode" value="5" />
+        </Hints>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="GradientShader"
+                            command="SetGradientShader"
+                            number_of_elements="1"
+                            default_values="">
+        <Documentation>
+          GLSL in place of the gradient module (empty: the built-in one). It must
+          define what the gradient slot of shaders/raycast.glsl says. Recompiled at
+          the next render; a compile error is reported with the line, and the last
+          program that compiled keeps rendering.
+        </Documentation>
+        <Hints>
+          <Widget type="multi_line" syntax="glsl" />
+        </Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="ClassificationShader"
+                            command="SetClassificationShader"
+                            number_of_elements="1"
+                            default_values="">
+        <Documentation>
+          GLSL in place of the classification module (empty: the built-in one);
+          see GradientShader.
+        </Documentation>
+        <Hints>
+          <Widget type="multi_line" syntax="glsl" />
+        </Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="ShadingShader"
+                            command="SetShadingShader"
+                            number_of_elements="1"
+                            default_values="">
+        <Documentation>
+          GLSL in place of the shading module (empty: the built-in one); used only
+          by the compositing modes that shade. See GradientShader.
+        </Documentation>
+        <Hints>
+          <Widget type="multi_line" syntax="glsl" />
+        </Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="CompositingShader"
+                            command="SetCompositingShader"
+                            number_of_elements="1"
+                            default_values="">
+        <Documentation>
+          GLSL in place of the compositing module (empty: the built-in one); see
+          GradientShader.
+        </Documentation>
+        <Hints>
+          <Widget type="multi_line" syntax="glsl" />
+        </Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="FragmentShaderSource"
+                            command="GetFragmentShaderSource"
+                            number_of_elements="1"
+                            information_only="1">
+        <SimpleStringInformationHelper />
+        <Documentation>
+          The ray-traversal fragment shader of the last render, as compiled (after
+          overrides and shader replacements). Empty before the first render.
+        </Documentation>
+      </StringVectorProperty>
+    </RaystageVolumeRepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
       <Documentation>Adds the "Raystage" representation type for image data.</Documentation>
@@ -83,6 +284,17 @@
             <Property name="EarlyRayTermination" />
             <Property name="Jittering" />
             <Property name="DebugOutput" />
+            <Property name="GradientMode" />
+            <Property name="GradientArrayName" />
+            <Property name="ClassificationMode" />
+            <Property name="ShadingMode" />
+            <Property name="CompositingMode" />
+            <Property name="RaystageIsosurfaceValues" />
+            <Property name="GradientShader" panel_visibility="advanced" />
+            <Property name="ClassificationShader" panel_visibility="advanced" />
+            <Property name="ShadingShader" panel_visibility="advanced" />
+            <Property name="CompositingShader" panel_visibility="advanced" />
+            <Property name="FragmentShaderSource" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Raystage" />

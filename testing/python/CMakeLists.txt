@@ -3,7 +3,9 @@ find_program(PVPYTHON_EXECUTABLE NAMES pvpython REQUIRED)
 set(python_tests
   TestRaystagePipeline
   TestRaystageVsStockVolume
-  TestRaystageGradientFilter)
+  TestRaystageGradientFilter
+  TestRaystageShaderModules
+  TestRaystageShaderOverrides)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)

@@ -1,3 +1,5 @@
 vtk_module_add_module(Raystage::ParaView
-  CLASSES vtkRaystageVolumeRepresentation)
+  CLASSES
+    vtkRaystageVolumeRepresentation
+    vtkSMRaystageVolumeRepresentationProxy)
 paraview_add_server_manager_xmls(XMLS "${RAYSTAGE_XML_DIR}/RaystageRepresentation.xml")

@@ -90,8 +90,60 @@ void vtkRaystageVolumeRepresentation::SetDebugOutput(int output)
   this->GetRaystageMapper()->SetDebugOutput(output);
 }
 
+void vtkRaystageVolumeRepresentation::SetGradientMode(int mode)
+{
+  this->GetRaystageMapper()->SetGradientMode(mode);
+}
+
+void vtkRaystageVolumeRepresentation::SetClassificationMode(int mode)
+{
+  this->GetRaystageMapper()->SetClassificationMode(mode);
+}
+
+void vtkRaystageVolumeRepresentation::SetShadingMode(int mode)
+{
+  this->GetRaystageMapper()->SetShadingMode(mode);
+}
+
+void vtkRaystageVolumeRepresentation::SetCompositingMode(int mode)
+{
+  this->GetRaystageMapper()->SetCompositingMode(mode);
+}
+
+void vtkRaystageVolumeRepresentation::SetGradientArrayName(const char* name)
+{
+  this->GetRaystageMapper()->SetGradientArrayName(name);
+}
+
+void vtkRaystageVolumeRepresentation::SetGradientShader(const char* text)
+{
+  this->GetRaystageMapper()->SetGradientShader(text);
+}
+
+void vtkRaystageVolumeRepresentation::SetClassificationShader(const char* text)
+{
+  this->GetRaystageMapper()->SetClassificationShader(text);
+}
+
+void vtkRaystageVolumeRepresentation::SetShadingShader(const char* text)
+{
+  this->GetRaystageMapper()->SetShadingShader(text);
+}
+
+void vtkRaystageVolumeRepresentation::SetCompositingShader(const char* text)
+{
+  this->GetRaystageMapper()->SetCompositingShader(text);
+}
+
+const char* vtkRaystageVolumeRepresentation::GetFragmentShaderSource()
+{
+  return this->GetRaystageMapper()->GetFragmentShaderSource().c_str();
+}
+
 void vtkRaystageVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ProxyGeometry points: " << this->ProxyCache->GetNumberOfPoints() << "\n";
+  os << indent << "RaystageMapper:\n";
+  this->GetRaystageMapper()->PrintSelf(os, indent.GetNextIndent());
 }

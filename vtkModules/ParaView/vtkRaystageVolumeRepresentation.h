@@ -4,9 +4,17 @@
  *          representation with vtkRaystageMapper as its mapper.
  *
  * Everything ParaView's volume representation has (lookup table, scalar
- * opacity function and unit distance, array selection, ...) is reused as is; the
- * mapper's own settings are forwarded. Input port 1 takes an optional proxy
- * geometry (a RaystageProxyGeometry output from the pipeline browser).
+ * opacity function and unit distance, array selection, Ambient / Diffuse /
+ * Specular / SpecularPower, IsosurfaceValues, TransferFunction2D, ...) is
+ * reused as is: it fills the vtkVolumeProperty that vtkRaystageMapper reads.
+ * The mapper's own settings (sampling, the ray-traversal modules, the per-slot
+ * GLSL overrides) are forwarded. The volume representation's BlendMode and
+ * Shade do not apply: CompositingMode and ShadingMode are Raystage's switches
+ * (ParaView's panel hides BlendMode and Shade for Raystage). Input port 1 takes
+ * an optional proxy geometry (a RaystageProxyGeometry output from the pipeline
+ * browser).
+ *
+ * @sa vtkSMRaystageVolumeRepresentationProxy
  */
 #ifndef vtkRaystageVolumeRepresentation_h
 #define vtkRaystageVolumeRepresentation_h
@@ -32,6 +40,32 @@ public:
   void SetJittering(bool jitter);
   void SetDebugOutput(int output);
   ///@}
+
+  ///@{
+  /// The ray-traversal modules, forwarded to vtkRaystageMapper (see its enums).
+  void SetGradientMode(int mode);
+  void SetClassificationMode(int mode);
+  void SetShadingMode(int mode);
+  void SetCompositingMode(int mode);
+  void SetGradientArrayName(const char* name);
+  ///@}
+
+  ///@{
+  /**
+   * Per-slot GLSL overrides, forwarded to vtkRaystageMapper (empty: the
+   * built-in module).
+   */
+  void SetGradientShader(const char* text);
+  void SetClassificationShader(const char* text);
+  void SetShadingShader(const char* text);
+  void SetCompositingShader(const char* text);
+  ///@}
+
+  /**
+   * The ray-traversal fragment shader of the mapper's last render, as compiled
+   * (empty before the first render). Valid until the next render.
+   */
+  const char* GetFragmentShaderSource();
 
   /// The mapper that renders this representation.
   vtkRaystageMapper* GetRaystageMapper();
