@@ -98,28 +98,28 @@ const std::vector<std::vector<std::string>> Choices = {
     "mida" },
 };
 
-// A ParaView-style 2D transfer function over value [0,1] x gradient magnitude
-// [0,8]: smooth regions of high value red, steep ones of middle value yellow.
+// A ParaView-style 2D transfer function over value [0,1] x normalised gradient
+// magnitude [0,1]: smooth regions of high value red, steep ones of middle value yellow.
 vtkSmartPointer<vtkImageData> MakeTransferFunction2D()
 {
   const int n = 64;
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(n, n, 1);
   image->SetOrigin(0.0, 0.0, 0.0);
-  image->SetSpacing(1.0 / n, 8.0 / n, 1.0);
+  image->SetSpacing(1.0 / n, 1.0 / n, 1.0);
   image->AllocateScalars(VTK_FLOAT, 4);
   auto* rgba = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
   for (int j = 0; j < n; ++j)
   {
     for (int i = 0; i < n; ++i)
     {
-      const double v = (i + 0.5) / n, g = (j + 0.5) / n * 8.0;
+      const double v = (i + 0.5) / n, g = (j + 0.5) / n;
       float c[4] = { 0, 0, 0, 0 };
-      if (v > 0.6 && g < 2.5)
+      if (v > 0.6 && g < 0.3)
       {
         c[0] = 0.9f, c[1] = 0.15f, c[2] = 0.1f, c[3] = 0.5f;
       }
-      else if (v > 0.35 && g >= 2.5)
+      else if (v > 0.35 && g >= 0.3)
       {
         c[0] = 0.95f, c[1] = 0.85f, c[2] = 0.2f, c[3] = 0.15f;
       }

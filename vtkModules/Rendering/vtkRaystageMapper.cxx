@@ -420,7 +420,7 @@ bool vtkRaystageMapper::UploadTransferFunction(
 }
 
 bool vtkRaystageMapper::UploadTransferFunction2D(
-  vtkOpenGLRenderWindow* window, vtkVolumeProperty* property)
+  vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, vtkImageData* image)
 {
   vtkImageData* function = property->GetTransferFunction2D();
   vtkDataArray* rgba = function ? function->GetPointData()->GetScalars() : nullptr;
@@ -449,23 +449,31 @@ bool vtkRaystageMapper::UploadTransferFunction2D(
   }
   SetLinearTextureParameters(this->TransferFunction2DTexture, window);
   this->TransferFunction2DTexture->Create2DFromRaw(dims[0], dims[1], 4, VTK_FLOAT, texels.data());
+  // The second axis is VTK's (and ParaView's) normalised gradient magnitude:
+  // |grad f| in data units per mean voxel size, over a quarter of the data
+  // range (what vtkOpenGLGPUVolumeRayCastMapper and ParaView's 2D transfer
+  // function editor use, with ParaView's default axis range [0, 1]).
   const double range = this->DataRange[1] - this->DataRange[0];
+  const double* voxel = image->GetSpacing();
+  const double meanVoxel = (std::abs(voxel[0]) + std::abs(voxel[1]) + std::abs(voxel[2])) / 3.0;
+  const double gradientToAxis = range > 0 ? meanVoxel / (0.25 * range) : 1.0;
   if (spacing[0] == 1.0 && spacing[1] == 1.0 && origin[0] == 0.0 && origin[1] == 0.0)
   {
-    // An image without geometry: VTK's GPU mapper convention, value over the
-    // data range and gradient magnitude over a quarter of it.
+    // An image without geometry (VTK's convention): the value over the data
+    // range and the normalised gradient magnitude span the texture.
     this->ValueTo2D[0] = 1.0;
     this->ValueTo2D[1] = 0.0;
-    this->GradientTo2D[0] = range > 0 ? 1.0 / (0.25 * range) : 1.0;
+    this->GradientTo2D[0] = gradientToAxis;
     this->GradientTo2D[1] = 0.0;
   }
   else
   {
-    // ParaView's vtkPVTransferFunction2D: pixel i covers [o + i s, o + (i + 1) s].
+    // ParaView's vtkPVTransferFunction2D: pixel i covers [o + i s, o + (i + 1) s]
+    // of the axes (data value, normalised gradient magnitude).
     const double width = dims[0] * spacing[0], height = dims[1] * spacing[1];
     this->ValueTo2D[0] = range / width;
     this->ValueTo2D[1] = (this->DataRange[0] - origin[0]) / width;
-    this->GradientTo2D[0] = 1.0 / height;
+    this->GradientTo2D[0] = gradientToAxis / height;
     this->GradientTo2D[1] = -origin[1] / height;
   }
   this->TransferFunction2DTime = time;
@@ -541,7 +549,7 @@ bool vtkRaystageMapper::UploadModuleTextures(vtkOpenGLRenderWindow* window, vtkI
   vtkVolume* vol, vtkMatrix4x4* textureToWorld, const vtkRaystageShaderConfiguration& config)
 {
   if (config.Classification == "transfer_function_2d" &&
-    !this->UploadTransferFunction2D(window, vol->GetProperty()))
+    !this->UploadTransferFunction2D(window, vol->GetProperty(), image))
   {
     return false;
   }

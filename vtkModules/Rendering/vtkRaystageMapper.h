@@ -289,7 +289,8 @@ protected:
   vtkDataArray* SelectScalars(vtkImageData* image);
   bool UploadVolume(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkDataArray* scalars);
   bool UploadTransferFunction(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
-  bool UploadTransferFunction2D(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
+  bool UploadTransferFunction2D(
+    vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, vtkImageData* image);
   bool UploadPreIntegration(vtkOpenGLRenderWindow* window, double stepLength, double unitDistance);
   bool UploadGradientVolume(vtkOpenGLRenderWindow* window, vtkImageData* image);
   /// Uploads what the configuration's modules read (2D function, table, gradients).
