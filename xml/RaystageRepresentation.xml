@@ -62,6 +62,7 @@
           <Entry value="1" text="EntryPoints" />
           <Entry value="2" text="ExitPoints" />
           <Entry value="3" text="RayLength" />
+          <Entry value="4" text="SampleCount" />
         </EnumerationDomain>
         <Documentation>The image to show: the volume, or an intermediate stage.</Documentation>
       </IntVectorProperty>
@@ -253,6 +254,49 @@
           <Widget type="multi_line" syntax="glsl" />
         </Hints>
       </StringVectorProperty>
+      <IntVectorProperty name="EmptySpaceSkipping"
+                         command="SetEmptySpaceSkipping"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Skip blocks of 8^3 voxels that cannot be visible under the transfer
+          function (along the rays, and with a tight proxy when none is connected).
+          Exact: the image is the same with it off. Applies to DVR, Additive and the
+          first-hit modes.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="InteractiveSamplingRate"
+                            command="SetInteractiveSamplingRate"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0.01" max="64" />
+        <Documentation>
+          Samples per voxel while the view is being interacted with; SamplingRate
+          for still renders.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CollectStatistics"
+                         command="SetCollectStatistics"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Count rays and samples of each frame in a second pass (FrameStatistics).
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="FrameStatistics"
+                            command="GetFrameStatistics"
+                            number_of_elements="1"
+                            information_only="1">
+        <SimpleStringInformationHelper />
+        <Documentation>
+          The last frame's statistics as "key=value" lines: rays cast, samples
+          taken, samples in non-empty blocks, texture samples (with
+          CollectStatistics), GPU ms of the entry/exit and ray-traversal passes,
+          the sampling rate used, and counters of entry/exit redraws and uploads.
+        </Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="FragmentShaderSource"
                             command="GetFragmentShaderSource"
                             number_of_elements="1"
@@ -295,6 +339,10 @@
             <Property name="ShadingShader" panel_visibility="advanced" />
             <Property name="CompositingShader" panel_visibility="advanced" />
             <Property name="FragmentShaderSource" panel_visibility="advanced" />
+            <Property name="EmptySpaceSkipping" />
+            <Property name="InteractiveSamplingRate" />
+            <Property name="CollectStatistics" panel_visibility="advanced" />
+            <Property name="FrameStatistics" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Raystage" />

@@ -5,7 +5,8 @@ set(python_tests
   TestRaystageVsStockVolume
   TestRaystageGradientFilter
   TestRaystageShaderModules
-  TestRaystageShaderOverrides)
+  TestRaystageShaderOverrides
+  TestRaystageSpeedFeatures)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)

@@ -1,5 +1,7 @@
 #include "vtkRaystageVolumeRepresentation.h"
 
+#include <sstream>
+
 #include "vtkRaystageMapper.h"
 
 #include "vtkColorTransferFunction.h"
@@ -9,6 +11,8 @@
 #include "vtkPolyData.h"
 #include "vtkScalarsToColors.h"
 #include "vtkVolumeProperty.h"
+
+#include <sstream>
 
 vtkStandardNewMacro(vtkRaystageVolumeRepresentation);
 
@@ -133,6 +137,40 @@ void vtkRaystageVolumeRepresentation::SetShadingShader(const char* text)
 void vtkRaystageVolumeRepresentation::SetCompositingShader(const char* text)
 {
   this->GetRaystageMapper()->SetCompositingShader(text);
+}
+
+void vtkRaystageVolumeRepresentation::SetEmptySpaceSkipping(bool skip)
+{
+  this->GetRaystageMapper()->SetEmptySpaceSkipping(skip);
+}
+
+void vtkRaystageVolumeRepresentation::SetInteractiveSamplingRate(double rate)
+{
+  this->GetRaystageMapper()->SetInteractiveSamplingRate(rate);
+}
+
+void vtkRaystageVolumeRepresentation::SetCollectStatistics(bool collect)
+{
+  this->GetRaystageMapper()->SetCollectStatistics(collect);
+}
+
+const char* vtkRaystageVolumeRepresentation::GetFrameStatistics()
+{
+  const vtkRaystageFrameStatistics& s = this->GetRaystageMapper()->GetLastFrameStatistics();
+  std::ostringstream text;
+  text << "RaysCast=" << s.RaysCast << "\nSamplesTaken=" << s.SamplesTaken
+       << "\nSamplesInNonEmptyBlocks=" << s.SamplesInNonEmptyBlocks
+       << "\nTextureSamples=" << s.TextureSamples
+       << "\nEntryExitMilliseconds=" << s.EntryExitMilliseconds
+       << "\nRayTraversalMilliseconds=" << s.RayTraversalMilliseconds
+       << "\nSamplingRate=" << s.SamplingRate << "\nInteractive=" << s.Interactive
+       << "\nEmptySpaceSkipped=" << s.EmptySpaceSkipped
+       << "\nEmptyBlockFraction=" << s.EmptyBlockFraction
+       << "\nEntryExitRenders=" << s.EntryExitRenders << "\nVolumeUploads=" << s.VolumeUploads
+       << "\nTransferFunctionUploads=" << s.TransferFunctionUploads
+       << "\nOccupancyUpdates=" << s.OccupancyUpdates << "\n";
+  this->FrameStatisticsText = text.str();
+  return this->FrameStatisticsText.c_str();
 }
 
 const char* vtkRaystageVolumeRepresentation::GetFragmentShaderSource()

@@ -23,6 +23,8 @@
 #include "vtkImageVolumeRepresentation.h"
 #include "vtkNew.h" // for vtkNew
 
+#include <string> // for std::string
+
 class vtkPolyData;
 class vtkRaystageMapper;
 
@@ -61,6 +63,19 @@ public:
   void SetCompositingShader(const char* text);
   ///@}
 
+  ///@{
+  /// Speed features, forwarded to vtkRaystageMapper.
+  void SetEmptySpaceSkipping(bool skip);
+  void SetInteractiveSamplingRate(double rate);
+  void SetCollectStatistics(bool collect);
+  ///@}
+
+  /**
+   * The mapper's last frame statistics as "key=value" lines (see
+   * vtkRaystageFrameStatistics). Valid until the next call.
+   */
+  const char* GetFrameStatistics();
+
   /**
    * The ray-traversal fragment shader of the mapper's last render, as compiled
    * (empty before the first render). Valid until the next render.
@@ -79,6 +94,8 @@ protected:
   void UpdateMapperParameters() override;
 
   vtkNew<vtkPolyData> ProxyCache;
+
+  std::string FrameStatisticsText; // what GetFrameStatistics returns
 
 private:
   vtkRaystageVolumeRepresentation(const vtkRaystageVolumeRepresentation&) = delete;
