@@ -8,7 +8,7 @@ PACKAGES=(
   xvfb xauth x11-utils mesa-utils libgl1-mesa-dri
   qtbase5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5opengl5-dev
   libutfcpp-dev libx11-dev libxt-dev libgl-dev libglew-dev libgl2ps-dev zlib1g-dev libtiff-dev
-  libtheora-dev python3-dev python3-mpi4py libnetcdf-dev mpi-default-dev libxml2-dev liblzma-dev
+  libtheora-dev python3-dev python3-mpi4py libnetcdf-dev mpi-default-dev mpi-default-bin libxml2-dev liblzma-dev
   liblz4-dev libjpeg-dev libhdf5-dev libgdal-dev libfreetype-dev libavformat-dev libavcodec-dev
   libavutil-dev libswscale-dev libeigen3-dev libexpat1-dev libboost-dev libpng-dev
   libprotobuf-dev protobuf-compiler libcgns-dev libfmt-dev libdouble-conversion-dev

@@ -21,3 +21,21 @@ foreach (test IN LISTS python_tests)
     PASS_REGULAR_EXPRESSION "PASSED"
     FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError")
 endforeach ()
+
+# The same plugin under MPI: pvbatch on 2 ranks against the one-process baseline.
+find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun)
+find_program(PVBATCH_EXECUTABLE NAMES pvbatch)
+if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
+  add_test(NAME python.TestRaystageMPI
+    COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 2
+      "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageMPI.py"
+      --plugin "$<TARGET_FILE:Raystage>"
+      --baselines "${PROJECT_SOURCE_DIR}/testing/baselines"
+      --temp "${temporary}" --ranks 2)
+  set_tests_properties(python.TestRaystageMPI PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+    PASS_REGULAR_EXPRESSION "PASSED"
+    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
+    TIMEOUT 300)
+endif ()
