@@ -42,6 +42,7 @@ paraview_plugin_build(
 
 add_subdirectory(testing/common)
 add_subdirectory(examples)
+add_subdirectory(bench)
 
 if (BUILD_TESTING)
   enable_testing()

@@ -1,2 +1,12 @@
 add_subdirectory(cxx)
 add_subdirectory(python)
+
+# raystage-bench: a smoke test, not a benchmark (one tiny run, then the files and
+# the JSON keys are checked).
+find_package(Python3 COMPONENTS Interpreter)
+if (Python3_Interpreter_FOUND AND TARGET raystage-bench)
+  add_test(NAME bench.Smoke
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/bench/check_bench_output.py"
+            "$<TARGET_FILE:raystage-bench>" "${CMAKE_BINARY_DIR}/Testing/Temporary/bench-smoke")
+  set_tests_properties(bench.Smoke PROPERTIES TIMEOUT 120)
+endif ()

@@ -17,6 +17,12 @@ set(plain_tests
   TestReferenceRendererInputs
   TestRaystageRealData
   TestRaystageGradient)
+# Issue 4: float framebuffer, numerical stability, convergence, real-data accuracy.
+list(APPEND plain_tests
+  TestRaystageFloatFramebuffer
+  TestRaystageStability
+  TestRaystageConvergence
+  TestRaystageRealDataAccuracy)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -47,6 +53,7 @@ foreach (test IN LISTS plain_tests)
   set_tests_properties(cxx.${test} PROPERTIES WORKING_DIRECTORY "${temporary}")
 endforeach ()
 set_tests_properties(cxx.TestRaystageRealData PROPERTIES SKIP_RETURN_CODE 125)
+set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_CODE 125)
 
 # The math core alone: no VTK, no GL.
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx

@@ -1,0 +1,13 @@
+# raystage-bench: what `./raystage bench` runs (run time against error, Raystage
+# beside the stock GPU ray caster, against the CPU reference).
+set(bench_modules
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
+  VTK::RenderingContextOpenGL2 VTK::ChartsCore VTK::ViewsContext2D VTK::ImagingCore
+  VTK::IOXML VTK::IOLegacy VTK::IOImage)
+add_executable(raystage-bench raystage-bench.cxx)
+target_link_libraries(raystage-bench PRIVATE
+  RaystageTestUtilities Raystage::Rendering Raystage::ProxyGeometry Raystage::Reference
+  VTK::CommonSystem VTK::vtksys ${bench_modules})
+vtk_module_autoinit(TARGETS raystage-bench MODULES ${bench_modules} Raystage::Rendering)
+
+# Its smoke test (bench.Smoke) is added in testing/CMakeLists.txt, after enable_testing().
