@@ -28,8 +28,12 @@
 //                    vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray);
 //           colour (not premultiplied) and opacity of the step of world length
 //           ray.stepWorld that ends at sample t (value) and starts at the sample
-//           before it (previous): rs_stepOpacity(rs_classify(...).a, ray) for
-//           per-sample classification, the pre-integrated segment otherwise.
+//           before it (previous; < 0 for the ray's first sample, whose step
+//           starts at the entry point): rs_stepOpacity(rs_classify(...).a, ray)
+//           for per-sample classification, the pre-integrated segment otherwise.
+//                    vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray);
+//           the same for the rest of the ray, from its last sample t to the exit
+//           point: vec4(0.0) where each sample stands for a whole step.
 //       may read     rs_gradient (when one is compiled in), rs_stepOpacity.
 //
 //   //RAYSTAGE::Shading         shaders/shading/*.glsl
@@ -46,7 +50,7 @@
 //                         only in the modules that allow it)
 //                    vec4 rs_compositeEnd(vec4 acc, rs_Ray ray);
 //                         (premultiplied RGBA, blended over the framebuffer)
-//       may read     rs_classify, rs_classifyStep, rs_shade, rs_gradient (when
+//       may read     rs_classify, rs_classifyStep, rs_classifyTail, rs_shade, rs_gradient (when
 //                    compiled in), in_unitDistance, in_earlyRayTermination.
 //
 //   //RAYSTAGE::Skipping        shaders/skipping/*.glsl

@@ -9,3 +9,8 @@ vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
 {
   return vec4(vec3(value), rs_stepOpacity(value, ray));
 }
+
+vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)
+{
+  return vec4(0.0); // the last sample stands for its whole step
+}

@@ -23,15 +23,39 @@ vec4 rs_classify(float value, vec3 t)
   return texture(in_transferFunction1D, vec2((u * (in_tableSize - 1.0) + 0.5) / in_tableSize, 0.5));
 }
 
-vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
+// The segment from value `front` to `back` over `steps` ray steps.
+vec4 rs_preIntegratedSegment(float front, float back, float steps, rs_Ray ray)
 {
-  vec2 uv = vec2(rs_tableCoordinate(previous), rs_tableCoordinate(value));
+  vec2 uv = vec2(rs_tableCoordinate(front), rs_tableCoordinate(back));
   vec4 segment = texture(in_preIntegration,
     (uv * (in_preIntegrationSize - 1.0) + 0.5) / in_preIntegrationSize);
-  // The ray's step differs slightly from the table's: rescale the opacity
+  // The segment's length differs from the table's: rescale the opacity
   // (exact for a constant segment) and keep the segment's mean colour.
   float alpha = clamp(segment.a, 0.0, 1.0);
-  float stepAlpha = 1.0 - pow(1.0 - min(alpha, 0.9999999), ray.stepWorld / in_preIntegrationStep);
+  float length = steps * ray.stepWorld;
+  float stepAlpha = 1.0 - pow(1.0 - min(alpha, 0.9999999), length / in_preIntegrationStep);
   vec3 color = alpha > 1e-6 ? segment.rgb / alpha : vec3(0.0);
   return vec4(color, stepAlpha);
+}
+
+// The fraction of a step between two points of the ray.
+float rs_stepsBetween(vec3 a, vec3 b, rs_Ray ray)
+{
+  return length(b - a) / max(length(ray.step), 1e-20);
+}
+
+vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
+{
+  if (previous < 0.0)
+  {
+    // The first segment runs from the entry point to the first sample.
+    return rs_preIntegratedSegment(
+      rs_sampleVolume(ray.entry), value, rs_stepsBetween(ray.entry, t, ray), ray);
+  }
+  return rs_preIntegratedSegment(previous, value, 1.0, ray);
+}
+
+vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)
+{
+  return rs_preIntegratedSegment(last, rs_sampleVolume(ray.exit), rs_stepsBetween(t, ray.exit, ray), ray);
 }

@@ -22,3 +22,8 @@ vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
   vec4 c = rs_classify(value, t);
   return vec4(c.rgb, rs_stepOpacity(c.a, ray));
 }
+
+vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)
+{
+  return vec4(0.0); // the last sample stands for its whole step
+}

@@ -20,7 +20,7 @@ bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
   float delta = max(value - rs_midaMaximum, 0.0);
   rs_midaMaximum = max(rs_midaMaximum, value);
   float beta = 1.0 - delta;
-  float previous = rs_previousValue < 0.0 ? value : rs_previousValue;
+  float previous = rs_previousValue; // < 0 for the first sample
   rs_previousValue = value;
   vec4 c = rs_classifyStep(previous, value, t, ray);
   vec3 color = c.a > 0.0 ? rs_shade(c.rgb, t, ray) : vec3(0.0);

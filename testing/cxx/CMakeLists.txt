@@ -13,6 +13,10 @@ set(plain_tests
   TestRaystageModules
   TestRaystageShaderOverrides
   TestRaystageProgramCache
+  TestRaystageEmptySpaceSkipping
+  TestRaystageLazyPasses
+  TestRaystageTightProxy
+  TestRaystageTransferFunction2DUnits
   TestRaystageMatchesReference
   TestReferenceRendererInputs
   TestRaystageRealData
@@ -31,7 +35,7 @@ endforeach ()
 create_test_sourcelist(driver_sources RaystageCxxTests.cxx ${test_sources})
 
 set(test_modules
-  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::FiltersSources
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::FiltersSources VTK::FiltersCore
   VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::InteractionStyle VTK::RenderingFreeType)
 add_executable(RaystageCxxTests ${driver_sources})
 target_link_libraries(RaystageCxxTests PRIVATE

@@ -24,10 +24,9 @@
 // printed beside (not asserted): its samples start at the entry point, a
 // first-order Riemann sum.
 //
-// A diagnosis runs beside: PreIntegrated with a CompositingShader override that
-// integrates the two partial segments at the ends of each ray (EndSegmentsDVR).
-// It is printed, never asserted, and shows whether a failure of 2 or 3 comes
-// from those end segments.
+// Pre-integration is second order only if the partial segments at both ends
+// of a ray (entry to first sample, last sample to exit) are integrated with
+// their own lengths, as dvr.glsl does with rs_classifyStep / rs_classifyTail.
 #include "RaystageFloatFramebuffer.h"
 #include "RaystageTestUtilities.h"
 
@@ -52,60 +51,6 @@
 
 namespace
 {
-// DVR compositing that integrates the partial segments at both ends of a ray,
-// entry to first sample and last sample to exit, as constant segments of their
-// own length. The shipped dvr.glsl gives the first sample of a pre-integrated
-// ray a whole step (the half step after it is then counted twice) and nothing
-// after the last sample (half a step lost): a half-step shift of the whole
-// integral, O(h) wherever the transfer function is not zero at the ray's ends.
-const char* const EndSegmentsDVR = R"glsl(
-uniform float in_earlyRayTermination;
-float rs_previousValue;
-vec3 rs_lastSample;
-void rs_compositeBegin(inout vec4 acc)
-{
-  acc = vec4(0.0);
-  rs_previousValue = -1.0;
-}
-bool rs_accumulate(inout vec4 acc, vec4 c, vec3 t, rs_Ray ray)
-{
-  if (c.a <= 0.0)
-  {
-    return true;
-  }
-  vec3 color = rs_shade(c.rgb, t, ray);
-  acc.rgb += (1.0 - acc.a) * c.a * color;
-  acc.a += (1.0 - acc.a) * c.a;
-  return acc.a < in_earlyRayTermination;
-}
-rs_Ray rs_partOfStep(rs_Ray ray, vec3 a, vec3 b)
-{
-  float s = length(ray.step);
-  rs_Ray part = ray;
-  part.stepWorld = s > 0.0 ? ray.stepWorld * length(b - a) / s : 0.0;
-  return part;
-}
-bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
-{
-  bool first = rs_previousValue < 0.0 || rs_resumed;
-  rs_Ray part = first ? rs_partOfStep(ray, ray.entry, t) : ray;
-  float previous = first ? value : rs_previousValue;
-  rs_previousValue = value;
-  rs_lastSample = t;
-  return rs_accumulate(acc, rs_classifyStep(previous, value, t, part), t, part);
-}
-vec4 rs_compositeEnd(vec4 acc, rs_Ray ray)
-{
-  if (rs_previousValue >= 0.0 && acc.a < in_earlyRayTermination)
-  {
-    rs_Ray part = rs_partOfStep(ray, rs_lastSample, ray.exit);
-    rs_accumulate(acc, rs_classifyStep(rs_previousValue, rs_previousValue, rs_lastSample, part),
-      rs_lastSample, part);
-  }
-  return acc;
-}
-)glsl";
-
 const std::vector<double> Rates = { 0.5, 1.0, 2.0, 4.0, 8.0 };
 
 // Least-squares slope of log(y) against log(x).
@@ -126,7 +71,7 @@ double LogLogSlope(const std::vector<double>& x, const std::vector<double>& y)
 
 struct Sweeps
 {
-  std::vector<double> TF1D, Pre, PreEnds, Stock;
+  std::vector<double> TF1D, Pre, Stock;
 };
 
 // The converged reference of the renderer's view.
@@ -191,9 +136,6 @@ bool Run(const std::string& name, vtkVolumeProperty* property, bool withStock, S
   bool ok = sweep(out.TF1D, raystageAt);
   mapper->SetClassificationMode(vtkRaystageMapper::PRE_INTEGRATED);
   ok = ok && sweep(out.Pre, raystageAt);
-  mapper->SetCompositingShader(EndSegmentsDVR);
-  ok = ok && sweep(out.PreEnds, raystageAt);
-  mapper->SetCompositingShader(nullptr);
   if (withStock && ok)
   {
     renderer->RemoveVolume(volume);
@@ -207,22 +149,20 @@ bool Run(const std::string& name, vtkVolumeProperty* property, bool withStock, S
     std::printf("FAILED: no float image\n");
     return false;
   }
-  std::printf("| rate | TF1D | PreIntegrated | Pre / TF1D | (Pre, end segments fixed) |%s\n",
-    withStock ? " (stock) |" : "");
-  std::printf("|---:|---:|---:|---:|---:|%s\n", withStock ? "---:|" : "");
+  std::printf("| rate | TF1D | PreIntegrated | Pre / TF1D |%s\n", withStock ? " (stock) |" : "");
+  std::printf("|---:|---:|---:|---:|%s\n", withStock ? "---:|" : "");
   for (std::size_t i = 0; i < Rates.size(); ++i)
   {
-    std::printf("| %g | %.4f | %.4f | %.2f | %.4f |", Rates[i], 255.0 * out.TF1D[i],
-      255.0 * out.Pre[i], out.Pre[i] / out.TF1D[i], 255.0 * out.PreEnds[i]);
+    std::printf("| %g | %.4f | %.4f | %.2f |", Rates[i], 255.0 * out.TF1D[i], 255.0 * out.Pre[i],
+      out.Pre[i] / out.TF1D[i]);
     if (withStock)
     {
       std::printf(" %.4f |", 255.0 * out.Stock[i]);
     }
     std::printf("\n");
   }
-  std::printf("(RMSE in units of 1/255) log-log slopes: TF1D %.2f, PreIntegrated %.2f, "
-              "PreIntegrated with end segments %.2f",
-    LogLogSlope(Rates, out.TF1D), LogLogSlope(Rates, out.Pre), LogLogSlope(Rates, out.PreEnds));
+  std::printf("(RMSE in units of 1/255) log-log slopes: TF1D %.2f, PreIntegrated %.2f",
+    LogLogSlope(Rates, out.TF1D), LogLogSlope(Rates, out.Pre));
   if (withStock)
   {
     std::printf(", stock %.2f", LogLogSlope(Rates, out.Stock));
@@ -296,10 +236,6 @@ int TestRaystageConvergence(int, char*[])
     ++failures;
   }
   failures += CheckPreIntegrated("PreIntegrated", smooth, peak, smooth.Pre, peak.Pre, true);
-  const int endFailures =
-    CheckPreIntegrated("", smooth, peak, smooth.PreEnds, peak.PreEnds, false);
-  std::printf("diagnosis: PreIntegrated with the end segments integrated (override, not shipped) "
-              "would %s checks 2 and 3\n",
-    endFailures == 0 ? "pass" : "also fail");
+  std::printf("%s\n", failures ? "FAILED" : "PASSED");
   return failures == 0 ? 0 : 1;
 }
