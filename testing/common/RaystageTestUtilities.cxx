@@ -25,6 +25,8 @@
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <vector>
 
@@ -262,6 +264,14 @@ std::string SharedDataDirectory()
   const std::string dir = std::string(RAYSTAGE_SOURCE_DIR) + "/../shared/data";
   return vtksys::SystemTools::FileIsDirectory(dir) ? dir : std::string();
 }
+std::string ReadTestShader(const std::string& name)
+{
+  std::ifstream file(std::string(RAYSTAGE_SOURCE_DIR) + "/testing/glsl/" + name);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
 double CompareWithBaseline(vtkImageData* capture, const std::string& name)
 {
   WritePNG(capture, name + ".png");

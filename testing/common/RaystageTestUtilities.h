@@ -89,6 +89,9 @@ void WritePNG(vtkImageData* image, const std::string& path);
  */
 double CompareWithBaseline(vtkImageData* capture, const std::string& name);
 
+/// The text of testing/glsl/<name> (GLSL the tests feed to overrides), or "".
+std::string ReadTestShader(const std::string& name);
+
 /// The shared real data folder (../shared/data next to the checkout), or "" if absent.
 std::string SharedDataDirectory();
 } // namespace raystage_test

@@ -15,19 +15,6 @@
 
 namespace
 {
-// Writes red wherever a ray runs.
-const char* const RedCompositing = "void rs_compositeBegin(inout vec4 acc) { acc = vec4(0.0); }\n"
-                                   "bool rs_compositeSample(inout vec4 acc, float value, vec3 t, "
-                                   "rs_Ray ray) { return false; }\n"
-                                   "vec4 rs_compositeEnd(vec4 acc, rs_Ray ray) { return vec4(1.0, "
-                                   "0.0, 0.0, 1.0); }\n";
-// The same with a typo on line 3 of the user's text.
-const char* const BrokenCompositing = "void rs_compositeBegin(inout vec4 acc) { acc = vec4(0.0); }\n"
-                                      "bool rs_compositeSample(inout vec4 acc, float value, vec3 t, "
-                                      "rs_Ray ray) { return false; }\n"
-                                      "vec4 rs_compositeEnd(vec4 acc, rs_Ray ray) { return vec4(1.0, "
-                                      "0.0, 0.0 1.0); }\n";
-
 void KeepMessage(vtkObject*, unsigned long, void* clientData, void* callData)
 {
   *static_cast<std::string*>(clientData) += static_cast<const char*>(callData);
@@ -48,7 +35,10 @@ int TestRaystageShaderOverrides(int, char*[])
   int failures = 0;
   auto plain = raystage_test::Capture(window);
 
-  mapper->SetCompositingShader(RedCompositing);
+  // testing/glsl/: red wherever a ray runs, and the same with a typo on line 3.
+  const std::string redCompositing = raystage_test::ReadTestShader("red_compositing.glsl");
+  const std::string brokenCompositing = raystage_test::ReadTestShader("broken_compositing.glsl");
+  mapper->SetCompositingShader(redCompositing.c_str());
   auto red = raystage_test::Capture(window);
   double rgb[3];
   raystage_test::CenterPixel(red, rgb);
@@ -63,7 +53,7 @@ int TestRaystageShaderOverrides(int, char*[])
   }
 
   const int buildsBefore = mapper->GetNumberOfProgramBuilds();
-  mapper->SetCompositingShader(BrokenCompositing);
+  mapper->SetCompositingShader(brokenCompositing.c_str());
   auto broken = raystage_test::Capture(window);
   auto brokenAgain = raystage_test::Capture(window);
   const double kept = raystage_test::RMSE255(broken, red);

@@ -45,7 +45,7 @@ int TestRaystageShaderReplacement(int, char*[])
   int failures = 0;
 
   auto plain = raystage_test::Capture(window);
-  const std::string red = "fragOutput0 = vec4(1.0, 0.0, 0.0, 1.0);";
+  const std::string red = raystage_test::ReadTestShader("red_output.glsl");
   shaderProperty->AddFragmentShaderReplacement("fragOutput0 = rs_output(ray);", true, red, false);
   auto replaced = raystage_test::Capture(window);
   double rgb[3];
