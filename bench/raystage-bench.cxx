@@ -501,6 +501,8 @@ struct Row
   double SamplesPerPixel = 0.0; // measured (Raystage statistics) or estimated (stock)
   double FullRaySamplesPerPixel = 0.0; // the estimate for both (SamplesPerPixelEstimate)
   bool SamplesMeasured = false;
+  // Raystage: ray samples taken / ray samples in blocks that can be visible (0: not known).
+  double TakenPerNonEmpty = 0.0;
 };
 
 // Times frames after a warm-up that took `warmUp` seconds: at least 5 (more for
@@ -714,6 +716,9 @@ bool BenchDataset(const Dataset& data, const Options& options, const std::vector
       row.SamplesPerPixel =
         static_cast<double>(stats.TextureSamples) / (static_cast<double>(w) * h);
       row.SamplesMeasured = true;
+      row.TakenPerNonEmpty = stats.SamplesInNonEmptyBlocks > 0
+        ? static_cast<double>(stats.SamplesTaken) / stats.SamplesInNonEmptyBlocks
+        : 0.0;
       raystage->SetCollectStatistics(false);
     }
     row.MsPerFrame = TimeFrames(window, options.Quick, warmUp, row.Frames);
@@ -848,7 +853,9 @@ bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
          "the stock mapper has no counter, so its figure is an **estimate**: the samples a full "
          "ray segment through the box takes, ceil(world length / sample distance), without early "
          "termination. The column *full-ray est.* gives that estimate for both (ceil(voxels * "
-         "rate) for Raystage).\n\n";
+         "rate) for Raystage). *taken / in non-empty blocks*: Raystage's ray samples over those "
+         "of them that fall in 8^3 blocks that can be visible (1: nothing sampled in empty "
+         "space).\n\n";
   for (const DatasetSummary& s : summaries)
   {
     const std::string& name = s.Data.Name;
@@ -860,8 +867,8 @@ bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
         << (s.ReferenceConverged ? " (converged, < 1e-4)" : " (**not converged**)") << ", "
         << Format("%.1f", s.ReferenceSeconds) << " s (`reference-" << name << ".exr`).\n\n";
     out << "| renderer | classification | ess | rate | ms/frame | frames | RMSE (1/255) | max abs "
-           "(1/255) | PSNR (dB) | samples/pixel | full-ray est. |\n";
-    out << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+           "(1/255) | PSNR (dB) | samples/pixel | full-ray est. | taken / in non-empty blocks |\n";
+    out << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& r : rows)
     {
       if (r.Dataset != name)
@@ -873,7 +880,9 @@ bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
           << " | " << r.Frames << " | " << Format("%.3f", 255.0 * r.RMSE) << " | "
           << Format("%.2f", 255.0 * r.MaxAbs) << " | " << Format("%.2f", r.PSNR) << " | "
           << Format("%.1f", r.SamplesPerPixel) << (r.SamplesMeasured ? "" : " (est.)") << " | "
-          << Format("%.1f", r.FullRaySamplesPerPixel) << " |\n";
+          << Format("%.1f", r.FullRaySamplesPerPixel) << " | "
+          << (r.TakenPerNonEmpty > 0 ? Format("%.3f", r.TakenPerNonEmpty) : std::string("-"))
+          << " |\n";
     }
     // Raystage / stock ms at equal rate, per Raystage configuration.
     std::vector<std::string> labels;

@@ -1,6 +1,7 @@
 // Lighting shared by the shading modules (included, not a choice of its own).
 // Directional lights in world space; two-sided: the normal is turned towards
-// the viewer, since a volume's gradient has no inside or outside.
+// the viewer, since a volume's gradient has no inside or outside. rs_shade adds
+// ambient, diffuse and the specular term that the including module defines.
 uniform int in_numLights;
 uniform vec3 in_lightDirection[8]; // world, unit, towards the light
 uniform vec3 in_lightColor[8];     // diffuse colour times intensity
@@ -8,6 +9,9 @@ uniform float in_ambient;
 uniform float in_diffuse;
 uniform float in_specular;
 uniform float in_specularPower;
+
+// Defined by the including module: the highlight of one light (0 for none).
+float rs_specularTerm(vec3 n, vec3 toLight, vec3 toViewer);
 
 // The unit normal facing the viewer, or false where the gradient vanishes
 // (homogeneous regions have no surface to light: they stay unshaded).
@@ -26,4 +30,27 @@ bool rs_viewerNormal(vec3 t, rs_Ray ray, out vec3 normal)
     normal = -normal;
   }
   return true;
+}
+
+vec3 rs_shade(vec3 color, vec3 t, rs_Ray ray)
+{
+  vec3 n;
+  if (!rs_viewerNormal(t, ray, n))
+  {
+    return color;
+  }
+  vec3 toViewer = -ray.viewDirWorld;
+  vec3 diffuse = vec3(in_ambient);
+  vec3 specular = vec3(0.0);
+  for (int i = 0; i < in_numLights; ++i)
+  {
+    vec3 l = in_lightDirection[i];
+    float nDotL = dot(n, l);
+    if (nDotL > 0.0)
+    {
+      diffuse += in_diffuse * nDotL * in_lightColor[i];
+      specular += in_specular * rs_specularTerm(n, l, toViewer) * in_lightColor[i];
+    }
+  }
+  return color * diffuse + specular;
 }

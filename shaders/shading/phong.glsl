@@ -1,25 +1,6 @@
 // Shading: Phong (ambient + diffuse + specular of the reflected light direction).
 //RAYSTAGE::Include(shading/lighting)
-vec3 rs_shade(vec3 color, vec3 t, rs_Ray ray)
+float rs_specularTerm(vec3 n, vec3 toLight, vec3 toViewer)
 {
-  vec3 n;
-  if (!rs_viewerNormal(t, ray, n))
-  {
-    return color;
-  }
-  vec3 toViewer = -ray.viewDirWorld;
-  vec3 diffuse = vec3(in_ambient);
-  vec3 specular = vec3(0.0);
-  for (int i = 0; i < in_numLights; ++i)
-  {
-    vec3 l = in_lightDirection[i];
-    float nDotL = dot(n, l);
-    if (nDotL > 0.0)
-    {
-      diffuse += in_diffuse * nDotL * in_lightColor[i];
-      vec3 r = reflect(-l, n);
-      specular += in_specular * pow(max(dot(r, toViewer), 0.0), in_specularPower) * in_lightColor[i];
-    }
-  }
-  return color * diffuse + specular;
+  return pow(max(dot(reflect(-toLight, n), toViewer), 0.0), in_specularPower);
 }

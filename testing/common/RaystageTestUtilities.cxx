@@ -2,7 +2,11 @@
 
 #include "AnalyticVolumes.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCamera.h"
+#include "vtkDataSetReader.h"
+#include "vtkMetaImageReader.h"
+#include "vtkXMLImageDataReader.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -264,6 +268,37 @@ std::string SharedDataDirectory()
   const std::string dir = std::string(RAYSTAGE_SOURCE_DIR) + "/../shared/data";
   return vtksys::SystemTools::FileIsDirectory(dir) ? dir : std::string();
 }
+vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path)
+{
+  const std::string ext = vtksys::SystemTools::GetFilenameLastExtension(path);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (ext == ".vti")
+  {
+    auto xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
+    xml->SetFileName(path.c_str());
+    reader = xml;
+  }
+  else if (ext == ".mhd")
+  {
+    auto meta = vtkSmartPointer<vtkMetaImageReader>::New();
+    meta->SetFileName(path.c_str());
+    reader = meta;
+  }
+  else
+  {
+    auto legacy = vtkSmartPointer<vtkDataSetReader>::New();
+    legacy->SetFileName(path.c_str());
+    reader = legacy;
+  }
+  reader->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  if (auto* read = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0)))
+  {
+    image->ShallowCopy(read);
+  }
+  return image;
+}
+
 std::string ReadTestShader(const std::string& name)
 {
   std::ifstream file(std::string(RAYSTAGE_SOURCE_DIR) + "/testing/glsl/" + name);

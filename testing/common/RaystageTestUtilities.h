@@ -89,6 +89,9 @@ void WritePNG(vtkImageData* image, const std::string& path);
  */
 double CompareWithBaseline(vtkImageData* capture, const std::string& name);
 
+/// A volume from a .vti, .mhd or legacy .vtk file (empty image if unreadable).
+vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path);
+
 /// The text of testing/glsl/<name> (GLSL the tests feed to overrides), or "".
 std::string ReadTestShader(const std::string& name);
 

@@ -5,50 +5,17 @@
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
-#include "vtkDataSetReader.h"
 #include "vtkImageData.h"
-#include "vtkMetaImageReader.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkXMLImageDataReader.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
 #include <cstdio>
 
-namespace
-{
-vtkSmartPointer<vtkImageData> Read(const std::string& path)
-{
-  const std::string ext = vtksys::SystemTools::GetFilenameLastExtension(path);
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (ext == ".vti")
-  {
-    auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == ".mhd")
-  {
-    auto r = vtkSmartPointer<vtkMetaImageReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkDataSetReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  reader->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->ShallowCopy(vtkImageData::SafeDownCast(reader->GetOutputDataObject(0)));
-  return image;
-}
-} // namespace
 
 int TestRaystageRealData(int, char*[])
 {
@@ -68,7 +35,7 @@ int TestRaystageRealData(int, char*[])
       std::printf("%s: absent, skipped\n", file);
       continue;
     }
-    auto image = Read(path);
+    auto image = raystage_test::ReadVolume(path);
     double range[2];
     image->GetPointData()->GetScalars()->GetRange(range);
     const double* spacing = image->GetSpacing();
