@@ -28,6 +28,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageEntryExitPoints
     vtkRaystageMapper
   PRIVATE_CLASSES
+    vtkRaystageEmptySpace
     vtkRaystageShaderComposer
   PRIVATE_HEADERS
     vtkRaystageMatrixUtilities.h

@@ -36,10 +36,8 @@
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
-#include "BlockClassification.h"
-#include "BlockMinMaxGrid.h"
 #include "PreIntegration.h"
-#include "TightProxy.h"
+#include "vtkRaystageEmptySpace.h"
 #include "vtkDoubleArray.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderTimer.h"
@@ -58,8 +56,6 @@ namespace
 constexpr int TableSize = 4096;
 // Upper bound on samples per ray, a guard against absurd sampling rates.
 constexpr int MaxStepsPerRay = 16384;
-// Voxels per block and axis of the empty-space-skipping grid.
-constexpr int BlockSize = 8;
 // Entries per axis of the pre-integration table.
 constexpr int PreIntegrationSize = 256;
 // Isosurfaces and lights the shaders take (their uniform arrays' sizes).
@@ -115,20 +111,6 @@ void InverseTransposeLinear(vtkMatrix4x4* m, double scale, float out[9])
       out[c * 3 + r] = static_cast<float>(scale * linear->GetElement(r, c));
     }
   }
-}
-
-// Intensity classification (opacity = value): a block can be seen unless all its values are 0.
-raystage::BlockOccupancy ClassifyByValue(const raystage::BlockMinMaxGrid& grid)
-{
-  raystage::BlockOccupancy occupancy;
-  occupancy.Layout = grid.GetLayout();
-  for (const raystage::ValueRange& range : grid.GetValueRanges())
-  {
-    occupancy.Occupied.push_back(range.Max > 0.0f ? 1 : 0);
-    occupancy.OccupiedBlocks += occupancy.Occupied.back();
-  }
-  occupancy.EmptyBlocks = occupancy.Occupied.size() - occupancy.OccupiedBlocks;
-  return occupancy;
 }
 
 void SetLinearTextureParameters(vtkTextureObject* texture, vtkOpenGLRenderWindow* window)
@@ -208,6 +190,7 @@ void AppendFan(vtkDataArray* tcoords, vtkIdType count, const vtkIdType* ids, std
 } // namespace
 
 vtkRaystageMapper::vtkRaystageMapper()
+  : EmptySpace(new vtkRaystageEmptySpace)
 {
   this->SetNumberOfInputPorts(2);
   this->SetGradientArrayName("Gradient");
@@ -356,11 +339,7 @@ bool vtkRaystageMapper::UploadVolume(
     return false;
   }
   // The block grid for empty-space skipping, once per volume.
-  raystage::BlockGridOptions options;
-  options.BlockSize = BlockSize;
-  this->BlockGrid.reset(new raystage::BlockMinMaxGrid(raystage::BlockMinMaxGrid::Build(values.data(),
-    glm::ivec3(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2]), options)));
-  this->OccupancyKey.clear();
+  this->EmptySpace->SetVolume(values.data(), this->Dimensions);
   ++this->Statistics.VolumeUploads;
   this->VolumeUploadTime = dataTime;
   this->UploadedScalars = scalars;
@@ -598,9 +577,10 @@ bool vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, bool tight)
     {
       vtkNew<vtkDoubleArray> planes;
       planes->SetNumberOfComponents(4);
-      for (size_t i = 0; i + 3 < this->TightPlanes.size(); i += 4)
+      const std::vector<double>& tightPlanes = this->EmptySpace->GetTightPlanes();
+      for (size_t i = 0; i + 3 < tightPlanes.size(); i += 4)
       {
-        planes->InsertNextTuple(&this->TightPlanes[i]);
+        planes->InsertNextTuple(&tightPlanes[i]);
       }
       if (!this->DefaultProxy->HasTexturePlanes(planes))
       {
@@ -648,82 +628,6 @@ bool vtkRaystageMapper::CanSkipEmptySpace(const vtkRaystageShaderConfiguration& 
   const auto compositingOverride = static_cast<int>(vtkRaystageSlot::Compositing);
   return this->EmptySpaceSkipping && compositingAllows && classificationAllows &&
     config.Overrides[classificationOverride].empty() && config.Overrides[compositingOverride].empty();
-}
-
-bool vtkRaystageMapper::UpdateOccupancy(
-  vtkOpenGLRenderWindow* window, vtkVolume* vol, const vtkRaystageShaderConfiguration& config)
-{
-  if (!this->BlockGrid)
-  {
-    return false;
-  }
-  double valueToTable[2];
-  this->ValueToTable(valueToTable);
-  const std::string key = config.Classification + "|" + std::to_string(this->TransferFunctionTime) +
-    "|" + std::to_string(valueToTable[0]) + "|" + std::to_string(valueToTable[1]);
-  if (key == this->OccupancyKey && this->BlockDistanceTexture->GetHandle())
-  {
-    return true;
-  }
-  raystage::BlockOccupancy occupancy = config.Classification == "intensity"
-    ? ClassifyByValue(*this->BlockGrid)
-    : this->ClassifyByTransferFunction(config.Classification == "pre_integrated");
-  if (config.Classification == "transfer_function_2d")
-  {
-    // Not classified by gradient magnitude: every block counts as visible.
-    std::fill(occupancy.Occupied.begin(), occupancy.Occupied.end(), 1);
-    occupancy.OccupiedBlocks = occupancy.Occupied.size();
-    occupancy.EmptyBlocks = 0;
-  }
-  std::vector<uint8_t> distance = raystage::ComputeEmptyBlockDistance(occupancy);
-  const glm::ivec3 blocks = occupancy.Layout.BlockDims;
-  this->BlockDistanceTexture->ReleaseGraphicsResources(window);
-  this->BlockDistanceTexture->SetContext(window);
-  this->BlockDistanceTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-  this->BlockDistanceTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  this->BlockDistanceTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->BlockDistanceTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->BlockDistanceTexture->SetWrapR(vtkTextureObject::ClampToEdge);
-  if (!this->BlockDistanceTexture->Create3DFromRaw(
-        blocks.x, blocks.y, blocks.z, 1, VTK_UNSIGNED_CHAR, distance.data()))
-  {
-    return false;
-  }
-  this->BlockGridDimensions[0] = blocks.x;
-  this->BlockGridDimensions[1] = blocks.y;
-  this->BlockGridDimensions[2] = blocks.z;
-  this->TightPlanes.clear();
-  for (const raystage::Plane& plane : raystage::ComputeTightProxyPlanes(occupancy))
-  {
-    this->TightPlanes.insert(this->TightPlanes.end(),
-      { plane.Normal.x, plane.Normal.y, plane.Normal.z, plane.Offset });
-  }
-  if (occupancy.OccupiedBlocks == 0)
-  {
-    // Nothing visible: a proxy of nothing (one plane cutting all of the box away).
-    this->TightPlanes = { -1.0, 0.0, 0.0, -2.0 };
-  }
-  this->Statistics.EmptyBlockFraction = occupancy.GetEmptyFraction();
-  ++this->Statistics.OccupancyUpdates;
-  this->OccupancyKey = key;
-  (void)vol;
-  return true;
-}
-
-raystage::BlockOccupancy vtkRaystageMapper::ClassifyByTransferFunction(bool preIntegrated) const
-{
-  double valueToTable[2];
-  this->ValueToTable(valueToTable);
-  std::vector<float> opacities(TableSize);
-  for (int i = 0; i < TableSize; ++i)
-  {
-    opacities[i] = this->TransferFunctionTable[4 * i + 3];
-  }
-  const raystage::OpacityTable1D table(
-    std::move(opacities), raystage::TableMapping{ valueToTable[0], valueToTable[1] });
-  return preIntegrated
-    ? raystage::ClassifyBlocksPreIntegrated(*this->BlockGrid, table, PreIntegrationSize)
-    : raystage::ClassifyBlocks(*this->BlockGrid, table);
 }
 
 void vtkRaystageMapper::ValueToTable(double valueToTable[2]) const
@@ -900,15 +804,7 @@ void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program, const
   const int largest = std::max(this->Dimensions[0], std::max(this->Dimensions[1], this->Dimensions[2]));
   program->SetUniformf("in_sampleCountScale",
     static_cast<float>(std::sqrt(3.0) * largest * this->SamplingRateInUse));
-  if (this->BlockDistanceTexture->GetHandle())
-  {
-    program->SetUniformi("in_blockDistance", this->BlockDistanceTexture->GetTextureUnit());
-    const float blocks[3] = { static_cast<float>(this->BlockGridDimensions[0]),
-      static_cast<float>(this->BlockGridDimensions[1]),
-      static_cast<float>(this->BlockGridDimensions[2]) };
-    program->SetUniform3f("in_blockGridDimensions", blocks);
-    program->SetUniformf("in_blockSize", static_cast<float>(BlockSize));
-  }
+  this->EmptySpace->SetUniforms(program);
   program->SetUniformi("in_maxSteps", MaxStepsPerRay);
   program->SetUniformf("in_earlyRayTermination", static_cast<float>(this->EarlyRayTermination));
   const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
@@ -1076,14 +972,19 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->Statistics.SamplingRate = this->SamplingRateInUse;
 
   vtkRaystageShaderConfiguration config = this->GetShaderConfiguration(image, vol);
-  this->UpdateOccupancy(window, vol, config);
+  double valueToTable[2];
+  this->ValueToTable(valueToTable);
+  this->EmptySpace->Classify(window, config.Classification, this->TransferFunctionTable,
+    this->TransferFunctionTime, valueToTable, PreIntegrationSize);
+  this->Statistics.EmptyBlockFraction = this->EmptySpace->GetEmptyFraction();
+  this->Statistics.OccupancyUpdates = this->EmptySpace->GetNumberOfClassifications();
   if (this->Statistics.EmptyBlockFraction == 0.0)
   {
     config.Skipping = "none"; // nothing to skip: do not pay for looking
   }
   const bool skipping = config.Skipping == "empty_blocks";
   this->Statistics.EmptySpaceSkipped = skipping;
-  this->UpdateProxyTriangles(image, skipping && !this->TightPlanes.empty());
+  this->UpdateProxyTriangles(image, skipping && !this->EmptySpace->GetTightPlanes().empty());
 
   // texture -> data -> world -> clip, composed in double so huge or tiny
   // coordinates cancel before anything reaches the GPU in float.
@@ -1187,9 +1088,9 @@ void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRende
   textures.insert(textures.end(),
     { this->EntryExitPoints->GetEntryTexture(), this->EntryExitPoints->GetExitTexture(),
       this->VolumeTexture.Get(), this->TransferFunctionTexture.Get() });
-  if (this->BlockDistanceTexture->GetHandle())
+  if (this->EmptySpace->GetDistanceTexture()->GetHandle())
   {
-    textures.push_back(this->BlockDistanceTexture);
+    textures.push_back(this->EmptySpace->GetDistanceTexture());
   }
   for (vtkTextureObject* texture : textures)
   {
@@ -1291,7 +1192,7 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->ProgramsByKey.clear();
   this->ProgramSources.clear();
   this->LastGoodProgram = nullptr;
-  this->BlockDistanceTexture->ReleaseGraphicsResources(window);
+  this->EmptySpace->ReleaseGraphicsResources(window);
   this->StatisticsTexture->ReleaseGraphicsResources(window);
   this->StatisticsFramebuffer->ReleaseGraphicsResources(window);
   if (this->EntryExitTimer)
@@ -1299,7 +1200,6 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
     this->EntryExitTimer->ReleaseGraphicsResources();
     this->RayTraversalTimer->ReleaseGraphicsResources();
   }
-  this->OccupancyKey.clear();
   this->EntryExitKey.clear();
   this->UploadedScalars = nullptr;
   this->VolumeUploadTime = 0;

@@ -58,11 +58,7 @@ class vtkTextureObject;
 class vtkVolumeProperty;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderTimer;
-namespace raystage
-{
-class BlockMinMaxGrid;
-struct BlockOccupancy;
-}
+class vtkRaystageEmptySpace;
 struct vtkRaystageComposedShader;
 struct vtkRaystageShaderConfiguration;
 
@@ -332,17 +328,8 @@ protected:
   vtkRaystageFrameStatistics Statistics;
   double SamplingRateInUse = 2.0; // this frame's: SamplingRate or InteractiveSamplingRate
 
-  // Empty-space skipping: the block grid of the uploaded volume, and the
-  // distance texture of the last classification.
-  std::unique_ptr<raystage::BlockMinMaxGrid> BlockGrid;
-  vtkNew<vtkTextureObject> BlockDistanceTexture;
-  std::string OccupancyKey; // what the distance texture was classified for
-  int BlockGridDimensions[3] = { 0, 0, 0 };
-  std::vector<double> TightPlanes; // texture space, 4 per plane; empty: none
-  bool UpdateOccupancy(vtkOpenGLRenderWindow* window, vtkVolume* vol,
-    const vtkRaystageShaderConfiguration& config);
-  /// The blocks that can be visible under the 1D table (dilated for pre-integration).
-  raystage::BlockOccupancy ClassifyByTransferFunction(bool preIntegrated) const;
+  // Empty-space skipping: block grid, classification, distance texture, tight planes.
+  std::unique_ptr<vtkRaystageEmptySpace> EmptySpace;
   /// The mapping of a normalised value to the 1D table's coordinate: u = n * [0] + [1].
   void ValueToTable(double valueToTable[2]) const;
   /// Whether the configuration's compositing is unchanged by skipping invisible samples.

@@ -1,0 +1,154 @@
+#include "vtkRaystageEmptySpace.h"
+
+#include "BlockClassification.h"
+#include "BlockMinMaxGrid.h"
+#include "TightProxy.h"
+
+#include "vtkShaderProgram.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkWindow.h"
+
+#include <algorithm>
+
+namespace
+{
+// Intensity classification (opacity = value): a block can be seen unless all its values are 0.
+raystage::BlockOccupancy ClassifyByValue(const raystage::BlockMinMaxGrid& grid)
+{
+  raystage::BlockOccupancy occupancy;
+  occupancy.Layout = grid.GetLayout();
+  for (const raystage::ValueRange& range : grid.GetValueRanges())
+  {
+    occupancy.Occupied.push_back(range.Max > 0.0f ? 1 : 0);
+    occupancy.OccupiedBlocks += occupancy.Occupied.back();
+  }
+  occupancy.EmptyBlocks = occupancy.Occupied.size() - occupancy.OccupiedBlocks;
+  return occupancy;
+}
+
+// Every block visible: for classifications the grid does not model (2D).
+void MarkAllVisible(raystage::BlockOccupancy& occupancy)
+{
+  std::fill(occupancy.Occupied.begin(), occupancy.Occupied.end(), 1);
+  occupancy.OccupiedBlocks = occupancy.Occupied.size();
+  occupancy.EmptyBlocks = 0;
+}
+} // namespace
+
+vtkRaystageEmptySpace::vtkRaystageEmptySpace() = default;
+vtkRaystageEmptySpace::~vtkRaystageEmptySpace() = default;
+
+void vtkRaystageEmptySpace::SetVolume(const float* values, const int dimensions[3])
+{
+  raystage::BlockGridOptions options;
+  options.BlockSize = BlockSize;
+  this->Grid.reset(new raystage::BlockMinMaxGrid(raystage::BlockMinMaxGrid::Build(
+    values, glm::ivec3(dimensions[0], dimensions[1], dimensions[2]), options)));
+  this->Key.clear();
+}
+
+raystage::BlockOccupancy vtkRaystageEmptySpace::ClassifyByTable(bool preIntegrated,
+  const std::vector<float>& table, const double valueToTable[2], int preIntegrationSize) const
+{
+  std::vector<float> opacities(table.size() / 4);
+  for (size_t i = 0; i < opacities.size(); ++i)
+  {
+    opacities[i] = table[4 * i + 3];
+  }
+  const raystage::OpacityTable1D opacity(
+    std::move(opacities), raystage::TableMapping{ valueToTable[0], valueToTable[1] });
+  return preIntegrated
+    ? raystage::ClassifyBlocksPreIntegrated(*this->Grid, opacity, preIntegrationSize)
+    : raystage::ClassifyBlocks(*this->Grid, opacity);
+}
+
+bool vtkRaystageEmptySpace::Classify(vtkOpenGLRenderWindow* window,
+  const std::string& classification, const std::vector<float>& table, unsigned long tableTime,
+  const double valueToTable[2], int preIntegrationSize)
+{
+  if (!this->Grid || table.empty())
+  {
+    return false;
+  }
+  const std::string key = classification + "|" + std::to_string(tableTime) + "|" +
+    std::to_string(valueToTable[0]) + "|" + std::to_string(valueToTable[1]);
+  if (key == this->Key && this->DistanceTexture->GetHandle())
+  {
+    return true;
+  }
+  raystage::BlockOccupancy occupancy = classification == "intensity"
+    ? ClassifyByValue(*this->Grid)
+    : this->ClassifyByTable(
+        classification == "pre_integrated", table, valueToTable, preIntegrationSize);
+  if (classification == "transfer_function_2d")
+  {
+    MarkAllVisible(occupancy); // not classified by gradient magnitude
+  }
+  if (!this->UploadDistances(window, occupancy))
+  {
+    return false;
+  }
+  this->KeepTightPlanes(occupancy);
+  this->EmptyFraction = occupancy.GetEmptyFraction();
+  ++this->Classifications;
+  this->Key = key;
+  return true;
+}
+
+bool vtkRaystageEmptySpace::UploadDistances(
+  vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy& occupancy)
+{
+  std::vector<uint8_t> distance = raystage::ComputeEmptyBlockDistance(occupancy);
+  const glm::ivec3 blocks = occupancy.Layout.BlockDims;
+  vtkTextureObject* texture = this->DistanceTexture;
+  texture->ReleaseGraphicsResources(window);
+  texture->SetContext(window);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  if (!texture->Create3DFromRaw(blocks.x, blocks.y, blocks.z, 1, VTK_UNSIGNED_CHAR, distance.data()))
+  {
+    return false;
+  }
+  this->GridDimensions[0] = blocks.x;
+  this->GridDimensions[1] = blocks.y;
+  this->GridDimensions[2] = blocks.z;
+  return true;
+}
+
+void vtkRaystageEmptySpace::KeepTightPlanes(const raystage::BlockOccupancy& occupancy)
+{
+  this->TightPlanes.clear();
+  if (occupancy.OccupiedBlocks == 0)
+  {
+    // Nothing visible: a proxy of nothing (one plane cutting all of the box away).
+    this->TightPlanes = { -1.0, 0.0, 0.0, -2.0 };
+    return;
+  }
+  for (const raystage::Plane& plane : raystage::ComputeTightProxyPlanes(occupancy))
+  {
+    this->TightPlanes.insert(
+      this->TightPlanes.end(), { plane.Normal.x, plane.Normal.y, plane.Normal.z, plane.Offset });
+  }
+}
+
+void vtkRaystageEmptySpace::SetUniforms(vtkShaderProgram* program)
+{
+  if (!this->DistanceTexture->GetHandle())
+  {
+    return;
+  }
+  program->SetUniformi("in_blockDistance", this->DistanceTexture->GetTextureUnit());
+  const float blocks[3] = { static_cast<float>(this->GridDimensions[0]),
+    static_cast<float>(this->GridDimensions[1]), static_cast<float>(this->GridDimensions[2]) };
+  program->SetUniform3f("in_blockGridDimensions", blocks);
+  program->SetUniformf("in_blockSize", static_cast<float>(BlockSize));
+}
+
+void vtkRaystageEmptySpace::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->DistanceTexture->ReleaseGraphicsResources(window);
+  this->Key.clear();
+}
