@@ -39,3 +39,16 @@ if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
     FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
     TIMEOUT 300)
 endif ()
+
+# The GUI itself: paraview runs a script and exits (the plugin, its panel and a render).
+find_program(PARAVIEW_EXECUTABLE NAMES paraview)
+if (PARAVIEW_EXECUTABLE)
+  add_test(NAME python.TestRaystageGUI
+    COMMAND "${PARAVIEW_EXECUTABLE}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageGUI.py"
+      --exit)
+  set_tests_properties(python.TestRaystageGUI PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};RAYSTAGE_PLUGIN=$<TARGET_FILE:Raystage>;RAYSTAGE_TEMP=${temporary}"
+    PASS_REGULAR_EXPRESSION "GUI PASSED"
+    FAIL_REGULAR_EXPRESSION "GUI FAILED;Traceback"
+    TIMEOUT 300)
+endif ()
