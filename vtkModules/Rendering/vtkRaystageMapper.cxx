@@ -828,7 +828,7 @@ void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program, const
 }
 
 void vtkRaystageMapper::SetModuleUniforms(
-  vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol, vtkMatrix4x4* textureToWorld)
+  vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol)
 {
   vtkVolumeProperty* property = vol->GetProperty();
   if (this->TransferFunction2DTexture->GetHandle())
@@ -855,7 +855,6 @@ void vtkRaystageMapper::SetModuleUniforms(
     InverseTransposeLinear(vol->GetMatrix(), 1.0, precomputedToWorld);
     program->SetUniformMatrix3x3("in_precomputedToWorld", precomputedToWorld);
   }
-  (void)textureToWorld;
 
   // Isosurfaces, normalised like the volume.
   float isoValues[MaxIsoValues] = { 0 };
@@ -1097,7 +1096,7 @@ void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRende
     texture->Activate();
   }
   this->SetRayTraversalUniforms(quad->Program, size, vol, textureToWorld, clipToTexture);
-  this->SetModuleUniforms(quad->Program, ren, vol, textureToWorld);
+  this->SetModuleUniforms(quad->Program, ren, vol);
   quad->Render();
   for (vtkTextureObject* texture : textures)
   {
@@ -1235,6 +1234,10 @@ void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
     os << indent << entry.first << ": " << (entry.second && *entry.second ? "(override)" : "(built in)")
        << "\n";
   }
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "InteractiveSamplingRate: " << this->InteractiveSamplingRate << "\n";
+  os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
+  os << indent << "CollectStatistics: " << this->CollectStatistics << "\n";
   os << indent << "Programs cached: " << this->Programs.size() << "\n";
   os << indent << "NumberOfProgramBuilds: " << this->NumberOfProgramBuilds << "\n";
 }

@@ -309,8 +309,7 @@ protected:
     vtkOpenGLRenderWindow* window, const vtkRaystageComposedShader& composed);
   void SetRayTraversalUniforms(vtkShaderProgram* program, const int viewportSize[2],
     vtkVolume* vol, vtkMatrix4x4* textureToWorld, vtkMatrix4x4* clipToTexture);
-  void SetModuleUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol,
-    vtkMatrix4x4* textureToWorld);
+  void SetModuleUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol);
   void SetLightUniforms(vtkShaderProgram* program, vtkRenderer* ren);
   /// The textures the configuration's modules read, beyond the volume and 1D table.
   std::vector<vtkTextureObject*> ModuleTextures(const vtkRaystageShaderConfiguration& config);
