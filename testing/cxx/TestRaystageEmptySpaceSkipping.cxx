@@ -55,6 +55,29 @@ void UseBlobTransferFunction(vtkVolumeProperty* property)
   property->SetScalarOpacity(opacity);
   property->SetScalarOpacityUnitDistance(0.05);
 }
+// A 2D function over value [0,1] x normalised gradient magnitude [0,1]
+// (ParaView's geometry): opaque orange in the blobs' flat cores, faint green on
+// their steep flanks, nothing below value 0.2.
+vtkSmartPointer<vtkImageData> MakeBlobTransferFunction2D()
+{
+  const int n = 32;
+  auto function = vtkSmartPointer<vtkImageData>::New();
+  function->SetDimensions(n, n, 1);
+  function->SetSpacing(1.0 / n, 1.0 / n, 1.0);
+  function->AllocateScalars(VTK_FLOAT, 4);
+  auto* rgba = vtkFloatArray::SafeDownCast(function->GetPointData()->GetScalars());
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double v = (i + 0.5) / n, g = (j + 0.5) / n;
+      const float core[4] = { 1.0f, 0.5f, 0.1f, 0.6f }, flank[4] = { 0.2f, 0.9f, 0.3f, 0.1f },
+                  none[4] = { 0, 0, 0, 0 };
+      rgba->SetTypedTuple(j * n + i, v < 0.2 ? none : (g < 0.3 ? core : flank));
+    }
+  }
+  return function;
+}
 } // namespace
 
 int TestRaystageEmptySpaceSkipping(int, char*[])
@@ -68,6 +91,7 @@ int TestRaystageEmptySpaceSkipping(int, char*[])
   UseBlobTransferFunction(volume->GetProperty());
   volume->GetProperty()->SetAmbient(0.2);
   volume->GetProperty()->SetDiffuse(0.8);
+  volume->GetProperty()->SetTransferFunction2D(MakeBlobTransferFunction2D());
 
   struct Mode
   {
@@ -82,13 +106,16 @@ int TestRaystageEmptySpaceSkipping(int, char*[])
     { "DVR 1D Phong", M::TRANSFER_FUNCTION_1D, M::DVR, M::PHONG },
     { "DVR pre-integrated", M::PRE_INTEGRATED, M::DVR, M::SHADING_NONE },
     { "DVR intensity", M::INTENSITY, M::DVR, M::SHADING_NONE },
+    { "DVR 2D", M::TRANSFER_FUNCTION_2D, M::DVR, M::SHADING_NONE },
     { "Additive", M::TRANSFER_FUNCTION_1D, M::ADDITIVE, M::SHADING_NONE },
     { "First-hit point", M::TRANSFER_FUNCTION_1D, M::FIRST_HIT_POINT, M::SHADING_NONE },
     { "First-hit normal", M::TRANSFER_FUNCTION_1D, M::FIRST_HIT_NORMAL, M::SHADING_NONE },
   };
   int failures = 0;
-  std::printf("%-20s %8s %12s %12s %12s %8s %8s\n", "mode", "RMSE", "samples off", "samples on",
-    "in non-empty", "on/non", "empty");
+  double background[3];
+  ren->GetBackground(background);
+  std::printf("%-20s %8s %12s %12s %12s %8s %8s %8s\n", "mode", "RMSE", "samples off",
+    "samples on", "in non-empty", "on/non", "empty", "content");
   for (const Mode& m : modes)
   {
     mapper->SetClassificationMode(m.Classification);
@@ -104,11 +131,12 @@ int TestRaystageEmptySpaceSkipping(int, char*[])
     const double ratio = statsOn.SamplesInNonEmptyBlocks > 0
       ? static_cast<double>(statsOn.SamplesTaken) / statsOn.SamplesInNonEmptyBlocks
       : 0.0;
-    std::printf("%-20s %8.3f %12lld %12lld %12lld %8.3f %7.1f%%\n", m.Name, rmse,
+    const double content = raystage_test::MeanDifferenceFrom(on, background);
+    std::printf("%-20s %8.3f %12lld %12lld %12lld %8.3f %7.1f%% %8.2f\n", m.Name, rmse,
       static_cast<long long>(statsOff.SamplesTaken), static_cast<long long>(statsOn.SamplesTaken),
       static_cast<long long>(statsOn.SamplesInNonEmptyBlocks), ratio,
-      100.0 * statsOn.EmptyBlockFraction);
-    if (rmse >= 0.5 || !statsOn.EmptySpaceSkipped || statsOff.EmptySpaceSkipped ||
+      100.0 * statsOn.EmptyBlockFraction, content);
+    if (rmse >= 0.5 || content < 1.0 || !statsOn.EmptySpaceSkipped || statsOff.EmptySpaceSkipped ||
       ratio > 1.25 || statsOn.SamplesTaken * 2 > statsOff.SamplesTaken ||
       statsOn.EmptyBlockFraction < 0.5)
     {

@@ -38,13 +38,64 @@ void MarkAllVisible(raystage::BlockOccupancy& occupancy)
 vtkRaystageEmptySpace::vtkRaystageEmptySpace() = default;
 vtkRaystageEmptySpace::~vtkRaystageEmptySpace() = default;
 
-void vtkRaystageEmptySpace::SetVolume(const float* values, const int dimensions[3])
+void vtkRaystageEmptySpace::SetVolume(std::vector<float> values, const int dimensions[3])
 {
   raystage::BlockGridOptions options;
   options.BlockSize = BlockSize;
+  this->Values = std::move(values);
+  std::copy(dimensions, dimensions + 3, this->Dimensions);
   this->Grid.reset(new raystage::BlockMinMaxGrid(raystage::BlockMinMaxGrid::Build(
-    values, glm::ivec3(dimensions[0], dimensions[1], dimensions[2]), options)));
+    this->Values.data(), glm::ivec3(dimensions[0], dimensions[1], dimensions[2]), options)));
+  this->GradientGrid.reset();
   this->Key.clear();
+}
+
+void vtkRaystageEmptySpace::SetDifferenceToGradient(const double matrix[9])
+{
+  const std::vector<double> m(matrix, matrix + 9);
+  if (m != this->DifferenceToGradient)
+  {
+    this->DifferenceToGradient = m;
+    this->Key.clear(); // 2D classifications depend on it
+  }
+}
+
+void vtkRaystageEmptySpace::SetTransferFunction2D(std::vector<float> opacity, int width,
+  int height, const double valueTo2D[2], const double gradientTo2D[2], unsigned long time)
+{
+  this->Opacity2D = std::move(opacity);
+  this->Size2D[0] = width;
+  this->Size2D[1] = height;
+  std::copy(valueTo2D, valueTo2D + 2, this->ValueTo2D);
+  std::copy(gradientTo2D, gradientTo2D + 2, this->GradientTo2D);
+  this->Time2D = time;
+}
+
+raystage::BlockOccupancy vtkRaystageEmptySpace::ClassifyBy2D()
+{
+  if (!this->GradientGrid || this->GradientGridTransform != this->DifferenceToGradient)
+  {
+    // Gradient-magnitude ranges in the shader's units, once per volume and transform.
+    raystage::BlockGridOptions options;
+    options.BlockSize = BlockSize;
+    options.GradientMagnitude = true;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        options.GradientTransform[c][r] = static_cast<float>(this->DifferenceToGradient[3 * r + c]);
+      }
+    }
+    this->GradientGrid.reset(new raystage::BlockMinMaxGrid(raystage::BlockMinMaxGrid::Build(
+      this->Values.data(), glm::ivec3(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2]),
+      options)));
+    this->GradientGridTransform = this->DifferenceToGradient;
+  }
+  const raystage::OpacityTable2D table(this->Opacity2D, this->Size2D[0], this->Size2D[1],
+    raystage::TableMapping{ this->ValueTo2D[0], this->ValueTo2D[1] },
+    raystage::TableMapping{ this->GradientTo2D[0], this->GradientTo2D[1] },
+    raystage::TableSampling::TexelCentres);
+  return raystage::ClassifyBlocks(*this->GradientGrid, table);
 }
 
 raystage::BlockOccupancy vtkRaystageEmptySpace::ClassifyByTable(bool preIntegrated,
@@ -70,19 +121,23 @@ bool vtkRaystageEmptySpace::Classify(vtkOpenGLRenderWindow* window,
   {
     return false;
   }
+  const bool twoD = classification == "transfer_function_2d";
   const std::string key = classification + "|" + std::to_string(tableTime) + "|" +
-    std::to_string(valueToTable[0]) + "|" + std::to_string(valueToTable[1]);
+    std::to_string(valueToTable[0]) + "|" + std::to_string(valueToTable[1]) +
+    (twoD ? "|" + std::to_string(this->Time2D) : std::string());
   if (key == this->Key && this->DistanceTexture->GetHandle())
   {
     return true;
   }
+  const bool have2D = !this->Opacity2D.empty() && this->DifferenceToGradient.size() == 9;
   raystage::BlockOccupancy occupancy = classification == "intensity"
     ? ClassifyByValue(*this->Grid)
-    : this->ClassifyByTable(
-        classification == "pre_integrated", table, valueToTable, preIntegrationSize);
-  if (classification == "transfer_function_2d")
+    : (twoD && have2D ? this->ClassifyBy2D()
+                      : this->ClassifyByTable(classification == "pre_integrated", table,
+                          valueToTable, preIntegrationSize));
+  if (twoD && !have2D)
   {
-    MarkAllVisible(occupancy); // not classified by gradient magnitude
+    MarkAllVisible(occupancy); // no 2D function known: nothing is skipped
   }
   if (!this->UploadDistances(window, occupancy))
   {

@@ -39,12 +39,32 @@ public:
   /// Voxels per block and axis.
   static constexpr int BlockSize = 8;
 
-  /// Builds the block grid of a volume normalised to [0,1] (once per upload).
-  void SetVolume(const float* values, const int dimensions[3]);
+  /**
+   * Builds the block grid of a volume normalised to [0,1] (once per upload).
+   * The values are kept for the gradient-magnitude ranges a 2D transfer
+   * function needs (built on its first use).
+   */
+  void SetVolume(std::vector<float> values, const int dimensions[3]);
+
+  /**
+   * The 2D transfer function's opacity (width x height, value fastest, read at
+   * texel centres) with the shader's mappings of the normalised value and the
+   * gradient magnitude to its coordinates. `time` says when any of it changed.
+   */
+  void SetTransferFunction2D(std::vector<float> opacity, int width, int height,
+    const double valueTo2D[2], const double gradientTo2D[2], unsigned long time);
+
+  /**
+   * The map from the volume's per-point central differences (v[i+1] - v[i-1]
+   * per axis, normalised values) to the shader's world gradient
+   * (central_difference.glsl), row-major 3x3.
+   */
+  void SetDifferenceToGradient(const double matrix[9]);
 
   /**
    * Classifies the blocks for a classification ("transfer_function_1d",
-   * "pre_integrated", "intensity"; others count every block visible) under
+   * "pre_integrated", "intensity", "transfer_function_2d" with the function of
+   * SetTransferFunction2D; others count every block visible) under
    * the 1D table (RGBA entries, u = value * valueToTable[0] + valueToTable[1])
    * and uploads the distance texture. Does nothing when neither changed since
    * the last call (tableTime says when the table changed). False without a
@@ -74,10 +94,22 @@ public:
 private:
   raystage::BlockOccupancy ClassifyByTable(bool preIntegrated, const std::vector<float>& table,
     const double valueToTable[2], int preIntegrationSize) const;
+  raystage::BlockOccupancy ClassifyBy2D();
   bool UploadDistances(vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy& occupancy);
   void KeepTightPlanes(const raystage::BlockOccupancy& occupancy);
 
   std::unique_ptr<raystage::BlockMinMaxGrid> Grid;
+  std::vector<float> Values;
+  int Dimensions[3] = { 0, 0, 0 };
+  // 2D transfer function and the grid with gradient-magnitude ranges for it.
+  std::unique_ptr<raystage::BlockMinMaxGrid> GradientGrid;
+  std::vector<double> GradientGridTransform;
+  std::vector<float> Opacity2D;
+  int Size2D[2] = { 0, 0 };
+  double ValueTo2D[2] = { 1, 0 };
+  double GradientTo2D[2] = { 1, 0 };
+  std::vector<double> DifferenceToGradient;
+  unsigned long Time2D = 0;
   vtkNew<vtkTextureObject> DistanceTexture;
   std::string Key; // what the texture was classified for
   int GridDimensions[3] = { 0, 0, 0 };

@@ -339,7 +339,8 @@ bool vtkRaystageMapper::UploadVolume(
     return false;
   }
   // The block grid for empty-space skipping, once per volume.
-  this->EmptySpace->SetVolume(values.data(), this->Dimensions);
+  this->EmptySpace->SetVolume(std::move(values), this->Dimensions);
+  this->TransferFunction2DTime = 0; // its mapping depends on the data range
   ++this->Statistics.VolumeUploads;
   this->VolumeUploadTime = dataTime;
   this->UploadedScalars = scalars;
@@ -428,6 +429,11 @@ bool vtkRaystageMapper::UploadTransferFunction2D(
   }
   SetLinearTextureParameters(this->TransferFunction2DTexture, window);
   this->TransferFunction2DTexture->Create2DFromRaw(dims[0], dims[1], 4, VTK_FLOAT, texels.data());
+  std::vector<float> opacity(texels.size() / 4);
+  for (size_t i = 0; i < opacity.size(); ++i)
+  {
+    opacity[i] = texels[4 * i + 3];
+  }
   // The second axis is VTK's (and ParaView's) normalised gradient magnitude:
   // |grad f| in data units per mean voxel size, over a quarter of the data
   // range (what vtkOpenGLGPUVolumeRayCastMapper and ParaView's 2D transfer
@@ -455,6 +461,8 @@ bool vtkRaystageMapper::UploadTransferFunction2D(
     this->GradientTo2D[0] = gradientToAxis / height;
     this->GradientTo2D[1] = -origin[1] / height;
   }
+  this->EmptySpace->SetTransferFunction2D(
+    std::move(opacity), dims[0], dims[1], this->ValueTo2D, this->GradientTo2D, time);
   this->TransferFunction2DTime = time;
   return true;
 }
@@ -618,12 +626,13 @@ bool vtkRaystageMapper::CanSkipEmptySpace(const vtkRaystageShaderConfiguration& 
   // Only where invisible samples add nothing: not MIP, MinIP, Average (they
   // read every value), ISO (a crossing may lie between invisible samples),
   // MIDA (its maximum counts invisible values); not with user modules, which
-  // may read anything; not for 2D classification, whose block ranges would
-  // need the gradient magnitude.
+  // may read anything.
   const bool compositingAllows = config.Compositing == "dvr" || config.Compositing == "additive" ||
     config.Compositing == "first_hit_point" || config.Compositing == "first_hit_normal";
+  // 2D: the block ranges of the gradient magnitude hold for central differences.
   const bool classificationAllows = config.Classification == "transfer_function_1d" ||
-    config.Classification == "pre_integrated" || config.Classification == "intensity";
+    config.Classification == "pre_integrated" || config.Classification == "intensity" ||
+    (config.Classification == "transfer_function_2d" && config.Gradient == "central_difference");
   const auto classificationOverride = static_cast<int>(vtkRaystageSlot::Classification);
   const auto compositingOverride = static_cast<int>(vtkRaystageSlot::Compositing);
   return this->EmptySpaceSkipping && compositingAllows && classificationAllows &&
@@ -971,19 +980,6 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->Statistics.SamplingRate = this->SamplingRateInUse;
 
   vtkRaystageShaderConfiguration config = this->GetShaderConfiguration(image, vol);
-  double valueToTable[2];
-  this->ValueToTable(valueToTable);
-  this->EmptySpace->Classify(window, config.Classification, this->TransferFunctionTable,
-    this->TransferFunctionTime, valueToTable, PreIntegrationSize);
-  this->Statistics.EmptyBlockFraction = this->EmptySpace->GetEmptyFraction();
-  this->Statistics.OccupancyUpdates = this->EmptySpace->GetNumberOfClassifications();
-  if (this->Statistics.EmptyBlockFraction == 0.0)
-  {
-    config.Skipping = "none"; // nothing to skip: do not pay for looking
-  }
-  const bool skipping = config.Skipping == "empty_blocks";
-  this->Statistics.EmptySpaceSkipped = skipping;
-  this->UpdateProxyTriangles(image, skipping && !this->EmptySpace->GetTightPlanes().empty());
 
   // texture -> data -> world -> clip, composed in double so huge or tiny
   // coordinates cancel before anything reaches the GPU in float.
@@ -1004,6 +1000,15 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       " classification / " + config.Gradient + " gradient.");
     return;
   }
+  this->ClassifyBlocks(window, config, textureToWorld);
+  if (this->Statistics.EmptyBlockFraction == 0.0)
+  {
+    config.Skipping = "none"; // nothing to skip: do not pay for looking
+  }
+  const bool skipping = config.Skipping == "empty_blocks";
+  this->Statistics.EmptySpaceSkipped = skipping;
+  this->UpdateProxyTriangles(image, skipping && !this->EmptySpace->GetTightPlanes().empty());
+
   int size[2], origin[2];
   ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
   // Lazy entry/exit: redrawn only when what they depend on changed.
@@ -1042,6 +1047,30 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     this->RunStatisticsPass(window, ren, vol, config, textureToWorld, clipToTexture, size);
   }
+}
+
+void vtkRaystageMapper::ClassifyBlocks(vtkOpenGLRenderWindow* window,
+  const vtkRaystageShaderConfiguration& config, vtkMatrix4x4* textureToWorld)
+{
+  // What a central difference of normalised values becomes in the shader:
+  // in_gradientToWorld * diag((n - 1) / 2) (see central_difference.glsl).
+  float gradientToWorld[9];
+  InverseTransposeLinear(textureToWorld, this->DataRange[1] - this->DataRange[0], gradientToWorld);
+  double differenceToGradient[9];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      differenceToGradient[3 * r + c] = gradientToWorld[c * 3 + r] * 0.5 * (this->Dimensions[c] - 1);
+    }
+  }
+  this->EmptySpace->SetDifferenceToGradient(differenceToGradient);
+  double valueToTable[2];
+  this->ValueToTable(valueToTable);
+  this->EmptySpace->Classify(window, config.Classification, this->TransferFunctionTable,
+    this->TransferFunctionTime, valueToTable, PreIntegrationSize);
+  this->Statistics.EmptyBlockFraction = this->EmptySpace->GetEmptyFraction();
+  this->Statistics.OccupancyUpdates = this->EmptySpace->GetNumberOfClassifications();
 }
 
 std::vector<double> vtkRaystageMapper::MakeEntryExitKey(vtkRenderer* ren, vtkVolume* vol,

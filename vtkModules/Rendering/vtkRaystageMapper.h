@@ -329,6 +329,9 @@ protected:
 
   // Empty-space skipping: block grid, classification, distance texture, tight planes.
   std::unique_ptr<vtkRaystageEmptySpace> EmptySpace;
+  /// Classifies the blocks for this frame's transfer function (only if it changed).
+  void ClassifyBlocks(vtkOpenGLRenderWindow* window, const vtkRaystageShaderConfiguration& config,
+    vtkMatrix4x4* textureToWorld);
   /// The mapping of a normalised value to the 1D table's coordinate: u = n * [0] + [1].
   void ValueToTable(double valueToTable[2]) const;
   /// Whether the configuration's compositing is unchanged by skipping invisible samples.
