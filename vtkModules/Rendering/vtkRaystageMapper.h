@@ -182,8 +182,10 @@ public:
    * Skip whole blocks of 8^3 voxels that cannot be visible under the current
    * transfer function, along each ray and by a tight proxy around the others
    * (when no proxy is connected). Exact: the image is the same with it off.
-   * Used for DVR, Additive and the first-hit modes; MIP, MinIP, Average, ISO and
-   * MIDA read invisible samples too, so they always sample every step.
+   * Used for DVR, Additive and the first-hit modes (1D, pre-integrated and
+   * intensity classification, and 2D with central-difference gradients); MIP,
+   * MinIP, Average, ISO and MIDA read invisible samples too, so they always
+   * sample every step.
    */
   vtkSetMacro(EmptySpaceSkipping, bool);
   vtkGetMacro(EmptySpaceSkipping, bool);
