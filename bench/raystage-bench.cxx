@@ -520,17 +520,7 @@ double TimeFrames(vtkRenderWindow* window, bool quick, double warmUp, int& frame
   }
   const double budget = 4.0; // seconds of timed frames per row
   frames = quick ? 5 : std::max(5, std::min(15, static_cast<int>(budget / std::max(probe, 1e-4))));
-  std::vector<double> times;
-  for (int i = 0; i < frames; ++i)
-  {
-    const double start = vtkTimerLog::GetUniversalTime();
-    window->Render();
-    window->WaitForCompletion();
-    times.push_back(1000.0 * (vtkTimerLog::GetUniversalTime() - start));
-  }
-  std::sort(times.begin(), times.end());
-  const std::size_t m = times.size() / 2;
-  return times.size() % 2 ? times[m] : 0.5 * (times[m - 1] + times[m]);
+  return raystage_test::MillisecondsPerFrame(window, frames, false); // warmed up already
 }
 
 /**

@@ -3,35 +3,39 @@
 #include "AnalyticVolumes.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
-#include "vtkDataSetReader.h"
-#include "vtkMetaImageReader.h"
-#include "vtkXMLImageDataReader.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetReader.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMetaImageReader.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPropCollection.h"
 #include "vtkRaystageMapper.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkRenderWindow.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtkXMLImageDataReader.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <cmath>
 #include <vector>
 
 namespace raystage_test
@@ -239,10 +243,13 @@ double MeanDifferenceFrom(vtkImageData* image, const double rgb[3])
   return sum / (3.0 * static_cast<double>(p->GetNumberOfTuples()));
 }
 
-double MillisecondsPerFrame(vtkRenderWindow* window, int frames)
+double MillisecondsPerFrame(vtkRenderWindow* window, int frames, bool warmUp)
 {
-  window->Render();
-  window->WaitForCompletion();
+  if (warmUp)
+  {
+    window->Render();
+    window->WaitForCompletion();
+  }
   std::vector<double> times;
   for (int i = 0; i < frames; ++i)
   {
@@ -252,7 +259,8 @@ double MillisecondsPerFrame(vtkRenderWindow* window, int frames)
     times.push_back(1000.0 * (vtkTimerLog::GetUniversalTime() - start));
   }
   std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
+  const std::size_t m = times.size() / 2;
+  return times.size() % 2 ? times[m] : 0.5 * (times[m - 1] + times[m]);
 }
 
 void WritePNG(vtkImageData* image, const std::string& path)
@@ -268,6 +276,62 @@ std::string SharedDataDirectory()
   const std::string dir = std::string(RAYSTAGE_SOURCE_DIR) + "/../shared/data";
   return vtksys::SystemTools::FileIsDirectory(dir) ? dir : std::string();
 }
+ErrorWatcher::ErrorWatcher()
+{
+  this->Callback->SetCallback(&ErrorWatcher::OnError);
+  this->Callback->SetClientData(this);
+}
+
+ErrorWatcher::~ErrorWatcher() = default;
+
+void ErrorWatcher::Watch(vtkObject* object)
+{
+  object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+}
+
+void ErrorWatcher::Reset()
+{
+  this->Count = 0;
+  this->Last.clear();
+  this->All.clear();
+}
+
+void ErrorWatcher::OnError(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  auto* self = static_cast<ErrorWatcher*>(clientData);
+  ++self->Count;
+  self->Last = callData ? static_cast<const char*>(callData) : "";
+  self->All += self->Last;
+}
+
+vtkVolume* SceneVolume(vtkRenderWindow* window)
+{
+  vtkRenderer* renderer = window->GetRenderers()->GetFirstRenderer();
+  return vtkVolume::SafeDownCast(renderer->GetViewProps()->GetLastProp());
+}
+
+std::vector<SharedVolume> LoadSharedVolumes(const std::string& directory)
+{
+  std::vector<SharedVolume> volumes;
+  for (const char* file :
+    { "neghip.vti", "bolt.vti", "ironProt.vtk", "HeadMRVolume.mhd", "hydrogen.vti" })
+  {
+    const std::string path = directory + "/" + file;
+    if (!vtksys::SystemTools::FileExists(path))
+    {
+      std::printf("%s: absent, skipped\n", file);
+      continue;
+    }
+    auto image = ReadVolume(path);
+    double range[2];
+    image->GetPointData()->GetScalars()->GetRange(range);
+    const double* spacing = image->GetSpacing();
+    const double minSpacing = std::min(spacing[0], std::min(spacing[1], spacing[2]));
+    volumes.push_back({ file, image, MakeProperty(range[0], range[1], 2.0 * minSpacing) });
+  }
+  return volumes;
+}
+
 vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path)
 {
   const std::string ext = vtksys::SystemTools::GetFilenameLastExtension(path);

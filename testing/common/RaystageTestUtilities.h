@@ -5,12 +5,16 @@
 #ifndef RaystageTestUtilities_h
 #define RaystageTestUtilities_h
 
+#include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
 #include <functional>
 #include <string>
+#include <vector>
 
+class vtkCallbackCommand;
 class vtkImageData;
+class vtkObject;
 class vtkRaystageMapper;
 class vtkRenderWindow;
 class vtkRenderer;
@@ -35,6 +39,33 @@ vtkSmartPointer<vtkRenderWindow> MakeWindow(int width, int height, vtkRenderer**
 
 /// A volume prop using mapper and property.
 vtkSmartPointer<vtkVolume> MakeVolume(vtkVolumeMapper* mapper, vtkVolumeProperty* property);
+
+/**
+ * Counts the ErrorEvents of the objects it watches and keeps their text (the
+ * last one and all of them), so tests can check what was reported.
+ */
+class ErrorWatcher
+{
+public:
+  ErrorWatcher();
+  ~ErrorWatcher();
+  ErrorWatcher(const ErrorWatcher&) = delete;
+  void operator=(const ErrorWatcher&) = delete;
+
+  void Watch(vtkObject* object);
+  void Reset();
+
+  int Count = 0;
+  std::string Last;
+  std::string All;
+
+private:
+  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData);
+  vtkNew<vtkCallbackCommand> Callback;
+};
+
+/// The volume a scene of RenderVolumeScene (or any one-volume window) shows.
+vtkVolume* SceneVolume(vtkRenderWindow* window);
 
 /// Resets the camera on the visible props, then orbits it (degrees).
 void FrameCamera(vtkRenderer* renderer, double azimuth, double elevation);
@@ -75,8 +106,8 @@ void CenterPixel(vtkImageData* image, double rgb[3]);
 /// Mean of all channels (to tell an image from a blank one), in units of 1/255.
 double MeanDifferenceFrom(vtkImageData* image, const double rgb[3]);
 
-/// Median milliseconds per frame over `frames` renders after one warm-up (glFinish'd).
-double MillisecondsPerFrame(vtkRenderWindow* window, int frames);
+/// Median milliseconds per frame over `frames` renders (glFinish'd), after one warm-up render.
+double MillisecondsPerFrame(vtkRenderWindow* window, int frames, bool warmUp = true);
 
 /// Writes a capture as PNG.
 void WritePNG(vtkImageData* image, const std::string& path);
@@ -88,6 +119,21 @@ void WritePNG(vtkImageData* image, const std::string& path);
  * or changed baseline can be looked at and copied in.
  */
 double CompareWithBaseline(vtkImageData* capture, const std::string& name);
+
+/// One of the real volumes of ../shared/data, with a transfer function over its range.
+struct SharedVolume
+{
+  std::string Name;
+  vtkSmartPointer<vtkImageData> Image;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+};
+
+/**
+ * The shared real volumes that are present (a line is printed for each one
+ * absent), each with MakeProperty over its scalar range and a unit distance of
+ * two of its smallest spacings.
+ */
+std::vector<SharedVolume> LoadSharedVolumes(const std::string& directory);
 
 /// A volume from a .vti, .mhd or legacy .vtk file (empty image if unreadable).
 vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path);

@@ -10,7 +10,6 @@
 #include "vtkImageData.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
-#include "vtkPropCollection.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -87,7 +86,7 @@ int TestRaystageEmptySpaceSkipping(int, char*[])
   mapper->CollectStatisticsOn();
   auto window = raystage_test::RenderVolumeScene(mapper, image, 200, 30, 20);
   vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
-  vtkVolume* volume = vtkVolume::SafeDownCast(ren->GetViewProps()->GetLastProp());
+  vtkVolume* volume = raystage_test::SceneVolume(window);
   UseBlobTransferFunction(volume->GetProperty());
   volume->GetProperty()->SetAmbient(0.2);
   volume->GetProperty()->SetDiffuse(0.8);

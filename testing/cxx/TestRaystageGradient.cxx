@@ -4,8 +4,9 @@
 // bad input (3 components, empty image, no scalars, cell data only, bit array)
 // reported through VTK's error output, the input passed through without a
 // gradient array, no crash.
+#include "RaystageTestUtilities.h"
+
 #include "vtkBitArray.h"
-#include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -26,19 +27,6 @@
 
 namespace
 {
-struct ErrorCatcher
-{
-  int Count = 0;
-  std::string Last;
-
-  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
-  {
-    auto* self = static_cast<ErrorCatcher*>(clientData);
-    ++self->Count;
-    self->Last = callData ? static_cast<const char*>(callData) : "";
-  }
-};
-
 int Failures = 0;
 
 void Check(bool condition, const std::string& what)
@@ -139,19 +127,13 @@ void Rotation(double result[9])
 struct Run
 {
   vtkNew<vtkRaystageGradient> Filter;
-  ErrorCatcher Errors;
-  vtkNew<vtkCallbackCommand> Callback;
+  raystage_test::ErrorWatcher Errors;
 
-  Run()
-  {
-    this->Callback->SetCallback(&ErrorCatcher::OnError);
-    this->Callback->SetClientData(&this->Errors);
-    this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-  }
+  Run() { this->Errors.Watch(this->Filter); }
 
   vtkImageData* Update(vtkImageData* input)
   {
-    this->Errors = ErrorCatcher();
+    this->Errors.Reset();
     this->Filter->SetInputData(input);
     this->Filter->Update();
     return this->Filter->GetOutput();

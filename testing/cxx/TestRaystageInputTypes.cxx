@@ -4,7 +4,6 @@
 #include "RaystageTestUtilities.h"
 
 #include "vtkBitArray.h"
-#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkFloatArray.h"
@@ -22,19 +21,6 @@
 
 namespace
 {
-struct ErrorCatcher
-{
-  int Count = 0;
-  std::string Last;
-
-  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
-  {
-    auto* self = static_cast<ErrorCatcher*>(clientData);
-    ++self->Count;
-    self->Last = callData ? static_cast<const char*>(callData) : "";
-  }
-};
-
 const double Background[3] = { 0.1, 0.1, 0.15 };
 
 struct Scene
@@ -43,15 +29,12 @@ struct Scene
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkRenderer* Renderer = nullptr;
   vtkSmartPointer<vtkVolume> Volume;
-  ErrorCatcher Errors;
-  vtkNew<vtkCallbackCommand> Callback;
+  raystage_test::ErrorWatcher Errors;
 
   Scene()
   {
     this->Window = raystage_test::MakeWindow(200, 200, &this->Renderer);
-    this->Callback->SetCallback(&ErrorCatcher::OnError);
-    this->Callback->SetClientData(&this->Errors);
-    this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    this->Errors.Watch(this->Mapper);
   }
 
   vtkSmartPointer<vtkImageData> Render(vtkImageData* image, double lo, double hi)

@@ -7,7 +7,6 @@
 #include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkPiecewiseFunction.h"
-#include "vtkPropCollection.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -39,7 +38,7 @@ int TestRaystageLazyPasses(int, char*[])
   vtkNew<vtkRaystageMapper> mapper;
   auto window = raystage_test::RenderVolumeScene(mapper, image, 96, 30, 20);
   vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
-  vtkVolume* volume = vtkVolume::SafeDownCast(ren->GetViewProps()->GetLastProp());
+  vtkVolume* volume = raystage_test::SceneVolume(window);
   int failures = 0;
   auto expect = [&](const char* what, Counts expected, const std::function<void()>& change) {
     const Counts before = Read(mapper);

@@ -18,7 +18,6 @@
 #include "vtkRendererCollection.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
-#include "vtkPropCollection.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
@@ -217,7 +216,7 @@ int TestRaystageModules(int, char*[])
   vtkNew<vtkRaystageMapper> mapper;
   auto window = raystage_test::RenderVolumeScene(mapper, gradient->GetOutput(), 160, 30, 20);
   vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
-  vtkVolume* volume = vtkVolume::SafeDownCast(ren->GetViewProps()->GetLastProp());
+  vtkVolume* volume = raystage_test::SceneVolume(window);
   vtkVolumeProperty* property = volume->GetProperty();
   UseShellTransferFunction(property);
   property->SetAmbient(0.15);

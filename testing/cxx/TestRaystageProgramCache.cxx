@@ -6,11 +6,8 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkImageData.h"
-#include "vtkPropCollection.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
-#include "vtkRendererCollection.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -22,8 +19,7 @@ int TestRaystageProgramCache(int, char*[])
   auto image = raystage_test::MakeMarschnerLobb(33);
   vtkNew<vtkRaystageMapper> mapper;
   auto window = raystage_test::RenderVolumeScene(mapper, image, 96, 30, 20);
-  vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
-  vtkVolume* volume = vtkVolume::SafeDownCast(ren->GetViewProps()->GetLastProp());
+  vtkVolume* volume = raystage_test::SceneVolume(window);
   int failures = 0;
   auto expect = [&](const char* what, int expectedBuilds, const std::function<void()>& change) {
     const int before = mapper->GetNumberOfProgramBuilds();

@@ -35,21 +35,11 @@ int TestRaystageRealDataAccuracy(int, char*[])
     return 125;
   }
   int failures = 0, tested = 0;
-  for (const char* file :
-    { "neghip.vti", "bolt.vti", "ironProt.vtk", "HeadMRVolume.mhd", "hydrogen.vti" })
+  for (const raystage_test::SharedVolume& shared : raystage_test::LoadSharedVolumes(dir))
   {
-    const std::string path = dir + "/" + file;
-    if (!vtksys::SystemTools::FileExists(path))
-    {
-      std::printf("%s: absent, skipped\n", file);
-      continue;
-    }
-    auto image = raystage_test::ReadVolume(path);
-    double range[2];
-    image->GetPointData()->GetScalars()->GetRange(range);
-    const double* spacing = image->GetSpacing();
-    const double minSpacing = std::min(spacing[0], std::min(spacing[1], spacing[2]));
-    auto property = raystage_test::MakeProperty(range[0], range[1], 2.0 * minSpacing);
+    const char* file = shared.Name.c_str();
+    vtkImageData* image = shared.Image;
+    vtkVolumeProperty* property = shared.Property;
     vtkNew<vtkRaystageMapper> mapper; // default settings
     mapper->SetInputData(image);
     auto volume = raystage_test::MakeVolume(mapper, property);

@@ -4,7 +4,6 @@
 // and the last good program keeps rendering; clearing it restores the module.
 #include "RaystageTestUtilities.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkImageData.h"
 #include "vtkOutputWindow.h"
 #include "vtkRaystageMapper.h"
@@ -13,24 +12,13 @@
 #include <cstdio>
 #include <string>
 
-namespace
-{
-void KeepMessage(vtkObject*, unsigned long, void* clientData, void* callData)
-{
-  *static_cast<std::string*>(clientData) += static_cast<const char*>(callData);
-}
-} // namespace
-
 int TestRaystageShaderOverrides(int, char*[])
 {
   vtkOutputWindow::GetInstance()->SetDisplayModeToNever(); // a compile error is expected
   auto image = raystage_test::MakeMarschnerLobb(33);
   vtkNew<vtkRaystageMapper> mapper;
-  std::string errors;
-  vtkNew<vtkCallbackCommand> onError;
-  onError->SetCallback(KeepMessage);
-  onError->SetClientData(&errors);
-  mapper->AddObserver(vtkCommand::ErrorEvent, onError);
+  raystage_test::ErrorWatcher errors;
+  errors.Watch(mapper);
   auto window = raystage_test::RenderVolumeScene(mapper, image, 160, 30, 20);
   int failures = 0;
   auto plain = raystage_test::Capture(window);
@@ -58,8 +46,8 @@ int TestRaystageShaderOverrides(int, char*[])
   auto brokenAgain = raystage_test::Capture(window);
   const double kept = raystage_test::RMSE255(broken, red);
   std::printf("broken override: RMSE to the last good image %.3f/255, builds +%d, message:\n%s\n",
-    kept, mapper->GetNumberOfProgramBuilds() - buildsBefore, errors.c_str());
-  if (kept > 0.01 || errors.find("the CompositingShader override, line 3") == std::string::npos ||
+    kept, mapper->GetNumberOfProgramBuilds() - buildsBefore, errors.All.c_str());
+  if (kept > 0.01 || errors.All.find("the CompositingShader override, line 3") == std::string::npos ||
     mapper->GetNumberOfProgramBuilds() - buildsBefore != 1)
   {
     std::printf("FAILED: a broken override must be reported once with its line and keep the "

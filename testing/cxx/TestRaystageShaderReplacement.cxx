@@ -4,7 +4,6 @@
 // program keeps rendering (the view never goes black because of a typo).
 #include "RaystageTestUtilities.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkImageData.h"
 #include "vtkOpenGLShaderProperty.h"
 #include "vtkOutputWindow.h"
@@ -20,27 +19,15 @@
 
 #include <cstdio>
 
-namespace
-{
-void CountError(vtkObject*, unsigned long, void* clientData, void*)
-{
-  ++*static_cast<int*>(clientData);
-}
-} // namespace
-
 int TestRaystageShaderReplacement(int, char*[])
 {
   vtkOutputWindow::GetInstance()->SetDisplayModeToNever(); // a compile error is expected
   auto image = raystage_test::MakeMarschnerLobb(33);
   vtkNew<vtkRaystageMapper> mapper;
-  int errors = 0;
-  vtkNew<vtkCallbackCommand> onError;
-  onError->SetCallback(&CountError);
-  onError->SetClientData(&errors);
-  mapper->AddObserver(vtkCommand::ErrorEvent, onError);
+  raystage_test::ErrorWatcher errors;
+  errors.Watch(mapper);
   auto window = raystage_test::RenderVolumeScene(mapper, image, 200, 30, 20);
-  vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
-  vtkVolume* volume = vtkVolume::SafeDownCast(ren->GetViewProps()->GetLastProp());
+  vtkVolume* volume = raystage_test::SceneVolume(window);
   auto* shaderProperty = vtkOpenGLShaderProperty::SafeDownCast(volume->GetShaderProperty());
   int failures = 0;
 
@@ -62,12 +49,12 @@ int TestRaystageShaderReplacement(int, char*[])
   shaderProperty->ClearAllFragmentShaderReplacements();
   shaderProperty->AddFragmentShaderReplacement(
     "fragOutput0 = rs_output(ray);", true, "fragOutput0 = rs_output(ray) +;", false);
-  const int before = errors;
+  const int before = errors.Count;
   auto broken = raystage_test::Capture(window);
   const double kept = raystage_test::RMSE255(broken, replaced);
   std::printf("broken replacement: %d error(s) reported, RMSE to the last good image %.3f/255\n",
-    errors - before, kept);
-  if (errors == before || kept > 0.5)
+    errors.Count - before, kept);
+  if (errors.Count == before || kept > 0.5)
   {
     std::printf("FAILED: a broken replacement must be reported and keep the last good image\n");
     ++failures;

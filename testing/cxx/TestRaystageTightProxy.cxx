@@ -10,12 +10,9 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkPropCollection.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
-#include "vtkRendererCollection.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -49,8 +46,7 @@ int TestRaystageTightProxy(int, char*[])
   vtkNew<vtkRaystageMapper> mapper;
   mapper->EmptySpaceSkippingOff(); // the proxy alone
   auto window = raystage_test::RenderVolumeScene(mapper, image, 160, 30, 20);
-  vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
-  vtkVolume* volume = vtkVolume::SafeDownCast(ren->GetViewProps()->GetLastProp());
+  vtkVolume* volume = raystage_test::SceneVolume(window);
   auto box = raystage_test::Capture(window);
 
   vtkNew<vtkRaystageProxyGeometry> proxy;

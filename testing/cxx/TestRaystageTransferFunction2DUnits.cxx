@@ -9,11 +9,8 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
-#include "vtkPropCollection.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
-#include "vtkRendererCollection.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -67,8 +64,7 @@ int TestRaystageTransferFunction2DUnits(int, char*[])
   vtkNew<vtkRaystageMapper> mapper;
   mapper->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_2D);
   auto window = raystage_test::RenderVolumeScene(mapper, ramp, 96, 0, 0);
-  vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
-  vtkVolume* volume = vtkVolume::SafeDownCast(ren->GetViewProps()->GetLastProp());
+  vtkVolume* volume = raystage_test::SceneVolume(window);
   int failures = 0;
   for (double split : { 0.08, 0.12 })
   {

@@ -16,16 +16,10 @@ ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartit
 expected = int(sys.argv[sys.argv.index("--ranks") + 1]) if "--ranks" in sys.argv else 1
 print("ranks: %d (expected %d)" % (ranks, expected))
 
-wavelet = Wavelet(WholeExtent=[-31, 32, -31, 32, -31, 32])
 view = rt.make_view((256, 256))
-display = Show(wavelet, view)
-display.SetRepresentationType("Raystage")
-ColorBy(display, ("POINTS", "RTData"))
-GetOpacityTransferFunction("RTData").Points = [37.35, 0, 0.5, 0, 150, 0.02, 0.5, 0,
-                                              276.8, 0.25, 0.5, 0]
-view.CameraPosition = [90, 60, 120]
-view.CameraFocalPoint = [0, 0, 0]
-view.CameraViewUp = [0, 1, 0]
+wavelet, display = rt.show_raystage_wavelet(
+    view, [37.35, 0, 0.5, 0, 150, 0.02, 0.5, 0, 276.8, 0.25, 0.5, 0])
+rt.set_camera(view, [90, 60, 120])
 path = "%s/TestRaystageMPI-%d.png" % (args.temp, ranks)
 image = rt.screenshot(view, path, (256, 256))
 if ranks != expected:

@@ -32,10 +32,7 @@ lut = GetColorTransferFunction("RTData")
 lut.ApplyPreset("Cool to Warm", True)
 pwf = GetOpacityTransferFunction("RTData")
 pwf.Points = [37.35, 0.0, 0.5, 0.0, 150.0, 0.05, 0.5, 0.0, 276.8, 0.8, 0.5, 0.0]
-view.CameraPosition = [60, 45, 80]
-view.CameraFocalPoint = [0, 0, 0]
-view.CameraViewUp = [0, 1, 0]
-view.CameraViewAngle = 30
+rt.set_camera(view, [60, 45, 80], angle=30)
 
 whole = rt.screenshot(view, args.temp + "/RaystagePipeline-whole.png", (400, 400))
 display.ProxyGeometry = proxy  # the proxy, connected from the pipeline

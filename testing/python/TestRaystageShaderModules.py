@@ -141,10 +141,7 @@ GetOpacityTransferFunction("RTData").Points = [37.35, 0.0, 0.5, 0.0, 150.0, 0.05
                                               276.8, 0.8, 0.5, 0.0]
 display.Specular = 0.4
 Render(view)  # paraview.simple resets the camera at the first render
-view.CameraPosition = [60, 45, 80]
-view.CameraFocalPoint = [0, 0, 0]
-view.CameraViewUp = [0, 1, 0]
-view.CameraViewAngle = 30
+rt.set_camera(view, [60, 45, 80], angle=30)
 
 # ParaView's own 2D transfer function of the array: value x gradient magnitude
 # boxes (ColorBy already set it as the display's TransferFunction2D).

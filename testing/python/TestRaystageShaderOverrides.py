@@ -56,10 +56,7 @@ def red_check(image, background):
 
 
 def setup_camera(view):
-    view.CameraPosition = [60, 45, 80]
-    view.CameraFocalPoint = [0, 0, 0]
-    view.CameraViewUp = [0, 1, 0]
-    view.CameraViewAngle = 30
+    rt.set_camera(view, [60, 45, 80], angle=30)
 
 
 wavelet = Wavelet(WholeExtent=[-20, 20, -20, 20, -20, 20])

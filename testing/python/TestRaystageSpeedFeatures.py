@@ -17,17 +17,11 @@ def statistics(display):
     return {k: float(v) for k, v in (line.split("=") for line in text.split("\n") if "=" in line)}
 
 
-wavelet = Wavelet(WholeExtent=[-31, 32, -31, 32, -31, 32])
 view = rt.make_view((256, 256))
-display = Show(wavelet, view)
-display.SetRepresentationType("Raystage")
-ColorBy(display, ("POINTS", "RTData"))
-GetOpacityTransferFunction("RTData").Points = [37.35, 0, 0.5, 0, 230, 0, 0.5, 0,
-                                              276.8, 0.6, 0.5, 0]
+wavelet, display = rt.show_raystage_wavelet(
+    view, [37.35, 0, 0.5, 0, 230, 0, 0.5, 0, 276.8, 0.6, 0.5, 0])
 display.CollectStatistics = 1
-view.CameraPosition = [90, 60, 120]
-view.CameraFocalPoint = [0, 0, 0]
-view.CameraViewUp = [0, 1, 0]
+rt.set_camera(view, [90, 60, 120])
 
 failures = []
 display.EmptySpaceSkipping = 0

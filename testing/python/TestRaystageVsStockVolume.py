@@ -25,10 +25,7 @@ cameras = {
 }
 failed = []
 for name, (position, focal, angle) in cameras.items():
-    view.CameraPosition = position
-    view.CameraFocalPoint = focal
-    view.CameraViewUp = [0, 1, 0]
-    view.CameraViewAngle = angle
+    rt.set_camera(view, position, focal, angle=angle)
     images, times = {}, {}
     for representation in ("Raystage", "Volume"):
         display.SetRepresentationType(representation)

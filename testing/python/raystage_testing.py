@@ -4,7 +4,8 @@ import os
 import statistics
 import time
 
-from paraview.simple import CreateView, LoadPlugin, Render, SaveScreenshot
+from paraview.simple import (ColorBy, CreateView, GetOpacityTransferFunction, LoadPlugin, Render,
+                             SaveScreenshot, Show, Wavelet)
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 import numpy
@@ -32,6 +33,24 @@ def make_view(size):
     view.Background = [0.1, 0.1, 0.15]
     view.UseColorPaletteForBackground = 0
     return view
+
+
+def set_camera(view, position, focal=(0, 0, 0), up=(0, 1, 0), angle=None):
+    view.CameraPosition = list(position)
+    view.CameraFocalPoint = list(focal)
+    view.CameraViewUp = list(up)
+    if angle is not None:
+        view.CameraViewAngle = angle
+
+
+def show_raystage_wavelet(view, opacity_points):
+    """A 64^3 Wavelet shown as Raystage, coloured by RTData with the given opacity points."""
+    wavelet = Wavelet(WholeExtent=[-31, 32, -31, 32, -31, 32])
+    display = Show(wavelet, view)
+    display.SetRepresentationType("Raystage")
+    ColorBy(display, ("POINTS", "RTData"))
+    GetOpacityTransferFunction("RTData").Points = list(opacity_points)
+    return wavelet, display
 
 
 def screenshot(view, path, size=(512, 512)):

@@ -191,6 +191,8 @@ void AppendFan(vtkDataArray* tcoords, vtkIdType count, const vtkIdType* ids, std
 
 vtkRaystageMapper::vtkRaystageMapper()
   : EmptySpace(new vtkRaystageEmptySpace)
+  , EntryExitTimer(new vtkOpenGLRenderTimer)
+  , RayTraversalTimer(new vtkOpenGLRenderTimer)
 {
   this->SetNumberOfInputPorts(2);
   this->SetGradientArrayName("Gradient");
@@ -563,6 +565,38 @@ bool vtkRaystageMapper::UploadModuleTextures(vtkOpenGLRenderWindow* window, vtkI
   return true;
 }
 
+void vtkRaystageMapper::UpdateDefaultProxyPlanes(bool tight)
+{
+  if (!tight)
+  {
+    if (this->DefaultProxy->GetTexturePlanes())
+    {
+      this->DefaultProxy->SetTexturePlanes(nullptr);
+    }
+    this->TightPlanesClassification = -1;
+    return;
+  }
+  // The planes change only with a classification; an equal hull leaves the
+  // proxy (and so the entry/exit textures) untouched.
+  const int classification = this->EmptySpace->GetNumberOfClassifications();
+  if (classification == this->TightPlanesClassification)
+  {
+    return;
+  }
+  vtkNew<vtkDoubleArray> planes;
+  planes->SetNumberOfComponents(4);
+  const std::vector<double>& tightPlanes = this->EmptySpace->GetTightPlanes();
+  for (size_t i = 0; i + 3 < tightPlanes.size(); i += 4)
+  {
+    planes->InsertNextTuple(&tightPlanes[i]);
+  }
+  if (!this->DefaultProxy->HasTexturePlanes(planes))
+  {
+    this->DefaultProxy->SetTexturePlanes(planes);
+  }
+  this->TightPlanesClassification = classification;
+}
+
 bool vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, bool tight)
 {
   vtkPolyData* proxy = this->GetNumberOfInputConnections(1) > 0
@@ -581,24 +615,7 @@ bool vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, bool tight)
     // No proxy connected (or an unusable one): the box of the volume, or with
     // empty-space skipping the hull of the blocks that can be visible.
     this->DefaultProxy->SetInputData(image);
-    if (tight)
-    {
-      vtkNew<vtkDoubleArray> planes;
-      planes->SetNumberOfComponents(4);
-      const std::vector<double>& tightPlanes = this->EmptySpace->GetTightPlanes();
-      for (size_t i = 0; i + 3 < tightPlanes.size(); i += 4)
-      {
-        planes->InsertNextTuple(&tightPlanes[i]);
-      }
-      if (!this->DefaultProxy->HasTexturePlanes(planes))
-      {
-        this->DefaultProxy->SetTexturePlanes(planes);
-      }
-    }
-    else if (this->DefaultProxy->GetTexturePlanes())
-    {
-      this->DefaultProxy->SetTexturePlanes(nullptr);
-    }
+    this->UpdateDefaultProxyPlanes(tight);
     this->DefaultProxy->Update();
     proxy = this->DefaultProxy->GetOutput();
     tcoords = proxy->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
@@ -711,21 +728,26 @@ vtkRaystageShaderConfiguration vtkRaystageMapper::GetShaderConfiguration(
   return config;
 }
 
+const std::string& vtkRaystageMapper::GetFragmentShaderSource() const
+{
+  static const std::string none;
+  return this->LastGoodProgram ? this->LastGoodProgram->first : none;
+}
+
 vtkOpenGLQuadHelper* vtkRaystageMapper::ReadyRayTraversalProgram(vtkOpenGLRenderWindow* window,
   vtkVolume* vol, const vtkRaystageShaderConfiguration& config)
 {
-  vtkOpenGLQuadHelper* helper = this->FindOrBuildProgram(window, vol, config);
-  if (!helper || !helper->Program)
+  const ProgramEntry* entry = this->FindOrBuildProgram(window, vol, config);
+  if (entry && entry->second && entry->second->Program)
   {
-    return this->LastGoodProgram; // reported when it was built
+    this->LastGoodProgram = entry;
   }
-  this->FragmentShaderSource = this->ProgramSources[helper];
-  this->LastGoodProgram = helper;
-  return helper;
+  // A program that failed was reported when it was built; the last good one stays.
+  return this->LastGoodProgram ? this->LastGoodProgram->second.get() : nullptr;
 }
 
-vtkOpenGLQuadHelper* vtkRaystageMapper::FindOrBuildProgram(vtkOpenGLRenderWindow* window,
-  vtkVolume* vol, const vtkRaystageShaderConfiguration& config)
+const vtkRaystageMapper::ProgramEntry* vtkRaystageMapper::FindOrBuildProgram(
+  vtkOpenGLRenderWindow* window, vtkVolume* vol, const vtkRaystageShaderConfiguration& config)
 {
   // Compose only for a configuration (or user replacement) not seen before.
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
@@ -750,13 +772,8 @@ vtkOpenGLQuadHelper* vtkRaystageMapper::FindOrBuildProgram(vtkOpenGLRenderWindow
   {
     found = this->Programs.emplace(composed.Source, this->BuildProgram(window, composed)).first;
   }
-  vtkOpenGLQuadHelper* helper = found->second.get();
-  if (helper)
-  {
-    this->ProgramSources[helper] = found->first;
-  }
-  this->ProgramsByKey[key] = helper;
-  return helper;
+  this->ProgramsByKey[key] = &*found;
+  return &*found;
 }
 
 std::unique_ptr<vtkOpenGLQuadHelper> vtkRaystageMapper::BuildProgram(
@@ -1139,7 +1156,8 @@ void vtkRaystageMapper::RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRend
 {
   vtkRaystageShaderConfiguration counting = config;
   counting.Output = "statistics";
-  vtkOpenGLQuadHelper* quad = this->FindOrBuildProgram(window, vol, counting);
+  const ProgramEntry* entry = this->FindOrBuildProgram(window, vol, counting);
+  vtkOpenGLQuadHelper* quad = entry ? entry->second.get() : nullptr;
   if (!quad || !quad->Program)
   {
     return;
@@ -1190,12 +1208,6 @@ void vtkRaystageMapper::RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRend
 void vtkRaystageMapper::ReadTimers()
 {
   // Results of earlier frames, read without waiting for the GPU.
-  if (!this->EntryExitTimer)
-  {
-    this->EntryExitTimer.reset(new vtkOpenGLRenderTimer);
-    this->RayTraversalTimer.reset(new vtkOpenGLRenderTimer);
-    return;
-  }
   this->Statistics.EntryExitMilliseconds = 1000.0 * this->EntryExitTimer->GetReusableElapsedSeconds();
   this->Statistics.RayTraversalMilliseconds =
     1000.0 * this->RayTraversalTimer->GetReusableElapsedSeconds();
@@ -1218,16 +1230,12 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
   }
   this->Programs.clear();
   this->ProgramsByKey.clear();
-  this->ProgramSources.clear();
   this->LastGoodProgram = nullptr;
   this->EmptySpace->ReleaseGraphicsResources(window);
   this->StatisticsTexture->ReleaseGraphicsResources(window);
   this->StatisticsFramebuffer->ReleaseGraphicsResources(window);
-  if (this->EntryExitTimer)
-  {
-    this->EntryExitTimer->ReleaseGraphicsResources();
-    this->RayTraversalTimer->ReleaseGraphicsResources();
-  }
+  this->EntryExitTimer->ReleaseGraphicsResources();
+  this->RayTraversalTimer->ReleaseGraphicsResources();
   this->EntryExitKey.clear();
   this->UploadedScalars = nullptr;
   this->VolumeUploadTime = 0;

@@ -263,7 +263,7 @@ public:
   ///@}
 
   /// The ray-traversal fragment shader of the last render, as compiled.
-  const std::string& GetFragmentShaderSource() const { return this->FragmentShaderSource; }
+  const std::string& GetFragmentShaderSource() const;
 
   /// Ray-traversal programs built (compiled) so far, failed ones included.
   vtkGetMacro(NumberOfProgramBuilds, int);
@@ -278,6 +278,9 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
+  /// A cached program: its fragment source and the helper (nullptr: did not compile).
+  using ProgramEntry = std::pair<const std::string, std::unique_ptr<vtkOpenGLQuadHelper>>;
+
   vtkRaystageMapper();
   ~vtkRaystageMapper() override;
 
@@ -294,15 +297,17 @@ protected:
   /// Uploads what the configuration's modules read (2D function, table, gradients).
   bool UploadModuleTextures(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkVolume* vol,
     vtkMatrix4x4* textureToWorld, const vtkRaystageShaderConfiguration& config);
-  /// Uploads the proxy's triangles; tight: the default proxy clipped to TightPlanes.
+  /// Clips the default proxy to the tight hull of the visible blocks, or not.
+  void UpdateDefaultProxyPlanes(bool tight);
+  /// Uploads the proxy's triangles; tight: the default proxy clipped to the tight hull.
   bool UpdateProxyTriangles(vtkImageData* image, bool tight);
   /// One pass of a ray-traversal program into the bound framebuffer.
   void DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
     vtkOpenGLQuadHelper* quad, const vtkRaystageShaderConfiguration& config, const int size[2],
     vtkMatrix4x4* textureToWorld, vtkMatrix4x4* clipToTexture);
-  /// The cached program of a configuration, composed and built if new; nullptr if it fails.
-  vtkOpenGLQuadHelper* FindOrBuildProgram(vtkOpenGLRenderWindow* window, vtkVolume* vol,
-    const vtkRaystageShaderConfiguration& config);
+  /// The cached program of a configuration, composed and built if new; nullptr if composing fails.
+  const ProgramEntry* FindOrBuildProgram(
+    vtkOpenGLRenderWindow* window, vtkVolume* vol, const vtkRaystageShaderConfiguration& config);
   /// The program for the configuration: cached, built, or the last good one.
   vtkOpenGLQuadHelper* ReadyRayTraversalProgram(vtkOpenGLRenderWindow* window, vtkVolume* vol,
     const vtkRaystageShaderConfiguration& config);
@@ -372,7 +377,6 @@ protected:
   int NumberOfProgramBuilds = 0;
   std::string LastConfigurationNote;
 
-  std::string FragmentShaderSource;
   std::string LastError;
 
   // Volume texture: scalars normalised to [0,1] over DataRange.
@@ -412,13 +416,14 @@ protected:
   vtkNew<vtkRaystageEntryExitPoints> EntryExitPoints;
   vtkMTimeType ProxyTime = 0;
   vtkPolyData* UploadedProxy = nullptr; // identity only, never dereferenced
+  int TightPlanesClassification = -1;   // the classification the default proxy's planes are from
 
-  // Ray-traversal programs by fragment source.
+  // Ray-traversal programs by fragment source (nullptr: it did not compile);
+  // by configuration key (nullptr: composing failed); the one in use, whose
+  // source GetFragmentShaderSource returns.
   std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Programs;
-  vtkOpenGLQuadHelper* LastGoodProgram = nullptr;
-  // Programs by configuration key (nullptr: failed), and each program's text.
-  std::map<std::string, vtkOpenGLQuadHelper*> ProgramsByKey;
-  std::map<vtkOpenGLQuadHelper*, std::string> ProgramSources;
+  std::map<std::string, const ProgramEntry*> ProgramsByKey;
+  const ProgramEntry* LastGoodProgram = nullptr;
 
 private:
   vtkRaystageMapper(const vtkRaystageMapper&) = delete;
