@@ -10,8 +10,9 @@
 // Output: rgb = texture coordinate, a = 1 where a ray starts.
 in vec3 textureCoordVS;
 uniform sampler2D in_sceneDepth;
+uniform vec2 in_viewportSize;
 
-//RAYSTAGE::Unproject
+//RAYSTAGE::Include(unproject)
 
 void main()
 {

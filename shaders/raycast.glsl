@@ -2,12 +2,20 @@
 //VTK::Output::Dec
 // Raystage ray traversal: the skeleton.
 //
-// One full-screen pass. Each pixel reads its entry and exit points (texture
-// coordinates written by the entry/exit stage), marches from entry to exit and
-// composites. The skeleton only walks the ray; everything a technique decides is
-// a slot, filled at program-build time with exactly one file of shaders/<slot>/
-// (or the user's override text for that slot). Slots are filled in this order,
-// and a module may use what the skeleton and the modules before it define.
+// One full-screen pass. Each pixel gets its ray's entry and exit points,
+// marches between them and composites. The skeleton only walks the ray;
+// everything a technique decides is a slot, filled at program-build time with
+// exactly one file of shaders/<slot>/ (or the user's override text for that
+// slot), as the module records of vtkRaystageModules choose. Slots are filled in
+// the order they appear below, and a module may use what the skeleton and the
+// modules before it define. A module may include a shared part with
+// //RAYSTAGE::Include(<file below shaders/>); each part is included once.
+//
+//   //RAYSTAGE::Statistics      shaders/statistics/*.glsl
+//       must define  void rs_countSample(vec3 t);        (a sample taken)
+//                    void rs_countTextureSample();       (a volume texture read)
+//       "count" keeps rs_raySamples, rs_occupiedSamples and rs_textureSamples
+//       for the statistics pass and the sample-count view; "none" counts nothing.
 //
 //   //RAYSTAGE::RayStart        shaders/raystart/*.glsl
 //       must define  float rs_rayStartOffset();
@@ -56,31 +64,33 @@
 //   //RAYSTAGE::Skipping        shaders/skipping/*.glsl
 //       must define  int rs_emptySteps(vec3 t, rs_Ray ray);
 //           how many steps from sample t on are known to be invisible (0: sample t).
-//                    void rs_countSample(vec3 t);
-//           statistics of a sample taken (counts only when RS_STATISTICS is defined).
 //       "none" samples every step; "empty_blocks" jumps over empty blocks.
 //
 //   //RAYSTAGE::Output          shaders/output/*.glsl
 //       must define  vec4 rs_output(rs_Ray ray);
 //       "final" returns rs_march(ray); the debug views show a stage's image.
 //
+//   //RAYSTAGE::EntryExit       shaders/entryexit/*.glsl
+//       must define  bool rs_entryExit(ivec2 pixel, out vec3 entry, out vec3 exit);
+//           the texture coordinates where the pixel's ray enters and leaves the
+//           volume (false: no ray). "textures" reads the rasterised entry/exit
+//           points of a proxy geometry; "box" intersects the plain box.
+//
 // The sample lattice belongs to the whole box: samples sit at
 // origin + (i + rs_rayStartOffset()) * step, with origin and step from the ray's
 // intersection with the box, and the ray takes those with firstStep <= i <=
 // lastStep that lie between its entry and exit point. A proxy geometry (clipped,
 // cropped or tight) only moves entry and exit; it never shifts the samples.
-// Values are the scalars normalised to [0,1] over the data range
-// (value = (scalar - in_dataRange.x) / (in_dataRange.y - in_dataRange.x)).
+// Values are the scalars normalised to [0,1] over the data range.
 // Each module is preceded by a #line directive: compile errors name the module
-// by source-string number (1 RayStart ... 6 Output) and count lines from its start.
+// by source-string number (its number in vtkRaystageSlot, 1 RayStart ...
+// 9 EntryExit; included parts get numbers after those) and count lines from its start.
 
-in vec2 texCoord; // from vtkOpenGLQuadHelper: [0,1] across the viewport
+in vec2 texCoord; // from shaders/quad_vertex.glsl: [0,1] across the viewport
 
-uniform sampler2D in_entryPoints;
-uniform sampler2D in_exitPoints;
+uniform vec2 in_viewportSize;
 uniform sampler3D in_volume;          // scalars normalised to [0,1] over the data range
 uniform vec3 in_volumeDimensions;     // points per axis
-uniform vec2 in_dataRange;            // the scalar range the volume is normalised over
 uniform float in_samplingRate;        // samples per voxel along the ray
 uniform mat3 in_textureToWorldLinear; // texture-space direction -> world-space vector
 uniform mat3 in_gradientToWorld;      // d(value)/d(texture) -> d(scalar)/d(world)
@@ -88,15 +98,9 @@ uniform int in_maxSteps;
 uniform float in_unitDistance;        // world length the opacities are given for
 uniform float in_sampleCountScale;    // samples shown white by the sample-count view
 
-// Statistics, counted only in the statistics and sample-count outputs.
-int rs_raySamples = 0;
-int rs_occupiedSamples = 0;
-int rs_textureSamples = 0;
 // True for the first sample after a skip: modules that pair a sample with the
 // one before it (pre-integration) treat it as the first of the ray.
 bool rs_resumed = false;
-
-//RAYSTAGE::Unproject
 
 struct rs_Ray
 {
@@ -110,11 +114,11 @@ struct rs_Ray
   vec3 viewDirWorld; // unit direction of the ray, world space
 };
 
+//RAYSTAGE::Statistics
+
 float rs_sampleVolume(vec3 t)
 {
-#ifdef RS_STATISTICS
-  rs_textureSamples += 1;
-#endif
+  rs_countTextureSample();
   // Texture coordinate 0 and 1 are the first and last point centres.
   return texture(in_volume, (t * (in_volumeDimensions - 1.0) + 0.5) / in_volumeDimensions).r;
 }
@@ -166,24 +170,21 @@ vec4 rs_march(rs_Ray ray)
 
 //RAYSTAGE::Output
 
+//RAYSTAGE::EntryExit
+
 void main()
 {
-  ivec2 pixel = ivec2(texCoord * in_viewportSize);
-  vec4 entry = texelFetch(in_entryPoints, pixel, 0);
-  vec4 exit = texelFetch(in_exitPoints, pixel, 0);
-  if (entry.a < 0.5 || exit.a < 0.5)
+  rs_Ray ray;
+  if (!rs_entryExit(ivec2(texCoord * in_viewportSize), ray.entry, ray.exit))
   {
     discard; // no proxy here, or opaque geometry hides the volume
   }
-  rs_Ray ray;
-  ray.entry = entry.xyz;
-  ray.exit = exit.xyz;
-  vec3 span = exit.xyz - entry.xyz;
+  vec3 span = ray.exit - ray.entry;
   // The ray's line through the whole box [0,1]^3 (slab test): s in [sIn, sOut],
   // point = entry + s * span; the sample lattice is laid over that segment.
   vec3 safeSpan = mix(span, vec3(1e-20), lessThan(abs(span), vec3(1e-20)));
-  vec3 s0 = (vec3(0.0) - entry.xyz) / safeSpan;
-  vec3 s1 = (vec3(1.0) - entry.xyz) / safeSpan;
+  vec3 s0 = (vec3(0.0) - ray.entry) / safeSpan;
+  vec3 s1 = (vec3(1.0) - ray.entry) / safeSpan;
   vec3 sNear = min(s0, s1), sFar = max(s0, s1);
   float sIn = min(0.0, max(sNear.x, max(sNear.y, sNear.z)));
   float sOut = max(1.0, min(sFar.x, min(sFar.y, sFar.z)));
@@ -192,7 +193,7 @@ void main()
   int numSteps = min(int(ceil(voxels * in_samplingRate)), in_maxSteps);
   float stepsPerS = float(numSteps) / max(sOut - sIn, 1e-20);
   float offset = rs_rayStartOffset();
-  ray.origin = entry.xyz + sIn * span;
+  ray.origin = ray.entry + sIn * span;
   ray.step = numSteps > 0 ? boxSpan / float(numSteps) : vec3(0.0);
   ray.stepWorld = numSteps > 0 ? length(in_textureToWorldLinear * boxSpan) / float(numSteps) : 0.0;
   // The lattice samples between entry (s = 0) and exit (s = 1).

@@ -1,7 +1,7 @@
-// Shared by the entry, exit and ray-traversal passes: the texture-space point
-// seen at a pixel at a given window depth (0 = near plane, 1 = far plane).
+// Included by the entry and exit passes and by entryexit/box: the texture-space
+// point seen at a pixel at a given window depth (0 = near plane, 1 = far plane).
+// The including program declares in_viewportSize.
 uniform mat4 in_clipToTexture;
-uniform vec2 in_viewportSize;
 
 vec3 rs_unproject(vec2 pixel, float windowDepth)
 {

@@ -1,9 +1,8 @@
-// The block grid of the volume (included by the skipping modules, not a choice
-// of its own): one texel per block of in_blockSize voxels, holding the
+// The block grid of the volume, included by skipping/empty_blocks and
+// statistics/count (not a choice of its own; the composer includes a file once
+// per program): one texel per block of in_blockSize voxels, holding the
 // Chebyshev distance in blocks to the nearest block that can be visible under
 // the current transfer function (0: this block may be visible), / 255.
-#ifndef RS_BLOCK_GRID
-#define RS_BLOCK_GRID
 uniform sampler3D in_blockDistance;
 uniform vec3 in_blockGridDimensions;
 uniform float in_blockSize;
@@ -19,4 +18,3 @@ int rs_blockDistance(ivec3 block)
   // texelFetch: blocks do not line up with the volume's texels.
   return int(texelFetch(in_blockDistance, block, 0).r * 255.0 + 0.5);
 }
-#endif

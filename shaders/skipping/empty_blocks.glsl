@@ -29,11 +29,3 @@ int rs_emptySteps(vec3 t, rs_Ray ray)
   float toExit = min(steps.x, min(steps.y, steps.z));
   return max(1, int(ceil(toExit)));
 }
-
-void rs_countSample(vec3 t)
-{
-#ifdef RS_STATISTICS
-  rs_raySamples += 1;
-  rs_occupiedSamples += rs_blockDistance(rs_blockOf(t)) == 0 ? 1 : 0;
-#endif
-}

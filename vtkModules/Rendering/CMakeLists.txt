@@ -25,12 +25,20 @@ configure_file(vtkRaystageShaderLibrary.cxx.in
 
 vtk_module_add_module(Raystage::Rendering
   CLASSES
+    vtkRaystageBoxEntryExit
     vtkRaystageEntryExitPoints
+    vtkRaystageEntryExitProvider
     vtkRaystageMapper
+  NOWRAP_CLASSES
+    vtkRaystageModules
   PRIVATE_CLASSES
     vtkRaystageEmptySpace
+    vtkRaystageModuleUniforms
+    vtkRaystageProgramCache
+    vtkRaystageResources
     vtkRaystageShaderComposer
   PRIVATE_HEADERS
+    vtkRaystageFramePlan.h
     vtkRaystageMatrixUtilities.h
     vtkRaystageShaderLibrary.h
   SOURCES

@@ -60,10 +60,14 @@ void vtkRaystageEmptySpace::SetDifferenceToGradient(const double matrix[9])
   }
 }
 
-void vtkRaystageEmptySpace::SetTransferFunction2D(std::vector<float> opacity, int width,
+void vtkRaystageEmptySpace::SetTransferFunction2D(const std::vector<float>& opacity, int width,
   int height, const double valueTo2D[2], const double gradientTo2D[2], unsigned long time)
 {
-  this->Opacity2D = std::move(opacity);
+  if (time == this->Time2D && !this->Opacity2D.empty())
+  {
+    return; // the same function
+  }
+  this->Opacity2D = opacity;
   this->Size2D[0] = width;
   this->Size2D[1] = height;
   std::copy(valueTo2D, valueTo2D + 2, this->ValueTo2D);
@@ -113,16 +117,17 @@ raystage::BlockOccupancy vtkRaystageEmptySpace::ClassifyByTable(bool preIntegrat
     : raystage::ClassifyBlocks(*this->Grid, opacity);
 }
 
-bool vtkRaystageEmptySpace::Classify(vtkOpenGLRenderWindow* window,
-  const std::string& classification, const std::vector<float>& table, unsigned long tableTime,
-  const double valueToTable[2], int preIntegrationSize)
+bool vtkRaystageEmptySpace::Classify(vtkOpenGLRenderWindow* window, vtkRaystageBlockRule rule,
+  const std::vector<float>& table, unsigned long tableTime, const double valueToTable[2],
+  int preIntegrationSize)
 {
   if (!this->Grid || table.empty())
   {
     return false;
   }
-  const bool twoD = classification == "transfer_function_2d";
-  const std::string key = classification + "|" + std::to_string(tableTime) + "|" +
+  const bool twoD = rule == vtkRaystageBlockRule::Table2D;
+  const std::string key = std::to_string(static_cast<int>(rule)) + "|" +
+    std::to_string(tableTime) + "|" +
     std::to_string(valueToTable[0]) + "|" + std::to_string(valueToTable[1]) +
     (twoD ? "|" + std::to_string(this->Time2D) : std::string());
   if (key == this->Key && this->DistanceTexture->GetHandle())
@@ -130,14 +135,14 @@ bool vtkRaystageEmptySpace::Classify(vtkOpenGLRenderWindow* window,
     return true;
   }
   const bool have2D = !this->Opacity2D.empty() && this->DifferenceToGradient.size() == 9;
-  raystage::BlockOccupancy occupancy = classification == "intensity"
+  raystage::BlockOccupancy occupancy = rule == vtkRaystageBlockRule::Intensity
     ? ClassifyByValue(*this->Grid)
     : (twoD && have2D ? this->ClassifyBy2D()
-                      : this->ClassifyByTable(classification == "pre_integrated", table,
+                      : this->ClassifyByTable(rule == vtkRaystageBlockRule::PreIntegrated, table,
                           valueToTable, preIntegrationSize));
-  if (twoD && !have2D)
+  if ((twoD && !have2D) || rule == vtkRaystageBlockRule::NotSkippable)
   {
-    MarkAllVisible(occupancy); // no 2D function known: nothing is skipped
+    MarkAllVisible(occupancy); // no rule, or no 2D function known: nothing is skipped
   }
   if (!this->UploadDistances(window, occupancy))
   {

@@ -13,6 +13,7 @@
 #define vtkRaystageEmptySpace_h
 
 #include "vtkNew.h"
+#include "vtkRaystageModules.h"
 #include "vtkTextureObject.h"
 
 #include <memory>
@@ -51,7 +52,7 @@ public:
    * texel centres) with the shader's mappings of the normalised value and the
    * gradient magnitude to its coordinates. `time` says when any of it changed.
    */
-  void SetTransferFunction2D(std::vector<float> opacity, int width, int height,
+  void SetTransferFunction2D(const std::vector<float>& opacity, int width, int height,
     const double valueTo2D[2], const double gradientTo2D[2], unsigned long time);
 
   /**
@@ -62,15 +63,15 @@ public:
   void SetDifferenceToGradient(const double matrix[9]);
 
   /**
-   * Classifies the blocks for a classification ("transfer_function_1d",
-   * "pre_integrated", "intensity", "transfer_function_2d" with the function of
-   * SetTransferFunction2D; others count every block visible) under
+   * Classifies the blocks by a classification module's rule (the 2D one with
+   * the function of SetTransferFunction2D; NotSkippable counts every block
+   * visible) under
    * the 1D table (RGBA entries, u = value * valueToTable[0] + valueToTable[1])
    * and uploads the distance texture. Does nothing when neither changed since
    * the last call (tableTime says when the table changed). False without a
    * grid or on upload failure.
    */
-  bool Classify(vtkOpenGLRenderWindow* window, const std::string& classification,
+  bool Classify(vtkOpenGLRenderWindow* window, vtkRaystageBlockRule rule,
     const std::vector<float>& table, unsigned long tableTime, const double valueToTable[2],
     int preIntegrationSize);
 

@@ -61,14 +61,12 @@ void vtkRaystageEntryExitPoints::AllocateTargets(vtkOpenGLRenderWindow* window)
 {
   AllocateColorTarget(this->EntryTexture, window, this->Size);
   AllocateColorTarget(this->ExitTexture, window, this->Size);
-  AllocateDepthTarget(this->SceneDepth, window, this->Size);
   AllocateDepthTarget(this->PointsDepth, window, this->Size);
+  this->TargetSize[0] = this->Size[0];
+  this->TargetSize[1] = this->Size[1];
 
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
-  this->DepthClearFramebuffer->SetContext(window);
-  this->DepthClearFramebuffer->Bind();
-  this->DepthClearFramebuffer->AddDepthAttachment(this->SceneDepth);
   this->PointsFramebuffer->SetContext(window);
   this->PointsFramebuffer->Bind();
   this->PointsFramebuffer->AddColorAttachment(0, this->EntryTexture);
@@ -76,34 +74,8 @@ void vtkRaystageEntryExitPoints::AllocateTargets(vtkOpenGLRenderWindow* window)
   state->PopFramebufferBindings();
 }
 
-bool vtkRaystageEntryExitPoints::CaptureSceneDepth(
-  vtkOpenGLRenderWindow* window, const int origin[2])
-{
-  // glCopyTexSubImage2D converts between depth formats (a blit would need the
-  // render window's exact depth format).
-  while (glGetError() != GL_NO_ERROR)
-  {
-  }
-  this->SceneDepth->CopyFromFrameBuffer(origin[0], origin[1], 0, 0, this->Size[0], this->Size[1]);
-  this->SceneDepth->Deactivate();
-  if (glGetError() == GL_NO_ERROR)
-  {
-    return true;
-  }
-  // No readable scene depth: treat the scene as empty (far plane everywhere).
-  vtkOpenGLState* state = window->GetState();
-  state->PushDrawFramebufferBinding();
-  this->DepthClearFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
-  state->vtkglDepthMask(GL_TRUE);
-  state->vtkglClearDepth(1.0);
-  state->vtkglClear(GL_DEPTH_BUFFER_BIT);
-  state->PopDrawFramebufferBinding();
-  return false;
-}
-
 bool vtkRaystageEntryExitPoints::DrawPass(vtkOpenGLRenderWindow* window,
-  vtkOpenGLVertexArrayObject* vao, vtkTextureObject* target, bool nearest, float* textureToClip,
-  float* clipToTexture)
+  vtkOpenGLVertexArrayObject* vao, vtkTextureObject* target, bool nearest, float* textureToClip)
 {
   // The pass programs never change: compose their text once.
   static const std::string vs = vtkRaystageShaderComposer::ComposeFile("proxy_vertex");
@@ -145,7 +117,7 @@ bool vtkRaystageEntryExitPoints::DrawPass(vtkOpenGLRenderWindow* window,
   this->SceneDepth->Activate();
   program->SetUniformi("in_sceneDepth", this->SceneDepth->GetTextureUnit());
   program->SetUniformMatrix4x4("in_textureToClip", textureToClip);
-  program->SetUniformMatrix4x4("in_clipToTexture", clipToTexture);
+  program->SetUniformMatrix4x4("in_clipToTexture", this->ClipToTexture);
   const float size[2] = { static_cast<float>(this->Size[0]), static_cast<float>(this->Size[1]) };
   program->SetUniform2f("in_viewportSize", size);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->Triangles.size() / 3));
@@ -154,34 +126,20 @@ bool vtkRaystageEntryExitPoints::DrawPass(vtkOpenGLRenderWindow* window,
   return true;
 }
 
-bool vtkRaystageEntryExitPoints::Render(
-  vtkRenderer* ren, vtkMatrix4x4* textureToClip, bool mirrored)
+bool vtkRaystageEntryExitPoints::Redraw(
+  vtkOpenGLRenderWindow* window, vtkMatrix4x4* textureToClip, bool mirrored)
 {
-  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!window || this->Triangles.empty())
+  if (this->Triangles.empty())
   {
     return false;
   }
-  int size[2], origin[2];
-  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
-  if (size[0] <= 0 || size[1] <= 0)
+  if (this->Size[0] != this->TargetSize[0] || this->Size[1] != this->TargetSize[1] ||
+    !this->EntryTexture->GetHandle())
   {
-    return false;
-  }
-  if (size[0] != this->Size[0] || size[1] != this->Size[1] || !this->EntryTexture->GetHandle())
-  {
-    this->Size[0] = size[0];
-    this->Size[1] = size[1];
     this->AllocateTargets(window);
   }
-  this->CaptureSceneDepth(window, origin);
-
-  vtkNew<vtkMatrix4x4> clipToTextureMatrix;
-  vtkMatrix4x4::Invert(textureToClip, clipToTextureMatrix);
-  float toClip[16], toTexture[16];
+  float toClip[16];
   vtkRaystageMatrixUtilities::ToColumnMajor(textureToClip, toClip);
-  vtkRaystageMatrixUtilities::ToColumnMajor(clipToTextureMatrix, toTexture);
-
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglViewport savedViewport(state);
   vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
@@ -194,34 +152,44 @@ bool vtkRaystageEntryExitPoints::Render(
   state->PushFramebufferBindings();
   this->PointsFramebuffer->Bind();
   glFrontFace(mirrored ? GL_CW : GL_CCW);
-  const bool ok = this->DrawPass(window, this->ExitVAO, this->ExitTexture, false,
-                    toClip, toTexture) &&
-    this->DrawPass(window, this->EntryVAO, this->EntryTexture, true, toClip,
-      toTexture);
+  const bool ok = this->DrawPass(window, this->ExitVAO, this->ExitTexture, false, toClip) &&
+    this->DrawPass(window, this->EntryVAO, this->EntryTexture, true, toClip);
   glFrontFace(GL_CCW);
   state->vtkglClearDepth(1.0);
   state->PopFramebufferBindings();
   return ok;
 }
 
+void vtkRaystageEntryExitPoints::Bind(vtkShaderProgram* program)
+{
+  this->EntryTexture->Activate();
+  this->ExitTexture->Activate();
+  program->SetUniformi("in_entryPoints", this->EntryTexture->GetTextureUnit());
+  program->SetUniformi("in_exitPoints", this->ExitTexture->GetTextureUnit());
+}
+
+void vtkRaystageEntryExitPoints::Unbind()
+{
+  this->EntryTexture->Deactivate();
+  this->ExitTexture->Deactivate();
+}
+
 void vtkRaystageEntryExitPoints::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->EntryTexture->ReleaseGraphicsResources(window);
   this->ExitTexture->ReleaseGraphicsResources(window);
-  this->SceneDepth->ReleaseGraphicsResources(window);
   this->PointsDepth->ReleaseGraphicsResources(window);
-  this->DepthClearFramebuffer->ReleaseGraphicsResources(window);
   this->PointsFramebuffer->ReleaseGraphicsResources(window);
   this->TriangleBuffer->ReleaseGraphicsResources();
   this->EntryVAO->ReleaseGraphicsResources();
   this->ExitVAO->ReleaseGraphicsResources();
   this->TrianglesUploaded = false;
-  this->Size[0] = this->Size[1] = 0;
+  this->TargetSize[0] = this->TargetSize[1] = 0;
+  this->Superclass::ReleaseGraphicsResources(window);
 }
 
 void vtkRaystageEntryExitPoints::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "Triangles: " << this->Triangles.size() / 9 << "\n";
 }

@@ -1,6 +1,6 @@
 /**
  * @class   vtkRaystageEntryExitPoints
- * @brief   Entry/exit stage: rasterises a proxy geometry into ray entry and exit points.
+ * @brief   Entry/exit provider that rasterises a proxy geometry into ray entry and exit points.
  *
  * Draws the proxy (triangles whose vertices are volume texture coordinates) into
  * two float RGBA textures the size of the viewport: the entry texture holds the
@@ -10,14 +10,16 @@
  * plane (near-plane cap). The depth of the opaque geometry already in the
  * framebuffer shortens the exit, and hides entries behind it.
  *
- * Used by vtkRaystageMapper; callable on its own for debugging a proxy.
+ * The vtkRaystageEntryExitProvider of vtkRaystageMapper for a connected,
+ * clipped or tight proxy (EntryExit module "Textures"); callable on its own
+ * for debugging a proxy.
  */
 #ifndef vtkRaystageEntryExitPoints_h
 #define vtkRaystageEntryExitPoints_h
 
 #include "RaystageRenderingModule.h" // for export macro
 #include "vtkNew.h"                  // for vtkNew
-#include "vtkObject.h"
+#include "vtkRaystageEntryExitProvider.h"
 
 #include <vector> // for std::vector
 
@@ -27,29 +29,21 @@ class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
 class vtkRenderer;
+class vtkShaderProgram;
 class vtkTextureObject;
 class vtkWindow;
 
-class RAYSTAGERENDERING_EXPORT vtkRaystageEntryExitPoints : public vtkObject
+class RAYSTAGERENDERING_EXPORT vtkRaystageEntryExitPoints : public vtkRaystageEntryExitProvider
 {
 public:
   static vtkRaystageEntryExitPoints* New();
-  vtkTypeMacro(vtkRaystageEntryExitPoints, vtkObject);
+  vtkTypeMacro(vtkRaystageEntryExitPoints, vtkRaystageEntryExitProvider);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /**
-   * The proxy as a triangle soup: 9 floats (three texture coordinates) per
-   * triangle, counter-clockwise seen from outside in texture space.
-   */
-  void SetProxyTriangles(const std::vector<float>& triangles);
+  const char* GetModuleName() override { return "Textures"; }
+  bool UsesProxyGeometry() override { return true; }
 
-  /**
-   * Draws entry and exit points for the renderer's current viewport.
-   * textureToClip maps texture space to clip space (VTK row-major convention);
-   * mirrored says whether it flips handedness (then front faces are clockwise).
-   * Must be called inside a render, with the renderer's framebuffer bound.
-   */
-  bool Render(vtkRenderer* ren, vtkMatrix4x4* textureToClip, bool mirrored);
+  void SetProxyTriangles(const std::vector<float>& triangles) override;
 
   ///@{
   /// The last entry and exit textures (RGBA32F, viewport size).
@@ -57,27 +51,30 @@ public:
   vtkTextureObject* GetExitTexture() { return this->ExitTexture; }
   ///@}
 
-  void ReleaseGraphicsResources(vtkWindow* window);
+  /// in_entryPoints, in_exitPoints.
+  void Bind(vtkShaderProgram* program) override;
+  void Unbind() override;
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
   vtkRaystageEntryExitPoints();
   ~vtkRaystageEntryExitPoints() override;
 
-  bool CaptureSceneDepth(vtkOpenGLRenderWindow* window, const int origin[2]);
+  /// Draws the exit pass, then the entry pass, into the textures.
+  bool Redraw(vtkOpenGLRenderWindow* window, vtkMatrix4x4* textureToClip, bool mirrored) override;
   void AllocateTargets(vtkOpenGLRenderWindow* window);
   /// nearest: the entry pass (depth LESS); otherwise the exit pass (depth GREATER).
   bool DrawPass(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
-    vtkTextureObject* target, bool nearest, float* textureToClip, float* clipToTexture);
+    vtkTextureObject* target, bool nearest, float* textureToClip);
 
-  int Size[2] = { 0, 0 };
+  int TargetSize[2] = { 0, 0 };
   std::vector<float> Triangles;
   bool TrianglesUploaded = false;
 
   vtkNew<vtkTextureObject> EntryTexture;
   vtkNew<vtkTextureObject> ExitTexture;
-  vtkNew<vtkTextureObject> SceneDepth;
   vtkNew<vtkTextureObject> PointsDepth;
-  vtkNew<vtkOpenGLFramebufferObject> DepthClearFramebuffer; // fallback without scene depth
   vtkNew<vtkOpenGLFramebufferObject> PointsFramebuffer;
   vtkNew<vtkOpenGLBufferObject> TriangleBuffer;
   vtkNew<vtkOpenGLVertexArrayObject> EntryVAO;

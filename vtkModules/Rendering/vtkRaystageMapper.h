@@ -3,20 +3,27 @@
  * @brief   Ray traversal stage: a GPU volume mapper assembled from GLSL modules.
  *
  * Renders the point scalars of a vtkImageData (input port 0) by ray casting
- * between entry and exit points that vtkRaystageEntryExitPoints rasterises from
- * a proxy geometry: the output of vtkRaystageProxyGeometry connected to input
- * port 1, or the plain box of the volume when port 1 is empty.
+ * between entry and exit points from an entry/exit provider (stage 2, a
+ * vtkRaystageEntryExitProvider): by default vtkRaystageEntryExitPoints, which
+ * rasterises a proxy geometry (the output of vtkRaystageProxyGeometry connected
+ * to input port 1, or the tight hull of the visible blocks), or, for the plain
+ * box of the volume, vtkRaystageBoxEntryExit, which needs no render passes.
+ * SetEntryExitProvider puts another one in place.
  *
- * The fragment program is the skeleton shaders/raycast.glsl with one file per
+ * The fragment program is the skeleton shaders/raycast.glsl with one module per
  * slot: ray start, gradient (GradientMode), classification (ClassificationMode),
- * shading (ShadingMode), compositing (CompositingMode) and output (DebugOutput).
+ * shading (ShadingMode), compositing (CompositingMode), skipping, statistics,
+ * output (DebugOutput) and entry/exit. Each module is a record of
+ * vtkRaystageModules (its file, what it needs and allows); a mode is the
+ * record's Mode, so modules registered at run time can be chosen too.
  * Only what the configuration needs is compiled in: a gradient only for
  * shading, 2D classification and the first-hit normal; shading only for the
  * compositing modes that shade (DVR, ISO, MIDA); early ray termination only in
  * the compositing modes that allow it. The volume's vtkOpenGLShaderProperty
  * fragment replacements are applied on top, and each slot's module can be
  * replaced by user GLSL (GradientShader, ClassificationShader, ShadingShader,
- * CompositingShader). Programs are cached by their text: returning to a used
+ * CompositingShader). Programs are cached by their text (at most
+ * ProgramCacheCapacity, least recently used first out): returning to a used
  * configuration compiles nothing (GetNumberOfProgramBuilds counts builds). A
  * program that does not compile is reported with the slot and the line within
  * the module, and the last program that compiled keeps rendering.
@@ -36,30 +43,35 @@
 
 #include "RaystageRenderingModule.h" // for export macro
 #include "vtkNew.h"                  // for vtkNew
+#include "vtkSmartPointer.h"         // for vtkSmartPointer
 #include "vtkVolumeMapper.h"
 
-#include <map>    // for std::map
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
-#include <vector> // for std::vector
 
 class vtkAlgorithmOutput;
 class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
-class vtkOpenGLQuadHelper;
-class vtkOpenGLRenderWindow;
-class vtkPolyData;
-class vtkRaystageEntryExitPoints;
-class vtkRaystageProxyGeometry;
-class vtkShaderProgram;
-class vtkShaderProperty;
-class vtkTextureObject;
-class vtkVolumeProperty;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderTimer;
+class vtkOpenGLRenderWindow;
+class vtkPolyData;
+class vtkRaystageBoxEntryExit;
 class vtkRaystageEmptySpace;
-struct vtkRaystageComposedShader;
+class vtkRaystageEntryExitPoints;
+class vtkRaystageEntryExitProvider;
+class vtkRaystageGradientTexture;
+class vtkRaystagePreIntegrationTable;
+class vtkRaystageProgramCache;
+class vtkRaystageProxyGeometry;
+class vtkRaystageTransferFunction2DTable;
+class vtkRaystageTransferFunctionTable;
+class vtkRaystageVolumeTexture;
+class vtkShaderProgram;
+class vtkTextureObject;
+struct vtkRaystageFramePlan;
+struct vtkRaystageModule;
 struct vtkRaystageShaderConfiguration;
 
 /**
@@ -214,14 +226,18 @@ public:
   const vtkRaystageFrameStatistics& GetLastFrameStatistics() const { return this->Statistics; }
 
   ///@{
-  /// The ray-traversal modules; see the enums.
-  vtkSetClampMacro(GradientMode, int, GRADIENT_NONE, PRECOMPUTED);
+  /**
+   * The ray-traversal modules: the enums, or the Mode of a module added with
+   * vtkRaystageModules::Register. A mode no module of the slot has is refused
+   * with an error (the setting stays).
+   */
+  void SetGradientMode(int mode);
   vtkGetMacro(GradientMode, int);
-  vtkSetClampMacro(ClassificationMode, int, INTENSITY, PRE_INTEGRATED);
+  void SetClassificationMode(int mode);
   vtkGetMacro(ClassificationMode, int);
-  vtkSetClampMacro(ShadingMode, int, SHADING_NONE, BLINN_PHONG);
+  void SetShadingMode(int mode);
   vtkGetMacro(ShadingMode, int);
-  vtkSetClampMacro(CompositingMode, int, DVR, MIDA);
+  void SetCompositingMode(int mode);
   vtkGetMacro(CompositingMode, int);
   ///@}
 
@@ -262,103 +278,103 @@ public:
   void SetProxyGeometryData(vtkPolyData* proxy);
   ///@}
 
+  ///@{
+  /**
+   * Stage 2: where rays enter and leave. nullptr (the default): automatic, the
+   * box provider where no proxy is connected and no tight hull applies, the
+   * rasterising one otherwise. A provider that UsesProxyGeometry gets the
+   * connected proxy (or the box) as triangles.
+   */
+  void SetEntryExitProvider(vtkRaystageEntryExitProvider* provider);
+  vtkRaystageEntryExitProvider* GetEntryExitProvider();
+  ///@}
+
+  /// The provider the last frame used.
+  vtkRaystageEntryExitProvider* GetLastEntryExitProvider() { return this->LastEntryExitProvider; }
+
+  /// The rasterising entry/exit provider, for reading its textures after a render.
+  vtkRaystageEntryExitPoints* GetEntryExitPoints() { return this->EntryExitPoints; }
+
   /// The ray-traversal fragment shader of the last render, as compiled.
-  const std::string& GetFragmentShaderSource() const;
+  const std::string& GetFragmentShaderSource() const { return this->LastGoodSource; }
 
   /// Ray-traversal programs built (compiled) so far, failed ones included.
-  vtkGetMacro(NumberOfProgramBuilds, int);
+  int GetNumberOfProgramBuilds() const;
 
   /// Ray-traversal programs in the cache.
-  int GetNumberOfCachedPrograms() const { return static_cast<int>(this->Programs.size()); }
+  int GetNumberOfCachedPrograms() const;
 
-  /// The entry/exit stage, for reading its textures after a render.
-  vtkRaystageEntryExitPoints* GetEntryExitPoints() { return this->EntryExitPoints; }
+  ///@{
+  /// Programs the cache keeps at most (least recently used first out; default 16).
+  void SetProgramCacheCapacity(int capacity);
+  int GetProgramCacheCapacity() const;
+  ///@}
 
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
-  /// A cached program: its fragment source and the helper (nullptr: did not compile).
-  using ProgramEntry = std::pair<const std::string, std::unique_ptr<vtkOpenGLQuadHelper>>;
-
   vtkRaystageMapper();
   ~vtkRaystageMapper() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
+  // Input.
+  vtkImageData* GetInputImage();
   /// The scalars to render, or nullptr after reporting why there are none.
   vtkDataArray* SelectScalars(vtkImageData* image);
-  bool UploadVolume(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkDataArray* scalars);
-  bool UploadTransferFunction(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
-  bool UploadTransferFunction2D(
-    vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, vtkImageData* image);
-  bool UploadPreIntegration(vtkOpenGLRenderWindow* window, double stepLength, double unitDistance);
-  bool UploadGradientVolume(vtkOpenGLRenderWindow* window, vtkImageData* image);
-  /// Uploads what the configuration's modules read (2D function, table, gradients).
-  bool UploadModuleTextures(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkVolume* vol,
-    vtkMatrix4x4* textureToWorld, const vtkRaystageShaderConfiguration& config);
-  /// Clips the default proxy to the tight hull of the visible blocks, or not.
+  /// The connected proxy's polydata with texture coordinates, or nullptr.
+  vtkPolyData* GetUsableProxy();
+
+  // The frame plan: one function decides the rate, modules, skipping and stage 2.
+  bool PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* window, vtkImageData* image,
+    vtkVolume* vol, vtkRaystageFramePlan& plan);
+  void ComputeFrameGeometry(
+    vtkRenderer* ren, vtkImageData* image, vtkVolume* vol, vtkRaystageFramePlan& plan);
+  vtkRaystageShaderConfiguration ChooseModules(vtkImageData* image, vtkVolume* vol);
+  const vtkRaystageModule* ChooseGradient(
+    vtkImageData* image, const vtkRaystageShaderConfiguration& config, std::string& note);
+  bool SkipsEmptySpace(const vtkRaystageShaderConfiguration& config) const;
+  vtkRaystageEntryExitProvider* ChooseEntryExit(bool tight);
+
+  // Resources.
+  bool UpdateModuleResources(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkVolume* vol,
+    const vtkRaystageFramePlan& plan);
+  void ClassifyBlocks(vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan);
   void UpdateDefaultProxyPlanes(bool tight);
-  /// Uploads the proxy's triangles; tight: the default proxy clipped to the tight hull.
-  bool UpdateProxyTriangles(vtkImageData* image, bool tight);
-  /// One pass of a ray-traversal program into the bound framebuffer.
+  void UpdateProxyTriangles(vtkImageData* image, bool tight);
+
+  // Drawing.
+  bool UpdateEntryExit(vtkRenderer* ren, vtkVolume* vol, vtkRaystageFramePlan& plan);
+  void DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
+    const vtkRaystageFramePlan& plan);
+  /// The cached program of a configuration, composed and built if new; nullptr if it fails.
+  vtkShaderProgram* FindOrBuildProgram(vtkOpenGLRenderWindow* window, vtkVolume* vol,
+    const vtkRaystageShaderConfiguration& config, bool remember);
+  /// One pass of the program into the bound framebuffer.
   void DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
-    vtkOpenGLQuadHelper* quad, const vtkRaystageShaderConfiguration& config, const int size[2],
-    vtkMatrix4x4* textureToWorld, vtkMatrix4x4* clipToTexture);
-  /// The cached program of a configuration, composed and built if new; nullptr if composing fails.
-  const ProgramEntry* FindOrBuildProgram(
-    vtkOpenGLRenderWindow* window, vtkVolume* vol, const vtkRaystageShaderConfiguration& config);
-  /// The program for the configuration: cached, built, or the last good one.
-  vtkOpenGLQuadHelper* ReadyRayTraversalProgram(vtkOpenGLRenderWindow* window, vtkVolume* vol,
-    const vtkRaystageShaderConfiguration& config);
-  /// Compiles a composed program; nullptr (after reporting where) if it does not compile.
-  std::unique_ptr<vtkOpenGLQuadHelper> BuildProgram(
-    vtkOpenGLRenderWindow* window, const vtkRaystageComposedShader& composed);
-  void SetRayTraversalUniforms(vtkShaderProgram* program, const int viewportSize[2],
-    vtkVolume* vol, vtkMatrix4x4* textureToWorld, vtkMatrix4x4* clipToTexture);
-  void SetModuleUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol);
-  void SetLightUniforms(vtkShaderProgram* program, vtkRenderer* ren);
-  /// The textures the configuration's modules read, beyond the volume and 1D table.
-  std::vector<vtkTextureObject*> ModuleTextures(const vtkRaystageShaderConfiguration& config);
-  /// The slot files this frame needs (what is not needed is "none").
-  vtkRaystageShaderConfiguration GetShaderConfiguration(vtkImageData* image, vtkVolume* vol);
+    vtkShaderProgram* program, const vtkRaystageFramePlan& plan);
+  void BindResources(vtkShaderProgram* program, vtkVolume* vol, const vtkRaystageFramePlan& plan);
+  void UnbindResources(const vtkRaystageFramePlan& plan);
+  void SetRayTraversalUniforms(
+    vtkShaderProgram* program, vtkVolume* vol, const vtkRaystageFramePlan& plan);
+  void RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
+    const vtkRaystageFramePlan& plan);
+  void RecordStatistics(const vtkRaystageFramePlan& plan);
+  void ReadTimers();
+
   /// A warning about the configuration (a fallback), once per distinct message.
   void ReportConfigurationNote(const std::string& message);
   /// vtkErrorMacro, once per distinct message (not every frame).
   void ReportError(const std::string& message);
+  /// Whether a slot has a module of that mode (else an error is reported).
+  bool HasModule(int slot, int mode);
 
   bool EmptySpaceSkipping = true;
   double InteractiveSamplingRate = 1.0;
   double InteractiveUpdateRate = 1.0;
   bool CollectStatistics = false;
   vtkRaystageFrameStatistics Statistics;
-  double SamplingRateInUse = 2.0; // this frame's: SamplingRate or InteractiveSamplingRate
-
-  // Empty-space skipping: block grid, classification, distance texture, tight planes.
-  std::unique_ptr<vtkRaystageEmptySpace> EmptySpace;
-  /// Classifies the blocks for this frame's transfer function (only if it changed).
-  void ClassifyBlocks(vtkOpenGLRenderWindow* window, const vtkRaystageShaderConfiguration& config,
-    vtkMatrix4x4* textureToWorld);
-  /// The mapping of a normalised value to the 1D table's coordinate: u = n * [0] + [1].
-  void ValueToTable(double valueToTable[2]) const;
-  /// Whether the configuration's compositing is unchanged by skipping invisible samples.
-  bool CanSkipEmptySpace(const vtkRaystageShaderConfiguration& config) const;
-
-  // Lazy entry/exit passes: what the textures were drawn for.
-  std::vector<double> EntryExitKey;
-  std::vector<double> MakeEntryExitKey(vtkRenderer* ren, vtkVolume* vol,
-    vtkMatrix4x4* textureToClip, const int size[2], const int origin[2]);
-
-  // Statistics pass and GPU timers.
-  vtkNew<vtkOpenGLFramebufferObject> StatisticsFramebuffer;
-  vtkNew<vtkTextureObject> StatisticsTexture;
-  std::unique_ptr<vtkOpenGLRenderTimer> EntryExitTimer;
-  std::unique_ptr<vtkOpenGLRenderTimer> RayTraversalTimer;
-  void RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
-    const vtkRaystageShaderConfiguration& config, vtkMatrix4x4* textureToWorld,
-    vtkMatrix4x4* clipToTexture, const int size[2]);
-  void ReadTimers();
-
   double SamplingRate = 2.0;
   double EarlyRayTermination = 0.99;
   bool Jittering = false;
@@ -374,56 +390,33 @@ protected:
   char* ClassificationShader = nullptr;
   char* ShadingShader = nullptr;
   char* CompositingShader = nullptr;
-  int NumberOfProgramBuilds = 0;
   std::string LastConfigurationNote;
-
   std::string LastError;
 
-  // Volume texture: scalars normalised to [0,1] over DataRange.
-  vtkNew<vtkTextureObject> VolumeTexture;
-  vtkMTimeType VolumeUploadTime = 0;
-  vtkDataArray* UploadedScalars = nullptr;
-  int UploadedVectorMode = -2;
-  int UploadedVectorComponent = -1;
-  double DataRange[2] = { 0, 1 };
-  int Dimensions[3] = { 0, 0, 0 };
+  // GPU resources, each knowing when it is stale (vtkRaystageResources.h).
+  std::unique_ptr<vtkRaystageVolumeTexture> Volume;
+  std::unique_ptr<vtkRaystageTransferFunctionTable> Table1D;
+  std::unique_ptr<vtkRaystageTransferFunction2DTable> Table2D;
+  std::unique_ptr<vtkRaystagePreIntegrationTable> PreIntegration;
+  std::unique_ptr<vtkRaystageGradientTexture> Gradients;
+  std::unique_ptr<vtkRaystageEmptySpace> EmptySpace;
+  int TightPlanesClassification = -1; // the classification the default proxy's planes are from
 
-  // Transfer function table over TableRange.
-  vtkNew<vtkTextureObject> TransferFunctionTexture;
-  vtkMTimeType TransferFunctionTime = 0;
-  double TableRange[2] = { 0, 1 };
-
-  // 2D transfer function and its mapping from (value, gradient magnitude).
-  vtkNew<vtkTextureObject> TransferFunction2DTexture;
-  vtkMTimeType TransferFunction2DTime = 0;
-  double ValueTo2D[2] = { 1, 0 };
-  double GradientTo2D[2] = { 1, 0 };
-
-  // Pre-integration table for the 1D function at PreIntegrationStep.
-  vtkNew<vtkTextureObject> PreIntegrationTexture;
-  vtkMTimeType PreIntegrationTime = 0;
-  double PreIntegrationStep = 0;
-  double PreIntegrationUnitDistance = 0;
-  std::vector<float> TransferFunctionTable; // RGBA, the 1D table as uploaded
-
-  // Precomputed gradients (GradientArrayName).
-  vtkNew<vtkTextureObject> GradientTexture;
-  vtkMTimeType GradientUploadTime = 0;
-  vtkDataArray* UploadedGradients = nullptr; // identity only
-
-  // Proxy geometry.
+  // Stage 2.
   vtkNew<vtkRaystageProxyGeometry> DefaultProxy;
   vtkNew<vtkRaystageEntryExitPoints> EntryExitPoints;
-  vtkMTimeType ProxyTime = 0;
-  vtkPolyData* UploadedProxy = nullptr; // identity only, never dereferenced
-  int TightPlanesClassification = -1;   // the classification the default proxy's planes are from
+  vtkNew<vtkRaystageBoxEntryExit> BoxEntryExit;
+  vtkSmartPointer<vtkRaystageEntryExitProvider> EntryExitProvider;
+  vtkRaystageEntryExitProvider* LastEntryExitProvider = nullptr;
 
-  // Ray-traversal programs by fragment source (nullptr: it did not compile);
-  // by configuration key (nullptr: composing failed); the one in use, whose
-  // source GetFragmentShaderSource returns.
-  std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Programs;
-  std::map<std::string, const ProgramEntry*> ProgramsByKey;
-  const ProgramEntry* LastGoodProgram = nullptr;
+  // Programs, the statistics pass and GPU timers.
+  std::unique_ptr<vtkRaystageProgramCache> Programs;
+  std::string LastGoodSource;
+  std::string LastGoodKey;
+  vtkNew<vtkOpenGLFramebufferObject> StatisticsFramebuffer;
+  vtkNew<vtkTextureObject> StatisticsTexture;
+  std::unique_ptr<vtkOpenGLRenderTimer> EntryExitTimer;
+  std::unique_ptr<vtkOpenGLRenderTimer> RayTraversalTimer;
 
 private:
   vtkRaystageMapper(const vtkRaystageMapper&) = delete;

@@ -1,18 +1,15 @@
 #include "vtkRaystageShaderComposer.h"
 
 #include "vtkOpenGLShaderProperty.h"
-#include "vtkRaystageShaderLibrary.h"
 #include "vtkShaderProgram.h"
 
+#include <algorithm>
 #include <regex>
+#include <set>
 #include <sstream>
 
 namespace
 {
-const vtkRaystageSlot AllSlots[] = { vtkRaystageSlot::RayStart, vtkRaystageSlot::Gradient,
-  vtkRaystageSlot::Classification, vtkRaystageSlot::Shading, vtkRaystageSlot::Compositing,
-  vtkRaystageSlot::Output, vtkRaystageSlot::Skipping };
-
 // The GLSL version the skeleton is written for. The composer writes the
 // #version line itself (instead of leaving //VTK::System::Dec to VTK's shader
 // cache) so the text it returns is exactly the text the driver compiles, and
@@ -36,67 +33,86 @@ int CountLines(const std::string& text, size_t end)
   return lines;
 }
 
-// Expands "//RAYSTAGE::Include(key)" lines of a module with the library part
-// `key`, each numbered as its own source string; the module's own numbering
-// resumes after it.
-void ExpandIncludes(std::string& module, int moduleSource, std::vector<std::string>& names)
+// The one include mechanism: each "//RAYSTAGE::Include(key)" line of a text
+// becomes the part shaders/<key>.glsl the first time a program includes it and
+// nothing after that (`included` holds the keys already in the program). With
+// `names`, each part is numbered as a source string of its own and the text's
+// numbering (source `textSource`) resumes after it.
+void ExpandIncludes(std::string& text, int textSource, std::set<std::string>& included,
+  std::vector<std::string>* names)
 {
   static const std::string tag = "//RAYSTAGE::Include(";
   size_t at;
-  while ((at = module.find(tag)) != std::string::npos)
+  while ((at = text.find(tag)) != std::string::npos)
   {
-    const size_t close = module.find(')', at);
-    const size_t lineEnd = module.find('\n', at);
+    const size_t close = text.find(')', at);
+    const size_t lineEnd = text.find('\n', at);
     if (close == std::string::npos)
     {
       break;
     }
-    const std::string key = module.substr(at + tag.size(), close - at - tag.size());
-    const char* part = vtkRaystageShaderLibrary::GetSource(key.c_str());
-    const int includeSource = static_cast<int>(names.size());
-    names.push_back("shaders/" + key + ".glsl (included)");
-    const int resumeLine = CountLines(module, at) + 1;
-    const std::string expansion = LineDirective(1, includeSource) +
-      (part ? part : "#error no shader part " + key + "\n") +
-      LineDirective(resumeLine, moduleSource);
-    module.replace(at, (lineEnd == std::string::npos ? module.size() : lineEnd + 1) - at, expansion);
+    const std::string key = text.substr(at + tag.size(), close - at - tag.size());
+    std::string expansion;
+    if (included.insert(key).second)
+    {
+      const char* part = vtkRaystageModules::GetSource(key);
+      expansion = part ? part : "#error no shader part " + key + "\n";
+      if (names)
+      {
+        const int partSource = static_cast<int>(names->size());
+        names->push_back("shaders/" + key + ".glsl (included)");
+        expansion = LineDirective(1, partSource) + expansion +
+          LineDirective(CountLines(text, at) + 1, textSource);
+      }
+    }
+    text.replace(at, (lineEnd == std::string::npos ? text.size() : lineEnd + 1) - at, expansion);
   }
 }
 
-// Puts the slot's module in place of its //RAYSTAGE::<Slot> line, followed by
-// a marker at which the skeleton's numbering is restored (RestoreSkeletonLines).
-bool FillSlot(std::string& source, vtkRaystageSlot slot,
-  const vtkRaystageShaderConfiguration& config, vtkRaystageComposedShader& result)
+// The text of a slot: the user's override or the module's file.
+bool SlotText(vtkRaystageSlot slot, const vtkRaystageShaderConfiguration& config,
+  std::string& text, vtkRaystageComposedShader& result)
 {
   const int number = static_cast<int>(slot);
-  const std::string& userText = config.Overrides[number];
+  const vtkRaystageModule* module = config.Get(slot);
+  if (!config.Override(slot).empty())
+  {
+    text = config.Override(slot);
+    result.SourceNames[number] = std::string("the ") + vtkRaystageModules::SlotName(slot) +
+      "Shader override";
+    return true;
+  }
+  const char* source = module ? vtkRaystageModules::GetSource(module->File) : nullptr;
+  if (!source)
+  {
+    result.Error = "no shader module " +
+      (module ? "shaders/" + module->File + ".glsl" : std::string("chosen")) + " for slot " +
+      vtkRaystageModules::SlotName(slot);
+    return false;
+  }
+  text = source;
+  result.SourceNames[number] = "shaders/" + module->File + ".glsl";
+  return true;
+}
+
+// Puts the slot's text in place of its //RAYSTAGE::<Slot> line, followed by
+// a marker at which the skeleton's numbering is restored (RestoreSkeletonLines).
+bool FillSlot(std::string& source, vtkRaystageSlot slot,
+  const vtkRaystageShaderConfiguration& config, std::set<std::string>& included,
+  vtkRaystageComposedShader& result)
+{
   std::string module;
-  if (!userText.empty())
+  if (!SlotText(slot, config, module, result))
   {
-    module = userText;
-    result.SourceNames[number] =
-      std::string("the ") + vtkRaystageShaderComposer::SlotName(slot) + "Shader override";
+    return false;
   }
-  else
-  {
-    const std::string key =
-      std::string(vtkRaystageShaderComposer::SlotFolder(slot)) + "/" + config.Choice(slot);
-    const char* text = vtkRaystageShaderLibrary::GetSource(key.c_str());
-    if (!text)
-    {
-      result.Error = "no shader module shaders/" + key + ".glsl for slot " +
-        vtkRaystageShaderComposer::SlotName(slot);
-      return false;
-    }
-    module = text;
-    result.SourceNames[number] = "shaders/" + key + ".glsl";
-  }
-  if (module.back() != '\n')
+  if (module.empty() || module.back() != '\n')
   {
     module += '\n';
   }
-  ExpandIncludes(module, number, result.SourceNames);
-  const std::string slotTag = std::string("//RAYSTAGE::") + vtkRaystageShaderComposer::SlotName(slot);
+  const int number = static_cast<int>(slot);
+  ExpandIncludes(module, number, included, &result.SourceNames);
+  const std::string slotTag = std::string("//RAYSTAGE::") + vtkRaystageModules::SlotName(slot);
   vtkShaderProgram::Substitute(source, slotTag + "\n",
     slotTag + ": " + result.SourceNames[number] + "\n" + LineDirective(1, number) + module +
       "//RAYSTAGE::ResumeSkeleton\n",
@@ -115,35 +131,45 @@ void RestoreSkeletonLines(std::string& source)
     source.replace(at, marker.size(), LineDirective(CountLines(source, at) + 1, 0));
   }
 }
+
+// The slots in the order their tags appear in the skeleton: a part included by
+// two modules lands in the first of them, before both use it.
+std::vector<vtkRaystageSlot> SlotsInTextOrder(const std::string& skeleton)
+{
+  std::vector<std::pair<size_t, vtkRaystageSlot>> found;
+  for (int number = 1; number < vtkRaystageSlotCount; ++number)
+  {
+    const auto slot = static_cast<vtkRaystageSlot>(number);
+    const size_t at =
+      skeleton.find(std::string("\n//RAYSTAGE::") + vtkRaystageModules::SlotName(slot) + "\n");
+    found.emplace_back(at, slot);
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<vtkRaystageSlot> slots;
+  for (const auto& entry : found)
+  {
+    slots.push_back(entry.second);
+  }
+  return slots;
+}
 } // namespace
 
-const std::string& vtkRaystageShaderConfiguration::Choice(vtkRaystageSlot slot) const
+unsigned vtkRaystageShaderConfiguration::Needs() const
 {
-  switch (slot)
+  unsigned needs = RS_NEEDS_NOTHING;
+  for (const vtkRaystageModule* module : this->Modules)
   {
-    case vtkRaystageSlot::RayStart:
-      return this->RayStart;
-    case vtkRaystageSlot::Gradient:
-      return this->Gradient;
-    case vtkRaystageSlot::Classification:
-      return this->Classification;
-    case vtkRaystageSlot::Shading:
-      return this->Shading;
-    case vtkRaystageSlot::Compositing:
-      return this->Compositing;
-    case vtkRaystageSlot::Skipping:
-      return this->Skipping;
-    default:
-      return this->Output;
+    needs |= module ? module->Needs : RS_NEEDS_NOTHING;
   }
+  return needs;
 }
 
 std::string vtkRaystageShaderConfiguration::Key() const
 {
   std::string key;
-  for (vtkRaystageSlot slot : AllSlots)
+  for (const vtkRaystageModule* module : this->Modules)
   {
-    key += this->Choice(slot) + "|";
+    key += (module ? module->File : std::string()) + "|";
   }
   for (const std::string& text : this->Overrides)
   {
@@ -152,25 +178,19 @@ std::string vtkRaystageShaderConfiguration::Key() const
   return key;
 }
 
-const char* vtkRaystageShaderComposer::SlotName(vtkRaystageSlot slot)
-{
-  static const char* const names[] = { "Skeleton", "RayStart", "Gradient", "Classification",
-    "Shading", "Compositing", "Output", "Skipping" };
-  return names[static_cast<int>(slot)];
-}
-
-const char* vtkRaystageShaderComposer::SlotFolder(vtkRaystageSlot slot)
-{
-  static const char* const folders[] = { "", "raystart", "gradient", "classification", "shading",
-    "compositing", "output", "skipping" };
-  return folders[static_cast<int>(slot)];
-}
-
 std::string vtkRaystageShaderComposer::ComposeFile(const char* key)
 {
-  std::string source = vtkRaystageShaderLibrary::GetSource(key);
-  vtkShaderProgram::Substitute(
-    source, "//RAYSTAGE::Unproject\n", vtkRaystageShaderLibrary::GetSource("unproject"), false);
+  const char* text = vtkRaystageModules::GetSource(key);
+  std::string source = text ? text : "";
+  std::set<std::string> included;
+  ExpandIncludes(source, 0, included, nullptr);
+  return source;
+}
+
+std::string vtkRaystageShaderComposer::ComposeQuadVertexShader()
+{
+  std::string source = ComposeFile("quad_vertex");
+  vtkShaderProgram::Substitute(source, "//VTK::System::Dec\n", VersionLine, false);
   return source;
 }
 
@@ -178,18 +198,15 @@ vtkRaystageComposedShader vtkRaystageShaderComposer::ComposeRayTraversal(
   const vtkRaystageShaderConfiguration& config)
 {
   vtkRaystageComposedShader result;
-  result.SourceNames.assign(8, std::string());
+  result.SourceNames.assign(vtkRaystageSlotCount, std::string());
   result.SourceNames[0] = "shaders/raycast.glsl";
-  std::string source = ComposeFile("raycast");
-  // The statistics outputs count samples; every other program compiles the
-  // counting out.
-  const bool statistics = config.Output == "statistics" || config.Output == "sample_count";
-  vtkShaderProgram::Substitute(source, "//VTK::System::Dec\n",
-    std::string(VersionLine) + (statistics ? "#define RS_STATISTICS\n" : ""), false);
+  std::string source = vtkRaystageModules::GetSource("raycast");
+  vtkShaderProgram::Substitute(source, "//VTK::System::Dec\n", VersionLine, false);
   vtkShaderProgram::Substitute(source, "//VTK::Output::Dec\n", "out vec4 fragOutput0;\n", false);
-  for (vtkRaystageSlot slot : AllSlots)
+  std::set<std::string> included;
+  for (vtkRaystageSlot slot : SlotsInTextOrder(source))
   {
-    if (!FillSlot(source, slot, config, result))
+    if (!FillSlot(source, slot, config, included, result))
     {
       return result;
     }

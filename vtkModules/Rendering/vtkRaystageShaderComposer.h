@@ -8,10 +8,13 @@
  * to the volume's vtkOpenGLShaderProperty. Only the chosen files end up in the
  * program text. Each module is preceded by a `#line 1 <n>` directive, so a
  * compile error names the module (source-string number n) and the line within
- * it; DescribeCompileLog turns the driver's log into that message.
+ * it; DescribeCompileLog turns the driver's log into that message. Which file
+ * fills a slot is the configuration's module record (vtkRaystageModules).
  */
 #ifndef vtkRaystageShaderComposer_h
 #define vtkRaystageShaderComposer_h
+
+#include "vtkRaystageModules.h"
 
 #include <array>
 #include <string>
@@ -19,32 +22,28 @@
 
 class vtkShaderProperty;
 
-/// The skeleton's slots, numbered as the source strings of their #line directives.
-enum class vtkRaystageSlot
-{
-  RayStart = 1,
-  Gradient,
-  Classification,
-  Shading,
-  Compositing,
-  Output,
-  Skipping
-};
-
-/// One choice per slot of the skeleton; each names shaders/<slot>/<choice>.glsl.
+/// One module per slot of the skeleton, and the user's text for any slot.
 struct vtkRaystageShaderConfiguration
 {
-  std::string RayStart = "midpoint";
-  std::string Gradient = "none";
-  std::string Classification = "transfer_function_1d";
-  std::string Shading = "none";
-  std::string Compositing = "dvr";
-  std::string Output = "final";
-  std::string Skipping = "none";
-  /// The user's GLSL for a slot, in place of the chosen file; empty: the file.
-  std::array<std::string, 8> Overrides;
+  /// The module of each slot (index: vtkRaystageSlot); nullptr only for the skeleton's 0.
+  std::array<const vtkRaystageModule*, vtkRaystageSlotCount> Modules{};
+  /// The user's GLSL for a slot, in place of its module's file; empty: the file.
+  std::array<std::string, vtkRaystageSlotCount> Overrides;
 
-  const std::string& Choice(vtkRaystageSlot slot) const;
+  const vtkRaystageModule* Get(vtkRaystageSlot slot) const
+  {
+    return this->Modules[static_cast<int>(slot)];
+  }
+  void Set(vtkRaystageSlot slot, const vtkRaystageModule* module)
+  {
+    this->Modules[static_cast<int>(slot)] = module;
+  }
+  const std::string& Override(vtkRaystageSlot slot) const
+  {
+    return this->Overrides[static_cast<int>(slot)];
+  }
+  /// The union of what the chosen modules need (vtkRaystageNeeds bits).
+  unsigned Needs() const;
   /// One string naming the whole configuration, overrides included.
   std::string Key() const;
 };
@@ -60,18 +59,15 @@ struct vtkRaystageComposedShader
 class vtkRaystageShaderComposer
 {
 public:
-  /// The slot's name as used in messages and property names ("Compositing").
-  static const char* SlotName(vtkRaystageSlot slot);
-
-  /// The folder of shaders/ that holds a slot's choices ("compositing").
-  static const char* SlotFolder(vtkRaystageSlot slot);
-
   /// The ray-traversal fragment shader for a configuration.
   static vtkRaystageComposedShader ComposeRayTraversal(
     const vtkRaystageShaderConfiguration& config);
 
-  /// A stand-alone shader file with its shared pieces (//RAYSTAGE::Unproject) in place.
+  /// A stand-alone shader file with its //RAYSTAGE::Include(...) parts in place.
   static std::string ComposeFile(const char* key);
+
+  /// The vertex shader of the ray-traversal pass (a full-screen quad).
+  static std::string ComposeQuadVertexShader();
 
   /**
    * Applies the user's fragment-shader replacements, or the whole fragment

@@ -1,0 +1,36 @@
+/**
+ * @file    vtkRaystageFramePlan.h
+ * @brief   What vtkRaystageMapper decided for one frame (vtkRaystageMapper::PlanFrame).
+ *
+ * One function fills it, once per frame: the sampling rate (interactive or
+ * still), the modules of every slot, whether empty space is skipped, which
+ * proxy and which entry/exit provider are used, and the frame's matrices. The
+ * passes only read it; the statistics only record it.
+ */
+#ifndef vtkRaystageFramePlan_h
+#define vtkRaystageFramePlan_h
+
+#include "vtkRaystageShaderComposer.h"
+
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+
+class vtkRaystageEntryExitProvider;
+
+struct vtkRaystageFramePlan
+{
+  bool Interactive = false;  ///< rendered at the interactive sampling rate
+  double SamplingRate = 2.0; ///< samples per voxel this frame
+  vtkRaystageShaderConfiguration Config;
+  bool Skipping = false;   ///< empty blocks are skipped
+  bool TightProxy = false; ///< the default proxy is cut to the hull of the visible blocks
+  vtkRaystageEntryExitProvider* EntryExit = nullptr;
+  vtkNew<vtkMatrix4x4> TextureToWorld; ///< texture -> data -> world (the prop's matrix)
+  vtkNew<vtkMatrix4x4> TextureToClip;
+  bool Mirrored = false; ///< textureToView flips handedness
+  int Size[2] = { 0, 0 };   ///< the renderer's tiled viewport
+  int Origin[2] = { 0, 0 };
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRaystageFramePlan.h

@@ -1,0 +1,79 @@
+// VTK-HeaderTest-Exclude: vtkRaystageModuleUniforms.cxx
+#include "vtkRaystageModuleUniforms.h"
+
+#include "vtkContourValues.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+
+namespace
+{
+void SetLights(vtkShaderProgram* program, vtkRenderer* ren)
+{
+  using vtkRaystageModuleUniforms::MaxLights;
+  float directions[MaxLights][3] = { { 0 } };
+  float colors[MaxLights][3] = { { 0 } };
+  int count = 0;
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || count == MaxLights)
+    {
+      continue;
+    }
+    // Every light acts as a directional light along position -> focal point.
+    double position[3], focal[3];
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focal);
+    double towards[3] = { position[0] - focal[0], position[1] - focal[1], position[2] - focal[2] };
+    if (vtkMath::Normalize(towards) == 0.0)
+    {
+      continue;
+    }
+    const double* color = light->GetDiffuseColor();
+    for (int c = 0; c < 3; ++c)
+    {
+      directions[count][c] = static_cast<float>(towards[c]);
+      colors[count][c] = static_cast<float>(color[c] * light->GetIntensity());
+    }
+    ++count;
+  }
+  program->SetUniform3fv("in_lightDirection", MaxLights, directions);
+  program->SetUniform3fv("in_lightColor", MaxLights, colors);
+  program->SetUniformi("in_numLights", count);
+}
+} // namespace
+
+void vtkRaystageModuleUniforms::SetLighting(
+  vtkShaderProgram* program, const vtkRaystageUniformContext& context)
+{
+  vtkVolumeProperty* property = context.Property;
+  program->SetUniformf("in_ambient", static_cast<float>(property->GetAmbient()));
+  program->SetUniformf("in_diffuse", static_cast<float>(property->GetDiffuse()));
+  program->SetUniformf("in_specular", static_cast<float>(property->GetSpecular()));
+  program->SetUniformf("in_specularPower", static_cast<float>(property->GetSpecularPower()));
+  SetLights(program, context.Renderer);
+}
+
+void vtkRaystageModuleUniforms::SetIsosurfaces(
+  vtkShaderProgram* program, const vtkRaystageUniformContext& context)
+{
+  float isoValues[MaxIsoValues] = { 0 };
+  vtkContourValues* contours = context.Property->GetIsoSurfaceValues();
+  const int isoCount = std::min(contours->GetNumberOfContours(), MaxIsoValues);
+  const double lo = context.DataRange[0];
+  const double range = context.DataRange[1] - lo;
+  for (int i = 0; i < isoCount; ++i)
+  {
+    isoValues[i] = static_cast<float>(range > 0 ? (contours->GetValue(i) - lo) / range : 0.0);
+  }
+  program->SetUniform1fv("in_isoValues", MaxIsoValues, isoValues);
+  program->SetUniformi("in_numIsoValues", isoCount);
+}

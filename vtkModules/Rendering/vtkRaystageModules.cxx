@@ -1,0 +1,215 @@
+// VTK-HeaderTest-Exclude: vtkRaystageModules.cxx
+#include "vtkRaystageModules.h"
+
+#include "vtkRaystageModuleUniforms.h"
+#include "vtkRaystageShaderLibrary.h"
+
+#include <deque>
+#include <map>
+
+namespace
+{
+using Slot = vtkRaystageSlot;
+using Rule = vtkRaystageBlockRule;
+
+vtkRaystageModule Module(Slot slot, int mode, const char* name, const char* file, unsigned needs = 0)
+{
+  vtkRaystageModule m;
+  m.Slot = slot;
+  m.Mode = mode;
+  m.Name = name;
+  m.File = file;
+  m.Needs = needs;
+  return m;
+}
+
+vtkRaystageModule Lit(int mode, const char* name, const char* file)
+{
+  vtkRaystageModule m = Module(Slot::Shading, mode, name, file, RS_NEEDS_GRADIENT);
+  m.SetUniforms = vtkRaystageModuleUniforms::SetLighting;
+  return m;
+}
+
+vtkRaystageModule WithUniforms(vtkRaystageModule m, vtkRaystageUniformSetter setter)
+{
+  m.SetUniforms = setter;
+  return m;
+}
+
+vtkRaystageModule BoundedGradient(int mode, const char* name, const char* file)
+{
+  vtkRaystageModule m = Module(Slot::Gradient, mode, name, file);
+  m.BoundedByBlockGradients = true;
+  return m;
+}
+
+vtkRaystageModule Classification(int mode, const char* name, const char* file, Rule rule,
+  unsigned needs = 0)
+{
+  vtkRaystageModule m = Module(Slot::Classification, mode, name, file, needs);
+  m.BlockRule = rule;
+  return m;
+}
+
+vtkRaystageModule Compositing(int mode, const char* name, const char* file, bool shades,
+  bool exactWithoutInvisible, bool terminatesEarly, unsigned needs = 0)
+{
+  vtkRaystageModule m = Module(Slot::Compositing, mode, name, file, needs);
+  m.Shades = shades;
+  m.ExactWithoutInvisibleSamples = exactWithoutInvisible;
+  m.TerminatesEarly = terminatesEarly;
+  return m;
+}
+
+// The built-in modules. Modes are the values of vtkRaystageMapper's enums.
+std::deque<vtkRaystageModule> BuiltInModules()
+{
+  std::deque<vtkRaystageModule> all = {
+    Module(Slot::RayStart, 0, "Midpoint", "raystart/midpoint"),
+    Module(Slot::RayStart, 1, "Jittered", "raystart/jittered"),
+    Module(Slot::Gradient, 0, "None", "gradient/none"),
+    Module(Slot::Gradient, 1, "ForwardDifference", "gradient/forward_difference"),
+    Module(Slot::Gradient, 2, "BackwardDifference", "gradient/backward_difference"),
+    // Central differences are what the block grid's gradient ranges are built from.
+    BoundedGradient(3, "CentralDifference", "gradient/central_difference"),
+    Module(Slot::Gradient, 4, "Sobel", "gradient/sobel"),
+    Module(Slot::Gradient, 5, "Precomputed", "gradient/precomputed", RS_NEEDS_GRADIENT_VOLUME),
+    Classification(0, "Intensity", "classification/intensity", Rule::Intensity),
+    Classification(1, "TransferFunction1D", "classification/transfer_function_1d", Rule::Table1D),
+    Classification(2, "TransferFunction2D", "classification/transfer_function_2d", Rule::Table2D,
+      RS_NEEDS_GRADIENT | RS_NEEDS_TRANSFER_FUNCTION_2D),
+    Classification(3, "PreIntegrated", "classification/pre_integrated", Rule::PreIntegrated,
+      RS_NEEDS_PRE_INTEGRATION),
+    Module(Slot::Shading, 0, "None", "shading/none"),
+    Lit(1, "Lambert", "shading/lambert"),
+    Lit(2, "Phong", "shading/phong"),
+    Lit(3, "BlinnPhong", "shading/blinn_phong"),
+    Compositing(0, "DVR", "compositing/dvr", true, true, true),
+    Compositing(1, "MIP", "compositing/mip", false, false, false),
+    Compositing(2, "MinIP", "compositing/minip", false, false, false),
+    Compositing(3, "Average", "compositing/average", false, false, false),
+    Compositing(4, "Additive", "compositing/additive", false, true, false),
+    WithUniforms(Compositing(5, "ISO", "compositing/iso", true, false, true),
+      vtkRaystageModuleUniforms::SetIsosurfaces),
+    Compositing(6, "FirstHitPoint", "compositing/first_hit_point", false, true, false),
+    Compositing(7, "FirstHitNormal", "compositing/first_hit_normal", false, true, false,
+      RS_NEEDS_GRADIENT),
+    Compositing(8, "MIDA", "compositing/mida", true, false, true),
+    Module(Slot::Output, 0, "Final", "output/final"),
+    Module(Slot::Output, 1, "EntryPoints", "output/entry_points"),
+    Module(Slot::Output, 2, "ExitPoints", "output/exit_points"),
+    Module(Slot::Output, 3, "RayLength", "output/ray_length"),
+    Module(Slot::Output, 4, "SampleCount", "output/sample_count", RS_NEEDS_SAMPLE_COUNTS),
+    Module(Slot::Output, -1, "Statistics", "output/statistics", RS_NEEDS_SAMPLE_COUNTS),
+    Module(Slot::Skipping, 0, "None", "skipping/none"),
+    Module(Slot::Skipping, 1, "EmptyBlocks", "skipping/empty_blocks"),
+    Module(Slot::Statistics, 0, "None", "statistics/none"),
+    Module(Slot::Statistics, 1, "Count", "statistics/count"),
+    Module(Slot::EntryExit, 0, "Textures", "entryexit/textures", RS_NEEDS_ENTRY_EXIT_TEXTURES),
+    Module(Slot::EntryExit, 1, "Box", "entryexit/box"),
+  };
+  return all;
+}
+
+struct Registry
+{
+  std::deque<vtkRaystageModule> Modules = BuiltInModules(); // a deque: records never move
+  std::map<std::string, std::string> Sources;               // GLSL of registered modules
+};
+
+Registry& TheRegistry()
+{
+  static Registry registry;
+  return registry;
+}
+} // namespace
+
+const vtkRaystageModule* vtkRaystageModules::Find(vtkRaystageSlot slot, int mode)
+{
+  for (const vtkRaystageModule& m : TheRegistry().Modules)
+  {
+    if (m.Slot == slot && m.Mode == mode)
+    {
+      return &m;
+    }
+  }
+  return nullptr;
+}
+
+const vtkRaystageModule* vtkRaystageModules::FindByName(
+  vtkRaystageSlot slot, const std::string& name)
+{
+  for (const vtkRaystageModule& m : TheRegistry().Modules)
+  {
+    if (m.Slot == slot && m.Name == name)
+    {
+      return &m;
+    }
+  }
+  return nullptr;
+}
+
+std::vector<const vtkRaystageModule*> vtkRaystageModules::InSlot(vtkRaystageSlot slot)
+{
+  std::vector<const vtkRaystageModule*> modules;
+  for (const vtkRaystageModule& m : TheRegistry().Modules)
+  {
+    if (m.Slot == slot)
+    {
+      modules.push_back(&m);
+    }
+  }
+  return modules;
+}
+
+bool vtkRaystageModules::Register(
+  const vtkRaystageModule& module, const std::string& glsl, std::string* why)
+{
+  std::string reason;
+  for (const vtkRaystageModule* other : InSlot(module.Slot))
+  {
+    if (other->Mode == module.Mode || other->Name == module.Name || other->File == module.File)
+    {
+      reason = std::string("the ") + SlotName(module.Slot) + " slot already has a module '" +
+        other->Name + "' (mode " + std::to_string(other->Mode) + ", " + other->File + ")";
+    }
+  }
+  if (module.Name.empty() || module.File.empty() || glsl.empty())
+  {
+    reason = "a module needs a name, a file name and GLSL text";
+  }
+  if (!reason.empty())
+  {
+    if (why)
+    {
+      *why = reason;
+    }
+    return false;
+  }
+  Registry& registry = TheRegistry();
+  registry.Modules.push_back(module);
+  registry.Sources[module.File] = glsl;
+  return true;
+}
+
+const char* vtkRaystageModules::GetSource(const std::string& file)
+{
+  const Registry& registry = TheRegistry();
+  auto found = registry.Sources.find(file);
+  return found != registry.Sources.end() ? found->second.c_str()
+                                         : vtkRaystageShaderLibrary::GetSource(file.c_str());
+}
+
+const char* vtkRaystageModules::SlotName(vtkRaystageSlot slot)
+{
+  static const char* const names[vtkRaystageSlotCount] = { "Skeleton", "RayStart", "Gradient",
+    "Classification", "Shading", "Compositing", "Output", "Skipping", "Statistics", "EntryExit" };
+  return names[static_cast<int>(slot)];
+}
+
+const char* vtkRaystageModules::SlotFolder(vtkRaystageSlot slot)
+{
+  static const char* const folders[vtkRaystageSlotCount] = { "", "raystart", "gradient",
+    "classification", "shading", "compositing", "output", "skipping", "statistics", "entryexit" };
+  return folders[static_cast<int>(slot)];
+}

@@ -1,0 +1,184 @@
+// VTK-HeaderTest-Exclude: vtkRaystageProgramCache.cxx
+#include "vtkRaystageProgramCache.h"
+
+#include "vtkRaystageShaderComposer.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkShader.h"
+#include "vtkShaderProgram.h"
+#include "vtk_glew.h"
+
+namespace
+{
+/**
+ * A shader program that compiles each of its shaders once and keeps the
+ * fragment shader's log instead of printing the whole text (what
+ * vtkShaderProgram::CompileShader does); the cache reports it by slot and line.
+ */
+class vtkRaystageQuadProgram : public vtkShaderProgram
+{
+public:
+  static vtkRaystageQuadProgram* New();
+  vtkTypeMacro(vtkRaystageQuadProgram, vtkShaderProgram);
+
+  std::string CompileLog;
+
+protected:
+  vtkRaystageQuadProgram() = default;
+  ~vtkRaystageQuadProgram() override = default;
+
+  int CompileShader() override
+  {
+    if (!this->GetVertexShader()->Compile())
+    {
+      this->CompileLog = "quad vertex shader: " + this->GetVertexShader()->GetError();
+      return 0;
+    }
+    if (!this->GetFragmentShader()->Compile())
+    {
+      this->CompileLog = this->GetFragmentShader()->GetError();
+      return 0;
+    }
+    if (!this->AttachShader(this->GetVertexShader()) ||
+      !this->AttachShader(this->GetFragmentShader()) || !this->Link())
+    {
+      this->CompileLog = "link: " + this->GetError();
+      return 0;
+    }
+    this->Compiled = true;
+    return 1;
+  }
+
+private:
+  vtkRaystageQuadProgram(const vtkRaystageQuadProgram&) = delete;
+  void operator=(const vtkRaystageQuadProgram&) = delete;
+};
+vtkStandardNewMacro(vtkRaystageQuadProgram);
+} // namespace
+
+vtkRaystageProgramCache::vtkRaystageProgramCache(size_t capacity)
+  : Capacity(capacity > 1 ? capacity : 2)
+{
+}
+
+vtkRaystageProgramCache::~vtkRaystageProgramCache() = default;
+
+const vtkRaystageProgramCache::Entry* vtkRaystageProgramCache::FindByKey(const std::string& key)
+{
+  auto source = this->SourceByKey.find(key);
+  if (source == this->SourceByKey.end())
+  {
+    return nullptr;
+  }
+  auto entry = this->BySource.find(source->second);
+  if (entry == this->BySource.end())
+  {
+    this->SourceByKey.erase(source); // its program was evicted
+    return nullptr;
+  }
+  this->Entries.splice(this->Entries.begin(), this->Entries, entry->second);
+  return &*entry->second;
+}
+
+const vtkRaystageProgramCache::Entry* vtkRaystageProgramCache::Build(
+  vtkOpenGLRenderWindow* window, const std::string& key, const vtkRaystageComposedShader& composed)
+{
+  if (this->SourceByKey.size() > 8 * this->Capacity)
+  {
+    this->SourceByKey.clear(); // keys of evicted programs; sources are composed again
+  }
+  this->SourceByKey[key] = composed.Source;
+  auto known = this->BySource.find(composed.Source);
+  if (known != this->BySource.end())
+  {
+    this->Entries.splice(this->Entries.begin(), this->Entries, known->second);
+    return &*known->second;
+  }
+  this->Entries.push_front(this->Compile(window, composed));
+  this->BySource[composed.Source] = this->Entries.begin();
+  this->EvictBeyondCapacity(window);
+  return &this->Entries.front();
+}
+
+vtkRaystageProgramCache::Entry vtkRaystageProgramCache::Compile(
+  vtkOpenGLRenderWindow* window, const vtkRaystageComposedShader& composed)
+{
+  ++this->Builds;
+  static const std::string vertex = vtkRaystageShaderComposer::ComposeQuadVertexShader();
+  vtkNew<vtkRaystageQuadProgram> program;
+  program->GetVertexShader()->SetSource(vertex);
+  program->GetFragmentShader()->SetSource(composed.Source);
+  program->SetNumberOfOutputs(1); // fragOutput0
+  Entry entry;
+  entry.Source = composed.Source;
+  if (window->GetShaderCache()->ReadyShaderProgram(program))
+  {
+    entry.Program = program;
+    return entry;
+  }
+  entry.Error =
+    vtkRaystageShaderComposer::DescribeCompileLog(program->CompileLog, composed.SourceNames);
+  program->ReleaseGraphicsResources(window);
+  return entry;
+}
+
+void vtkRaystageProgramCache::EvictBeyondCapacity(vtkWindow* window)
+{
+  while (this->Entries.size() > this->Capacity)
+  {
+    Entry& oldest = this->Entries.back();
+    if (oldest.Program)
+    {
+      if (oldest.Program == this->QuadVAOProgram)
+      {
+        this->QuadVAOProgram = nullptr;
+      }
+      oldest.Program->ReleaseGraphicsResources(window);
+    }
+    this->BySource.erase(oldest.Source);
+    this->Entries.pop_back();
+  }
+}
+
+void vtkRaystageProgramCache::DrawQuad(vtkOpenGLRenderWindow* window, vtkShaderProgram* program)
+{
+  if (!this->QuadBuffer->GetHandle())
+  {
+    const std::vector<float> corners = { -1.f, -1.f, 1.f, -1.f, -1.f, 1.f, 1.f, 1.f };
+    this->QuadBuffer->Upload(corners, vtkOpenGLBufferObject::ArrayBuffer);
+    this->QuadVAOProgram = nullptr;
+  }
+  window->GetShaderCache()->ReadyShaderProgram(program);
+  this->QuadVAO->Bind();
+  if (this->QuadVAOProgram != program)
+  {
+    this->QuadVAO->ReleaseGraphicsResources();
+    this->QuadVAO->Bind();
+    this->QuadVAO->AddAttributeArray(
+      program, this->QuadBuffer, "vertexNDC", 0, 2 * sizeof(float), VTK_FLOAT, 2, false);
+    this->QuadVAOProgram = program;
+  }
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  this->QuadVAO->Release();
+}
+
+void vtkRaystageProgramCache::Release(vtkWindow* window)
+{
+  for (Entry& entry : this->Entries)
+  {
+    if (entry.Program)
+    {
+      entry.Program->ReleaseGraphicsResources(window);
+    }
+  }
+  this->Entries.clear();
+  this->BySource.clear();
+  this->SourceByKey.clear();
+  this->QuadVAO->ReleaseGraphicsResources();
+  this->QuadBuffer->ReleaseGraphicsResources();
+  this->QuadVAOProgram = nullptr;
+}

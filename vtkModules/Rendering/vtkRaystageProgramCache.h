@@ -1,0 +1,83 @@
+/**
+ * @class   vtkRaystageProgramCache
+ * @brief   The ray-traversal programs of a mapper: bounded, least recently used first out.
+ *
+ * Programs are kept by their fragment source, and a configuration key names
+ * the source it was composed to, so a configuration seen before composes
+ * nothing. A new source is compiled once: the fragment shader's log, read
+ * against the composer's #line numbering, says which slot and line are wrong.
+ * Programs that failed are remembered too (not compiled again every frame).
+ * The cache holds at most Capacity programs; the least recently used go first.
+ * Each program draws one quad over the viewport (DrawQuad).
+ */
+#ifndef vtkRaystageProgramCache_h
+#define vtkRaystageProgramCache_h
+
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+#include <list>
+#include <map>
+#include <string>
+#include <vector>
+
+class vtkOpenGLBufferObject;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLVertexArrayObject;
+class vtkShaderProgram;
+class vtkWindow;
+struct vtkRaystageComposedShader;
+
+class vtkRaystageProgramCache
+{
+public:
+  /// One cached program: its fragment source and, if it compiled, the program.
+  struct Entry
+  {
+    std::string Source;
+    vtkSmartPointer<vtkShaderProgram> Program; ///< nullptr: it did not compile or link
+    std::string Error;                          ///< why not, by slot and line
+  };
+
+  explicit vtkRaystageProgramCache(size_t capacity = 16);
+  ~vtkRaystageProgramCache();
+  vtkRaystageProgramCache(const vtkRaystageProgramCache&) = delete;
+  void operator=(const vtkRaystageProgramCache&) = delete;
+
+  /// The entry a configuration key was composed to (and marks it used), or nullptr.
+  const Entry* FindByKey(const std::string& key);
+
+  /// The entry of a source, compiled now if it is new; the key then names it.
+  const Entry* Build(
+    vtkOpenGLRenderWindow* window, const std::string& key, const vtkRaystageComposedShader& composed);
+
+  /// Draws a quad over the current viewport with a program of the cache.
+  void DrawQuad(vtkOpenGLRenderWindow* window, vtkShaderProgram* program);
+
+  /// Programs compiled so far (failed ones included).
+  int GetNumberOfBuilds() const { return this->Builds; }
+
+  /// Programs held now (at most the capacity).
+  int GetNumberOfPrograms() const { return static_cast<int>(this->Entries.size()); }
+
+  size_t GetCapacity() const { return this->Capacity; }
+
+  /// Drops every program (they are compiled again when next used).
+  void Release(vtkWindow* window);
+
+private:
+  Entry Compile(vtkOpenGLRenderWindow* window, const vtkRaystageComposedShader& composed);
+  void EvictBeyondCapacity(vtkWindow* window);
+
+  size_t Capacity;
+  int Builds = 0;
+  std::list<Entry> Entries; // most recently used first
+  std::map<std::string, std::list<Entry>::iterator> BySource;
+  std::map<std::string, std::string> SourceByKey;
+  vtkNew<vtkOpenGLBufferObject> QuadBuffer;
+  vtkNew<vtkOpenGLVertexArrayObject> QuadVAO;
+  vtkShaderProgram* QuadVAOProgram = nullptr; // the program the VAO's attribute is bound for
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRaystageProgramCache.h

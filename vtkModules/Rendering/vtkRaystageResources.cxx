@@ -1,0 +1,456 @@
+// VTK-HeaderTest-Exclude: vtkRaystageResources.cxx
+#include "vtkRaystageResources.h"
+
+#include "vtkRaystageMatrixUtilities.h"
+
+#include "PreIntegration.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkShaderProgram.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+// Reads one scalar per tuple (a component or the magnitude) as double.
+struct ScalarReader
+{
+  vtkDataArray* Array;
+  bool Magnitude;
+  int Component;
+
+  double operator()(vtkIdType tuple) const
+  {
+    if (!this->Magnitude)
+    {
+      return this->Array->GetComponent(tuple, this->Component);
+    }
+    double sum = 0.0;
+    for (int c = 0; c < this->Array->GetNumberOfComponents(); ++c)
+    {
+      const double v = this->Array->GetComponent(tuple, c);
+      sum += v * v;
+    }
+    return std::sqrt(sum);
+  }
+};
+
+// The finite range of the values; NaN and Inf are left out.
+void FiniteRange(const std::vector<float>& values, double range[2])
+{
+  range[0] = std::numeric_limits<double>::max();
+  range[1] = std::numeric_limits<double>::lowest();
+  for (float v : values)
+  {
+    if (std::isfinite(v))
+    {
+      range[0] = std::min(range[0], static_cast<double>(v));
+      range[1] = std::max(range[1], static_cast<double>(v));
+    }
+  }
+  if (range[0] > range[1])
+  {
+    range[0] = range[1] = 0.0;
+  }
+}
+
+// The scalars as floats normalised over their finite range (non-finite -> 0).
+std::vector<float> NormalisedValues(const ScalarReader& read, vtkIdType count, double range[2])
+{
+  std::vector<float> values(count);
+  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      values[i] = static_cast<float>(read(i));
+    }
+  });
+  FiniteRange(values, range);
+  const double lo = range[0];
+  const double scale = range[1] > lo ? 1.0 / (range[1] - lo) : 0.0;
+  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      // Non-finite voxels become the lowest value: nothing NaN reaches the GPU.
+      const float v = values[i];
+      values[i] = std::isfinite(v) ? static_cast<float>((v - lo) * scale) : 0.0f;
+    }
+  });
+  return values;
+}
+
+float ClampedFinite(double v)
+{
+  return std::isfinite(v) ? static_cast<float>(std::min(std::max(v, 0.0), 1.0)) : 0.f;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkRaystageResource::BindTexture(vtkShaderProgram* program, const char* name)
+{
+  this->Texture->Activate();
+  program->SetUniformi(name, this->Texture->GetTextureUnit());
+}
+
+void vtkRaystageResource::Release(vtkWindow* window)
+{
+  this->Texture->ReleaseGraphicsResources(window);
+}
+
+void vtkRaystageResource::ResetTexture(vtkOpenGLRenderWindow* window)
+{
+  vtkTextureObject* texture = this->Texture;
+  texture->ReleaseGraphicsResources(window);
+  texture->SetContext(window);
+  texture->SetMinificationFilter(vtkTextureObject::Linear);
+  texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+}
+
+//------------------------------------------------------------------------------
+bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageData* image,
+  vtkDataArray* scalars, int vectorMode, int component, bool& changed, std::string& error)
+{
+  const vtkMTimeType dataTime = std::max(image->GetMTime(), scalars->GetMTime());
+  const bool single = scalars->GetNumberOfComponents() == 1;
+  const int mode = single ? 1 : vectorMode; // 0: magnitude, 1: component
+  component = single ? 0 : component;
+  changed = !this->IsReady() || dataTime > this->UploadTime || scalars != this->UploadedScalars ||
+    mode != this->UploadedMode || component != this->UploadedComponent;
+  if (!changed)
+  {
+    return true;
+  }
+  image->GetDimensions(this->Dimensions);
+  const ScalarReader read{ scalars, mode == 0, component };
+  this->Values = NormalisedValues(read, scalars->GetNumberOfTuples(), this->DataRange);
+  this->ResetTexture(window);
+  if (!this->Texture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1],
+        this->Dimensions[2], 1, VTK_FLOAT, this->Values.data()))
+  {
+    error = "Raystage: could not create the 3D texture (" + std::to_string(this->Dimensions[0]) +
+      " x " + std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) +
+      ").";
+    this->UploadedScalars = nullptr;
+    return false;
+  }
+  ++this->Version;
+  this->UploadTime = dataTime;
+  this->UploadedScalars = scalars;
+  this->UploadedMode = mode;
+  this->UploadedComponent = component;
+  return true;
+}
+
+void vtkRaystageVolumeTexture::Bind(vtkShaderProgram* program)
+{
+  this->BindTexture(program, "in_volume");
+  const float dims[3] = { static_cast<float>(this->Dimensions[0]),
+    static_cast<float>(this->Dimensions[1]), static_cast<float>(this->Dimensions[2]) };
+  program->SetUniform3f("in_volumeDimensions", dims);
+}
+
+void vtkRaystageVolumeTexture::Release(vtkWindow* window)
+{
+  this->vtkRaystageResource::Release(window);
+  this->UploadedScalars = nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRaystageTransferFunctionTable::Update(
+  vtkOpenGLRenderWindow* window, vtkVolumeProperty* property)
+{
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  const bool rgb = property->GetColorChannels(0) == 3;
+  vtkColorTransferFunction* color = rgb ? property->GetRGBTransferFunction(0) : nullptr;
+  vtkPiecewiseFunction* gray = rgb ? nullptr : property->GetGrayTransferFunction(0);
+  vtkMTimeType time = std::max(property->GetMTime(), opacity->GetMTime());
+  time = std::max(time, color ? color->GetMTime() : gray->GetMTime());
+  if (this->IsReady() && time <= this->BuildTime)
+  {
+    return false;
+  }
+  // The table spans both functions' ranges; beyond them the end values hold.
+  const double* opacityRange = opacity->GetRange();
+  const double* colorRange = color ? color->GetRange() : gray->GetRange();
+  this->Range[0] = std::min(opacityRange[0], colorRange[0]);
+  this->Range[1] = std::max(opacityRange[1], colorRange[1]);
+  if (!(this->Range[1] > this->Range[0]))
+  {
+    this->Range[1] = this->Range[0] + 1.0;
+  }
+  std::vector<float> colors(3 * Size), alpha(Size);
+  if (color)
+  {
+    color->GetTable(this->Range[0], this->Range[1], Size, colors.data());
+  }
+  else
+  {
+    gray->GetTable(this->Range[0], this->Range[1], Size, alpha.data());
+    for (int i = 0; i < Size; ++i)
+    {
+      colors[3 * i] = colors[3 * i + 1] = colors[3 * i + 2] = alpha[i];
+    }
+  }
+  opacity->GetTable(this->Range[0], this->Range[1], Size, alpha.data());
+  this->Table.assign(4 * Size, 0.f);
+  for (int i = 0; i < Size; ++i)
+  {
+    std::copy(&colors[3 * i], &colors[3 * i] + 3, &this->Table[4 * i]);
+    this->Table[4 * i + 3] = ClampedFinite(alpha[i]);
+  }
+  this->ResetTexture(window);
+  this->Texture->Create2DFromRaw(Size, 1, 4, VTK_FLOAT, this->Table.data());
+  this->BuildTime = time;
+  ++this->Version;
+  return true;
+}
+
+void vtkRaystageTransferFunctionTable::ValueToTable(const double dataRange[2], double out[2]) const
+{
+  // normalised value n -> table coordinate u = (lo + n (hi - lo) - tableLo) / tableRange
+  const double tableWidth = this->Range[1] - this->Range[0];
+  out[0] = (dataRange[1] - dataRange[0]) / tableWidth;
+  out[1] = (dataRange[0] - this->Range[0]) / tableWidth;
+}
+
+void vtkRaystageTransferFunctionTable::Bind(vtkShaderProgram* program, const double dataRange[2])
+{
+  this->BindTexture(program, "in_transferFunction1D");
+  double toTable[2];
+  this->ValueToTable(dataRange, toTable);
+  const float valueToTable[2] = { static_cast<float>(toTable[0]), static_cast<float>(toTable[1]) };
+  program->SetUniform2f("in_valueToTable", valueToTable);
+  program->SetUniformf("in_tableSize", static_cast<float>(Size));
+}
+
+void vtkRaystageTransferFunctionTable::Release(vtkWindow* window)
+{
+  this->vtkRaystageResource::Release(window);
+  this->BuildTime = 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRaystageTransferFunction2DTable::IsAvailable(vtkVolumeProperty* property)
+{
+  vtkImageData* function = property ? property->GetTransferFunction2D() : nullptr;
+  vtkDataArray* rgba = function ? function->GetPointData()->GetScalars() : nullptr;
+  return rgba && rgba->GetNumberOfComponents() == 4;
+}
+
+bool vtkRaystageTransferFunction2DTable::Update(vtkOpenGLRenderWindow* window,
+  vtkVolumeProperty* property, vtkImageData* image, const vtkRaystageVolumeTexture& volume)
+{
+  if (!IsAvailable(property))
+  {
+    return false;
+  }
+  vtkImageData* function = property->GetTransferFunction2D();
+  vtkDataArray* rgba = function->GetPointData()->GetScalars();
+  const vtkMTimeType time = std::max(function->GetMTime(), rgba->GetMTime());
+  if (this->IsReady() && time <= this->BuildTime && volume.GetVersion() == this->VolumeVersion)
+  {
+    return false;
+  }
+  int dims[3];
+  function->GetDimensions(dims);
+  const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1];
+  std::vector<float> texels(4 * count);
+  this->Opacity.resize(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      texels[4 * i + c] = ClampedFinite(rgba->GetComponent(i, c));
+    }
+    this->Opacity[i] = texels[4 * i + 3];
+  }
+  this->ResetTexture(window);
+  this->Texture->Create2DFromRaw(dims[0], dims[1], 4, VTK_FLOAT, texels.data());
+  this->Size[0] = dims[0];
+  this->Size[1] = dims[1];
+  this->ComputeAxes(function, image, volume.GetDataRange());
+  this->BuildTime = time;
+  this->VolumeVersion = volume.GetVersion();
+  ++this->Version;
+  return true;
+}
+
+void vtkRaystageTransferFunction2DTable::ComputeAxes(
+  vtkImageData* function, vtkImageData* image, const double dataRange[2])
+{
+  double origin[3], spacing[3];
+  function->GetOrigin(origin);
+  function->GetSpacing(spacing);
+  // The second axis is VTK's (and ParaView's) normalised gradient magnitude:
+  // |grad f| in data units per mean voxel size, over a quarter of the data
+  // range (what vtkOpenGLGPUVolumeRayCastMapper and ParaView's 2D transfer
+  // function editor use, with ParaView's default axis range [0, 1]).
+  const double range = dataRange[1] - dataRange[0];
+  const double* voxel = image->GetSpacing();
+  const double meanVoxel = (std::abs(voxel[0]) + std::abs(voxel[1]) + std::abs(voxel[2])) / 3.0;
+  const double gradientToAxis = range > 0 ? meanVoxel / (0.25 * range) : 1.0;
+  if (spacing[0] == 1.0 && spacing[1] == 1.0 && origin[0] == 0.0 && origin[1] == 0.0)
+  {
+    // An image without geometry (VTK's convention): the value over the data
+    // range and the normalised gradient magnitude span the texture.
+    this->ValueTo2D[0] = 1.0;
+    this->ValueTo2D[1] = 0.0;
+    this->GradientTo2D[0] = gradientToAxis;
+    this->GradientTo2D[1] = 0.0;
+    return;
+  }
+  // ParaView's vtkPVTransferFunction2D: pixel i covers [o + i s, o + (i + 1) s]
+  // of the axes (data value, normalised gradient magnitude).
+  const double width = this->Size[0] * spacing[0], height = this->Size[1] * spacing[1];
+  this->ValueTo2D[0] = range / width;
+  this->ValueTo2D[1] = (dataRange[0] - origin[0]) / width;
+  this->GradientTo2D[0] = gradientToAxis / height;
+  this->GradientTo2D[1] = -origin[1] / height;
+}
+
+void vtkRaystageTransferFunction2DTable::Bind(vtkShaderProgram* program)
+{
+  this->BindTexture(program, "in_transferFunction2D");
+  const float valueTo2D[2] = { static_cast<float>(this->ValueTo2D[0]),
+    static_cast<float>(this->ValueTo2D[1]) };
+  const float gradientTo2D[2] = { static_cast<float>(this->GradientTo2D[0]),
+    static_cast<float>(this->GradientTo2D[1]) };
+  program->SetUniform2f("in_valueTo2D", valueTo2D);
+  program->SetUniform2f("in_gradientTo2D", gradientTo2D);
+}
+
+void vtkRaystageTransferFunction2DTable::Release(vtkWindow* window)
+{
+  this->vtkRaystageResource::Release(window);
+  this->BuildTime = 0;
+}
+
+//------------------------------------------------------------------------------
+double vtkRaystagePreIntegrationTable::NominalStep(
+  vtkMatrix4x4* textureToWorld, const int dimensions[3], double rate)
+{
+  double voxelVolume = 1.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double length = std::sqrt(std::pow(textureToWorld->GetElement(0, axis), 2) +
+      std::pow(textureToWorld->GetElement(1, axis), 2) +
+      std::pow(textureToWorld->GetElement(2, axis), 2));
+    voxelVolume *= length / std::max(dimensions[axis] - 1, 1);
+  }
+  return std::cbrt(voxelVolume) / rate;
+}
+
+bool vtkRaystagePreIntegrationTable::Update(vtkOpenGLRenderWindow* window,
+  const vtkRaystageTransferFunctionTable& table, double step, double unitDistance)
+{
+  if (this->IsReady() && this->TableVersion == table.GetVersion() && this->Step == step &&
+    this->UnitDistance == unitDistance)
+  {
+    return false;
+  }
+  raystage::TransferFunctionTable tf;
+  const std::vector<float>& entries = table.GetTable();
+  tf.Entries.resize(entries.size() / 4);
+  for (size_t i = 0; i < tf.Entries.size(); ++i)
+  {
+    tf.Entries[i] =
+      glm::vec4(entries[4 * i], entries[4 * i + 1], entries[4 * i + 2], entries[4 * i + 3]);
+  }
+  const std::vector<glm::vec4> integrated =
+    raystage::ComputePreIntegrationTable(tf, Size, step, unitDistance);
+  this->ResetTexture(window);
+  this->Texture->Create2DFromRaw(
+    Size, Size, 4, VTK_FLOAT, const_cast<glm::vec4*>(integrated.data()));
+  this->TableVersion = table.GetVersion();
+  this->Step = step;
+  this->UnitDistance = unitDistance;
+  ++this->Version;
+  return true;
+}
+
+void vtkRaystagePreIntegrationTable::Bind(vtkShaderProgram* program)
+{
+  this->BindTexture(program, "in_preIntegration");
+  program->SetUniformf("in_preIntegrationSize", static_cast<float>(Size));
+  program->SetUniformf("in_preIntegrationStep", static_cast<float>(this->Step));
+}
+
+void vtkRaystagePreIntegrationTable::Release(vtkWindow* window)
+{
+  this->vtkRaystageResource::Release(window);
+  this->TableVersion = -1;
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkRaystageGradientTexture::FindArray(vtkImageData* image, const char* name)
+{
+  vtkDataArray* gradients = name ? image->GetPointData()->GetArray(name) : nullptr;
+  return gradients && gradients->GetNumberOfComponents() == 3 &&
+      gradients->GetNumberOfTuples() == image->GetNumberOfPoints()
+    ? gradients
+    : nullptr;
+}
+
+bool vtkRaystageGradientTexture::Update(
+  vtkOpenGLRenderWindow* window, vtkImageData* image, const char* name)
+{
+  vtkDataArray* gradients = FindArray(image, name);
+  if (!gradients)
+  {
+    return false;
+  }
+  if (this->IsReady() && gradients == this->UploadedArray &&
+    gradients->GetMTime() <= this->UploadTime)
+  {
+    return true;
+  }
+  const vtkIdType count = gradients->GetNumberOfTuples();
+  std::vector<float> values(3 * count);
+  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double v = gradients->GetComponent(i, c);
+        values[3 * i + c] = std::isfinite(v) ? static_cast<float>(v) : 0.f;
+      }
+    }
+  });
+  int dims[3];
+  image->GetDimensions(dims);
+  this->ResetTexture(window);
+  if (!this->Texture->Create3DFromRaw(dims[0], dims[1], dims[2], 3, VTK_FLOAT, values.data()))
+  {
+    return false;
+  }
+  this->UploadedArray = gradients;
+  this->UploadTime = gradients->GetMTime();
+  ++this->Version;
+  return true;
+}
+
+void vtkRaystageGradientTexture::Bind(vtkShaderProgram* program, vtkMatrix4x4* propMatrix)
+{
+  this->BindTexture(program, "in_gradientVolume");
+  float precomputedToWorld[9];
+  vtkRaystageMatrixUtilities::InverseTransposeLinear(propMatrix, 1.0, precomputedToWorld);
+  program->SetUniformMatrix3x3("in_precomputedToWorld", precomputedToWorld);
+}
+
+void vtkRaystageGradientTexture::Release(vtkWindow* window)
+{
+  this->vtkRaystageResource::Release(window);
+  this->UploadedArray = nullptr;
+}

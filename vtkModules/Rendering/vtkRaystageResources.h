@@ -1,0 +1,196 @@
+/**
+ * @file    vtkRaystageResources.h
+ * @brief   The GPU resources of vtkRaystageMapper, each knowing when it is stale.
+ *
+ * Each resource has Update(inputs) -> changed, Release(window) and Bind/Unbind
+ * for the ray-traversal program (its textures and uniforms). Its dependencies
+ * are its inputs: a resource made from another takes it as an argument and
+ * compares that one's version (GetVersion changes at each rebuild), e.g. the
+ * 2D table depends on the volume's data range, the pre-integration table on the
+ * 1D table. Release makes the next Update rebuild.
+ */
+#ifndef vtkRaystageResources_h
+#define vtkRaystageResources_h
+
+#include "vtkNew.h"
+#include "vtkTextureObject.h"
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkVolumeProperty;
+class vtkWindow;
+
+/// What every resource shares: a version, a texture, Bind/Unbind of the texture.
+class vtkRaystageResource
+{
+public:
+  vtkRaystageResource() = default;
+  virtual ~vtkRaystageResource() = default;
+  vtkRaystageResource(const vtkRaystageResource&) = delete;
+  void operator=(const vtkRaystageResource&) = delete;
+
+  /// Changes at each rebuild: what depends on this resource compares it.
+  int GetVersion() const { return this->Version; }
+  /// Rebuilds so far.
+  int GetNumberOfUploads() const { return this->Version; }
+  vtkTextureObject* GetTexture() { return this->Texture; }
+  bool IsReady() const { return this->Texture->GetHandle() != 0; }
+
+  /// Activates the texture and sets the sampler uniform `name` to its unit.
+  void BindTexture(vtkShaderProgram* program, const char* name);
+  void Unbind() { this->Texture->Deactivate(); }
+  virtual void Release(vtkWindow* window);
+
+protected:
+  /// A linear, clamped texture made anew for the window.
+  void ResetTexture(vtkOpenGLRenderWindow* window);
+
+  int Version = 0;
+  vtkNew<vtkTextureObject> Texture;
+};
+
+/// The scalars as a 3D texture, normalised to [0,1] over their finite range.
+class vtkRaystageVolumeTexture : public vtkRaystageResource
+{
+public:
+  /**
+   * Uploads `scalars` (one component or, by mode/component, of a vector) if
+   * they, their values or the mode changed since the last upload. False with
+   * `error` set when the texture cannot be made.
+   */
+  bool Update(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkDataArray* scalars,
+    int vectorMode, int component, bool& changed, std::string& error);
+
+  const double* GetDataRange() const { return this->DataRange; }
+  const int* GetDimensions() const { return this->Dimensions; }
+  /// The normalised values of the last upload, handed over once (to the block grid).
+  std::vector<float> TakeValues() { return std::move(this->Values); }
+
+  /// in_volume, in_volumeDimensions.
+  void Bind(vtkShaderProgram* program);
+  void Release(vtkWindow* window) override;
+
+private:
+  vtkMTimeType UploadTime = 0;
+  vtkDataArray* UploadedScalars = nullptr; // identity only
+  int UploadedMode = -2;
+  int UploadedComponent = -1;
+  double DataRange[2] = { 0, 1 };
+  int Dimensions[3] = { 0, 0, 0 };
+  std::vector<float> Values;
+};
+
+/// The 1D colour and opacity transfer function as an RGBA table.
+class vtkRaystageTransferFunctionTable : public vtkRaystageResource
+{
+public:
+  static constexpr int Size = 4096;
+
+  /// Rebuilds the table if the property or its functions changed; returns whether it did.
+  bool Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
+
+  /// RGBA entries, as uploaded.
+  const std::vector<float>& GetTable() const { return this->Table; }
+  /// The map of a normalised value to the table coordinate: u = n * out[0] + out[1].
+  void ValueToTable(const double dataRange[2], double out[2]) const;
+
+  /// in_transferFunction1D, in_valueToTable, in_tableSize.
+  void Bind(vtkShaderProgram* program, const double dataRange[2]);
+  void Release(vtkWindow* window) override;
+
+private:
+  vtkMTimeType BuildTime = 0;
+  double Range[2] = { 0, 1 };
+  std::vector<float> Table;
+};
+
+/// The property's 2D transfer function (value x gradient magnitude) as a texture.
+class vtkRaystageTransferFunction2DTable : public vtkRaystageResource
+{
+public:
+  /// Whether the property has an RGBA 2D transfer function to read.
+  static bool IsAvailable(vtkVolumeProperty* property);
+
+  /**
+   * Rebuilds the texture and its axis mappings if the function or the volume
+   * (its data range; `image` gives the spacing) changed; false if unavailable.
+   */
+  bool Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, vtkImageData* image,
+    const vtkRaystageVolumeTexture& volume);
+
+  /// Opacity per texel (width x height, value fastest), for the block classification.
+  const std::vector<float>& GetOpacity() const { return this->Opacity; }
+  const int* GetSize() const { return this->Size; }
+  const double* GetValueTo2D() const { return this->ValueTo2D; }
+  const double* GetGradientTo2D() const { return this->GradientTo2D; }
+
+  /// in_transferFunction2D, in_valueTo2D, in_gradientTo2D.
+  void Bind(vtkShaderProgram* program);
+  void Release(vtkWindow* window) override;
+
+private:
+  void ComputeAxes(vtkImageData* function, vtkImageData* image, const double dataRange[2]);
+
+  vtkMTimeType BuildTime = 0;
+  int VolumeVersion = -1;
+  int Size[2] = { 0, 0 };
+  double ValueTo2D[2] = { 1, 0 };
+  double GradientTo2D[2] = { 1, 0 };
+  std::vector<float> Opacity;
+};
+
+/// The pre-integration table of the 1D function for one step length.
+class vtkRaystagePreIntegrationTable : public vtkRaystageResource
+{
+public:
+  static constexpr int Size = 256;
+
+  /**
+   * The step the table is made for: the world size of a voxel (the geometric
+   * mean over the axes) over the sampling rate (the C++ twin of the step the
+   * pre_integrated module rescales from).
+   */
+  static double NominalStep(vtkMatrix4x4* textureToWorld, const int dimensions[3], double rate);
+
+  /// Rebuilds if the 1D table, the step or the unit distance changed.
+  bool Update(vtkOpenGLRenderWindow* window, const vtkRaystageTransferFunctionTable& table,
+    double step, double unitDistance);
+
+  /// in_preIntegration, in_preIntegrationSize, in_preIntegrationStep.
+  void Bind(vtkShaderProgram* program);
+  void Release(vtkWindow* window) override;
+
+private:
+  int TableVersion = -1;
+  double Step = 0;
+  double UnitDistance = 0;
+};
+
+/// A precomputed 3-component gradient point array (RaystageGradient) as a texture.
+class vtkRaystageGradientTexture : public vtkRaystageResource
+{
+public:
+  /// The 3-component array of that name with one tuple per point, or nullptr.
+  static vtkDataArray* FindArray(vtkImageData* image, const char* name);
+
+  /// Uploads the array if it or its values changed; false if it is unusable.
+  bool Update(vtkOpenGLRenderWindow* window, vtkImageData* image, const char* name);
+
+  /// in_gradientVolume, in_precomputedToWorld (through the volume prop's matrix).
+  void Bind(vtkShaderProgram* program, vtkMatrix4x4* propMatrix);
+  void Release(vtkWindow* window) override;
+
+private:
+  vtkMTimeType UploadTime = 0;
+  vtkDataArray* UploadedArray = nullptr; // identity only
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRaystageResources.h
