@@ -55,8 +55,40 @@
         <BooleanDomain name="bool" />
         <Documentation>
           Clip to the hull of the blocks whose values can have opacity under
-          OpacityFunction (the input's point scalars, first component).
+          OpacityFunction (the input's point scalars, read with VectorMode and
+          VectorComponent), as the Raystage representation's empty-space
+          skipping classifies them.
         </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VectorMode"
+                         command="SetVectorMode"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="-1" text="None" />
+          <Entry value="0" text="Magnitude" />
+          <Entry value="1" text="Component" />
+        </EnumerationDomain>
+        <Documentation>
+          How Tight reads multi-component scalars: None (refuse them), their
+          Magnitude, or one Component (VectorComponent). One-component scalars
+          are read as they are.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Tight" value="1" />
+        </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="VectorComponent"
+                         command="SetVectorComponent"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>The component Tight reads when VectorMode is Component.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Tight" value="1" />
+        </Hints>
       </IntVectorProperty>
       <ProxyProperty name="OpacityFunction" command="SetOpacityFunction" label="Opacity Function">
         <ProxyGroupDomain name="groups">

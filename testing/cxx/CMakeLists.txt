@@ -20,7 +20,8 @@ set(plain_tests
   TestRaystageMatchesReference
   TestReferenceRendererInputs
   TestRaystageRealData
-  TestRaystageGradient)
+  TestRaystageGradient
+  TestRaystageScalars)
 # Issue 4: float framebuffer, numerical stability, convergence, real-data accuracy.
 list(APPEND plain_tests
   TestRaystageFloatFramebuffer

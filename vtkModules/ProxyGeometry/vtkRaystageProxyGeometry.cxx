@@ -1,12 +1,13 @@
 #include "vtkRaystageProxyGeometry.h"
 
-#include "BlockClassification.h"
-#include "BlockMinMaxGrid.h"
+#include "vtkRaystageScalars.h"
+#include "vtkRaystageVisibleBlocks.h"
+
 #include "ConvexProxy.h"
-#include "TightProxy.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkFloatArray.h"
@@ -23,7 +24,7 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
-#include <cmath>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkRaystageProxyGeometry);
@@ -34,46 +35,6 @@ vtkCxxSetObjectMacro(vtkRaystageProxyGeometry, OpacityFunction, vtkPiecewiseFunc
 
 namespace
 {
-// Blocks of the tight hull: as vtkRaystageMapper's empty-space skipping.
-constexpr int TightBlockSize = 8;
-constexpr int TightTableSize = 4096;
-
-// The planes of the hull of the blocks that can be visible under the opacity
-// function, from the image's active point scalars (first component) normalised
-// over their range; no planes if the image has no usable scalars.
-std::vector<raystage::Plane> VisibleBlockPlanes(vtkImageData* image, vtkPiecewiseFunction* opacity)
-{
-  vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  if (!scalars || scalars->GetNumberOfTuples() != image->GetNumberOfPoints())
-  {
-    return {};
-  }
-  double range[2];
-  scalars->GetRange(range, 0);
-  const double width = range[1] > range[0] ? range[1] - range[0] : 1.0;
-  std::vector<float> values(scalars->GetNumberOfTuples());
-  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
-  {
-    const double v = scalars->GetComponent(i, 0);
-    values[i] = std::isfinite(v) ? static_cast<float>((v - range[0]) / width) : 0.f;
-  }
-  int dims[3];
-  image->GetDimensions(dims);
-  raystage::BlockGridOptions options;
-  options.BlockSize = TightBlockSize;
-  const raystage::BlockMinMaxGrid grid =
-    raystage::BlockMinMaxGrid::Build(values.data(), glm::ivec3(dims[0], dims[1], dims[2]), options);
-  std::vector<float> table(TightTableSize);
-  opacity->GetTable(range[0], range[0] + width, TightTableSize, table.data());
-  const raystage::BlockOccupancy occupancy =
-    raystage::ClassifyBlocks(grid, raystage::OpacityTable1D(std::move(table)));
-  if (occupancy.OccupiedBlocks == 0)
-  {
-    return { raystage::Plane{ glm::dvec3(-1.0, 0.0, 0.0), -2.0 } }; // nothing can be seen
-  }
-  return raystage::ComputeTightProxyPlanes(occupancy);
-}
-
 // The affine map from texture space [0,1]^3 to world space for an image.
 struct TextureToWorld
 {
@@ -138,6 +99,9 @@ void vtkRaystageProxyGeometry::ComputeTextureToData(vtkImageData* image, vtkMatr
 
 vtkRaystageProxyGeometry::vtkRaystageProxyGeometry()
 {
+  // Tight reads the point scalars unless SetInputArrayToProcess chooses another array.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
   vtkNew<vtkPlane> plane;
   this->SetClipPlane(plane);
 }
@@ -232,9 +196,10 @@ int vtkRaystageProxyGeometry::RequestData(
   }
   if (this->Tight && this->OpacityFunction)
   {
-    for (const raystage::Plane& plane : VisibleBlockPlanes(input, this->OpacityFunction))
+    const std::vector<double> planes = this->ComputeTightPlanes(input, inputVector);
+    for (size_t i = 0; i + 3 < planes.size(); i += 4)
     {
-      proxy.Clip(plane);
+      proxy.Clip(raystage::Plane{ glm::dvec3(planes[i], planes[i + 1], planes[i + 2]), planes[i + 3] });
     }
   }
 
@@ -264,6 +229,32 @@ int vtkRaystageProxyGeometry::RequestData(
     vtkWarningMacro("The crop box and clip planes remove the whole volume.");
   }
   return 1;
+}
+
+std::vector<double> vtkRaystageProxyGeometry::ComputeTightPlanes(
+  vtkImageData* input, vtkInformationVector** inputVector)
+{
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  const std::string error = vtkRaystageScalars::CheckArray(input, scalars,
+    association != vtkDataObject::FIELD_ASSOCIATION_POINTS, this->VectorMode, this->VectorComponent);
+  if (!error.empty())
+  {
+    vtkWarningMacro(<< "Tight is ignored: " << error);
+    return {};
+  }
+  double range[2];
+  std::vector<float> values =
+    vtkRaystageScalars::ReadNormalised(scalars, this->VectorMode, this->VectorComponent, range);
+  // The table spans the finite range of the scalars: normalised value = table coordinate.
+  const double hi = range[1] > range[0] ? range[1] : range[0] + 1.0;
+  std::vector<float> opacities(TightTableSize);
+  this->OpacityFunction->GetTable(range[0], hi, TightTableSize, opacities.data());
+  const double identity[2] = { 1.0, 0.0 };
+  int dims[3];
+  input->GetDimensions(dims);
+  return vtkRaystageVisibleBlocks::ComputeTightPlanes(std::move(values), dims,
+    vtkRaystageVisibleBlocks::TRANSFER_FUNCTION_1D, opacities, identity);
 }
 
 bool vtkRaystageProxyGeometry::HasTexturePlanes(vtkDoubleArray* planes) const
@@ -296,6 +287,8 @@ void vtkRaystageProxyGeometry::PrintSelf(ostream& os, vtkIndent indent)
      << (this->TexturePlanes ? this->TexturePlanes->GetNumberOfTuples() : 0) << "\n";
   os << indent << "Tight: " << this->Tight << "\n";
   os << indent << "OpacityFunction: " << this->OpacityFunction << "\n";
+  os << indent << "VectorMode: " << this->VectorMode << "\n";
+  os << indent << "VectorComponent: " << this->VectorComponent << "\n";
   os << indent << "ClipPlanes: " << this->ClipPlanes << "\n";
   os << indent << "ClipPlane: " << this->ClipPlane << "\n";
   os << indent << "UseClipPlane: " << this->UseClipPlane << "\n";

@@ -9,8 +9,12 @@
  * an optional axis-aligned crop box (texture space) and by clip planes (world
  * space) and texture-space planes; every cut is capped so the mesh stays closed
  * and convex. With Tight on, the box shrinks to a hull of the blocks of 8^3
- * voxels that can be visible under OpacityFunction (the input's scalars, one
- * component): the rays then start and end where the volume can be seen.
+ * voxels that can be visible under OpacityFunction: the rays then start and
+ * end where the volume can be seen. The blocks are classified as
+ * vtkRaystageMapper's empty-space skipping classifies them (vtkRaystageScalars
+ * and vtkRaystageVisibleBlocks): the input array to process (default: the
+ * point scalars) read with VectorMode and VectorComponent, NaN and Inf voxels
+ * counting as the lowest value.
  *
  * vtkRaystageMapper takes this output on its input port 1: the rasterised front
  * and back faces become the entry and exit points of the rays.
@@ -20,6 +24,8 @@
 
 #include "RaystageProxyGeometryModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <vector> // for the tight planes
 
 class vtkDoubleArray;
 class vtkImageData;
@@ -75,11 +81,20 @@ public:
   bool HasTexturePlanes(vtkDoubleArray* planes) const;
   ///@}
 
+  /// How multi-component scalars become one value (vtkRaystageMapper's values).
+  enum VectorModeType
+  {
+    NO_VECTOR_MODE = -1, ///< the scalars must have one component
+    MAGNITUDE = 0,
+    COMPONENT = 1
+  };
+
   ///@{
   /**
    * Tight: clip to the hull (26 directions) of the blocks whose value range can
-   * have opacity under OpacityFunction (over the scalars' range). Off by
-   * default; without an opacity function Tight does nothing.
+   * have opacity under OpacityFunction (over the scalars' finite range). Off by
+   * default; without an opacity function Tight does nothing, and with scalars
+   * the mapper could not render it warns and does nothing.
    */
   vtkSetMacro(Tight, bool);
   vtkGetMacro(Tight, bool);
@@ -87,6 +102,22 @@ public:
   virtual void SetOpacityFunction(vtkPiecewiseFunction*);
   vtkGetObjectMacro(OpacityFunction, vtkPiecewiseFunction);
   ///@}
+
+  ///@{
+  /**
+   * How Tight reads multi-component scalars, as vtkRaystageMapper's VectorMode
+   * and VectorComponent: NO_VECTOR_MODE (refuse them), MAGNITUDE or COMPONENT.
+   * Default COMPONENT 0 (the first component). One-component scalars are read
+   * as they are.
+   */
+  vtkSetClampMacro(VectorMode, int, NO_VECTOR_MODE, COMPONENT);
+  vtkGetMacro(VectorMode, int);
+  vtkSetClampMacro(VectorComponent, int, 0, VTK_INT_MAX);
+  vtkGetMacro(VectorComponent, int);
+  ///@}
+
+  /// Entries of Tight's opacity table (over the scalars' finite range).
+  static constexpr int TightTableSize = 4096;
 
   /// Includes the clip planes' modification times.
   vtkMTimeType GetMTime() override;
@@ -115,10 +146,15 @@ protected:
   vtkDoubleArray* TexturePlanes = nullptr;
   bool Tight = false;
   vtkPiecewiseFunction* OpacityFunction = nullptr;
+  int VectorMode = COMPONENT;
+  int VectorComponent = 0;
 
 private:
   vtkRaystageProxyGeometry(const vtkRaystageProxyGeometry&) = delete;
   void operator=(const vtkRaystageProxyGeometry&) = delete;
+
+  // The tight hull's planes (4 doubles each) for the input, or none after a warning.
+  std::vector<double> ComputeTightPlanes(vtkImageData* input, vtkInformationVector** inputVector);
 };
 
 #endif

@@ -2,6 +2,7 @@
 
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRaystageReferenceUtilities.h"
+#include "vtkRaystageScalars.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -125,44 +126,20 @@ int vtkRaystageReferenceRenderer::RequestUpdateExtent(
 vtkDataArray* vtkRaystageReferenceRenderer::SelectScalars(
   vtkImageData* image, vtkInformationVector** inputVector)
 {
-  int dims[3];
-  image->GetDimensions(dims);
-  if (image->GetNumberOfPoints() == 0)
-  {
-    vtkErrorMacro(<< "the input image is empty.");
-    return nullptr;
-  }
-  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
-  {
-    vtkErrorMacro(<< "renders 3D images; the input has dimensions " << dims[0] << " x "
-                  << dims[1] << " x " << dims[2] << ".");
-    return nullptr;
-  }
+  // The checks of vtkRaystageMapper (vtkRaystageScalars) on the input array to process.
+  std::string error = vtkRaystageScalars::CheckImage(image);
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  if (!scalars)
+  vtkDataArray* scalars =
+    error.empty() ? this->GetInputArrayToProcess(0, inputVector, association) : nullptr;
+  if (error.empty())
   {
-    vtkErrorMacro(<< "the input has no point scalars to render.");
-    return nullptr;
+    error = vtkRaystageScalars::CheckArray(image, scalars,
+      association != vtkDataObject::FIELD_ASSOCIATION_POINTS, this->VectorMode,
+      this->VectorComponent);
   }
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS ||
-    scalars->GetNumberOfTuples() != image->GetNumberOfPoints())
+  if (!error.empty())
   {
-    vtkErrorMacro(<< "renders point data; '" << (scalars->GetName() ? scalars->GetName() : "")
-                  << "' is not a point array of the image.");
-    return nullptr;
-  }
-  const int components = scalars->GetNumberOfComponents();
-  if (components > 1 && this->VectorMode == NO_VECTOR_MODE)
-  {
-    vtkErrorMacro(<< "the scalars have " << components
-                  << " components; choose a component or the magnitude (VectorMode).");
-    return nullptr;
-  }
-  if (this->VectorMode == COMPONENT && this->VectorComponent >= components)
-  {
-    vtkErrorMacro(<< "component " << this->VectorComponent << " does not exist in an array of "
-                  << components << " components.");
+    vtkErrorMacro(<< error);
     return nullptr;
   }
   return scalars;
@@ -202,10 +179,8 @@ int vtkRaystageReferenceRenderer::RequestData(
   }
   int dims[3];
   input->GetDimensions(dims);
-  const bool magnitude = scalars->GetNumberOfComponents() > 1 && this->VectorMode == MAGNITUDE;
-  const int component = scalars->GetNumberOfComponents() > 1 ? this->VectorComponent : 0;
-  const raystage::ReferenceVolume volume =
-    vtkRaystageReferenceUtilities::MakeVolume(dims, scalars, magnitude, component);
+  const raystage::ReferenceVolume volume(glm::ivec3(dims[0], dims[1], dims[2]),
+    vtkRaystageScalars::Read(scalars, this->VectorMode, this->VectorComponent));
 
   // texture -> data -> world, as vtkRaystageMapper composes it.
   vtkNew<vtkMatrix4x4> textureToData, textureToWorld;

@@ -1,5 +1,7 @@
 #include "vtkRaystageReferenceUtilities.h"
 
+#include "vtkRaystageScalars.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
@@ -172,25 +174,8 @@ bool MakeTransferFunction(
 raystage::ReferenceVolume MakeVolume(
   const int dimensions[3], vtkDataArray* scalars, bool magnitude, int component)
 {
-  const vtkIdType count = scalars->GetNumberOfTuples();
-  const int components = scalars->GetNumberOfComponents();
-  std::vector<double> values(count);
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    if (!magnitude)
-    {
-      values[i] = scalars->GetComponent(i, component);
-      continue;
-    }
-    double sum = 0.0;
-    for (int c = 0; c < components; ++c)
-    {
-      const double v = scalars->GetComponent(i, c);
-      sum += v * v;
-    }
-    values[i] = std::sqrt(sum);
-  }
-  return raystage::ReferenceVolume(
-    glm::ivec3(dimensions[0], dimensions[1], dimensions[2]), std::move(values));
+  const int mode = magnitude ? vtkRaystageScalars::MAGNITUDE : vtkRaystageScalars::COMPONENT;
+  return raystage::ReferenceVolume(glm::ivec3(dimensions[0], dimensions[1], dimensions[2]),
+    vtkRaystageScalars::Read(scalars, mode, component));
 }
 } // namespace vtkRaystageReferenceUtilities

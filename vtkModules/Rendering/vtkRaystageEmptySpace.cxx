@@ -1,52 +1,17 @@
 #include "vtkRaystageEmptySpace.h"
 
-#include "BlockClassification.h"
-#include "BlockMinMaxGrid.h"
-#include "TightProxy.h"
-
 #include "vtkShaderProgram.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkWindow.h"
 
 #include <algorithm>
 
-namespace
-{
-// Intensity classification (opacity = value): a block can be seen unless all its values are 0.
-raystage::BlockOccupancy ClassifyByValue(const raystage::BlockMinMaxGrid& grid)
-{
-  raystage::BlockOccupancy occupancy;
-  occupancy.Layout = grid.GetLayout();
-  for (const raystage::ValueRange& range : grid.GetValueRanges())
-  {
-    occupancy.Occupied.push_back(range.Max > 0.0f ? 1 : 0);
-    occupancy.OccupiedBlocks += occupancy.Occupied.back();
-  }
-  occupancy.EmptyBlocks = occupancy.Occupied.size() - occupancy.OccupiedBlocks;
-  return occupancy;
-}
-
-// Every block visible: for classifications the grid does not model (2D).
-void MarkAllVisible(raystage::BlockOccupancy& occupancy)
-{
-  std::fill(occupancy.Occupied.begin(), occupancy.Occupied.end(), 1);
-  occupancy.OccupiedBlocks = occupancy.Occupied.size();
-  occupancy.EmptyBlocks = 0;
-}
-} // namespace
-
 vtkRaystageEmptySpace::vtkRaystageEmptySpace() = default;
 vtkRaystageEmptySpace::~vtkRaystageEmptySpace() = default;
 
 void vtkRaystageEmptySpace::SetVolume(std::vector<float> values, const int dimensions[3])
 {
-  raystage::BlockGridOptions options;
-  options.BlockSize = BlockSize;
-  this->Values = std::move(values);
-  std::copy(dimensions, dimensions + 3, this->Dimensions);
-  this->Grid.reset(new raystage::BlockMinMaxGrid(raystage::BlockMinMaxGrid::Build(
-    this->Values.data(), glm::ivec3(dimensions[0], dimensions[1], dimensions[2]), options)));
-  this->GradientGrid.reset();
+  this->Blocks.SetVolume(std::move(values), dimensions);
   this->Key.clear();
 }
 
@@ -71,53 +36,34 @@ void vtkRaystageEmptySpace::SetTransferFunction2D(std::vector<float> opacity, in
   this->Time2D = time;
 }
 
-raystage::BlockOccupancy vtkRaystageEmptySpace::ClassifyBy2D()
+raystage::BlockOccupancy vtkRaystageEmptySpace::ClassifyBlocks(const std::string& classification,
+  const std::vector<float>& table, const double valueToTable[2], int preIntegrationSize)
 {
-  if (!this->GradientGrid || this->GradientGridTransform != this->DifferenceToGradient)
+  if (classification == "transfer_function_2d")
   {
-    // Gradient-magnitude ranges in the shader's units, once per volume and transform.
-    raystage::BlockGridOptions options;
-    options.BlockSize = BlockSize;
-    options.GradientMagnitude = true;
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        options.GradientTransform[c][r] = static_cast<float>(this->DifferenceToGradient[3 * r + c]);
-      }
-    }
-    this->GradientGrid.reset(new raystage::BlockMinMaxGrid(raystage::BlockMinMaxGrid::Build(
-      this->Values.data(), glm::ivec3(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2]),
-      options)));
-    this->GradientGridTransform = this->DifferenceToGradient;
+    // Without a 2D function nothing is skipped.
+    const bool have2D = !this->Opacity2D.empty() && this->DifferenceToGradient.size() == 9;
+    return have2D ? this->Blocks.ClassifyBy2D(this->Opacity2D, this->Size2D[0], this->Size2D[1],
+                      this->ValueTo2D, this->GradientTo2D, this->DifferenceToGradient.data())
+                  : this->Blocks.AllVisible();
   }
-  const raystage::OpacityTable2D table(this->Opacity2D, this->Size2D[0], this->Size2D[1],
-    raystage::TableMapping{ this->ValueTo2D[0], this->ValueTo2D[1] },
-    raystage::TableMapping{ this->GradientTo2D[0], this->GradientTo2D[1] },
-    raystage::TableSampling::TexelCentres);
-  return raystage::ClassifyBlocks(*this->GradientGrid, table);
-}
-
-raystage::BlockOccupancy vtkRaystageEmptySpace::ClassifyByTable(bool preIntegrated,
-  const std::vector<float>& table, const double valueToTable[2], int preIntegrationSize) const
-{
   std::vector<float> opacities(table.size() / 4);
   for (size_t i = 0; i < opacities.size(); ++i)
   {
     opacities[i] = table[4 * i + 3];
   }
-  const raystage::OpacityTable1D opacity(
-    std::move(opacities), raystage::TableMapping{ valueToTable[0], valueToTable[1] });
-  return preIntegrated
-    ? raystage::ClassifyBlocksPreIntegrated(*this->Grid, opacity, preIntegrationSize)
-    : raystage::ClassifyBlocks(*this->Grid, opacity);
+  const vtkRaystageVisibleBlocks::ClassificationKind kind = classification == "intensity"
+    ? vtkRaystageVisibleBlocks::INTENSITY
+    : (classification == "pre_integrated" ? vtkRaystageVisibleBlocks::PRE_INTEGRATED
+                                          : vtkRaystageVisibleBlocks::TRANSFER_FUNCTION_1D);
+  return this->Blocks.Classify(kind, opacities, valueToTable, preIntegrationSize);
 }
 
 bool vtkRaystageEmptySpace::Classify(vtkOpenGLRenderWindow* window,
   const std::string& classification, const std::vector<float>& table, unsigned long tableTime,
   const double valueToTable[2], int preIntegrationSize)
 {
-  if (!this->Grid || table.empty())
+  if (!this->Blocks.HasVolume() || table.empty())
   {
     return false;
   }
@@ -129,21 +75,13 @@ bool vtkRaystageEmptySpace::Classify(vtkOpenGLRenderWindow* window,
   {
     return true;
   }
-  const bool have2D = !this->Opacity2D.empty() && this->DifferenceToGradient.size() == 9;
-  raystage::BlockOccupancy occupancy = classification == "intensity"
-    ? ClassifyByValue(*this->Grid)
-    : (twoD && have2D ? this->ClassifyBy2D()
-                      : this->ClassifyByTable(classification == "pre_integrated", table,
-                          valueToTable, preIntegrationSize));
-  if (twoD && !have2D)
-  {
-    MarkAllVisible(occupancy); // no 2D function known: nothing is skipped
-  }
+  const raystage::BlockOccupancy occupancy =
+    this->ClassifyBlocks(classification, table, valueToTable, preIntegrationSize);
   if (!this->UploadDistances(window, occupancy))
   {
     return false;
   }
-  this->KeepTightPlanes(occupancy);
+  this->TightPlanes = vtkRaystageVisibleBlocks::ComputeTightPlanes(occupancy);
   this->EmptyFraction = occupancy.GetEmptyFraction();
   ++this->Classifications;
   this->Key = key;
@@ -171,22 +109,6 @@ bool vtkRaystageEmptySpace::UploadDistances(
   this->GridDimensions[1] = blocks.y;
   this->GridDimensions[2] = blocks.z;
   return true;
-}
-
-void vtkRaystageEmptySpace::KeepTightPlanes(const raystage::BlockOccupancy& occupancy)
-{
-  this->TightPlanes.clear();
-  if (occupancy.OccupiedBlocks == 0)
-  {
-    // Nothing visible: a proxy of nothing (one plane cutting all of the box away).
-    this->TightPlanes = { -1.0, 0.0, 0.0, -2.0 };
-    return;
-  }
-  for (const raystage::Plane& plane : raystage::ComputeTightProxyPlanes(occupancy))
-  {
-    this->TightPlanes.insert(
-      this->TightPlanes.end(), { plane.Normal.x, plane.Normal.y, plane.Normal.z, plane.Offset });
-  }
 }
 
 void vtkRaystageEmptySpace::SetUniforms(vtkShaderProgram* program)

@@ -2,31 +2,27 @@
  * @class   vtkRaystageEmptySpace
  * @brief   The GPU side of empty-space skipping for vtkRaystageMapper.
  *
- * Holds the block min-max grid of the uploaded volume (RaystageCore's
- * BlockMinMaxGrid), classifies its blocks for the current transfer function
- * and classification (only when either changed), uploads the Chebyshev
- * distance of each block to the nearest visible one as an R8 3D texture for
- * shaders/skipping/*.glsl, and keeps the planes of the tight hull of the
- * visible blocks (texture space) for the default proxy.
+ * Classifies the blocks of the uploaded volume for the current transfer
+ * function and classification (only when either changed) with
+ * vtkRaystageVisibleBlocks (the CPU half, shared with vtkRaystageProxyGeometry's
+ * Tight option), uploads the Chebyshev distance of each block to the nearest
+ * visible one as an R8 3D texture for shaders/skipping/*.glsl, and keeps the
+ * planes of the tight hull of the visible blocks (texture space) for the
+ * default proxy.
  */
 #ifndef vtkRaystageEmptySpace_h
 #define vtkRaystageEmptySpace_h
 
 #include "vtkNew.h"
+#include "vtkRaystageVisibleBlocks.h" // for the block classification
 #include "vtkTextureObject.h"
 
-#include <memory>
 #include <string>
 #include <vector>
 
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkWindow;
-namespace raystage
-{
-class BlockMinMaxGrid;
-struct BlockOccupancy;
-}
 
 class vtkRaystageEmptySpace
 {
@@ -37,7 +33,7 @@ public:
   void operator=(const vtkRaystageEmptySpace&) = delete;
 
   /// Voxels per block and axis.
-  static constexpr int BlockSize = 8;
+  static constexpr int BlockSize = vtkRaystageVisibleBlocks::BlockSize;
 
   /**
    * Builds the block grid of a volume normalised to [0,1] (once per upload).
@@ -92,18 +88,12 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
-  raystage::BlockOccupancy ClassifyByTable(bool preIntegrated, const std::vector<float>& table,
-    const double valueToTable[2], int preIntegrationSize) const;
-  raystage::BlockOccupancy ClassifyBy2D();
+  raystage::BlockOccupancy ClassifyBlocks(const std::string& classification,
+    const std::vector<float>& table, const double valueToTable[2], int preIntegrationSize);
   bool UploadDistances(vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy& occupancy);
-  void KeepTightPlanes(const raystage::BlockOccupancy& occupancy);
 
-  std::unique_ptr<raystage::BlockMinMaxGrid> Grid;
-  std::vector<float> Values;
-  int Dimensions[3] = { 0, 0, 0 };
-  // 2D transfer function and the grid with gradient-magnitude ranges for it.
-  std::unique_ptr<raystage::BlockMinMaxGrid> GradientGrid;
-  std::vector<double> GradientGridTransform;
+  vtkRaystageVisibleBlocks Blocks;
+  // The 2D transfer function.
   std::vector<float> Opacity2D;
   int Size2D[2] = { 0, 0 };
   double ValueTo2D[2] = { 1, 0 };

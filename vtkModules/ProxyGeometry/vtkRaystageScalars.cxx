@@ -1,0 +1,239 @@
+#include "vtkRaystageScalars.h"
+
+#include "vtkAbstractMapper.h"
+#include "vtkArrayDispatch.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkImageData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+// Fills out[i] with one value of tuple i: a component or the magnitude.
+struct ReadWorker
+{
+  template <typename ArrayT, typename T>
+  void operator()(ArrayT* array, bool magnitude, int component, T* out) const
+  {
+    const auto tuples = vtk::DataArrayTupleRange(array);
+    const int components = array->GetNumberOfComponents();
+    vtkSMPTools::For(0, tuples.size(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const auto tuple = tuples[i];
+        if (!magnitude)
+        {
+          out[i] = static_cast<T>(static_cast<double>(tuple[component]));
+          continue;
+        }
+        double sum = 0.0;
+        for (int c = 0; c < components; ++c)
+        {
+          const double v = static_cast<double>(tuple[c]);
+          sum += v * v;
+        }
+        out[i] = static_cast<T>(std::sqrt(sum));
+      }
+    });
+  }
+};
+
+template <typename T>
+std::vector<T> ReadValues(vtkDataArray* scalars, int vectorMode, int vectorComponent)
+{
+  if (!scalars)
+  {
+    return {};
+  }
+  std::vector<T> values(scalars->GetNumberOfTuples());
+  const bool magnitude = vtkRaystageScalars::ReadsMagnitude(scalars, vectorMode);
+  const int component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, vectorComponent);
+  if (!magnitude && (component < 0 || component >= scalars->GetNumberOfComponents()))
+  {
+    return std::vector<T>(values.size(), T(0)); // CheckArray() refuses this case
+  }
+  ReadWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(scalars, worker, magnitude, component, values.data()))
+  {
+    worker(scalars, magnitude, component, values.data()); // any other array, through doubles
+  }
+  return values;
+}
+
+// Threaded [min, max] of the finite values.
+template <typename T>
+struct FiniteRangeFunctor
+{
+  const std::vector<T>& Values;
+  vtkSMPThreadLocal<std::array<double, 2>> Local;
+  std::array<double, 2> Range{ { std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::lowest() } };
+
+  explicit FiniteRangeFunctor(const std::vector<T>& values)
+    : Values(values)
+  {
+  }
+  void Initialize() { this->Local.Local() = this->Range; }
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    std::array<double, 2>& range = this->Local.Local();
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const T v = this->Values[i];
+      if (std::isfinite(v))
+      {
+        range[0] = std::min(range[0], static_cast<double>(v));
+        range[1] = std::max(range[1], static_cast<double>(v));
+      }
+    }
+  }
+  void Reduce()
+  {
+    for (const std::array<double, 2>& range : this->Local)
+    {
+      this->Range[0] = std::min(this->Range[0], range[0]);
+      this->Range[1] = std::max(this->Range[1], range[1]);
+    }
+  }
+};
+
+template <typename T>
+void ComputeFiniteRange(const std::vector<T>& values, double range[2])
+{
+  FiniteRangeFunctor<T> functor(values);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(values.size()), functor);
+  range[0] = functor.Range[0];
+  range[1] = functor.Range[1];
+  if (range[0] > range[1])
+  {
+    range[0] = range[1] = 0.0;
+  }
+}
+} // namespace
+
+vtkDataArray* vtkRaystageScalars::Select(vtkImageData* image, int scalarMode,
+  int arrayAccessMode, int arrayId, const char* arrayName, int vectorMode, int vectorComponent,
+  std::string& error)
+{
+  error = CheckImage(image);
+  if (!error.empty())
+  {
+    return nullptr;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars =
+    vtkAbstractMapper::GetScalars(image, scalarMode, arrayAccessMode, arrayId, arrayName, cellFlag);
+  error = CheckArray(image, scalars, cellFlag != 0, vectorMode, vectorComponent);
+  return error.empty() ? scalars : nullptr;
+}
+
+std::string vtkRaystageScalars::CheckImage(vtkImageData* image)
+{
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    return "Raystage: the input image is empty.";
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    return "Raystage renders 3D images; the input has dimensions " + std::to_string(dims[0]) +
+      " x " + std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + ".";
+  }
+  return {};
+}
+
+std::string vtkRaystageScalars::CheckArray(vtkImageData* image, vtkDataArray* scalars,
+  bool cellData, int vectorMode, int vectorComponent)
+{
+  if (!scalars)
+  {
+    return "Raystage: the input has no point scalars to render.";
+  }
+  const std::string name = scalars->GetName() ? scalars->GetName() : "";
+  if (cellData)
+  {
+    return "Raystage renders point data; '" + name + "' is cell data.";
+  }
+  if (image && scalars->GetNumberOfTuples() != image->GetNumberOfPoints())
+  {
+    return "Raystage renders point data; '" + name + "' is not a point array of the image.";
+  }
+  if (scalars->GetDataType() == VTK_BIT)
+  {
+    return "Raystage: bit arrays are not supported; convert to unsigned char.";
+  }
+  const int components = scalars->GetNumberOfComponents();
+  if (components > 1 && vectorMode == NO_VECTOR_MODE)
+  {
+    return "Raystage: the scalars have " + std::to_string(components) +
+      " components; choose a component or the magnitude (VectorMode).";
+  }
+  if (vectorMode == COMPONENT && (vectorComponent >= components || vectorComponent < 0))
+  {
+    return "Raystage: component " + std::to_string(vectorComponent) +
+      " does not exist in an array of " + std::to_string(components) + " components.";
+  }
+  return {};
+}
+
+bool vtkRaystageScalars::ReadsMagnitude(vtkDataArray* scalars, int vectorMode)
+{
+  return scalars && scalars->GetNumberOfComponents() > 1 && vectorMode == MAGNITUDE;
+}
+
+int vtkRaystageScalars::ReadComponent(vtkDataArray* scalars, int vectorMode, int vectorComponent)
+{
+  const bool several = scalars && scalars->GetNumberOfComponents() > 1;
+  return several && vectorMode != MAGNITUDE ? vectorComponent : 0;
+}
+
+std::vector<double> vtkRaystageScalars::Read(
+  vtkDataArray* scalars, int vectorMode, int vectorComponent)
+{
+  return ReadValues<double>(scalars, vectorMode, vectorComponent);
+}
+
+std::vector<float> vtkRaystageScalars::ReadFloat(
+  vtkDataArray* scalars, int vectorMode, int vectorComponent)
+{
+  return ReadValues<float>(scalars, vectorMode, vectorComponent);
+}
+
+void vtkRaystageScalars::FiniteRange(const std::vector<float>& values, double range[2])
+{
+  ComputeFiniteRange(values, range);
+}
+
+void vtkRaystageScalars::FiniteRange(const std::vector<double>& values, double range[2])
+{
+  ComputeFiniteRange(values, range);
+}
+
+void vtkRaystageScalars::Normalise(std::vector<float>& values, const double range[2])
+{
+  const double lo = range[0];
+  const double scale = range[1] > lo ? 1.0 / (range[1] - lo) : 0.0;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(values.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const float v = values[i];
+      values[i] = std::isfinite(v) ? static_cast<float>((v - lo) * scale) : 0.0f;
+    }
+  });
+}
+
+std::vector<float> vtkRaystageScalars::ReadNormalised(
+  vtkDataArray* scalars, int vectorMode, int vectorComponent, double range[2])
+{
+  std::vector<float> values = ReadFloat(scalars, vectorMode, vectorComponent);
+  FiniteRange(values, range);
+  Normalise(values, range);
+  return values;
+}

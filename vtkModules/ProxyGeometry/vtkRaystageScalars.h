@@ -1,0 +1,105 @@
+/**
+ * @class   vtkRaystageScalars
+ * @brief   The one path from an image's point scalars to the values Raystage renders.
+ *
+ * Static helpers, no OpenGL, shared by vtkRaystageMapper, vtkRaystageProxyGeometry
+ * (Tight), vtkRaystageReferenceRenderer and the bench:
+ *
+ * 1. Select() picks the array with vtkAbstractMapper's selection parameters
+ *    (ScalarMode, ArrayAccessMode, ArrayId, ArrayName) and refuses what cannot
+ *    be rendered (empty or 2D images, cell data, bit arrays, several components
+ *    without a vector mode, a missing component). CheckImage() and CheckArray()
+ *    are its two halves, for callers that find the array another way (an
+ *    algorithm's input array to process). Errors are returned as text for the
+ *    caller's vtkErrorMacro.
+ * 2. Read() gives one double (or float) per tuple: a component, or the
+ *    magnitude (VectorMode), typed (vtkArrayDispatch) and threaded (vtkSMPTools).
+ * 3. FiniteRange() is the range with NaN and +-Inf left out; Normalise() maps
+ *    that range to [0,1] and NaN/Inf to 0. ReadNormalised() does 2 and 3 as
+ *    vtkRaystageMapper uploads its volume texture (float values, range of the
+ *    floats), bit for bit.
+ *
+ * A single-component array is always read as its component 0, whatever the
+ * vector mode; a multi-component one as its magnitude for MAGNITUDE and as
+ * `vectorComponent` otherwise.
+ */
+#ifndef vtkRaystageScalars_h
+#define vtkRaystageScalars_h
+
+#include "RaystageProxyGeometryModule.h" // for export macro
+
+// Plain C++ API (no vtkObject): hidden from VTK's wrapping tools.
+#ifndef __VTK_WRAP__
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkImageData;
+
+class RAYSTAGEPROXYGEOMETRY_EXPORT vtkRaystageScalars
+{
+public:
+  /// How multi-component scalars become one value (vtkRaystageMapper's values).
+  enum VectorModeType
+  {
+    NO_VECTOR_MODE = -1, ///< the scalars must have one component
+    MAGNITUDE = 0,
+    COMPONENT = 1
+  };
+
+  /**
+   * The scalars to render: vtkAbstractMapper::GetScalars(image, scalarMode,
+   * arrayAccessMode, arrayId, arrayName), then CheckImage() and CheckArray().
+   * Null with `error` set when they cannot be rendered.
+   */
+  static vtkDataArray* Select(vtkImageData* image, int scalarMode, int arrayAccessMode,
+    int arrayId, const char* arrayName, int vectorMode, int vectorComponent, std::string& error);
+
+  /// "" for a non-empty 3D image (at least 2 points per axis), else why not.
+  static std::string CheckImage(vtkImageData* image);
+
+  /**
+   * "" if `scalars` (cell data when `cellData`) can be rendered as point
+   * scalars of `image` with the vector mode and component, else why not.
+   */
+  static std::string CheckArray(vtkImageData* image, vtkDataArray* scalars, bool cellData,
+    int vectorMode, int vectorComponent);
+
+  ///@{
+  /// How Read() takes one value per tuple of `scalars` (see the class notes).
+  static bool ReadsMagnitude(vtkDataArray* scalars, int vectorMode);
+  static int ReadComponent(vtkDataArray* scalars, int vectorMode, int vectorComponent);
+  ///@}
+
+  ///@{
+  /// One value per tuple, as double (exact) or float (the double rounded).
+  static std::vector<double> Read(vtkDataArray* scalars, int vectorMode, int vectorComponent);
+  static std::vector<float> ReadFloat(vtkDataArray* scalars, int vectorMode, int vectorComponent);
+  ///@}
+
+  ///@{
+  /// [min, max] of the finite values; (0, 0) when there is none.
+  static void FiniteRange(const std::vector<float>& values, double range[2]);
+  static void FiniteRange(const std::vector<double>& values, double range[2]);
+  ///@}
+
+  /**
+   * In place: v -> (v - range[0]) / (range[1] - range[0]) as float, 0 for a
+   * flat range and for NaN/Inf (the lowest value: nothing NaN reaches the GPU).
+   */
+  static void Normalise(std::vector<float>& values, const double range[2]);
+
+  /**
+   * ReadFloat(), FiniteRange() of those floats into `range`, Normalise(): the
+   * values vtkRaystageMapper uploads.
+   */
+  static std::vector<float> ReadNormalised(
+    vtkDataArray* scalars, int vectorMode, int vectorComponent, double range[2]);
+
+  vtkRaystageScalars() = delete;
+};
+
+#endif // __VTK_WRAP__
+#endif
+// VTK-HeaderTest-Exclude: vtkRaystageScalars.h

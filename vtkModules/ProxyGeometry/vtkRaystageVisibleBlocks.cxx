@@ -1,0 +1,144 @@
+#include "vtkRaystageVisibleBlocks.h"
+
+#include "BlockMinMaxGrid.h"
+#include "TightProxy.h"
+
+#include <algorithm>
+
+namespace
+{
+// Intensity classification (opacity = value): a block can be seen unless all its values are 0.
+raystage::BlockOccupancy ClassifyByValue(const raystage::BlockMinMaxGrid& grid)
+{
+  raystage::BlockOccupancy occupancy;
+  occupancy.Layout = grid.GetLayout();
+  for (const raystage::ValueRange& range : grid.GetValueRanges())
+  {
+    occupancy.Occupied.push_back(range.Max > 0.0f ? 1 : 0);
+    occupancy.OccupiedBlocks += occupancy.Occupied.back();
+  }
+  occupancy.EmptyBlocks = occupancy.Occupied.size() - occupancy.OccupiedBlocks;
+  return occupancy;
+}
+
+glm::ivec3 ToGlm(const int dimensions[3])
+{
+  return glm::ivec3(dimensions[0], dimensions[1], dimensions[2]);
+}
+} // namespace
+
+vtkRaystageVisibleBlocks::vtkRaystageVisibleBlocks() = default;
+vtkRaystageVisibleBlocks::~vtkRaystageVisibleBlocks() = default;
+
+bool vtkRaystageVisibleBlocks::SetVolume(std::vector<float> values, const int dimensions[3])
+{
+  this->Grid.reset();
+  this->GradientGrid.reset();
+  this->Values.clear();
+  std::fill(this->Dimensions, this->Dimensions + 3, 0);
+  if (dimensions[0] < 1 || dimensions[1] < 1 || dimensions[2] < 1 ||
+    values.size() !=
+      static_cast<size_t>(dimensions[0]) * static_cast<size_t>(dimensions[1]) * dimensions[2])
+  {
+    return false;
+  }
+  raystage::BlockGridOptions options;
+  options.BlockSize = BlockSize;
+  this->Values = std::move(values);
+  std::copy(dimensions, dimensions + 3, this->Dimensions);
+  this->Grid.reset(new raystage::BlockMinMaxGrid(
+    raystage::BlockMinMaxGrid::Build(this->Values.data(), ToGlm(dimensions), options)));
+  return true;
+}
+
+raystage::BlockOccupancy vtkRaystageVisibleBlocks::AllVisible() const
+{
+  raystage::BlockOccupancy occupancy;
+  if (this->Grid)
+  {
+    occupancy.Layout = this->Grid->GetLayout();
+  }
+  occupancy.Occupied.assign(occupancy.Layout.GetNumberOfBlocks(), 1);
+  occupancy.OccupiedBlocks = occupancy.Occupied.size();
+  return occupancy;
+}
+
+raystage::BlockOccupancy vtkRaystageVisibleBlocks::Classify(ClassificationKind kind,
+  const std::vector<float>& opacities, const double valueToTable[2], int preIntegrationSize) const
+{
+  if (!this->Grid || (kind != INTENSITY && opacities.empty()))
+  {
+    return this->AllVisible();
+  }
+  if (kind == INTENSITY)
+  {
+    return ClassifyByValue(*this->Grid);
+  }
+  const raystage::OpacityTable1D table(
+    opacities, raystage::TableMapping{ valueToTable[0], valueToTable[1] });
+  return kind == PRE_INTEGRATED
+    ? raystage::ClassifyBlocksPreIntegrated(*this->Grid, table, preIntegrationSize)
+    : raystage::ClassifyBlocks(*this->Grid, table);
+}
+
+raystage::BlockOccupancy vtkRaystageVisibleBlocks::ClassifyBy2D(const std::vector<float>& opacity,
+  int width, int height, const double valueTo2D[2], const double gradientTo2D[2],
+  const double differenceToGradient[9])
+{
+  if (!this->Grid || width < 1 || height < 1 ||
+    opacity.size() != static_cast<size_t>(width) * static_cast<size_t>(height))
+  {
+    return this->AllVisible();
+  }
+  const std::vector<double> transform(differenceToGradient, differenceToGradient + 9);
+  if (!this->GradientGrid || this->GradientGridTransform != transform)
+  {
+    // Gradient-magnitude ranges in the shader's units, once per volume and transform.
+    raystage::BlockGridOptions options;
+    options.BlockSize = BlockSize;
+    options.GradientMagnitude = true;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        options.GradientTransform[c][r] = static_cast<float>(transform[3 * r + c]);
+      }
+    }
+    this->GradientGrid.reset(new raystage::BlockMinMaxGrid(
+      raystage::BlockMinMaxGrid::Build(this->Values.data(), ToGlm(this->Dimensions), options)));
+    this->GradientGridTransform = transform;
+  }
+  const raystage::OpacityTable2D table(opacity, width, height,
+    raystage::TableMapping{ valueTo2D[0], valueTo2D[1] },
+    raystage::TableMapping{ gradientTo2D[0], gradientTo2D[1] },
+    raystage::TableSampling::TexelCentres);
+  return raystage::ClassifyBlocks(*this->GradientGrid, table);
+}
+
+std::vector<double> vtkRaystageVisibleBlocks::ComputeTightPlanes(
+  const raystage::BlockOccupancy& occupancy)
+{
+  if (occupancy.OccupiedBlocks == 0)
+  {
+    // Nothing visible: a proxy of nothing (one plane cutting all of the box away).
+    return { -1.0, 0.0, 0.0, -2.0 };
+  }
+  std::vector<double> planes;
+  for (const raystage::Plane& plane : raystage::ComputeTightProxyPlanes(occupancy))
+  {
+    planes.insert(planes.end(), { plane.Normal.x, plane.Normal.y, plane.Normal.z, plane.Offset });
+  }
+  return planes;
+}
+
+std::vector<double> vtkRaystageVisibleBlocks::ComputeTightPlanes(std::vector<float> values,
+  const int dimensions[3], ClassificationKind kind, const std::vector<float>& opacities,
+  const double valueToTable[2], int preIntegrationSize)
+{
+  vtkRaystageVisibleBlocks blocks;
+  if (!blocks.SetVolume(std::move(values), dimensions))
+  {
+    return {};
+  }
+  return ComputeTightPlanes(blocks.Classify(kind, opacities, valueToTable, preIntegrationSize));
+}
