@@ -1,52 +1,17 @@
 #include "vtkRaystageEmptySpace.h"
 
-#include "BlockClassification.h"
-#include "BlockMinMaxGrid.h"
-#include "TightProxy.h"
-
 #include "vtkShaderProgram.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkWindow.h"
 
 #include <algorithm>
 
-namespace
-{
-// Intensity classification (opacity = value): a block can be seen unless all its values are 0.
-raystage::BlockOccupancy ClassifyByValue(const raystage::BlockMinMaxGrid& grid)
-{
-  raystage::BlockOccupancy occupancy;
-  occupancy.Layout = grid.GetLayout();
-  for (const raystage::ValueRange& range : grid.GetValueRanges())
-  {
-    occupancy.Occupied.push_back(range.Max > 0.0f ? 1 : 0);
-    occupancy.OccupiedBlocks += occupancy.Occupied.back();
-  }
-  occupancy.EmptyBlocks = occupancy.Occupied.size() - occupancy.OccupiedBlocks;
-  return occupancy;
-}
-
-// Every block visible: for classifications the grid does not model (2D).
-void MarkAllVisible(raystage::BlockOccupancy& occupancy)
-{
-  std::fill(occupancy.Occupied.begin(), occupancy.Occupied.end(), 1);
-  occupancy.OccupiedBlocks = occupancy.Occupied.size();
-  occupancy.EmptyBlocks = 0;
-}
-} // namespace
-
 vtkRaystageEmptySpace::vtkRaystageEmptySpace() = default;
 vtkRaystageEmptySpace::~vtkRaystageEmptySpace() = default;
 
 void vtkRaystageEmptySpace::SetVolume(std::vector<float> values, const int dimensions[3])
 {
-  raystage::BlockGridOptions options;
-  options.BlockSize = BlockSize;
-  this->Values = std::move(values);
-  std::copy(dimensions, dimensions + 3, this->Dimensions);
-  this->Grid.reset(new raystage::BlockMinMaxGrid(raystage::BlockMinMaxGrid::Build(
-    this->Values.data(), glm::ivec3(dimensions[0], dimensions[1], dimensions[2]), options)));
-  this->GradientGrid.reset();
+  this->Blocks.SetVolume(std::move(values), dimensions);
   this->Key.clear();
 }
 
@@ -75,80 +40,57 @@ void vtkRaystageEmptySpace::SetTransferFunction2D(const std::vector<float>& opac
   this->Time2D = time;
 }
 
-raystage::BlockOccupancy vtkRaystageEmptySpace::ClassifyBy2D()
+raystage::BlockOccupancy vtkRaystageEmptySpace::ClassifyBlocks(vtkRaystageBlockRule rule,
+  const std::vector<float>& table, const double valueToTable[2], int preIntegrationSize)
 {
-  if (!this->GradientGrid || this->GradientGridTransform != this->DifferenceToGradient)
+  using Rule = vtkRaystageBlockRule;
+  if (rule == Rule::NotSkippable)
   {
-    // Gradient-magnitude ranges in the shader's units, once per volume and transform.
-    raystage::BlockGridOptions options;
-    options.BlockSize = BlockSize;
-    options.GradientMagnitude = true;
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        options.GradientTransform[c][r] = static_cast<float>(this->DifferenceToGradient[3 * r + c]);
-      }
-    }
-    this->GradientGrid.reset(new raystage::BlockMinMaxGrid(raystage::BlockMinMaxGrid::Build(
-      this->Values.data(), glm::ivec3(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2]),
-      options)));
-    this->GradientGridTransform = this->DifferenceToGradient;
+    return this->Blocks.AllVisible();
   }
-  const raystage::OpacityTable2D table(this->Opacity2D, this->Size2D[0], this->Size2D[1],
-    raystage::TableMapping{ this->ValueTo2D[0], this->ValueTo2D[1] },
-    raystage::TableMapping{ this->GradientTo2D[0], this->GradientTo2D[1] },
-    raystage::TableSampling::TexelCentres);
-  return raystage::ClassifyBlocks(*this->GradientGrid, table);
-}
-
-raystage::BlockOccupancy vtkRaystageEmptySpace::ClassifyByTable(bool preIntegrated,
-  const std::vector<float>& table, const double valueToTable[2], int preIntegrationSize) const
-{
+  if (rule == Rule::Table2D)
+  {
+    // Without a 2D function nothing is skipped.
+    const bool have2D = !this->Opacity2D.empty() && this->DifferenceToGradient.size() == 9;
+    return have2D ? this->Blocks.ClassifyBy2D(this->Opacity2D, this->Size2D[0], this->Size2D[1],
+                      this->ValueTo2D, this->GradientTo2D, this->DifferenceToGradient.data())
+                  : this->Blocks.AllVisible();
+  }
   std::vector<float> opacities(table.size() / 4);
   for (size_t i = 0; i < opacities.size(); ++i)
   {
     opacities[i] = table[4 * i + 3];
   }
-  const raystage::OpacityTable1D opacity(
-    std::move(opacities), raystage::TableMapping{ valueToTable[0], valueToTable[1] });
-  return preIntegrated
-    ? raystage::ClassifyBlocksPreIntegrated(*this->Grid, opacity, preIntegrationSize)
-    : raystage::ClassifyBlocks(*this->Grid, opacity);
+  const vtkRaystageVisibleBlocks::ClassificationKind kind = rule == Rule::Intensity
+    ? vtkRaystageVisibleBlocks::INTENSITY
+    : (rule == Rule::PreIntegrated ? vtkRaystageVisibleBlocks::PRE_INTEGRATED
+                                   : vtkRaystageVisibleBlocks::TRANSFER_FUNCTION_1D);
+  return this->Blocks.Classify(kind, opacities, valueToTable, preIntegrationSize);
 }
 
 bool vtkRaystageEmptySpace::Classify(vtkOpenGLRenderWindow* window, vtkRaystageBlockRule rule,
   const std::vector<float>& table, unsigned long tableTime, const double valueToTable[2],
   int preIntegrationSize)
 {
-  if (!this->Grid || table.empty())
+  if (!this->Blocks.HasVolume() || table.empty())
   {
     return false;
   }
   const bool twoD = rule == vtkRaystageBlockRule::Table2D;
   const std::string key = std::to_string(static_cast<int>(rule)) + "|" +
-    std::to_string(tableTime) + "|" +
-    std::to_string(valueToTable[0]) + "|" + std::to_string(valueToTable[1]) +
-    (twoD ? "|" + std::to_string(this->Time2D) : std::string());
+    std::to_string(tableTime) + "|" + std::to_string(valueToTable[0]) + "|" +
+    std::to_string(valueToTable[1]) + (twoD ? "|" + std::to_string(this->Time2D) : std::string());
   if (key == this->Key && this->DistanceTexture->GetHandle())
   {
     return true;
   }
-  const bool have2D = !this->Opacity2D.empty() && this->DifferenceToGradient.size() == 9;
-  raystage::BlockOccupancy occupancy = rule == vtkRaystageBlockRule::Intensity
-    ? ClassifyByValue(*this->Grid)
-    : (twoD && have2D ? this->ClassifyBy2D()
-                      : this->ClassifyByTable(rule == vtkRaystageBlockRule::PreIntegrated, table,
-                          valueToTable, preIntegrationSize));
-  if ((twoD && !have2D) || rule == vtkRaystageBlockRule::NotSkippable)
-  {
-    MarkAllVisible(occupancy); // no rule, or no 2D function known: nothing is skipped
-  }
+  const raystage::BlockOccupancy occupancy =
+    this->ClassifyBlocks(rule, table, valueToTable, preIntegrationSize);
   if (!this->UploadDistances(window, occupancy))
   {
     return false;
   }
-  this->KeepTightPlanes(occupancy);
+  this->TightPlanes = vtkRaystageVisibleBlocks::ComputeTightPlanes(occupancy);
   this->EmptyFraction = occupancy.GetEmptyFraction();
   ++this->Classifications;
   this->Key = key;
@@ -176,22 +118,6 @@ bool vtkRaystageEmptySpace::UploadDistances(
   this->GridDimensions[1] = blocks.y;
   this->GridDimensions[2] = blocks.z;
   return true;
-}
-
-void vtkRaystageEmptySpace::KeepTightPlanes(const raystage::BlockOccupancy& occupancy)
-{
-  this->TightPlanes.clear();
-  if (occupancy.OccupiedBlocks == 0)
-  {
-    // Nothing visible: a proxy of nothing (one plane cutting all of the box away).
-    this->TightPlanes = { -1.0, 0.0, 0.0, -2.0 };
-    return;
-  }
-  for (const raystage::Plane& plane : raystage::ComputeTightProxyPlanes(occupancy))
-  {
-    this->TightPlanes.insert(
-      this->TightPlanes.end(), { plane.Normal.x, plane.Normal.y, plane.Normal.z, plane.Offset });
-  }
 }
 
 void vtkRaystageEmptySpace::SetUniforms(vtkShaderProgram* program)

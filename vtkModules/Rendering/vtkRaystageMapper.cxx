@@ -10,6 +10,7 @@
 #include "vtkRaystageProgramCache.h"
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRaystageResources.h"
+#include "vtkRaystageScalars.h"
 #include "vtkRaystageShaderComposer.h"
 
 #include "vtkCamera.h"
@@ -242,51 +243,13 @@ vtkImageData* vtkRaystageMapper::GetInputImage()
 
 vtkDataArray* vtkRaystageMapper::SelectScalars(vtkImageData* image)
 {
-  int dims[3];
-  image->GetDimensions(dims);
-  if (image->GetNumberOfPoints() == 0)
-  {
-    this->ReportError("Raystage: the input image is empty.");
-    return nullptr;
-  }
-  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
-  {
-    this->ReportError("Raystage renders 3D images; the input has dimensions " +
-      std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
-      std::to_string(dims[2]) + ".");
-    return nullptr;
-  }
-  int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(image, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  std::string error;
+  vtkDataArray* scalars = vtkRaystageScalars::Select(image, this->ScalarMode,
+    this->ArrayAccessMode, this->ArrayId, this->ArrayName, this->VectorMode,
+    this->VectorComponent, error);
   if (!scalars)
   {
-    this->ReportError("Raystage: the input has no point scalars to render.");
-    return nullptr;
-  }
-  if (cellFlag)
-  {
-    this->ReportError(std::string("Raystage renders point data; '") +
-      (scalars->GetName() ? scalars->GetName() : "") + "' is cell data.");
-    return nullptr;
-  }
-  if (scalars->GetDataType() == VTK_BIT)
-  {
-    this->ReportError("Raystage: bit arrays are not supported; convert to unsigned char.");
-    return nullptr;
-  }
-  const int components = scalars->GetNumberOfComponents();
-  if (components > 1 && this->VectorMode == NO_VECTOR_MODE)
-  {
-    this->ReportError("Raystage: the scalars have " + std::to_string(components) +
-      " components; choose a component or the magnitude (VectorMode).");
-    return nullptr;
-  }
-  if (this->VectorMode == COMPONENT && this->VectorComponent >= components)
-  {
-    this->ReportError("Raystage: component " + std::to_string(this->VectorComponent) +
-      " does not exist in an array of " + std::to_string(components) + " components.");
-    return nullptr;
+    this->ReportError(error);
   }
   return scalars;
 }

@@ -2,6 +2,7 @@
 #include "vtkRaystageResources.h"
 
 #include "vtkRaystageMatrixUtilities.h"
+#include "vtkRaystageScalars.h"
 
 #include "PreIntegration.h"
 
@@ -18,76 +19,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace
 {
-// Reads one scalar per tuple (a component or the magnitude) as double.
-struct ScalarReader
-{
-  vtkDataArray* Array;
-  bool Magnitude;
-  int Component;
-
-  double operator()(vtkIdType tuple) const
-  {
-    if (!this->Magnitude)
-    {
-      return this->Array->GetComponent(tuple, this->Component);
-    }
-    double sum = 0.0;
-    for (int c = 0; c < this->Array->GetNumberOfComponents(); ++c)
-    {
-      const double v = this->Array->GetComponent(tuple, c);
-      sum += v * v;
-    }
-    return std::sqrt(sum);
-  }
-};
-
-// The finite range of the values; NaN and Inf are left out.
-void FiniteRange(const std::vector<float>& values, double range[2])
-{
-  range[0] = std::numeric_limits<double>::max();
-  range[1] = std::numeric_limits<double>::lowest();
-  for (float v : values)
-  {
-    if (std::isfinite(v))
-    {
-      range[0] = std::min(range[0], static_cast<double>(v));
-      range[1] = std::max(range[1], static_cast<double>(v));
-    }
-  }
-  if (range[0] > range[1])
-  {
-    range[0] = range[1] = 0.0;
-  }
-}
-
-// The scalars as floats normalised over their finite range (non-finite -> 0).
-std::vector<float> NormalisedValues(const ScalarReader& read, vtkIdType count, double range[2])
-{
-  std::vector<float> values(count);
-  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      values[i] = static_cast<float>(read(i));
-    }
-  });
-  FiniteRange(values, range);
-  const double lo = range[0];
-  const double scale = range[1] > lo ? 1.0 / (range[1] - lo) : 0.0;
-  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      // Non-finite voxels become the lowest value: nothing NaN reaches the GPU.
-      const float v = values[i];
-      values[i] = std::isfinite(v) ? static_cast<float>((v - lo) * scale) : 0.0f;
-    }
-  });
-  return values;
-}
-
 float ClampedFinite(double v)
 {
   return std::isfinite(v) ? static_cast<float>(std::min(std::max(v, 0.0), 1.0)) : 0.f;
@@ -123,9 +57,10 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   vtkDataArray* scalars, int vectorMode, int component, bool& changed, std::string& error)
 {
   const vtkMTimeType dataTime = std::max(image->GetMTime(), scalars->GetMTime());
-  const bool single = scalars->GetNumberOfComponents() == 1;
-  const int mode = single ? 1 : vectorMode; // 0: magnitude, 1: component
-  component = single ? 0 : component;
+  const int mode = vtkRaystageScalars::ReadsMagnitude(scalars, vectorMode)
+    ? vtkRaystageScalars::MAGNITUDE
+    : vtkRaystageScalars::COMPONENT;
+  component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, component);
   changed = !this->IsReady() || dataTime > this->UploadTime || scalars != this->UploadedScalars ||
     mode != this->UploadedMode || component != this->UploadedComponent;
   if (!changed)
@@ -133,8 +68,8 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     return true;
   }
   image->GetDimensions(this->Dimensions);
-  const ScalarReader read{ scalars, mode == 0, component };
-  this->Values = NormalisedValues(read, scalars->GetNumberOfTuples(), this->DataRange);
+  this->Values =
+    vtkRaystageScalars::ReadNormalised(scalars, vectorMode, component, this->DataRange);
   this->ResetTexture(window);
   if (!this->Texture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1],
         this->Dimensions[2], 1, VTK_FLOAT, this->Values.data()))
