@@ -40,7 +40,8 @@ paraview_plugin_build(
   LIBRARY_SUBDIRECTORY "paraview-plugins"
   PLUGINS ${plugins})
 
-add_subdirectory(testing/common)
+# What the bench, the demo and the tests share (plain CMake, always built).
+add_subdirectory(vtkModules/Toolkit)
 add_subdirectory(examples)
 add_subdirectory(bench)
 

@@ -4,9 +4,10 @@ set(bench_modules
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
   VTK::RenderingContextOpenGL2 VTK::ChartsCore VTK::ViewsContext2D VTK::ImagingCore
   VTK::IOXML VTK::IOLegacy VTK::IOImage)
-add_executable(raystage-bench raystage-bench.cxx)
+add_executable(raystage-bench
+  raystage-bench.cxx BenchDatasets.cxx BenchOptions.cxx BenchReports.cxx BenchRun.cxx)
 target_link_libraries(raystage-bench PRIVATE
-  RaystageTestUtilities Raystage::Rendering Raystage::ProxyGeometry Raystage::Reference
+  RaystageToolkit Raystage::Rendering Raystage::ProxyGeometry Raystage::Reference
   VTK::CommonSystem VTK::vtksys ${bench_modules})
 vtk_module_autoinit(TARGETS raystage-bench MODULES ${bench_modules} Raystage::Rendering)
 

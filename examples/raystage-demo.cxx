@@ -4,9 +4,8 @@
 // ms/frame of both and the RMSE between them.
 //
 //   raystage-demo [--out DIR] [--size W H] [--n N]
-#include "RaystageTestUtilities.h"
+#include "RaystageToolkit.h"
 
-#include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkPlane.h"
 #include "vtkRaystageMapper.h"
@@ -21,59 +20,55 @@
 #include <cstring>
 #include <string>
 
-int main(int argc, char* argv[])
+namespace
 {
-  std::string out = ".";
-  int width = 512, height = 512, n = 128;
+namespace toolkit = raystage_toolkit;
+
+struct DemoOptions
+{
+  std::string Out = ".";
+  int Width = 512;
+  int Height = 512;
+  int N = 128;
+};
+
+// False (after printing why) when the arguments are not understood.
+bool ParseArguments(int argc, char* argv[], DemoOptions& options)
+{
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
     {
-      out = argv[++i];
+      options.Out = argv[++i];
     }
     else if (!std::strcmp(argv[i], "--size") && i + 2 < argc)
     {
-      width = std::atoi(argv[++i]);
-      height = std::atoi(argv[++i]);
+      options.Width = std::atoi(argv[++i]);
+      options.Height = std::atoi(argv[++i]);
     }
     else if (!std::strcmp(argv[i], "--n") && i + 1 < argc)
     {
-      n = std::atoi(argv[++i]);
+      options.N = std::atoi(argv[++i]);
     }
     else
     {
       std::fprintf(stderr, "usage: raystage-demo [--out DIR] [--size W H] [--n N]\n");
-      return 2;
+      return false;
     }
   }
-  if (width < 16 || height < 16 || n < 4)
+  if (options.Width < 16 || options.Height < 16 || options.N < 4)
   {
     std::fprintf(stderr, "raystage-demo: --size needs at least 16x16 and --n at least 4\n");
-    return 2;
+    return false;
   }
+  return true;
+}
 
-  std::printf("Marschner-Lobb %d^3 (fM = 6, alpha = 0.25) at %dx%d\n", n, width, height);
-  auto image = raystage_test::MakeMarschnerLobb(n);
-  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
-
-  vtkNew<vtkRaystageProxyGeometry> proxy;
-  proxy->SetInputData(image);
-  proxy->UseClipPlaneOn();
-  proxy->GetClipPlane()->SetOrigin(0.3, 0.3, 0.3);
-  proxy->GetClipPlane()->SetNormal(-1, -1, -1);
-  const auto volumes = raystage_test::MakeComparedVolumes(image, property, 2.0);
-  vtkRaystageMapper* raystage = volumes.Raystage;
-  vtkVolume* raystageVolume = volumes.RaystageVolume;
-  vtkVolume* stockVolume = volumes.StockVolume;
-
-  vtkRenderer* ren;
-  auto window = raystage_test::MakeWindow(width, height, &ren);
-  ren->AddVolume(raystageVolume);
-  raystage_test::FrameCamera(ren, 35, 25);
-
-  auto mine = raystage_test::Capture(window);
-  const double raystageMs = raystage_test::MillisecondsPerFrame(window, 5);
-  raystage_test::WritePNG(mine, out + "/raystage.png");
+// The intermediate stages (entry points, exit points, ray length), then the
+// volume cut by a clipped proxy geometry, as PNG images in `out`.
+void WriteStages(vtkRenderWindow* window, vtkRaystageMapper* raystage, vtkImageData* image,
+  const std::string& out)
+{
   const struct
   {
     int Output;
@@ -84,23 +79,54 @@ int main(int argc, char* argv[])
   for (const auto& stage : stages)
   {
     raystage->SetDebugOutput(stage.Output);
-    raystage_test::WritePNG(raystage_test::Capture(window), out + "/" + stage.File);
+    toolkit::WritePNG(toolkit::Capture(window), out + "/" + stage.File);
   }
   raystage->SetDebugOutput(vtkRaystageMapper::FINAL);
-  raystage->SetProxyGeometryConnection(proxy->GetOutputPort());
-  raystage_test::WritePNG(raystage_test::Capture(window), out + "/raystage-clipped.png");
-  raystage->SetProxyGeometryConnection(nullptr);
 
-  ren->RemoveVolume(raystageVolume);
-  ren->AddVolume(stockVolume);
-  auto theirs = raystage_test::Capture(window);
-  const double stockMs = raystage_test::MillisecondsPerFrame(window, 5);
-  raystage_test::WritePNG(theirs, out + "/stock.png");
+  vtkNew<vtkRaystageProxyGeometry> proxy;
+  proxy->SetInputData(image);
+  proxy->UseClipPlaneOn();
+  proxy->GetClipPlane()->SetOrigin(0.3, 0.3, 0.3);
+  proxy->GetClipPlane()->SetNormal(-1, -1, -1);
+  raystage->SetProxyGeometryConnection(proxy->GetOutputPort());
+  toolkit::WritePNG(toolkit::Capture(window), out + "/raystage-clipped.png");
+  raystage->SetProxyGeometryConnection(nullptr);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  DemoOptions options;
+  if (!ParseArguments(argc, argv, options))
+  {
+    return 2;
+  }
+  const std::string& out = options.Out;
+  std::printf("Marschner-Lobb %d^3 (fM = 6, alpha = 0.25) at %dx%d\n", options.N, options.Width,
+    options.Height);
+  auto image = toolkit::MakeMarschnerLobb(options.N);
+  auto property = toolkit::MakeProperty(0.0, 1.0, 0.1);
+  const auto volumes = toolkit::MakeComparedVolumes(image, property, 2.0);
+
+  vtkRenderer* ren;
+  auto window = toolkit::MakeWindow(options.Width, options.Height, &ren);
+  ren->AddVolume(volumes.RaystageVolume);
+  toolkit::FrameCamera(ren, 35, 25);
+  auto mine = toolkit::Capture(window);
+  const double raystageMs = toolkit::MillisecondsPerFrame(window, 5);
+  toolkit::WritePNG(mine, out + "/raystage.png");
+  WriteStages(window, volumes.Raystage, image, out);
+
+  ren->RemoveVolume(volumes.RaystageVolume);
+  ren->AddVolume(volumes.StockVolume);
+  auto theirs = toolkit::Capture(window);
+  const double stockMs = toolkit::MillisecondsPerFrame(window, 5);
+  toolkit::WritePNG(theirs, out + "/stock.png");
 
   std::printf("Raystage: %.1f ms/frame\n", raystageMs);
   std::printf("stock vtkOpenGLGPUVolumeRayCastMapper: %.1f ms/frame\n", stockMs);
   std::printf("ratio Raystage/stock: %.2f\n", raystageMs / stockMs);
-  std::printf("RMSE Raystage vs stock: %.3f/255\n", raystage_test::RMSE255(mine, theirs));
+  std::printf("RMSE Raystage vs stock: %.3f/255\n", toolkit::RMSE255(mine, theirs));
   std::printf("images in %s: raystage.png stock.png raystage-clipped.png entry-points.png "
               "exit-points.png ray-length.png\n",
     out.c_str());

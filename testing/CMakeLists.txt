@@ -1,3 +1,5 @@
+# The test-only helpers (RaystageTestUtilities, over RaystageToolkit).
+add_subdirectory(common)
 add_subdirectory(cxx)
 add_subdirectory(python)
 

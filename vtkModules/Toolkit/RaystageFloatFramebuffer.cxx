@@ -11,7 +11,7 @@
 
 #include <cmath>
 
-namespace raystage_test
+namespace raystage_toolkit
 {
 vtkFramebufferPass* UseFloatFramebuffer(vtkRenderer* renderer)
 {
@@ -86,4 +86,4 @@ long long CountNonFinite(const raystage::FloatImage& image)
   }
   return count;
 }
-} // namespace raystage_test
+} // namespace raystage_toolkit

@@ -28,7 +28,7 @@
 class vtkFramebufferPass;
 class vtkRenderer;
 
-namespace raystage_test
+namespace raystage_toolkit
 {
 /**
  * Installs a Float32 vtkFramebufferPass (over vtkRenderStepsPass) as the
@@ -51,6 +51,6 @@ bool RenderFloat(vtkRenderer* renderer, raystage::FloatImage& out);
 
 /// Counts the non-finite (NaN or Inf) channel values of an image.
 long long CountNonFinite(const raystage::FloatImage& image);
-} // namespace raystage_test
+} // namespace raystage_toolkit
 
 #endif

@@ -1,0 +1,95 @@
+#include "BenchOptions.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+
+namespace raystage_bench
+{
+const char* const Usage =
+  "usage: raystage-bench [--data FILE...] [--datasets NAME,...] [--out DIR] [--size W H] "
+  "[--quick]\n"
+  "  --data FILE...     volumes readable by VTK (.vti, .vtk structured points, .mhd/.mha)\n"
+  "  --datasets LIST    generated volumes, comma separated: ml41 ml64 ml128 ml256 sparse128\n"
+  "                     sparse256 wavelet128 wavelet256 (default: ml41,ml256,sparse256,\n"
+  "                     wavelet256; with --quick: ml41,ml128,sparse128,wavelet128)\n"
+  "  --out DIR          output folder (default bench-output)\n"
+  "  --size W H         image size (default 512 512)\n"
+  "  --quick            rates 0.5 1 2 4, smaller volumes, 5 timed frames: a few minutes\n";
+
+namespace
+{
+// The names of a comma-separated list, empty ones left out.
+void AppendList(const char* text, std::vector<std::string>& names)
+{
+  std::stringstream list(text);
+  std::string name;
+  while (std::getline(list, name, ','))
+  {
+    if (!name.empty())
+    {
+      names.push_back(name);
+    }
+  }
+}
+} // namespace
+
+bool ParseOptions(int argc, char* argv[], Options& options)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--data")
+    {
+      while (i + 1 < argc && std::strncmp(argv[i + 1], "--", 2) != 0)
+      {
+        options.DataFiles.emplace_back(argv[++i]);
+      }
+      if (options.DataFiles.empty())
+      {
+        return false;
+      }
+    }
+    else if (arg == "--datasets" && i + 1 < argc)
+    {
+      AppendList(argv[++i], options.Datasets);
+    }
+    else if (arg == "--out" && i + 1 < argc)
+    {
+      options.Out = argv[++i];
+    }
+    else if (arg == "--size" && i + 2 < argc)
+    {
+      options.Width = std::atoi(argv[++i]);
+      options.Height = std::atoi(argv[++i]);
+      options.SizeGiven = true;
+    }
+    else if (arg == "--quick")
+    {
+      options.Quick = true;
+    }
+    else
+    {
+      return false;
+    }
+  }
+  return options.Width >= 16 && options.Height >= 16 && options.Width <= 8192 &&
+    options.Height <= 8192;
+}
+
+std::vector<double> SamplingRates(const Options& options)
+{
+  return options.Quick ? std::vector<double>{ 0.5, 1.0, 2.0, 4.0 }
+                       : std::vector<double>{ 0.25, 0.5, 1.0, 2.0, 4.0, 8.0 };
+}
+
+std::vector<std::string> GeneratedDatasetNames(const Options& options)
+{
+  if (!options.Datasets.empty() || !options.DataFiles.empty())
+  {
+    return options.Datasets;
+  }
+  return options.Quick ? std::vector<std::string>{ "ml41", "ml128", "sparse128", "wavelet128" }
+                       : std::vector<std::string>{ "ml41", "ml256", "sparse256", "wavelet256" };
+}
+} // namespace raystage_bench

@@ -1,0 +1,301 @@
+#include "BenchReports.h"
+
+#include "RaystageCapture.h"
+
+#include "vtkAxis.h"
+#include "vtkChartMatrix.h"
+#include "vtkChartXY.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPlot.h"
+#include "vtkPlotPoints.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTable.h"
+#include "vtkVector.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace raystage_bench
+{
+namespace
+{
+std::string Format(const char* format, double value)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+// A JSON number (finite), or null.
+std::string JsonNumber(double value)
+{
+  if (!std::isfinite(value))
+  {
+    return "null";
+  }
+  return Format("%.9g", value);
+}
+
+std::string RowLabel(const Row& r)
+{
+  if (r.Renderer == "vtk-gpu")
+  {
+    return "vtk-gpu";
+  }
+  return "raystage " + r.Classification + (r.Ess ? " +ess" : "");
+}
+
+// The series of a dataset in the order they first appear (only Raystage's if raystageOnly).
+std::vector<std::string> SeriesLabels(
+  const std::vector<Row>& rows, const std::string& dataset, bool raystageOnly)
+{
+  std::vector<std::string> labels;
+  for (const Row& r : rows)
+  {
+    if (r.Dataset == dataset && (!raystageOnly || r.Renderer == "raystage") &&
+      std::find(labels.begin(), labels.end(), RowLabel(r)) == labels.end())
+    {
+      labels.push_back(RowLabel(r));
+    }
+  }
+  return labels;
+}
+
+const char* const MarkdownIntro =
+  " s. Errors are against the CPU reference on premultiplied linear RGBA in [0,1] over "
+  "transparent black, read unquantised from a float framebuffer; RMSE and max abs are "
+  "given in units of 1/255. Both renderers end a ray at opacity 1 - 1/255 (the stock "
+  "mapper's fixed threshold); no jittering; the stock mapper samples every min spacing / "
+  "rate world units (AutoAdjustSampleDistances off). ms/frame: median of the timed "
+  "frames (count in the table) after a warm-up, glFinish before reading the clock. "
+  "Samples/pixel: volume-texture reads per pixel, averaged over all pixels. For Raystage they "
+  "are **counted** by the mapper's statistics pass (vtkRaystageMapper::"
+  "GetLastFrameStatistics().TextureSamples, so early termination and skipped space show); "
+  "the stock mapper has no counter, so its figure is an **estimate**: the samples a full "
+  "ray segment through the box takes, ceil(world length / sample distance), without early "
+  "termination. The column *full-ray est.* gives that estimate for both (ceil(voxels * "
+  "rate) for Raystage). *taken / in non-empty blocks*: Raystage's ray samples over those "
+  "of them that fall in 8^3 blocks that can be visible (1: nothing sampled in empty "
+  "space).\n\n";
+
+// A dataset's heading, its description and its table of rows.
+void WriteDatasetTable(std::ostream& out, const DatasetSummary& s, const std::vector<Row>& rows)
+{
+  const std::string& name = s.Data.Name;
+  out << "## " << name << "\n\n" << s.Data.Description << ". Transfer function: "
+      << s.Data.TransferFunction << ". Empty 8^3 blocks under it: "
+      << Format("%.1f", 100.0 * s.EmptyBlocks) << "%. Reference: "
+      << Format("%g", s.ReferenceSamplesPerVoxel) << " samples per voxel, step halving changes "
+      << "it by RMSE " << Format("%.2g", s.ReferenceConvergenceRMSE)
+      << (s.ReferenceConverged ? " (converged, < 1e-4)" : " (**not converged**)") << ", "
+      << Format("%.1f", s.ReferenceSeconds) << " s (`reference-" << name << ".exr`).\n\n";
+  out << "| renderer | classification | ess | rate | ms/frame | frames | RMSE (1/255) | max abs "
+         "(1/255) | PSNR (dB) | samples/pixel | full-ray est. | taken / in non-empty blocks |\n";
+  out << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const Row& r : rows)
+  {
+    if (r.Dataset != name)
+    {
+      continue;
+    }
+    out << "| " << r.Renderer << " | " << r.Classification << " | " << (r.Ess ? "on" : "off")
+        << " | " << Format("%g", r.SamplingRate) << " | " << Format("%.1f", r.MsPerFrame) << " | "
+        << r.Frames << " | " << Format("%.3f", 255.0 * r.RMSE) << " | "
+        << Format("%.2f", 255.0 * r.MaxAbs) << " | " << Format("%.2f", r.PSNR) << " | "
+        << Format("%.1f", r.SamplesPerPixel) << (r.SamplesMeasured ? "" : " (est.)") << " | "
+        << Format("%.1f", r.FullRaySamplesPerPixel) << " | "
+        << (r.TakenPerNonEmpty > 0 ? Format("%.3f", r.TakenPerNonEmpty) : std::string("-"))
+        << " |\n";
+  }
+}
+
+// The cell of a Raystage series at the rate of a stock row: the ms ratio, or "-".
+std::string RatioCell(const std::vector<Row>& rows, const Row& stockRow, const std::string& label)
+{
+  std::string cell = " - |";
+  for (const Row& r : rows)
+  {
+    if (r.Dataset == stockRow.Dataset && r.Renderer == "raystage" && RowLabel(r) == label &&
+      r.SamplingRate == stockRow.SamplingRate)
+    {
+      cell = " " + Format("%.2f", r.MsPerFrame / stockRow.MsPerFrame) + " |";
+    }
+  }
+  return cell;
+}
+
+// Raystage ms / stock ms at equal rate, per Raystage configuration.
+void WriteRatioTable(std::ostream& out, const std::string& name, const std::vector<Row>& rows)
+{
+  const std::vector<std::string> labels = SeriesLabels(rows, name, true);
+  out << "\nRaystage ms / stock ms at equal rate (below 1: Raystage is faster):\n\n| rate |";
+  for (const std::string& l : labels)
+  {
+    out << " " << l << " |";
+  }
+  out << "\n|---:|";
+  for (std::size_t i = 0; i < labels.size(); ++i)
+  {
+    out << "---:|";
+  }
+  out << "\n";
+  for (const Row& stockRow : rows)
+  {
+    if (stockRow.Dataset != name || stockRow.Renderer != "vtk-gpu")
+    {
+      continue;
+    }
+    out << "| " << Format("%g", stockRow.SamplingRate) << " |";
+    for (const std::string& l : labels)
+    {
+      out << RatioCell(rows, stockRow, l);
+    }
+    out << "\n";
+  }
+  out << "\n";
+}
+
+// One dataset's chart: a line per series with a mark per rate; the tables are kept in `tables`.
+void AddDatasetPlots(vtkChartXY* chart, const std::string& name, const std::vector<Row>& rows,
+  std::vector<vtkSmartPointer<vtkTable>>& tables)
+{
+  const unsigned char colors[][3] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 },
+    { 214, 39, 40 }, { 148, 103, 189 }, { 140, 86, 75 } };
+  const std::vector<std::string> labels = SeriesLabels(rows, name, false);
+  for (std::size_t l = 0; l < labels.size(); ++l)
+  {
+    auto table = vtkSmartPointer<vtkTable>::New();
+    vtkNew<vtkFloatArray> ms, rmse;
+    ms->SetName("ms per frame");
+    rmse->SetName(labels[l].c_str());
+    for (const Row& r : rows)
+    {
+      if (r.Dataset == name && RowLabel(r) == labels[l] && r.RMSE > 0 && r.MsPerFrame > 0)
+      {
+        ms->InsertNextValue(static_cast<float>(r.MsPerFrame));
+        rmse->InsertNextValue(static_cast<float>(r.RMSE));
+      }
+    }
+    table->AddColumn(ms);
+    table->AddColumn(rmse);
+    tables.push_back(table);
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(table, 0, 1);
+    const unsigned char* c = colors[l % 6];
+    line->SetColor(c[0], c[1], c[2], 255);
+    line->SetWidth(2.0f);
+    if (auto* points = vtkPlotPoints::SafeDownCast(line))
+    {
+      points->SetMarkerStyle(vtkPlotPoints::CIRCLE); // one mark per sampling rate
+      points->SetMarkerSize(6.0f);
+    }
+  }
+}
+
+// A log-log chart of RMSE against ms per frame, titled by the dataset.
+void SetUpChart(vtkChartXY* chart, const std::string& name)
+{
+  chart->SetTitle(name);
+  chart->SetShowLegend(true);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("ms per frame");
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE vs reference");
+  chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+}
+} // namespace
+
+bool WriteJson(const std::string& path, const std::vector<Row>& rows)
+{
+  std::ofstream out(path);
+  out << "[\n";
+  for (std::size_t i = 0; i < rows.size(); ++i)
+  {
+    const Row& r = rows[i];
+    out << "  {\"renderer\": \"" << r.Renderer << "\", \"dataset\": \"" << r.Dataset
+        << "\", \"width\": " << r.Width << ", \"height\": " << r.Height
+        << ", \"sampling_rate\": " << JsonNumber(r.SamplingRate) << ", \"classification\": \""
+        << r.Classification << "\", \"ess\": " << (r.Ess ? "true" : "false")
+        << ", \"ms_per_frame\": " << JsonNumber(r.MsPerFrame) << ", \"rmse\": "
+        << JsonNumber(r.RMSE) << ", \"max_abs\": " << JsonNumber(r.MaxAbs)
+        << ", \"psnr\": " << JsonNumber(r.PSNR) << ", \"samples_per_pixel\": "
+        << JsonNumber(r.SamplesPerPixel) << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
+  }
+  out << "]\n";
+  return static_cast<bool>(out);
+}
+
+bool WriteCsv(const std::string& path, const std::vector<Row>& rows)
+{
+  std::ofstream out(path);
+  out << "renderer,dataset,width,height,sampling_rate,classification,ess,ms_per_frame,rmse,"
+         "max_abs,psnr,samples_per_pixel\n";
+  for (const Row& r : rows)
+  {
+    out << r.Renderer << "," << r.Dataset << "," << r.Width << "," << r.Height << ","
+        << JsonNumber(r.SamplingRate) << "," << r.Classification << ","
+        << (r.Ess ? "true" : "false") << "," << JsonNumber(r.MsPerFrame) << ","
+        << JsonNumber(r.RMSE) << "," << JsonNumber(r.MaxAbs) << "," << JsonNumber(r.PSNR) << ","
+        << JsonNumber(r.SamplesPerPixel) << "\n";
+  }
+  return static_cast<bool>(out);
+}
+
+bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
+  const std::vector<DatasetSummary>& summaries, const Options& options, double seconds)
+{
+  std::ofstream out(path);
+  out << "# raystage-bench results\n\n";
+  out << options.Width << "x" << options.Height << " pixels"
+      << (options.Quick ? ", --quick" : "") << "; total " << Format("%.0f", seconds)
+      << MarkdownIntro;
+  for (const DatasetSummary& s : summaries)
+  {
+    WriteDatasetTable(out, s, rows);
+    WriteRatioTable(out, s.Data.Name, rows);
+  }
+  return static_cast<bool>(out);
+}
+
+bool WritePlot(const std::string& path, const std::vector<Row>& rows,
+  const std::vector<DatasetSummary>& summaries)
+{
+  if (summaries.empty())
+  {
+    return false;
+  }
+  const int count = static_cast<int>(summaries.size());
+  const int columns = count > 1 ? 2 : 1;
+  const int rowsOfCharts = (count + columns - 1) / columns;
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(560 * columns, 420 * rowsOfCharts);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkChartMatrix> matrix;
+  matrix->SetSize(vtkVector2i(columns, rowsOfCharts));
+  matrix->SetGutter(vtkVector2f(70.0f, 70.0f));
+  matrix->SetBorders(70, 60, 20, 40);
+  view->GetScene()->AddItem(matrix);
+  std::vector<vtkSmartPointer<vtkTable>> tables;
+  for (int d = 0; d < count; ++d)
+  {
+    // Top-left first: the matrix counts rows from the bottom.
+    auto* chart = vtkChartXY::SafeDownCast(
+      matrix->GetChart(vtkVector2i(d % columns, rowsOfCharts - 1 - d / columns)));
+    if (chart)
+    {
+      SetUpChart(chart, summaries[d].Data.Name);
+      AddDatasetPlots(chart, summaries[d].Data.Name, rows, tables);
+    }
+  }
+  raystage_toolkit::WritePNG(raystage_toolkit::Capture(view->GetRenderWindow()), path);
+  return vtksys::SystemTools::FileExists(path);
+}
+} // namespace raystage_bench

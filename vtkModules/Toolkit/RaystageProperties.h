@@ -1,0 +1,47 @@
+/**
+ * @file RaystageProperties.h
+ * @brief Volume properties (colour and opacity transfer functions) for the
+ * generated and the read volumes.
+ */
+#ifndef RaystageProperties_h
+#define RaystageProperties_h
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkColorTransferFunction;
+class vtkImageData;
+class vtkPiecewiseFunction;
+class vtkVolumeProperty;
+
+namespace raystage_toolkit
+{
+/// A property of these functions: linear interpolation, no shading.
+vtkSmartPointer<vtkVolumeProperty> MakeProperty(
+  vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity, double unitDistance);
+
+/**
+ * The tests' transfer function over [lo, hi]: blue-green-yellow-red, opacity 0
+ * below 30% of the range rising to 0.9 at the top.
+ */
+vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi, double unitDistance);
+
+/**
+ * The transfer function of MakeSparseVolume(n): opacity 0 below 0.1, 0.12 at
+ * the shell's peak (0.45), 0.7 at 1; blue shell, orange blobs; unit distance
+ * 2 voxels (2 n / 256).
+ */
+vtkSmartPointer<vtkVolumeProperty> MakeSparseProperty(int n);
+
+/**
+ * ParaView's defaults for a new volume: "Cool to Warm" colours and a linear
+ * opacity ramp from 0 to 1 over the scalar range, the approximate cell length
+ * (diagonal / cube root of the number of cells) as scalar opacity unit
+ * distance. `description` (if given) gets a sentence saying so, with the figures.
+ */
+vtkSmartPointer<vtkVolumeProperty> MakeParaViewLikeProperty(
+  vtkImageData* image, std::string* description = nullptr);
+} // namespace raystage_toolkit
+
+#endif

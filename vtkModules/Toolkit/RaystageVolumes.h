@@ -1,0 +1,60 @@
+/**
+ * @file RaystageVolumes.h
+ * @brief Generated volumes (analytic, sparse, ParaView's Wavelet) and volume
+ * files, for the tests, the demo and the bench.
+ */
+#ifndef RaystageVolumes_h
+#define RaystageVolumes_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h" // VTK_FLOAT
+
+#include <functional>
+#include <string>
+
+class vtkImageData;
+
+namespace raystage_toolkit
+{
+/**
+ * An n^3 image (the same origin and spacing on every axis) with one point
+ * scalar array of scalarType named `name`, value f(i, j, k) at point (i, j, k).
+ * Filled in parallel (vtkSMPTools): f must be safe to call from several threads.
+ */
+vtkSmartPointer<vtkImageData> MakeGrid(int n, double spacing, double origin, const char* name,
+  const std::function<double(int, int, int)>& f, int scalarType = VTK_FLOAT);
+
+/**
+ * Marschner-Lobb (fM = 6, alpha = 0.25) sampled at n^3 points on [-1,1]^3,
+ * value * valueScale + valueShift (rounded for integral scalar types).
+ */
+vtkSmartPointer<vtkImageData> MakeMarschnerLobb(
+  int n, int scalarType = VTK_FLOAT, double valueScale = 1.0, double valueShift = 0.0);
+
+/// f sampled at n^3 points on [-1,1]^3 (float scalars "values"); f as for MakeGrid.
+vtkSmartPointer<vtkImageData> MakeAnalyticVolume(
+  int n, const std::function<double(const double x[3])>& f);
+
+/**
+ * n^3 float points (spacing 1, origin 0): 7 Gaussian blobs and a thin spherical
+ * shell (peak 0.45), 0 elsewhere, the shapes scaled with n / 256. Under
+ * MakeSparseProperty most 8^3 blocks are empty.
+ */
+vtkSmartPointer<vtkImageData> MakeSparseVolume(int n);
+
+/// ParaView's Wavelet source (vtkRTAnalyticSource, default parameters) at n^3 points: dense.
+vtkSmartPointer<vtkImageData> MakeWaveletVolume(int n);
+
+/**
+ * A volume from a .vti, .mhd/.mha or legacy .vtk file (extension case
+ * ignored), with a one-component point scalar array (the first array becomes
+ * the scalars when none is active). nullptr when the file is missing,
+ * unreadable or not such a 3D image; `error` (if given) then says why.
+ */
+vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string* error = nullptr);
+
+/// The shared real data folder (../shared/data next to the checkout), or "" if absent.
+std::string SharedDataDirectory();
+} // namespace raystage_toolkit
+
+#endif
