@@ -35,8 +35,10 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageEmptySpace
     vtkRaystageModuleUniforms
     vtkRaystageProgramCache
+    vtkRaystageProxySource
     vtkRaystageResources
     vtkRaystageShaderComposer
+    vtkRaystageStatisticsPass
   PRIVATE_HEADERS
     vtkRaystageFramePlan.h
     vtkRaystageMatrixUtilities.h

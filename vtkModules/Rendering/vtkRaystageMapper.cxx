@@ -9,18 +9,17 @@
 #include "vtkRaystageModules.h"
 #include "vtkRaystageProgramCache.h"
 #include "vtkRaystageProxyGeometry.h"
+#include "vtkRaystageProxySource.h"
 #include "vtkRaystageResources.h"
 #include "vtkRaystageScalars.h"
 #include "vtkRaystageShaderComposer.h"
+#include "vtkRaystageStatisticsPass.h"
 
 #include "vtkCamera.h"
-#include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderTimer.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -29,8 +28,6 @@
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
-#include "vtkShaderProperty.h"
-#include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -61,35 +58,6 @@ std::string TextOrEmpty(const char* text)
   return text ? text : "";
 }
 
-// Appends a polygon's texture coordinates as a triangle fan.
-void AppendFan(vtkDataArray* tcoords, vtkIdType count, const vtkIdType* ids, std::vector<float>& out)
-{
-  for (vtkIdType i = 1; i + 1 < count; ++i)
-  {
-    for (vtkIdType id : { ids[0], ids[i], ids[i + 1] })
-    {
-      double t[3];
-      tcoords->GetTuple(id, t);
-      out.insert(out.end(), { static_cast<float>(t[0]), static_cast<float>(t[1]),
-                              static_cast<float>(t[2]) });
-    }
-  }
-}
-
-std::vector<float> ProxyTriangles(vtkPolyData* proxy)
-{
-  vtkDataArray* tcoords =
-    proxy->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
-  std::vector<float> triangles;
-  vtkCellArray* polys = proxy->GetPolys();
-  vtkIdType count;
-  const vtkIdType* ids;
-  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
-  {
-    AppendFan(tcoords, count, ids, triangles);
-  }
-  return triangles;
-}
 } // namespace
 
 vtkRaystageMapper::vtkRaystageMapper()
@@ -100,6 +68,8 @@ vtkRaystageMapper::vtkRaystageMapper()
   , Gradients(new vtkRaystageGradientTexture)
   , EmptySpace(new vtkRaystageEmptySpace)
   , Programs(new vtkRaystageProgramCache)
+  , ProxySource(new vtkRaystageProxySource)
+  , StatisticsPass(new vtkRaystageStatisticsPass)
   , EntryExitTimer(new vtkOpenGLRenderTimer)
   , RayTraversalTimer(new vtkOpenGLRenderTimer)
 {
@@ -178,6 +148,11 @@ vtkRaystageEntryExitProvider* vtkRaystageMapper::GetEntryExitProvider()
   return this->EntryExitProvider;
 }
 
+const std::string& vtkRaystageMapper::GetFragmentShaderSource() const
+{
+  return this->Programs->GetLastGoodSource();
+}
+
 int vtkRaystageMapper::GetNumberOfProgramBuilds() const
 {
   return this->Programs->GetNumberOfBuilds();
@@ -195,7 +170,6 @@ void vtkRaystageMapper::SetProgramCacheCapacity(int capacity)
     return;
   }
   this->Programs.reset(new vtkRaystageProgramCache(static_cast<size_t>(capacity)));
-  this->LastGoodKey.clear();
   this->Modified();
 }
 
@@ -256,18 +230,16 @@ vtkDataArray* vtkRaystageMapper::SelectScalars(vtkImageData* image)
 
 vtkPolyData* vtkRaystageMapper::GetUsableProxy()
 {
-  vtkPolyData* proxy = this->GetNumberOfInputConnections(1) > 0
+  vtkPolyData* connected = this->GetNumberOfInputConnections(1) > 0
     ? vtkPolyData::SafeDownCast(this->GetInputDataObject(1, 0))
     : nullptr;
-  vtkDataArray* tcoords = proxy
-    ? proxy->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName())
-    : nullptr;
-  if (proxy && !tcoords && proxy->GetNumberOfPoints() > 0)
+  std::string warning;
+  vtkPolyData* proxy = vtkRaystageProxySource::Usable(connected, warning);
+  if (!warning.empty())
   {
-    this->ReportError("Raystage: the proxy geometry has no 3-component 'TextureCoordinates' "
-                      "point array; using the box of the volume.");
+    this->ReportError(warning);
   }
-  return tcoords && tcoords->GetNumberOfComponents() == 3 ? proxy : nullptr;
+  return proxy;
 }
 
 //------------------------------------------------------------------------------
@@ -483,20 +455,9 @@ bool vtkRaystageMapper::UpdateModuleResources(vtkOpenGLRenderWindow* window, vtk
 void vtkRaystageMapper::ClassifyBlocks(vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan)
 {
   const double* range = this->Volume->GetDataRange();
-  const int* dims = this->Volume->GetDimensions();
-  // What a central difference of normalised values becomes in the shader:
-  // in_gradientToWorld * diag((n - 1) / 2) (see central_difference.glsl).
-  float gradientToWorld[9];
-  vtkRaystageMatrixUtilities::InverseTransposeLinear(
-    plan.TextureToWorld, range[1] - range[0], gradientToWorld);
   double differenceToGradient[9];
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      differenceToGradient[3 * r + c] = gradientToWorld[c * 3 + r] * 0.5 * (dims[c] - 1);
-    }
-  }
+  vtkRaystageModuleUniforms::CentralDifferenceToGradient(
+    plan.TextureToWorld, range, this->Volume->GetDimensions(), differenceToGradient);
   this->EmptySpace->SetDifferenceToGradient(differenceToGradient);
   const vtkRaystageModule* classification = plan.Config.Get(Slot::Classification);
   if (classification->BlockRule == vtkRaystageBlockRule::Table2D)
@@ -512,53 +473,14 @@ void vtkRaystageMapper::ClassifyBlocks(vtkOpenGLRenderWindow* window, const vtkR
     vtkRaystagePreIntegrationTable::Size);
 }
 
-void vtkRaystageMapper::UpdateDefaultProxyPlanes(bool tight)
-{
-  if (!tight)
-  {
-    if (this->DefaultProxy->GetTexturePlanes())
-    {
-      this->DefaultProxy->SetTexturePlanes(nullptr);
-    }
-    this->TightPlanesClassification = -1;
-    return;
-  }
-  // The planes change only with a classification; an equal hull leaves the
-  // proxy (and so the entry/exit textures) untouched.
-  const int classification = this->EmptySpace->GetNumberOfClassifications();
-  if (classification == this->TightPlanesClassification)
-  {
-    return;
-  }
-  vtkNew<vtkDoubleArray> planes;
-  planes->SetNumberOfComponents(4);
-  const std::vector<double>& tightPlanes = this->EmptySpace->GetTightPlanes();
-  for (size_t i = 0; i + 3 < tightPlanes.size(); i += 4)
-  {
-    planes->InsertNextTuple(&tightPlanes[i]);
-  }
-  if (!this->DefaultProxy->HasTexturePlanes(planes))
-  {
-    this->DefaultProxy->SetTexturePlanes(planes);
-  }
-  this->TightPlanesClassification = classification;
-}
-
 void vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, bool tight)
 {
-  vtkPolyData* proxy = this->GetUsableProxy();
-  if (!proxy)
-  {
-    // No proxy connected (or an unusable one): the box of the volume, or with
-    // empty-space skipping the hull of the blocks that can be visible.
-    this->DefaultProxy->SetInputData(image);
-    this->UpdateDefaultProxyPlanes(tight);
-    this->DefaultProxy->Update();
-    proxy = this->DefaultProxy->GetOutput();
-  }
   vtkRaystageEntryExitProvider* provider =
     this->EntryExitProvider ? this->EntryExitProvider.Get() : this->EntryExitPoints.Get();
-  provider->SetProxyTriangles(ProxyTriangles(proxy)); // equal triangles change nothing
+  // Equal triangles change nothing.
+  provider->SetProxyTriangles(this->ProxySource->Triangles(image, this->GetUsableProxy(),
+    tight ? &this->EmptySpace->GetTightPlanes() : nullptr,
+    this->EmptySpace->GetNumberOfClassifications()));
 }
 
 //------------------------------------------------------------------------------
@@ -567,10 +489,9 @@ void vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, bool tight)
 bool vtkRaystageMapper::UpdateEntryExit(vtkRenderer* ren, vtkVolume* vol, vtkRaystageFramePlan& plan)
 {
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
-  vtkPolyData* proxy = plan.EntryExit->UsesProxyGeometry() ? this->GetUsableProxy() : nullptr;
-  vtkMTimeType geometryTime = image->GetMTime();
-  geometryTime = std::max(geometryTime,
-    proxy ? proxy->GetMTime() : (plan.TightProxy ? this->DefaultProxy->GetMTime() : 0));
+  const vtkMTimeType geometryTime = plan.EntryExit->UsesProxyGeometry()
+    ? this->ProxySource->GetGeometryTime(image, this->GetUsableProxy())
+    : image->GetMTime();
   this->EntryExitTimer->ReusableStart();
   const bool ready =
     plan.EntryExit->Update(ren, vol, plan.TextureToClip, plan.Mirrored, geometryTime);
@@ -607,41 +528,14 @@ void vtkRaystageMapper::DrawFrame(
 vtkShaderProgram* vtkRaystageMapper::FindOrBuildProgram(vtkOpenGLRenderWindow* window,
   vtkVolume* vol, const vtkRaystageShaderConfiguration& config, bool remember)
 {
-  // Compose only for a configuration (or user replacement) not seen before.
-  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
-  const std::string key = config.Key() + "#" +
-    std::to_string(reinterpret_cast<uintptr_t>(shaderProperty)) + "#" +
-    std::to_string(shaderProperty ? shaderProperty->GetMTime() : 0);
-  const vtkRaystageProgramCache::Entry* entry = this->Programs->FindByKey(key);
-  if (!entry)
+  std::string error;
+  vtkShaderProgram* program =
+    this->Programs->Get(window, config, vol->GetShaderProperty(), remember, error);
+  if (!error.empty())
   {
-    vtkRaystageComposedShader composed = vtkRaystageShaderComposer::ComposeRayTraversal(config);
-    if (!composed.Error.empty())
-    {
-      this->ReportError("Raystage: " + composed.Error);
-      return nullptr;
-    }
-    vtkRaystageShaderComposer::ApplyUserReplacements(composed.Source, shaderProperty);
-    entry = this->Programs->Build(window, key, composed);
-    if (!entry->Program)
-    {
-      this->ReportError("Raystage: the ray-traversal program does not compile; keeping the last "
-                        "program that did.\n" + entry->Error);
-    }
+    this->ReportError("Raystage: " + error);
   }
-  if (entry->Program && remember)
-  {
-    this->LastGoodKey = key;
-    this->LastGoodSource = entry->Source;
-  }
-  if (entry->Program || !remember)
-  {
-    return entry->Program;
-  }
-  // The last program that compiled keeps rendering.
-  const vtkRaystageProgramCache::Entry* lastGood =
-    this->LastGoodKey.empty() ? nullptr : this->Programs->FindByKey(this->LastGoodKey);
-  return lastGood ? lastGood->Program.Get() : nullptr;
+  return program;
 }
 
 void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
@@ -726,30 +620,20 @@ void vtkRaystageMapper::UnbindResources(const vtkRaystageFramePlan& plan)
 void vtkRaystageMapper::SetRayTraversalUniforms(
   vtkShaderProgram* program, vtkVolume* vol, const vtkRaystageFramePlan& plan)
 {
-  const float viewportSize[2] = { static_cast<float>(plan.Size[0]),
-    static_cast<float>(plan.Size[1]) };
-  program->SetUniform2f("in_viewportSize", viewportSize);
-  float linear[9];
-  vtkRaystageMatrixUtilities::LinearColumnMajor(plan.TextureToWorld, linear);
-  program->SetUniformMatrix3x3("in_textureToWorldLinear", linear);
-  program->SetUniformf("in_samplingRate", static_cast<float>(plan.SamplingRate));
-  const int* dims = this->Volume->GetDimensions();
-  const int largest = std::max(dims[0], std::max(dims[1], dims[2]));
-  program->SetUniformf(
-    "in_sampleCountScale", static_cast<float>(std::sqrt(3.0) * largest * plan.SamplingRate));
-  program->SetUniformi("in_maxSteps", MaxStepsPerRay);
+  vtkRaystageModuleUniforms::SkeletonInputs inputs;
+  inputs.TextureToWorld = plan.TextureToWorld;
+  inputs.ViewportSize = plan.Size;
+  inputs.Dimensions = this->Volume->GetDimensions();
+  inputs.DataRange = this->Volume->GetDataRange();
+  inputs.SamplingRate = plan.SamplingRate;
+  inputs.MaxSteps = MaxStepsPerRay;
+  const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
+  inputs.UnitDistance = unitDistance > 0 ? unitDistance : 1.0;
+  vtkRaystageModuleUniforms::SetSkeleton(program, inputs);
   if (plan.Config.Get(Slot::Compositing)->TerminatesEarly)
   {
     program->SetUniformf("in_earlyRayTermination", static_cast<float>(this->EarlyRayTermination));
   }
-  const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
-  program->SetUniformf("in_unitDistance", static_cast<float>(unitDistance > 0 ? unitDistance : 1));
-  // Texture-space derivatives of the normalised value -> world gradient of the scalar.
-  const double* range = this->Volume->GetDataRange();
-  float gradientToWorld[9];
-  vtkRaystageMatrixUtilities::InverseTransposeLinear(
-    plan.TextureToWorld, range[1] - range[0], gradientToWorld);
-  program->SetUniformMatrix3x3("in_gradientToWorld", gradientToWorld);
 }
 
 void vtkRaystageMapper::RunStatisticsPass(
@@ -765,50 +649,12 @@ void vtkRaystageMapper::RunStatisticsPass(
   counting.TextureToWorld->DeepCopy(plan.TextureToWorld);
   std::copy(plan.Size, plan.Size + 2, counting.Size);
   vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, counting.Config, false);
-  if (!program)
-  {
-    return;
-  }
-  const int* size = plan.Size;
-  if (!this->StatisticsTexture->GetHandle() ||
-    static_cast<int>(this->StatisticsTexture->GetWidth()) != size[0] ||
-    static_cast<int>(this->StatisticsTexture->GetHeight()) != size[1])
-  {
-    this->StatisticsTexture->ReleaseGraphicsResources(window);
-    this->StatisticsTexture->SetContext(window);
-    this->StatisticsTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->StatisticsTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    this->StatisticsTexture->Allocate2D(size[0], size[1], 4, VTK_FLOAT);
-  }
-  vtkOpenGLState* state = window->GetState();
-  state->PushFramebufferBindings();
-  this->StatisticsFramebuffer->SetContext(window);
-  this->StatisticsFramebuffer->Bind();
-  this->StatisticsFramebuffer->AddColorAttachment(0, this->StatisticsTexture);
-  this->StatisticsFramebuffer->ActivateDrawBuffers(1);
-  this->StatisticsFramebuffer->ActivateReadBuffer(0);
-  {
-    vtkOpenGLState::ScopedglViewport savedViewport(state);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
-    vtkOpenGLState::ScopedglClearColor savedClear(state);
-    state->vtkglViewport(0, 0, size[0], size[1]);
-    state->vtkglDisable(GL_BLEND);
-    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
-    state->vtkglClear(GL_COLOR_BUFFER_BIT);
-    this->DrawRayTraversal(window, ren, vol, program, counting);
-  }
-  std::vector<float> counts(4 * static_cast<size_t>(size[0]) * size[1]);
-  glReadPixels(0, 0, size[0], size[1], GL_RGBA, GL_FLOAT, counts.data());
-  state->PopFramebufferBindings();
-
   vtkRaystageFrameStatistics& stats = this->Statistics;
-  stats.RaysCast = stats.SamplesTaken = stats.SamplesInNonEmptyBlocks = stats.TextureSamples = 0;
-  for (size_t i = 0; i < counts.size(); i += 4)
+  if (program)
   {
-    stats.SamplesTaken += static_cast<vtkIdType>(counts[i]);
-    stats.SamplesInNonEmptyBlocks += static_cast<vtkIdType>(counts[i + 1]);
-    stats.TextureSamples += static_cast<vtkIdType>(counts[i + 2]);
-    stats.RaysCast += counts[i + 3] > 0.5f ? 1 : 0;
+    this->StatisticsPass->Run(window, plan.Size,
+      [&] { this->DrawRayTraversal(window, ren, vol, program, counting); }, stats.RaysCast,
+      stats.SamplesTaken, stats.SamplesInNonEmptyBlocks, stats.TextureSamples);
   }
 }
 
@@ -855,10 +701,8 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
     this->EntryExitProvider->ReleaseGraphicsResources(window);
   }
   this->Programs->Release(window);
-  this->LastGoodKey.clear();
   this->EmptySpace->ReleaseGraphicsResources(window);
-  this->StatisticsTexture->ReleaseGraphicsResources(window);
-  this->StatisticsFramebuffer->ReleaseGraphicsResources(window);
+  this->StatisticsPass->Release(window);
   this->EntryExitTimer->ReleaseGraphicsResources();
   this->RayTraversalTimer->ReleaseGraphicsResources();
   this->Superclass::ReleaseGraphicsResources(window);

@@ -53,7 +53,6 @@ class vtkAlgorithmOutput;
 class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
-class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderTimer;
 class vtkOpenGLRenderWindow;
 class vtkPolyData;
@@ -65,11 +64,12 @@ class vtkRaystageGradientTexture;
 class vtkRaystagePreIntegrationTable;
 class vtkRaystageProgramCache;
 class vtkRaystageProxyGeometry;
+class vtkRaystageProxySource;
+class vtkRaystageStatisticsPass;
 class vtkRaystageTransferFunction2DTable;
 class vtkRaystageTransferFunctionTable;
 class vtkRaystageVolumeTexture;
 class vtkShaderProgram;
-class vtkTextureObject;
 struct vtkRaystageFramePlan;
 struct vtkRaystageModule;
 struct vtkRaystageShaderConfiguration;
@@ -296,7 +296,7 @@ public:
   vtkRaystageEntryExitPoints* GetEntryExitPoints() { return this->EntryExitPoints; }
 
   /// The ray-traversal fragment shader of the last render, as compiled.
-  const std::string& GetFragmentShaderSource() const { return this->LastGoodSource; }
+  const std::string& GetFragmentShaderSource() const;
 
   /// Ray-traversal programs built (compiled) so far, failed ones included.
   int GetNumberOfProgramBuilds() const;
@@ -341,7 +341,6 @@ protected:
   bool UpdateModuleResources(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkVolume* vol,
     const vtkRaystageFramePlan& plan);
   void ClassifyBlocks(vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan);
-  void UpdateDefaultProxyPlanes(bool tight);
   void UpdateProxyTriangles(vtkImageData* image, bool tight);
 
   // Drawing.
@@ -400,21 +399,17 @@ protected:
   std::unique_ptr<vtkRaystagePreIntegrationTable> PreIntegration;
   std::unique_ptr<vtkRaystageGradientTexture> Gradients;
   std::unique_ptr<vtkRaystageEmptySpace> EmptySpace;
-  int TightPlanesClassification = -1; // the classification the default proxy's planes are from
 
   // Stage 2.
-  vtkNew<vtkRaystageProxyGeometry> DefaultProxy;
   vtkNew<vtkRaystageEntryExitPoints> EntryExitPoints;
   vtkNew<vtkRaystageBoxEntryExit> BoxEntryExit;
   vtkSmartPointer<vtkRaystageEntryExitProvider> EntryExitProvider;
   vtkRaystageEntryExitProvider* LastEntryExitProvider = nullptr;
 
-  // Programs, the statistics pass and GPU timers.
+  // Programs, the proxy's triangles, the statistics pass and GPU timers.
   std::unique_ptr<vtkRaystageProgramCache> Programs;
-  std::string LastGoodSource;
-  std::string LastGoodKey;
-  vtkNew<vtkOpenGLFramebufferObject> StatisticsFramebuffer;
-  vtkNew<vtkTextureObject> StatisticsTexture;
+  std::unique_ptr<vtkRaystageProxySource> ProxySource;
+  std::unique_ptr<vtkRaystageStatisticsPass> StatisticsPass;
   std::unique_ptr<vtkOpenGLRenderTimer> EntryExitTimer;
   std::unique_ptr<vtkOpenGLRenderTimer> RayTraversalTimer;
 

@@ -1,6 +1,8 @@
 // VTK-HeaderTest-Exclude: vtkRaystageModuleUniforms.cxx
 #include "vtkRaystageModuleUniforms.h"
 
+#include "vtkRaystageMatrixUtilities.h"
+
 #include "vtkContourValues.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -10,6 +12,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace
 {
@@ -76,4 +79,41 @@ void vtkRaystageModuleUniforms::SetIsosurfaces(
   }
   program->SetUniform1fv("in_isoValues", MaxIsoValues, isoValues);
   program->SetUniformi("in_numIsoValues", isoCount);
+}
+
+void vtkRaystageModuleUniforms::SetSkeleton(vtkShaderProgram* program, const SkeletonInputs& inputs)
+{
+  const float viewportSize[2] = { static_cast<float>(inputs.ViewportSize[0]),
+    static_cast<float>(inputs.ViewportSize[1]) };
+  program->SetUniform2f("in_viewportSize", viewportSize);
+  float linear[9];
+  vtkRaystageMatrixUtilities::LinearColumnMajor(inputs.TextureToWorld, linear);
+  program->SetUniformMatrix3x3("in_textureToWorldLinear", linear);
+  program->SetUniformf("in_samplingRate", static_cast<float>(inputs.SamplingRate));
+  const int* dims = inputs.Dimensions;
+  const int largest = std::max(dims[0], std::max(dims[1], dims[2]));
+  program->SetUniformf(
+    "in_sampleCountScale", static_cast<float>(std::sqrt(3.0) * largest * inputs.SamplingRate));
+  program->SetUniformi("in_maxSteps", inputs.MaxSteps);
+  program->SetUniformf("in_unitDistance", static_cast<float>(inputs.UnitDistance));
+  // Texture-space derivatives of the normalised value -> world gradient of the scalar.
+  float gradientToWorld[9];
+  vtkRaystageMatrixUtilities::InverseTransposeLinear(
+    inputs.TextureToWorld, inputs.DataRange[1] - inputs.DataRange[0], gradientToWorld);
+  program->SetUniformMatrix3x3("in_gradientToWorld", gradientToWorld);
+}
+
+void vtkRaystageModuleUniforms::CentralDifferenceToGradient(vtkMatrix4x4* textureToWorld,
+  const double dataRange[2], const int dimensions[3], double matrix[9])
+{
+  float gradientToWorld[9];
+  vtkRaystageMatrixUtilities::InverseTransposeLinear(
+    textureToWorld, dataRange[1] - dataRange[0], gradientToWorld);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      matrix[3 * r + c] = gradientToWorld[c * 3 + r] * 0.5 * (dimensions[c] - 1);
+    }
+  }
 }

@@ -7,8 +7,38 @@
 
 #include "vtkRaystageModules.h"
 
+class vtkMatrix4x4;
+
 namespace vtkRaystageModuleUniforms
 {
+/// What the skeleton's own uniforms are made from.
+struct SkeletonInputs
+{
+  vtkMatrix4x4* TextureToWorld = nullptr;
+  const int* ViewportSize = nullptr;
+  const int* Dimensions = nullptr;
+  const double* DataRange = nullptr;
+  double SamplingRate = 1.0;
+  int MaxSteps = 1;
+  double UnitDistance = 1.0;
+};
+
+/**
+ * shaders/raycast.glsl's uniforms: in_viewportSize, in_textureToWorldLinear,
+ * in_samplingRate, in_sampleCountScale, in_maxSteps, in_unitDistance,
+ * in_gradientToWorld.
+ */
+void SetSkeleton(vtkShaderProgram* program, const SkeletonInputs& inputs);
+
+/**
+ * The C++ twin of gradient/central_difference.glsl: the row-major matrix that
+ * takes per-point central differences of the normalised values (v[i+1] -
+ * v[i-1] per axis) to the world gradient the shader computes,
+ * in_gradientToWorld * diag((n - 1) / 2). The 2D block bounds use it.
+ */
+void CentralDifferenceToGradient(vtkMatrix4x4* textureToWorld, const double dataRange[2],
+  const int dimensions[3], double matrix[9]);
+
 /// Isosurfaces and lights the shaders take (their uniform arrays' sizes).
 constexpr int MaxIsoValues = 8;
 constexpr int MaxLights = 8;

@@ -10,6 +10,9 @@
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
+#include "vtkShaderProperty.h"
+
+#include <cstdint>
 #include "vtk_glew.h"
 
 namespace
@@ -66,6 +69,44 @@ vtkRaystageProgramCache::vtkRaystageProgramCache(size_t capacity)
 }
 
 vtkRaystageProgramCache::~vtkRaystageProgramCache() = default;
+
+vtkShaderProgram* vtkRaystageProgramCache::Get(vtkOpenGLRenderWindow* window,
+  const vtkRaystageShaderConfiguration& config, vtkShaderProperty* shaderProperty, bool fallBack,
+  std::string& error)
+{
+  // Compose only for a configuration (or user replacement) not seen before.
+  const std::string key = config.Key() + "#" +
+    std::to_string(reinterpret_cast<uintptr_t>(shaderProperty)) + "#" +
+    std::to_string(shaderProperty ? shaderProperty->GetMTime() : 0);
+  const Entry* entry = this->FindByKey(key);
+  if (!entry)
+  {
+    vtkRaystageComposedShader composed = vtkRaystageShaderComposer::ComposeRayTraversal(config);
+    if (!composed.Error.empty())
+    {
+      error = composed.Error;
+      return nullptr;
+    }
+    vtkRaystageShaderComposer::ApplyUserReplacements(composed.Source, shaderProperty);
+    entry = this->Build(window, key, composed);
+    if (!entry->Program)
+    {
+      error = "the ray-traversal program does not compile; keeping the last program that did.\n" +
+        entry->Error;
+    }
+  }
+  if (entry->Program && fallBack)
+  {
+    this->LastGoodKey = key;
+    this->LastGoodSource = entry->Source;
+  }
+  if (entry->Program || !fallBack)
+  {
+    return entry->Program;
+  }
+  const Entry* lastGood = this->LastGoodKey.empty() ? nullptr : this->FindByKey(this->LastGoodKey);
+  return lastGood ? lastGood->Program.Get() : nullptr;
+}
 
 const vtkRaystageProgramCache::Entry* vtkRaystageProgramCache::FindByKey(const std::string& key)
 {
@@ -178,6 +219,7 @@ void vtkRaystageProgramCache::Release(vtkWindow* window)
   this->Entries.clear();
   this->BySource.clear();
   this->SourceByKey.clear();
+  this->LastGoodKey.clear();
   this->QuadVAO->ReleaseGraphicsResources();
   this->QuadBuffer->ReleaseGraphicsResources();
   this->QuadVAOProgram = nullptr;

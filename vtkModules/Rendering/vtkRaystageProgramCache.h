@@ -25,8 +25,10 @@ class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
 class vtkShaderProgram;
+class vtkShaderProperty;
 class vtkWindow;
 struct vtkRaystageComposedShader;
+struct vtkRaystageShaderConfiguration;
 
 class vtkRaystageProgramCache
 {
@@ -43,6 +45,20 @@ public:
   ~vtkRaystageProgramCache();
   vtkRaystageProgramCache(const vtkRaystageProgramCache&) = delete;
   void operator=(const vtkRaystageProgramCache&) = delete;
+
+  /**
+   * The program of a configuration with the user's replacements of
+   * `shaderProperty` applied: cached, or composed and compiled now. A
+   * configuration that does not compose or compile sets `error` (once, when it
+   * is new) and gives, with `fallBack`, the last good program of the calls
+   * with fallBack (nullptr without one). Those calls also set the last good
+   * program.
+   */
+  vtkShaderProgram* Get(vtkOpenGLRenderWindow* window, const vtkRaystageShaderConfiguration& config,
+    vtkShaderProperty* shaderProperty, bool fallBack, std::string& error);
+
+  /// The source of the last good program (see Get), or "".
+  const std::string& GetLastGoodSource() const { return this->LastGoodSource; }
 
   /// The entry a configuration key was composed to (and marks it used), or nullptr.
   const Entry* FindByKey(const std::string& key);
@@ -69,6 +85,8 @@ private:
   Entry Compile(vtkOpenGLRenderWindow* window, const vtkRaystageComposedShader& composed);
   void EvictBeyondCapacity(vtkWindow* window);
 
+  std::string LastGoodKey;
+  std::string LastGoodSource;
   size_t Capacity;
   int Builds = 0;
   std::list<Entry> Entries; // most recently used first

@@ -1,0 +1,116 @@
+// VTK-HeaderTest-Exclude: vtkRaystageProxySource.cxx
+#include "vtkRaystageProxySource.h"
+
+#include "vtkRaystageProxyGeometry.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+
+namespace
+{
+vtkDataArray* TextureCoordinates(vtkPolyData* proxy)
+{
+  return proxy->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
+}
+
+// Appends a polygon's texture coordinates as a triangle fan.
+void AppendFan(vtkDataArray* tcoords, vtkIdType count, const vtkIdType* ids, std::vector<float>& out)
+{
+  for (vtkIdType i = 1; i + 1 < count; ++i)
+  {
+    for (vtkIdType id : { ids[0], ids[i], ids[i + 1] })
+    {
+      double t[3];
+      tcoords->GetTuple(id, t);
+      out.insert(out.end(), { static_cast<float>(t[0]), static_cast<float>(t[1]),
+                              static_cast<float>(t[2]) });
+    }
+  }
+}
+
+std::vector<float> PolygonsAsTriangles(vtkPolyData* proxy)
+{
+  vtkDataArray* tcoords = TextureCoordinates(proxy);
+  std::vector<float> triangles;
+  vtkCellArray* polys = proxy->GetPolys();
+  vtkIdType count;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+  {
+    AppendFan(tcoords, count, ids, triangles);
+  }
+  return triangles;
+}
+} // namespace
+
+vtkRaystageProxySource::vtkRaystageProxySource() = default;
+
+vtkRaystageProxySource::~vtkRaystageProxySource() = default;
+
+vtkPolyData* vtkRaystageProxySource::Usable(vtkPolyData* proxy, std::string& warning)
+{
+  vtkDataArray* tcoords = proxy ? TextureCoordinates(proxy) : nullptr;
+  if (proxy && !tcoords && proxy->GetNumberOfPoints() > 0)
+  {
+    warning = "Raystage: the proxy geometry has no 3-component 'TextureCoordinates' point "
+              "array; using the box of the volume.";
+  }
+  return tcoords && tcoords->GetNumberOfComponents() == 3 ? proxy : nullptr;
+}
+
+std::vector<float> vtkRaystageProxySource::Triangles(vtkImageData* image, vtkPolyData* connected,
+  const std::vector<double>* tightPlanes, int classification)
+{
+  if (connected)
+  {
+    return PolygonsAsTriangles(connected);
+  }
+  this->DefaultProxy->SetInputData(image);
+  this->UpdateDefaultPlanes(tightPlanes, classification);
+  this->DefaultProxy->Update();
+  return PolygonsAsTriangles(this->DefaultProxy->GetOutput());
+}
+
+void vtkRaystageProxySource::UpdateDefaultPlanes(
+  const std::vector<double>* tightPlanes, int classification)
+{
+  if (!tightPlanes)
+  {
+    if (this->DefaultProxy->GetTexturePlanes())
+    {
+      this->DefaultProxy->SetTexturePlanes(nullptr);
+    }
+    this->PlanesClassification = -1;
+    return;
+  }
+  // The planes change only with a classification; an equal hull leaves the
+  // proxy (and so the entry/exit textures) untouched.
+  if (classification == this->PlanesClassification)
+  {
+    return;
+  }
+  vtkNew<vtkDoubleArray> planes;
+  planes->SetNumberOfComponents(4);
+  for (size_t i = 0; i + 3 < tightPlanes->size(); i += 4)
+  {
+    planes->InsertNextTuple(&(*tightPlanes)[i]);
+  }
+  if (!this->DefaultProxy->HasTexturePlanes(planes))
+  {
+    this->DefaultProxy->SetTexturePlanes(planes);
+  }
+  this->PlanesClassification = classification;
+}
+
+vtkMTimeType vtkRaystageProxySource::GetGeometryTime(
+  vtkImageData* image, vtkPolyData* connected) const
+{
+  return std::max(image->GetMTime(),
+    connected ? connected->GetMTime() : this->DefaultProxy->GetOutput()->GetMTime());
+}

@@ -1,0 +1,53 @@
+/**
+ * @file    vtkRaystageProxySource.h
+ * @brief   The proxy geometry a frame's rasterising stage 2 draws, as triangles.
+ *
+ * The connected proxy (input port 1 of vtkRaystageMapper, with its
+ * TextureCoordinates), or the mapper's default one: the box of the volume, cut
+ * to the tight hull of the visible blocks when empty-space skipping allows.
+ */
+#ifndef vtkRaystageProxySource_h
+#define vtkRaystageProxySource_h
+
+#include "vtkNew.h"
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+class vtkImageData;
+class vtkPolyData;
+class vtkRaystageProxyGeometry;
+
+class vtkRaystageProxySource
+{
+public:
+  vtkRaystageProxySource();
+  ~vtkRaystageProxySource();
+  vtkRaystageProxySource(const vtkRaystageProxySource&) = delete;
+  void operator=(const vtkRaystageProxySource&) = delete;
+
+  /// `proxy` if it has 3-component texture coordinates, else nullptr (and, if it has points, why).
+  static vtkPolyData* Usable(vtkPolyData* proxy, std::string& warning);
+
+  /**
+   * The triangles to draw: of `connected` (a usable proxy) or else of the
+   * default proxy of `image`, cut by `tightPlanes` (nx, ny, nz, d per plane;
+   * none: the box). The planes are taken anew only when `classification` (a
+   * counter of block classifications) changed.
+   */
+  std::vector<float> Triangles(vtkImageData* image, vtkPolyData* connected,
+    const std::vector<double>* tightPlanes, int classification);
+
+  /// When the drawn geometry last changed (the lazy entry/exit key).
+  vtkMTimeType GetGeometryTime(vtkImageData* image, vtkPolyData* connected) const;
+
+private:
+  void UpdateDefaultPlanes(const std::vector<double>* tightPlanes, int classification);
+
+  vtkNew<vtkRaystageProxyGeometry> DefaultProxy;
+  int PlanesClassification = -1; // the classification the default proxy's planes are from
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRaystageProxySource.h
