@@ -40,6 +40,26 @@ if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
     TIMEOUT 300)
 endif ()
 
+# Client/server: a pvpython client against `mpiexec -np 2 pvserver`, which the
+# test starts and stops itself on a free localhost port, compared with a builtin
+# session. (Separate pvdataserver/pvrenderserver are not tested: ParaView 5.11
+# does not deliver image data to a render server, even for its own Volume.)
+find_program(PVSERVER_EXECUTABLE NAMES pvserver)
+if (MPIEXEC_EXECUTABLE AND PVSERVER_EXECUTABLE)
+  add_test(NAME python.TestRaystageClientServer
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageClientServer.py"
+      --plugin "$<TARGET_FILE:Raystage>"
+      --temp "${temporary}" --ranks 2
+      --pvpython "${PVPYTHON_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}"
+      --pvserver "${PVSERVER_EXECUTABLE}")
+  set_tests_properties(python.TestRaystageClientServer PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+    PASS_REGULAR_EXPRESSION "PASSED"
+    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
+    TIMEOUT 240)
+endif ()
+
 # The GUI itself: paraview runs a script and exits (the plugin, its panel and a render).
 find_program(PARAVIEW_EXECUTABLE NAMES paraview)
 if (PARAVIEW_EXECUTABLE)

@@ -8,11 +8,10 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVRenderView.h"
 #include "vtkPolyData.h"
 #include "vtkScalarsToColors.h"
 #include "vtkVolumeProperty.h"
-
-#include <sstream>
 
 vtkStandardNewMacro(vtkRaystageVolumeRepresentation);
 
@@ -20,6 +19,7 @@ vtkRaystageVolumeRepresentation::vtkRaystageVolumeRepresentation()
 {
   this->VolumeMapper = vtkSmartPointer<vtkRaystageMapper>::New();
   this->SetNumberOfInputPorts(2);
+  this->ProxyPiece = vtkSmartPointer<vtkPolyData>::New();
 }
 
 vtkRaystageVolumeRepresentation::~vtkRaystageVolumeRepresentation() = default;
@@ -46,16 +46,36 @@ int vtkRaystageVolumeRepresentation::RequestData(
   vtkPolyData* proxy = inputVector[1]->GetNumberOfInformationObjects() > 0
     ? vtkPolyData::GetData(inputVector[1], 0)
     : nullptr;
+  // A new object for each update, as the superclass does for the image: the
+  // view's copy of the previous piece stays as it was delivered.
+  this->ProxyPiece = vtkSmartPointer<vtkPolyData>::New();
   if (proxy)
   {
-    this->ProxyCache->ShallowCopy(proxy);
-    this->GetRaystageMapper()->SetProxyGeometryData(this->ProxyCache);
-  }
-  else
-  {
-    this->GetRaystageMapper()->SetProxyGeometryData(nullptr);
+    this->ProxyPiece->ShallowCopy(proxy);
   }
   return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+int vtkRaystageVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request_type == vtkPVView::REQUEST_UPDATE())
+  {
+    // Delivered as the image (the view's mode, no redistribution): each
+    // rendering rank gets the proxy of the image piece it renders.
+    vtkPVView::SetPiece(inInfo, this, this->ProxyPiece, 0, ProxyGeometryPiece);
+  }
+  else if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    vtkAlgorithmOutput* proxy =
+      vtkPVRenderView::GetPieceProducer(inInfo, this, ProxyGeometryPiece);
+    this->GetRaystageMapper()->SetProxyGeometryConnection(proxy);
+  }
+  return 1;
 }
 
 void vtkRaystageVolumeRepresentation::UpdateMapperParameters()
@@ -181,7 +201,7 @@ const char* vtkRaystageVolumeRepresentation::GetFragmentShaderSource()
 void vtkRaystageVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ProxyGeometry points: " << this->ProxyCache->GetNumberOfPoints() << "\n";
+  os << indent << "ProxyPiece points: " << this->ProxyPiece->GetNumberOfPoints() << "\n";
   os << indent << "RaystageMapper:\n";
   this->GetRaystageMapper()->PrintSelf(os, indent.GetNextIndent());
 }

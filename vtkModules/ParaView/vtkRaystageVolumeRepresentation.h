@@ -14,6 +14,15 @@
  * an optional proxy geometry (a RaystageProxyGeometry output from the pipeline
  * browser).
  *
+ * The proxy geometry goes to the mapper through the view's data delivery, as
+ * the image does: each process hands the view its proxy as an extra piece
+ * (ProxyGeometryPiece, beside the superclass's image and outline pieces) and
+ * the mapper reads the delivered piece. The proxy is moved exactly as the
+ * image: every rendering rank gets the proxy made from the same piece of the
+ * image it renders, so its TextureCoordinates (texture space of that piece)
+ * match the image the rank's mapper ray casts. In builtin and pvbatch runs
+ * nothing moves; with separate data and render servers it follows the image.
+ *
  * @sa vtkSMRaystageVolumeRepresentationProxy
  */
 #ifndef vtkRaystageVolumeRepresentation_h
@@ -21,7 +30,7 @@
 
 #include "RaystageParaViewModule.h" // for export macro
 #include "vtkImageVolumeRepresentation.h"
-#include "vtkNew.h" // for vtkNew
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <string> // for std::string
 
@@ -85,6 +94,20 @@ public:
   /// The mapper that renders this representation.
   vtkRaystageMapper* GetRaystageMapper();
 
+  /**
+   * Besides the superclass's passes: REQUEST_UPDATE gives the view this
+   * process's proxy geometry as piece ProxyGeometryPiece; REQUEST_RENDER
+   * connects the delivered piece to the mapper's proxy-geometry port.
+   */
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+  /**
+   * The view's piece index of the proxy geometry; the superclass uses 0 for
+   * the image and 1 for its outline.
+   */
+  static constexpr int ProxyGeometryPiece = 2;
+
 protected:
   vtkRaystageVolumeRepresentation();
   ~vtkRaystageVolumeRepresentation() override;
@@ -93,7 +116,13 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   void UpdateMapperParameters() override;
 
-  vtkNew<vtkPolyData> ProxyCache;
+  /**
+   * This process's proxy geometry for the view: a shallow copy of input port
+   * 1, or an empty polydata where there is none (no proxy connected, or a
+   * process without data). Never null, so every process takes part in the
+   * delivery.
+   */
+  vtkSmartPointer<vtkPolyData> ProxyPiece;
 
   std::string FrameStatisticsText; // what GetFrameStatistics returns
 

@@ -1,0 +1,179 @@
+"""pvpython client against a server it starts itself: the Raystage proxy
+geometry must reach the render ranks through the view's data delivery.
+
+The script starts `mpiexec -np 2 pvserver` on a free port, connects a client
+through localhost, loads the plugin on server and client, shows a Wavelet as Raystage with a
+RaystageProxyGeometry clip (an oblique plane, so the pieces of the two ranks
+are cut differently) as the display's ProxyGeometry, and compares with the same
+scene rendered by a one-process builtin session (a child pvpython run with
+--reference): the clipped images must agree within RMSE 1/255, and the clipped
+image must differ clearly from the unclipped one. The server is always
+stopped at the end, also on failure. (pvserver 5.11 has no option to listen on
+the loopback interface only; it lives as long as this test.)
+"""
+import argparse
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+from paraview.simple import *
+from paraview import servermanager
+
+import raystage_testing as rt
+
+SIZE = (256, 256)
+TOLERANCE = 1.0  # RMSE in 1/255 against the builtin session
+MIN_CLIP_DIFFERENCE = 5.0  # RMSE in 1/255 between clipped and unclipped
+STARTUP_SECONDS = 90
+
+
+def parse():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--reference", action="store_true", help="render in a builtin session")
+    parser.add_argument("--ranks", type=int, default=2)
+    parser.add_argument("--pvpython", default="pvpython")
+    parser.add_argument("--mpiexec", default="mpiexec")
+    parser.add_argument("--pvserver", default="pvserver")
+    args, _ = parser.parse_known_args()
+    return args
+
+
+def render_scene(prefix):
+    """Renders the unclipped and clipped scene; returns both images."""
+    view = rt.make_view(SIZE)
+    wavelet, display = rt.show_raystage_wavelet(
+        view, [37.35, 0, 0.5, 0, 150, 0.03, 0.5, 0, 276.8, 0.4, 0.5, 0])
+    rt.set_camera(view, [90, 60, 120])
+    proxy = RaystageProxyGeometry(Input=wavelet)
+    proxy.UseClipPlane = 1
+    proxy.ClipPlane.Origin = [4, 0, 6]
+    proxy.ClipPlane.Normal = [-0.6, -0.3, -0.75]
+    whole = rt.screenshot(view, prefix + "-whole.png", SIZE)
+    display.ProxyGeometry = proxy
+    clipped = rt.screenshot(view, prefix + "-clipped.png", SIZE)
+    return whole, clipped
+
+
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def child_environment():
+    # A child mpiexec must not inherit an MPI singleton's settings.
+    return {k: v for k, v in os.environ.items()
+            if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PMI_"))}
+
+
+def start(command, log_path):
+    log = open(log_path, "w")
+    print("starting: " + " ".join(command))
+    process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT,
+                               env=child_environment(), start_new_session=True)
+    return process, log
+
+
+def wait_until_listening(process, log_path):
+    """Waits for the 'Accepting connection' line in the server's log."""
+    deadline = time.time() + STARTUP_SECONDS
+    while time.time() < deadline:
+        with open(log_path) as log:
+            if "Accepting connection" in log.read():
+                return
+        if process.poll() is not None:
+            raise RuntimeError("server exited early (see %s)" % log_path)
+        time.sleep(0.25)
+    raise RuntimeError("server did not listen within %d s (see %s)" % (STARTUP_SECONDS, log_path))
+
+
+def stop(process, log):
+    """Stops the server's process group if it has not exited after the client left."""
+    try:
+        process.wait(timeout=15)
+    except subprocess.TimeoutExpired:
+        for sig, wait in ((signal.SIGTERM, 10), (signal.SIGKILL, 10)):
+            try:
+                os.killpg(process.pid, sig)
+                process.wait(timeout=wait)
+                break
+            except (ProcessLookupError, subprocess.TimeoutExpired):
+                pass
+    log.close()
+    print("server stopped (exit code %s)" % process.returncode)
+
+
+def start_server(args, temp):
+    """Starts pvserver on args.ranks ranks; returns it (process, log) and its port."""
+    port = free_port()
+    log_path = "%s/ClientServer-pvserver.log" % temp
+    server = start([args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks),
+                    args.pvserver, "--force-offscreen-rendering", "--server-port=%d" % port],
+                   log_path)
+    try:
+        wait_until_listening(server[0], log_path)
+    except Exception:
+        stop(*server)
+        raise
+    return server, port
+
+
+def reference_images(args, options, temp):
+    """The scene from a builtin (one-process) session in a child pvpython."""
+    prefix = "%s/ClientServer-builtin" % temp
+    command = [args.pvpython, "--force-offscreen-rendering", os.path.abspath(__file__),
+               "--reference", "--plugin", options.plugin, "--temp", temp]
+    subprocess.run(command, check=True, timeout=120, env=child_environment())
+    return rt.read_png(prefix + "-whole.png"), rt.read_png(prefix + "-clipped.png")
+
+
+def remote_images(args, options, temp):
+    server, port = start_server(args, temp)
+    try:
+        connection = Connect("localhost", port)
+        partitions = connection.GetNumberOfDataPartitions()
+        print("connected: %d data partitions" % partitions)
+        if partitions != args.ranks:
+            raise RuntimeError("server has %d partitions, expected %d" % (partitions, args.ranks))
+        LoadPlugin(options.plugin, remote=True, ns=globals())
+        LoadPlugin(options.plugin, remote=False, ns=globals())
+        images = render_scene("%s/TestRaystageClientServer" % temp)
+        Disconnect()
+        print("disconnected")
+        return images
+    finally:
+        stop(*server)
+
+
+def main():
+    args = parse()
+    options = rt.parse_args()
+    temp = os.path.abspath(options.temp)
+    if args.reference:
+        rt.load_raystage(options, globals())
+        render_scene("%s/ClientServer-builtin" % temp)
+        return
+    builtin_whole, builtin_clipped = reference_images(args, options, temp)
+    whole, clipped = remote_images(args, options, temp)
+    errors = {
+        "unclipped vs builtin": rt.rmse(whole, builtin_whole),
+        "clipped vs builtin": rt.rmse(clipped, builtin_clipped),
+    }
+    clip_difference = rt.rmse(whole, clipped)
+    for name, value in errors.items():
+        print("%s (pvserver, %d ranks): RMSE %.3f/255" % (name, args.ranks, value))
+    print("clipped vs unclipped (pvserver): RMSE %.2f/255" % clip_difference)
+    print("builtin clipped vs unclipped: RMSE %.2f/255" % rt.rmse(builtin_whole, builtin_clipped))
+    failures = ["%s: RMSE %.3f/255 > %.1f" % (n, v, TOLERANCE)
+                for n, v in errors.items() if v > TOLERANCE]
+    if clip_difference < MIN_CLIP_DIFFERENCE:
+        failures.append("the clip does not show: RMSE %.2f/255" % clip_difference)
+    if failures:
+        raise RuntimeError("; ".join(failures))
+    print("PASSED")
+
+
+main()
