@@ -28,6 +28,9 @@ SIZE = (256, 256)
 TOLERANCE = 1.0  # RMSE in 1/255 against the builtin session
 MIN_CLIP_DIFFERENCE = 5.0  # RMSE in 1/255 between clipped and unclipped
 STARTUP_SECONDS = 90
+# The server ends itself (coreutils timeout) after this, even if this script is
+# killed first (the ctest TIMEOUT is 240 s).
+SERVER_LIFETIME_SECONDS = 220
 
 
 def parse():
@@ -91,9 +94,11 @@ def wait_until_listening(process, log_path):
 
 
 def stop(process, log):
-    """Stops the server's process group if it has not exited after the client left."""
+    """Stops the server's process group. pvserver may outlive Disconnect() (the
+    client process keeps the session until it exits), so after a short wait it
+    gets SIGTERM, then SIGKILL."""
     try:
-        process.wait(timeout=15)
+        process.wait(timeout=5)
     except subprocess.TimeoutExpired:
         for sig, wait in ((signal.SIGTERM, 10), (signal.SIGKILL, 10)):
             try:
@@ -110,7 +115,8 @@ def start_server(args, temp):
     """Starts pvserver on args.ranks ranks; returns it (process, log) and its port."""
     port = free_port()
     log_path = "%s/ClientServer-pvserver.log" % temp
-    server = start([args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks),
+    server = start(["timeout", "--kill-after=10", str(SERVER_LIFETIME_SECONDS),
+                    args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks),
                     args.pvserver, "--force-offscreen-rendering", "--server-port=%d" % port],
                    log_path)
     try:
@@ -133,8 +139,9 @@ def reference_images(args, options, temp):
 def remote_images(args, options, temp):
     server, port = start_server(args, temp)
     try:
-        connection = Connect("localhost", port)
-        partitions = connection.GetNumberOfDataPartitions()
+        # No reference to the connection is kept: Disconnect() must close it
+        # so the server exits by itself.
+        partitions = Connect("localhost", port).GetNumberOfDataPartitions()
         print("connected: %d data partitions" % partitions)
         if partitions != args.ranks:
             raise RuntimeError("server has %d partitions, expected %d" % (partitions, args.ranks))
