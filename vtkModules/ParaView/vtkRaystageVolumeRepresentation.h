@@ -20,8 +20,10 @@
  * the mapper reads the delivered piece. The proxy is moved exactly as the
  * image: every rendering rank gets the proxy made from the same piece of the
  * image it renders, so its TextureCoordinates (texture space of that piece)
- * match the image the rank's mapper ray casts. In builtin and pvbatch runs
- * nothing moves; with separate data and render servers it follows the image.
+ * match the image the rank's mapper ray casts. (Delivering it to all
+ * processes instead would give each rank every piece's proxy in the wrong
+ * texture space.) ParaView 5.11 does not deliver image data to a separate
+ * render server, so, as for its own Volume, that configuration is not covered.
  *
  * @sa vtkSMRaystageVolumeRepresentationProxy
  */
