@@ -21,7 +21,10 @@ set(plain_tests
   TestReferenceRendererInputs
   TestRaystageRealData
   TestRaystageGradient
-  TestRaystageScalars)
+  TestRaystageScalars
+  TestRaystageRegisteredModule
+  TestRaystageEntryExitProviders
+  TestRaystageProgramCacheBound)
 # Issue 4: float framebuffer, numerical stability, convergence, real-data accuracy.
 list(APPEND plain_tests
   TestRaystageFloatFramebuffer

@@ -1,6 +1,8 @@
 #include "vtkSMRaystageVolumeRepresentationProxy.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRaystageModules.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 
@@ -9,9 +11,29 @@
 
 namespace
 {
-// vtkRaystageMapper::ClassificationModeType, as in RaystageRepresentation.xml.
-constexpr int TransferFunction1D = 1;
-constexpr int TransferFunction2D = 2;
+// Whether the classification module of a mode reads the 2D transfer function.
+bool ReadsTransferFunction2D(int mode)
+{
+  const vtkRaystageModule* module =
+    vtkRaystageModules::Find(vtkRaystageSlot::Classification, mode);
+  return module && (module->Needs & RS_NEEDS_TRANSFER_FUNCTION_2D);
+}
+
+// The first classification module that reads the 2D function (wanted) or the
+// plain 1D table (not wanted): what the colour map editor's checkbox switches to.
+int ClassificationFor2D(bool wanted)
+{
+  for (const vtkRaystageModule* module :
+    vtkRaystageModules::InSlot(vtkRaystageSlot::Classification))
+  {
+    const bool reads2D = (module->Needs & RS_NEEDS_TRANSFER_FUNCTION_2D) != 0;
+    if (wanted ? reads2D : module->BlockRule == vtkRaystageBlockRule::Table1D)
+    {
+      return module->Mode;
+    }
+  }
+  return vtkRaystageMapper::TRANSFER_FUNCTION_1D;
+}
 
 bool Is(const char* name, const char* what)
 {
@@ -87,7 +109,7 @@ void vtkSMRaystageVolumeRepresentationProxy::ClassificationModeChanged()
     return;
   }
   const int wanted =
-    vtkSMPropertyHelper(this, "ClassificationMode").GetAsInt() == TransferFunction2D ? 1 : 0;
+    ReadsTransferFunction2D(vtkSMPropertyHelper(this, "ClassificationMode").GetAsInt()) ? 1 : 0;
   if (vtkSMPropertyHelper(use2D).GetAsInt() != wanted)
   {
     vtkSMPropertyHelper(use2D).Set(wanted);
@@ -102,13 +124,9 @@ void vtkSMRaystageVolumeRepresentationProxy::UseTransfer2DChanged()
   vtkSMPropertyHelper mode(this, "ClassificationMode");
   const int current = mode.GetAsInt();
   int wanted = current;
-  if (use2D)
+  if (use2D != ReadsTransferFunction2D(current))
   {
-    wanted = TransferFunction2D;
-  }
-  else if (current == TransferFunction2D)
-  {
-    wanted = TransferFunction1D;
+    wanted = ClassificationFor2D(use2D);
   }
   if (wanted != current)
   {

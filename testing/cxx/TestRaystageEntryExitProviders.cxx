@@ -1,0 +1,128 @@
+// Stage 2 is a seam: the box provider (entry and exit computed in the ray
+// traversal, no passes) and the rasterising one (entry/exit textures from the
+// proxy) give the same image from outside, from inside the volume and with an
+// opaque sphere in it. The mapper picks the box where no proxy, clip or tight
+// hull applies and the rasteriser otherwise; a provider set by the user is used
+// as it is. Prints the Raystage ms/frame with each provider while the camera moves
+// (every frame redraws the rasteriser's passes).
+#include "RaystageTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRaystageBoxEntryExit.h"
+#include "vtkRaystageEntryExitPoints.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRaystageProxyGeometry.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkSphereSource.h"
+#include "vtkTimerLog.h"
+#include "vtkVolume.h"
+
+#include <cstdio>
+#include <string>
+
+namespace
+{
+vtkSmartPointer<vtkActor> MakeSphere()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0.2, 0.1, 0.85);
+  sphere->SetRadius(0.5);
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(48);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+// Median ms per frame over frames that each orbit the camera a little.
+double MovingMilliseconds(vtkRenderWindow* window, vtkRenderer* ren, int frames)
+{
+  window->Render();
+  const double start = vtkTimerLog::GetUniversalTime();
+  for (int i = 0; i < frames; ++i)
+  {
+    ren->GetActiveCamera()->Azimuth(1.0);
+    window->Render();
+  }
+  return 1000.0 * (vtkTimerLog::GetUniversalTime() - start) / frames;
+}
+
+const char* ProviderName(vtkRaystageMapper* mapper)
+{
+  return mapper->GetLastEntryExitProvider() ? mapper->GetLastEntryExitProvider()->GetClassName()
+                                            : "(none)";
+}
+} // namespace
+
+int TestRaystageEntryExitProviders(int, char*[])
+{
+  auto image = raystage_test::MakeMarschnerLobb(64);
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->SetEmptySpaceSkipping(false); // no tight hull: the box provider applies
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 256, 30, 20);
+  vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
+  auto sphere = MakeSphere();
+  vtkNew<vtkRaystageEntryExitPoints> rasteriser;
+  int failures = 0;
+  for (int view = 0; view < 3; ++view)
+  {
+    const char* names[] = { "outside", "inside", "with-opaque-sphere" };
+    if (view == 1)
+    {
+      raystage_test::PlaceCameraInside(ren);
+    }
+    if (view == 2)
+    {
+      raystage_test::FrameCamera(ren, 30, 20);
+      ren->AddActor(sphere);
+    }
+    mapper->SetEntryExitProvider(nullptr);
+    auto automatic = raystage_test::Capture(window);
+    const std::string chosen = ProviderName(mapper);
+    mapper->SetEntryExitProvider(rasteriser);
+    auto rasterised = raystage_test::Capture(window);
+    const double rmse = raystage_test::RMSE255(automatic, rasterised);
+    const double background[3] = { 0.1, 0.1, 0.15 };
+    const double content = raystage_test::MeanDifferenceFrom(automatic, background);
+    std::printf("%s: automatic provider %s; RMSE box vs rasterised %.3f/255 (content %.1f/255)\n",
+      names[view], chosen.c_str(), rmse, content);
+    raystage_test::WritePNG(automatic, std::string("Providers-box-") + names[view] + ".png");
+    if (chosen != "vtkRaystageBoxEntryExit" || !(rmse < 0.5) || content < 2.0)
+    {
+      std::printf("FAILED: %s\n", names[view]);
+      ++failures;
+    }
+  }
+  ren->RemoveActor(sphere);
+  raystage_test::FrameCamera(ren, 30, 20);
+
+  mapper->SetEntryExitProvider(nullptr);
+  const double boxMs = MovingMilliseconds(window, ren, 10);
+  mapper->SetEntryExitProvider(rasteriser);
+  const double rasterMs = MovingMilliseconds(window, ren, 10);
+  std::printf("moving camera, 256x256: box %.1f ms/frame, rasterised %.1f ms/frame\n", boxMs,
+    rasterMs);
+
+  // A connected (clipped) proxy needs the rasteriser.
+  mapper->SetEntryExitProvider(nullptr);
+  vtkNew<vtkRaystageProxyGeometry> proxy;
+  proxy->SetInputData(image);
+  proxy->SetCropBox(0, 1, 0, 1, 0, 0.6);
+  mapper->SetProxyGeometryConnection(proxy->GetOutputPort());
+  window->Render();
+  std::printf("with a cropped proxy: %s\n", ProviderName(mapper));
+  if (std::string(ProviderName(mapper)) != "vtkRaystageEntryExitPoints")
+  {
+    std::printf("FAILED: a connected proxy must be rasterised\n");
+    ++failures;
+  }
+  std::printf("%s\n", failures ? "FAILED" : "PASSED");
+  return failures ? 1 : 0;
+}

@@ -1,0 +1,25 @@
+// A test-only classification module (TestRaystageRegisteredModule): the value
+// as a grey level, with the 1D transfer function's opacity. It is registered at
+// run time with vtkRaystageModules::Register and needs nothing else.
+uniform sampler2D in_transferFunction1D;
+uniform vec2 in_valueToTable;
+uniform float in_tableSize;
+
+vec4 rs_classify(float value, vec3 t)
+{
+  float u = clamp(value * in_valueToTable.x + in_valueToTable.y, 0.0, 1.0);
+  float alpha =
+    texture(in_transferFunction1D, vec2((u * (in_tableSize - 1.0) + 0.5) / in_tableSize, 0.5)).a;
+  return vec4(vec3(value), alpha);
+}
+
+vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
+{
+  vec4 c = rs_classify(value, t);
+  return vec4(c.rgb, rs_stepOpacity(c.a, ray));
+}
+
+vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)
+{
+  return vec4(0.0);
+}
