@@ -12,3 +12,11 @@ if (Python3_Interpreter_FOUND AND TARGET raystage-bench)
             "$<TARGET_FILE:raystage-bench>" "${CMAKE_BINARY_DIR}/Testing/Temporary/bench-smoke")
   set_tests_properties(bench.Smoke PROPERTIES TIMEOUT 120)
 endif ()
+
+# Small functions: no function body over 60 lines where the product code lives.
+if (Python3_Interpreter_FOUND)
+  add_test(NAME style.FunctionLength
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check-function-length.py"
+            "${PROJECT_SOURCE_DIR}/vtkModules" "${PROJECT_SOURCE_DIR}/bench"
+            "${PROJECT_SOURCE_DIR}/examples")
+endif ()

@@ -5,9 +5,18 @@
 #ifndef vtkRaystageModuleUniforms_h
 #define vtkRaystageModuleUniforms_h
 
-#include "vtkRaystageModules.h"
-
 class vtkMatrix4x4;
+class vtkRenderer;
+class vtkShaderProgram;
+class vtkVolumeProperty;
+
+/// What a module's uniforms are made from (vtkRaystageModule::SetUniforms).
+struct vtkRaystageUniformContext
+{
+  vtkRenderer* Renderer = nullptr;
+  vtkVolumeProperty* Property = nullptr;
+  const double* DataRange = nullptr; ///< the range the volume's values are normalised over
+};
 
 namespace vtkRaystageModuleUniforms
 {

@@ -56,17 +56,8 @@ enum class vtkRaystageBlockRule
   Table2D       ///< the 2D function over the block's value and gradient ranges
 };
 
-class vtkRenderer;
 class vtkShaderProgram;
-class vtkVolumeProperty;
-
-/// What a module's uniforms are made from.
-struct vtkRaystageUniformContext
-{
-  vtkRenderer* Renderer = nullptr;
-  vtkVolumeProperty* Property = nullptr;
-  const double* DataRange = nullptr; ///< the range the volume's values are normalised over
-};
+struct vtkRaystageUniformContext; // vtkRaystageModuleUniforms.h
 
 /// Sets the uniforms a module declares (beyond the skeleton's and its resources').
 using vtkRaystageUniformSetter = void (*)(vtkShaderProgram*, const vtkRaystageUniformContext&);
