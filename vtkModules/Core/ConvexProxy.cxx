@@ -87,6 +87,97 @@ glm::dvec3 NewellNormal(const std::vector<glm::dvec3>& polygon)
   }
   return n;
 }
+
+glm::dvec3 Centroid(const std::vector<glm::dvec3>& points)
+{
+  glm::dvec3 center(0.0);
+  for (const auto& p : points)
+  {
+    center += p;
+  }
+  return center / static_cast<double>(points.size());
+}
+
+// The mean of all face vertices (a vertex counts once per face it is on).
+glm::dvec3 CentroidOfFaceVertices(const std::vector<std::vector<glm::dvec3>>& faces)
+{
+  glm::dvec3 center(0.0);
+  size_t count = 0;
+  for (const auto& face : faces)
+  {
+    for (const auto& p : face)
+    {
+      center += p;
+      ++count;
+    }
+  }
+  return center / static_cast<double>(count);
+}
+
+// Gives each point an id in Points; points that agree to ~1e-12 share one, so
+// the mesh is closed (shared vertices).
+class SharedPointIndex
+{
+public:
+  explicit SharedPointIndex(std::vector<glm::dvec3>& points)
+    : Points(points)
+  {
+  }
+
+  int IdOf(const glm::dvec3& p)
+  {
+    const std::array<double, 3> key = { std::round(p.x * 1e12), std::round(p.y * 1e12),
+      std::round(p.z * 1e12) };
+    auto it = this->Ids.find(key);
+    if (it != this->Ids.end())
+    {
+      return it->second;
+    }
+    const int id = static_cast<int>(this->Points.size());
+    this->Points.push_back(p);
+    this->Ids.emplace(key, id);
+    return id;
+  }
+
+private:
+  std::vector<glm::dvec3>& Points;
+  std::map<std::array<double, 3>, int> Ids;
+};
+
+// The ids of a face's corners with consecutive repeats (merged points) dropped.
+std::vector<int> DistinctPointIds(const std::vector<glm::dvec3>& face, SharedPointIndex& index)
+{
+  std::vector<int> ids;
+  for (const auto& p : face)
+  {
+    const int id = index.IdOf(p);
+    if (ids.empty() || ids.back() != id)
+    {
+      ids.push_back(id);
+    }
+  }
+  if (ids.size() > 1 && ids.front() == ids.back())
+  {
+    ids.pop_back();
+  }
+  return ids;
+}
+
+// Fans a convex polygon from its first corner; flips the winding when the
+// polygon's corners run clockwise seen from outside.
+void AppendTriangleFan(
+  const std::vector<int>& ids, bool inward, std::vector<std::array<int, 3>>& triangles)
+{
+  for (size_t i = 1; i + 1 < ids.size(); ++i)
+  {
+    std::array<int, 3> tri = { ids[0], ids[i], ids[i + 1] };
+    if (inward)
+    {
+      std::swap(tri[1], tri[2]);
+    }
+    triangles.push_back(tri);
+  }
+}
 } // namespace
 
 ConvexProxy::ConvexProxy()
@@ -165,65 +256,12 @@ TriangleMesh ConvexProxy::Triangulate() const
   {
     return mesh;
   }
-  glm::dvec3 center(0.0);
-  size_t count = 0;
+  const glm::dvec3 center = CentroidOfFaceVertices(this->Faces);
+  SharedPointIndex index(mesh.Points);
   for (const auto& face : this->Faces)
   {
-    for (const auto& p : face)
-    {
-      center += p;
-      ++count;
-    }
-  }
-  center /= static_cast<double>(count);
-
-  std::map<std::array<double, 3>, int> index;
-  auto pointId = [&](const glm::dvec3& p) {
-    // Merge points that agree to ~1e-12 so the mesh is closed (shared vertices).
-    const std::array<double, 3> key = { std::round(p.x * 1e12), std::round(p.y * 1e12),
-      std::round(p.z * 1e12) };
-    auto it = index.find(key);
-    if (it != index.end())
-    {
-      return it->second;
-    }
-    const int id = static_cast<int>(mesh.Points.size());
-    mesh.Points.push_back(p);
-    index.emplace(key, id);
-    return id;
-  };
-
-  for (const auto& face : this->Faces)
-  {
-    glm::dvec3 faceCenter(0.0);
-    for (const auto& p : face)
-    {
-      faceCenter += p;
-    }
-    faceCenter /= static_cast<double>(face.size());
-    const bool inward = glm::dot(NewellNormal(face), faceCenter - center) < 0.0;
-    std::vector<int> ids;
-    for (const auto& p : face)
-    {
-      const int id = pointId(p);
-      if (ids.empty() || ids.back() != id)
-      {
-        ids.push_back(id);
-      }
-    }
-    if (ids.size() > 1 && ids.front() == ids.back())
-    {
-      ids.pop_back();
-    }
-    for (size_t i = 1; i + 1 < ids.size(); ++i)
-    {
-      std::array<int, 3> tri = { ids[0], ids[i], ids[i + 1] };
-      if (inward)
-      {
-        std::swap(tri[1], tri[2]);
-      }
-      mesh.Triangles.push_back(tri);
-    }
+    const bool inward = glm::dot(NewellNormal(face), Centroid(face) - center) < 0.0;
+    AppendTriangleFan(DistinctPointIds(face, index), inward, mesh.Triangles);
   }
   return mesh;
 }

@@ -13,6 +13,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -85,6 +86,128 @@ struct GradientWorker
     });
   }
 };
+
+bool IsEmptyImage(vtkImageData* image)
+{
+  int extent[6];
+  image->GetExtent(extent);
+  return image->GetNumberOfPoints() <= 0 || extent[0] > extent[1] || extent[2] > extent[3] ||
+    extent[4] > extent[5];
+}
+
+// True when the input array information names an array by the empty name.
+bool NamesNoArray(vtkInformation* arrayInfo)
+{
+  return arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME()) &&
+    !*arrayInfo->Get(vtkDataObject::FIELD_NAME());
+}
+
+const char* NameOf(vtkDataArray* array)
+{
+  return array->GetName() ? array->GetName() : "";
+}
+
+// Reports (as errors of self) why the scalars cannot be differentiated; true when they can.
+bool CheckScalars(vtkObject* self, vtkImageData* input, vtkDataArray* scalars, int association)
+{
+  if (!scalars)
+  {
+    if (input->GetCellData()->GetScalars() || input->GetCellData()->GetNumberOfArrays() > 0)
+    {
+      vtkErrorWithObjectMacro(self,
+        "No point scalars to take the gradient of (the input has only cell data; "
+        "the gradient needs point data).");
+    }
+    else
+    {
+      vtkErrorWithObjectMacro(self, "No point scalars to take the gradient of.");
+    }
+    return false;
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    vtkErrorWithObjectMacro(self, "The array \"" << NameOf(scalars)
+                                  << "\" is not point data: the gradient needs point scalars.");
+    return false;
+  }
+  if (scalars->GetDataType() == VTK_BIT)
+  {
+    vtkErrorWithObjectMacro(
+      self, "Bit arrays are not supported: give the gradient numeric point scalars.");
+    return false;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorWithObjectMacro(self, "The array \"" << NameOf(scalars) << "\" has "
+                                  << scalars->GetNumberOfComponents()
+                                  << " components: the gradient needs one-component scalars.");
+    return false;
+  }
+  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    vtkErrorWithObjectMacro(self, "The array has " << scalars->GetNumberOfTuples() << " tuples for "
+                                                   << input->GetNumberOfPoints() << " points.");
+    return false;
+  }
+  return true;
+}
+
+// The result must not replace the scalars it is computed from.
+bool CheckResultName(vtkObject* self, vtkDataArray* scalars, const char* name)
+{
+  if (scalars->GetName() && std::strcmp(scalars->GetName(), name) == 0)
+  {
+    vtkErrorWithObjectMacro(
+      self, "ResultArrayName \"" << name << "\" is the name of the input scalars.");
+    return false;
+  }
+  return true;
+}
+
+// world gradient = (direction * diag(spacing))^-T * index-space gradient.
+// Reports (as an error of self) a singular map and returns false.
+bool ComputeIndexToWorld(vtkObject* self, vtkImageData* input, double indexToWorld[3][3])
+{
+  double spacing[3];
+  input->GetSpacing(spacing);
+  vtkNew<vtkMatrix3x3> indexToPhysical;
+  indexToPhysical->DeepCopy(input->GetDirectionMatrix());
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      indexToPhysical->SetElement(r, c, indexToPhysical->GetElement(r, c) * spacing[c]);
+    }
+  }
+  const double determinant = indexToPhysical->Determinant();
+  if (!std::isfinite(determinant) || std::abs(determinant) < 1e-300)
+  {
+    vtkErrorWithObjectMacro(self,
+      "The image's direction matrix times its spacing is singular (zero spacing?): "
+      "no gradient.");
+    return false;
+  }
+  vtkNew<vtkMatrix3x3> inverse;
+  vtkMatrix3x3::Invert(indexToPhysical, inverse);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      indexToWorld[r][c] = inverse->GetElement(c, r); // transpose
+    }
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkFloatArray> NewFloatArray(
+  const char* name, int numberOfComponents, vtkIdType numberOfTuples)
+{
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(numberOfComponents);
+  array->SetNumberOfTuples(numberOfTuples);
+  return array;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -140,121 +263,38 @@ int vtkRaystageGradient::RequestData(
     return 0;
   }
   output->ShallowCopy(input);
-
-  int extent[6];
-  input->GetExtent(extent);
+  // From here on a problem is reported and the input passed through without the gradient.
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  if (numberOfPoints <= 0 || extent[0] > extent[1] || extent[2] > extent[3] ||
-    extent[4] > extent[5])
+  if (IsEmptyImage(input))
   {
     vtkErrorMacro("The input image is empty: there is no gradient to compute.");
-    return 1; // passed through without the gradient
+    return 1;
   }
-
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
-  if (!scalars && arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME()) &&
-    !*arrayInfo->Get(vtkDataObject::FIELD_NAME()))
+  if (!scalars && NamesNoArray(this->GetInputArrayInformation(0)))
   {
     // An empty name (what ParaView sets before it knows the input's arrays)
     // means the active point scalars.
     scalars = input->GetPointData()->GetScalars();
     association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   }
-  if (!scalars)
-  {
-    if (input->GetCellData()->GetScalars() || input->GetCellData()->GetNumberOfArrays() > 0)
-    {
-      vtkErrorMacro("No point scalars to take the gradient of (the input has only cell data; "
-                    "the gradient needs point data).");
-    }
-    else
-    {
-      vtkErrorMacro("No point scalars to take the gradient of.");
-    }
-    return 1; // passed through without the gradient
-  }
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    vtkErrorMacro("The array \"" << (scalars->GetName() ? scalars->GetName() : "")
-                                 << "\" is not point data: the gradient needs point scalars.");
-    return 1; // passed through without the gradient
-  }
-  if (scalars->GetDataType() == VTK_BIT)
-  {
-    vtkErrorMacro("Bit arrays are not supported: give the gradient numeric point scalars.");
-    return 1; // passed through without the gradient
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("The array \"" << (scalars->GetName() ? scalars->GetName() : "") << "\" has "
-                                 << scalars->GetNumberOfComponents()
-                                 << " components: the gradient needs one-component scalars.");
-    return 1; // passed through without the gradient
-  }
-  if (scalars->GetNumberOfTuples() != numberOfPoints)
-  {
-    vtkErrorMacro("The array has " << scalars->GetNumberOfTuples() << " tuples for "
-                                   << numberOfPoints << " points.");
-    return 1; // passed through without the gradient
-  }
-
   const char* name = (this->ResultArrayName && *this->ResultArrayName)
     ? this->ResultArrayName
     : vtkRaystageGradient::DefaultResultArrayName();
-  if (scalars->GetName() && std::strcmp(scalars->GetName(), name) == 0)
-  {
-    vtkErrorMacro("ResultArrayName \"" << name << "\" is the name of the input scalars.");
-    return 1; // passed through without the gradient
-  }
-
-  // world gradient = (direction * diag(spacing))^-T * index-space gradient.
-  double spacing[3];
-  input->GetSpacing(spacing);
-  vtkNew<vtkMatrix3x3> indexToPhysical;
-  indexToPhysical->DeepCopy(input->GetDirectionMatrix());
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      indexToPhysical->SetElement(r, c, indexToPhysical->GetElement(r, c) * spacing[c]);
-    }
-  }
-  const double determinant = indexToPhysical->Determinant();
-  if (!std::isfinite(determinant) || std::abs(determinant) < 1e-300)
-  {
-    vtkErrorMacro("The image's direction matrix times its spacing is singular (zero spacing?): "
-                  "no gradient.");
-    return 1; // passed through without the gradient
-  }
-  vtkNew<vtkMatrix3x3> inverse;
-  vtkMatrix3x3::Invert(indexToPhysical, inverse);
   double indexToWorld[3][3];
-  for (int r = 0; r < 3; ++r)
+  if (!CheckScalars(this, input, scalars, association) ||
+    !CheckResultName(this, scalars, name) || !ComputeIndexToWorld(this, input, indexToWorld))
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      indexToWorld[r][c] = inverse->GetElement(c, r); // transpose
-    }
+    return 1;
   }
 
   int dims[3];
   input->GetDimensions(dims);
-
-  vtkNew<vtkFloatArray> gradient;
-  gradient->SetName(name);
-  gradient->SetNumberOfComponents(3);
-  gradient->SetNumberOfTuples(numberOfPoints);
-  vtkSmartPointer<vtkFloatArray> magnitude;
-  if (this->ComputeMagnitude)
-  {
-    magnitude = vtkSmartPointer<vtkFloatArray>::New();
-    magnitude->SetName(vtkRaystageGradient::MagnitudeArrayName());
-    magnitude->SetNumberOfComponents(1);
-    magnitude->SetNumberOfTuples(numberOfPoints);
-  }
-
+  vtkSmartPointer<vtkFloatArray> gradient = NewFloatArray(name, 3, numberOfPoints);
+  vtkSmartPointer<vtkFloatArray> magnitude = this->ComputeMagnitude
+    ? NewFloatArray(vtkRaystageGradient::MagnitudeArrayName(), 1, numberOfPoints)
+    : vtkSmartPointer<vtkFloatArray>();
   GradientWorker worker;
   if (!vtkArrayDispatch::Dispatch::Execute(
         scalars, worker, dims, indexToWorld, gradient.Get(), magnitude.Get()))

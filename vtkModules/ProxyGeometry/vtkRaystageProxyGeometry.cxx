@@ -82,6 +82,78 @@ struct TextureToWorld
     return { normalT, offset };
   }
 };
+
+// The crop box (xmin, xmax, ymin, ymax, zmin, zmax in texture space; either order).
+void CropToBox(raystage::ConvexProxy& proxy, const double box[6])
+{
+  proxy.Crop({ std::min(box[0], box[1]), std::min(box[2], box[3]), std::min(box[4], box[5]) },
+    { std::max(box[0], box[1]), std::max(box[2], box[3]), std::max(box[4], box[5]) });
+}
+
+void ClipByWorldPlanes(
+  raystage::ConvexProxy& proxy, vtkPlaneCollection* planes, const TextureToWorld& textureToWorld)
+{
+  if (!planes)
+  {
+    return;
+  }
+  vtkCollectionSimpleIterator it;
+  planes->InitTraversal(it);
+  while (vtkPlane* plane = planes->GetNextPlane(it))
+  {
+    proxy.Clip(textureToWorld.ToTexture(plane));
+  }
+}
+
+// Texture space planes, one (nx, ny, nz, d) tuple each; other layouts are ignored.
+void ClipByTexturePlanes(raystage::ConvexProxy& proxy, vtkDoubleArray* planes)
+{
+  if (!planes || planes->GetNumberOfComponents() != 4)
+  {
+    return;
+  }
+  for (vtkIdType i = 0; i < planes->GetNumberOfTuples(); ++i)
+  {
+    double p[4];
+    planes->GetTuple(i, p);
+    proxy.Clip(raystage::Plane{ glm::dvec3(p[0], p[1], p[2]), p[3] });
+  }
+}
+
+// Texture space planes as a flat list nx, ny, nz, d, nx, ...
+void ClipByPlaneList(raystage::ConvexProxy& proxy, const std::vector<double>& planes)
+{
+  for (size_t i = 0; i + 3 < planes.size(); i += 4)
+  {
+    proxy.Clip(raystage::Plane{ glm::dvec3(planes[i], planes[i + 1], planes[i + 2]), planes[i + 3] });
+  }
+}
+
+// The triangles in world space, with their texture coordinates as TCoords.
+void WriteMesh(
+  const raystage::TriangleMesh& mesh, const TextureToWorld& textureToWorld, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> textureCoordinates;
+  textureCoordinates->SetName(vtkRaystageProxyGeometry::TextureCoordinatesName());
+  textureCoordinates->SetNumberOfComponents(3);
+  for (const glm::dvec3& t : mesh.Points)
+  {
+    const glm::dvec3 p = textureToWorld.Apply(t);
+    points->InsertNextPoint(p.x, p.y, p.z);
+    textureCoordinates->InsertNextTuple3(t.x, t.y, t.z);
+  }
+  vtkNew<vtkCellArray> triangles;
+  for (const auto& tri : mesh.Triangles)
+  {
+    const vtkIdType ids[3] = { tri[0], tri[1], tri[2] };
+    triangles->InsertNextCell(3, ids);
+  }
+  output->SetPoints(points);
+  output->SetPolys(triangles);
+  output->GetPointData()->SetTCoords(textureCoordinates);
+}
 } // namespace
 
 void vtkRaystageProxyGeometry::ComputeTextureToData(vtkImageData* image, vtkMatrix4x4* result)
@@ -169,61 +241,20 @@ int vtkRaystageProxyGeometry::RequestData(
 
   const TextureToWorld textureToWorld(input);
   raystage::ConvexProxy proxy;
-  const double* c = this->CropBox;
-  proxy.Crop({ std::min(c[0], c[1]), std::min(c[2], c[3]), std::min(c[4], c[5]) },
-    { std::max(c[0], c[1]), std::max(c[2], c[3]), std::max(c[4], c[5]) });
-  if (this->ClipPlanes)
-  {
-    vtkCollectionSimpleIterator it;
-    this->ClipPlanes->InitTraversal(it);
-    while (vtkPlane* plane = this->ClipPlanes->GetNextPlane(it))
-    {
-      proxy.Clip(textureToWorld.ToTexture(plane));
-    }
-  }
+  CropToBox(proxy, this->CropBox);
+  ClipByWorldPlanes(proxy, this->ClipPlanes, textureToWorld);
   if (this->UseClipPlane && this->ClipPlane)
   {
     proxy.Clip(textureToWorld.ToTexture(this->ClipPlane));
   }
-  if (this->TexturePlanes && this->TexturePlanes->GetNumberOfComponents() == 4)
-  {
-    for (vtkIdType i = 0; i < this->TexturePlanes->GetNumberOfTuples(); ++i)
-    {
-      double p[4];
-      this->TexturePlanes->GetTuple(i, p);
-      proxy.Clip(raystage::Plane{ glm::dvec3(p[0], p[1], p[2]), p[3] });
-    }
-  }
+  ClipByTexturePlanes(proxy, this->TexturePlanes);
   if (this->Tight && this->OpacityFunction)
   {
-    const std::vector<double> planes = this->ComputeTightPlanes(input, inputVector);
-    for (size_t i = 0; i + 3 < planes.size(); i += 4)
-    {
-      proxy.Clip(raystage::Plane{ glm::dvec3(planes[i], planes[i + 1], planes[i + 2]), planes[i + 3] });
-    }
+    ClipByPlaneList(proxy, this->ComputeTightPlanes(input, inputVector));
   }
 
   const raystage::TriangleMesh mesh = proxy.Triangulate();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkFloatArray> textureCoordinates;
-  textureCoordinates->SetName(TextureCoordinatesName());
-  textureCoordinates->SetNumberOfComponents(3);
-  for (const glm::dvec3& t : mesh.Points)
-  {
-    const glm::dvec3 p = textureToWorld.Apply(t);
-    points->InsertNextPoint(p.x, p.y, p.z);
-    textureCoordinates->InsertNextTuple3(t.x, t.y, t.z);
-  }
-  vtkNew<vtkCellArray> triangles;
-  for (const auto& tri : mesh.Triangles)
-  {
-    const vtkIdType ids[3] = { tri[0], tri[1], tri[2] };
-    triangles->InsertNextCell(3, ids);
-  }
-  output->SetPoints(points);
-  output->SetPolys(triangles);
-  output->GetPointData()->SetTCoords(textureCoordinates);
+  WriteMesh(mesh, textureToWorld, output);
   if (mesh.Triangles.empty())
   {
     vtkWarningMacro("The crop box and clip planes remove the whole volume.");

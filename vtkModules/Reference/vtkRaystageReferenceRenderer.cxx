@@ -25,6 +25,43 @@
 #include <algorithm>
 #include <string>
 
+namespace
+{
+// texture -> data -> world, as vtkRaystageMapper composes it (no volume matrix: identity).
+void ComputeTextureToWorld(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkMatrix4x4* result)
+{
+  vtkNew<vtkMatrix4x4> textureToData;
+  vtkRaystageProxyGeometry::ComputeTextureToData(image, textureToData);
+  if (volumeMatrix)
+  {
+    vtkMatrix4x4::Multiply4x4(volumeMatrix, textureToData, result);
+  }
+  else
+  {
+    result->DeepCopy(textureToData);
+  }
+}
+
+raystage::ReferenceSettings SettingsOf(vtkRaystageReferenceRenderer* renderer)
+{
+  raystage::ReferenceSettings settings;
+  settings.SamplesPerVoxel = renderer->GetSamplesPerVoxel();
+  settings.Automatic = renderer->GetAutomaticConvergence();
+  settings.Tolerance = renderer->GetConvergenceTolerance();
+  settings.MaximumSamplesPerVoxel = renderer->GetMaximumSamplesPerVoxel();
+  settings.Threads = renderer->GetNumberOfThreads();
+  return settings;
+}
+
+void WarnNotConverged(vtkRaystageReferenceRenderer* renderer, const raystage::ReferenceResult& result)
+{
+  vtkWarningWithObjectMacro(renderer,
+    << "not converged at the cap of " << result.SamplesPerVoxel
+    << " samples per voxel: halving the step still changes the image by RMSE "
+    << result.ConvergenceRMSE << " (tolerance " << renderer->GetConvergenceTolerance() << ").");
+}
+} // namespace
+
 vtkStandardNewMacro(vtkRaystageReferenceRenderer);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, VolumeProperty, vtkVolumeProperty);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, Camera, vtkCamera);
@@ -182,28 +219,13 @@ int vtkRaystageReferenceRenderer::RequestData(
   const raystage::ReferenceVolume volume(glm::ivec3(dims[0], dims[1], dims[2]),
     vtkRaystageScalars::Read(scalars, this->VectorMode, this->VectorComponent));
 
-  // texture -> data -> world, as vtkRaystageMapper composes it.
-  vtkNew<vtkMatrix4x4> textureToData, textureToWorld;
-  vtkRaystageProxyGeometry::ComputeTextureToData(input, textureToData);
-  if (this->VolumeMatrix)
-  {
-    vtkMatrix4x4::Multiply4x4(this->VolumeMatrix, textureToData, textureToWorld);
-  }
-  else
-  {
-    textureToWorld->DeepCopy(textureToData);
-  }
+  vtkNew<vtkMatrix4x4> textureToWorld;
+  ComputeTextureToWorld(input, this->VolumeMatrix, textureToWorld);
   const raystage::ReferenceCamera camera = vtkRaystageReferenceUtilities::MakeCamera(
     this->Camera, this->Width, this->Height, textureToWorld);
 
-  raystage::ReferenceSettings settings;
-  settings.SamplesPerVoxel = this->SamplesPerVoxel;
-  settings.Automatic = this->AutomaticConvergence;
-  settings.Tolerance = this->ConvergenceTolerance;
-  settings.MaximumSamplesPerVoxel = this->MaximumSamplesPerVoxel;
-  settings.Threads = this->NumberOfThreads;
   const raystage::ReferenceResult result =
-    raystage::RenderReference(volume, transferFunction, camera, settings);
+    raystage::RenderReference(volume, transferFunction, camera, SettingsOf(this));
   if (!result.Error.empty())
   {
     vtkErrorMacro(<< result.Error);
@@ -211,10 +233,7 @@ int vtkRaystageReferenceRenderer::RequestData(
   }
   if (this->AutomaticConvergence && !result.Converged)
   {
-    vtkWarningMacro(<< "not converged at the cap of " << result.SamplesPerVoxel
-                    << " samples per voxel: halving the step still changes the image by RMSE "
-                    << result.ConvergenceRMSE << " (tolerance " << this->ConvergenceTolerance
-                    << ").");
+    WarnNotConverged(this, result);
   }
   this->LastConvergenceRMSE = result.ConvergenceRMSE;
   this->LastSamplesPerVoxel = result.SamplesPerVoxel;
