@@ -24,7 +24,8 @@ set(plain_tests
   TestRaystageScalars
   TestRaystageRegisteredModule
   TestRaystageEntryExitProviders
-  TestRaystageProgramCacheBound)
+  TestRaystageProgramCacheBound
+  TestRaystageResize)
 # Issue 4: float framebuffer, numerical stability, convergence, real-data accuracy.
 list(APPEND plain_tests
   TestRaystageFloatFramebuffer

@@ -69,6 +69,11 @@ void vtkRaystageEntryExitPoints::AllocateTargets(vtkOpenGLRenderWindow* window)
   state->PushFramebufferBindings();
   this->PointsFramebuffer->SetContext(window);
   this->PointsFramebuffer->Bind();
+  // The framebuffer skips re-attaching a texture object it holds already, but
+  // the object now has new, larger storage: without removing the old
+  // attachments a grown view would still draw into the old size.
+  this->PointsFramebuffer->RemoveColorAttachments(1);
+  this->PointsFramebuffer->RemoveDepthAttachment();
   this->PointsFramebuffer->AddColorAttachment(0, this->EntryTexture);
   this->PointsFramebuffer->AddDepthAttachment(this->PointsDepth);
   state->PopFramebufferBindings();

@@ -36,6 +36,8 @@ void vtkRaystageStatisticsPass::Run(vtkOpenGLRenderWindow* window, const int siz
   state->PushFramebufferBindings();
   this->Framebuffer->SetContext(window);
   this->Framebuffer->Bind();
+  // Re-attach: the target may have new storage of another size.
+  this->Framebuffer->RemoveColorAttachments(1);
   this->Framebuffer->AddColorAttachment(0, this->Target);
   this->Framebuffer->ActivateDrawBuffers(1);
   this->Framebuffer->ActivateReadBuffer(0);
