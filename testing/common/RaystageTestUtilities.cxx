@@ -34,6 +34,11 @@ void ErrorWatcher::Watch(vtkObject* object)
   object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
 }
 
+void ErrorWatcher::WatchWarnings(vtkObject* object)
+{
+  object->AddObserver(vtkCommand::WarningEvent, this->Callback);
+}
+
 void ErrorWatcher::Reset()
 {
   this->Count = 0;

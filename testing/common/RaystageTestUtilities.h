@@ -44,6 +44,8 @@ public:
   void operator=(const ErrorWatcher&) = delete;
 
   void Watch(vtkObject* object);
+  /// Counts the object's WarningEvents instead.
+  void WatchWarnings(vtkObject* object);
   void Reset();
 
   int Count = 0;

@@ -25,7 +25,8 @@ set(plain_tests
   TestRaystageRegisteredModule
   TestRaystageEntryExitProviders
   TestRaystageProgramCacheBound
-  TestRaystageResize)
+  TestRaystageResize
+  TestRaystageTightProxyGuard)
 # Issue 4: float framebuffer, numerical stability, convergence, real-data accuracy.
 list(APPEND plain_tests
   TestRaystageFloatFramebuffer

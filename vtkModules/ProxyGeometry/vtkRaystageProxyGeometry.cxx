@@ -10,7 +10,9 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIntArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -154,7 +156,23 @@ void WriteMesh(
   output->SetPolys(triangles);
   output->GetPointData()->SetTCoords(textureCoordinates);
 }
+// Says on the output whether it is cut to the hull of the blocks visible under
+// an opacity function (what vtkRaystageMapper must not use for modes that read
+// invisible samples).
+void MarkTightHull(vtkPolyData* output, bool tight)
+{
+  vtkNew<vtkIntArray> mark;
+  mark->SetName(vtkRaystageProxyGeometry::TightHullMarkName());
+  mark->InsertNextValue(tight ? 1 : 0);
+  output->GetFieldData()->AddArray(mark);
+}
 } // namespace
+
+bool vtkRaystageProxyGeometry::IsTightHull(vtkPolyData* proxy)
+{
+  vtkDataArray* mark = proxy ? proxy->GetFieldData()->GetArray(TightHullMarkName()) : nullptr;
+  return mark && mark->GetNumberOfTuples() > 0 && mark->GetComponent(0, 0) != 0.0;
+}
 
 void vtkRaystageProxyGeometry::ComputeTextureToData(vtkImageData* image, vtkMatrix4x4* result)
 {
@@ -247,18 +265,20 @@ int vtkRaystageProxyGeometry::RequestData(
   {
     proxy.Clip(textureToWorld.ToTexture(this->ClipPlane));
   }
-  ClipByTexturePlanes(proxy, this->TexturePlanes);
-  if (this->Tight && this->OpacityFunction)
-  {
-    ClipByPlaneList(proxy, this->ComputeTightPlanes(input, inputVector));
-  }
-
-  const raystage::TriangleMesh mesh = proxy.Triangulate();
-  WriteMesh(mesh, textureToWorld, output);
-  if (mesh.Triangles.empty())
+  // Only the user's own cuts can be wrong when nothing is left: a tight hull
+  // (texture planes, Tight) of a volume that is all invisible is empty by right.
+  if (proxy.IsEmpty())
   {
     vtkWarningMacro("The crop box and clip planes remove the whole volume.");
   }
+  ClipByTexturePlanes(proxy, this->TexturePlanes);
+  const bool tight = this->Tight && this->OpacityFunction;
+  if (tight)
+  {
+    ClipByPlaneList(proxy, this->ComputeTightPlanes(input, inputVector));
+  }
+  WriteMesh(proxy.Triangulate(), textureToWorld, output);
+  MarkTightHull(output, tight);
   return 1;
 }
 

@@ -132,6 +132,12 @@ public:
   /// The name of the texture-coordinate point array of the output.
   static const char* TextureCoordinatesName() { return "TextureCoordinates"; }
 
+  /// The field-data array that marks an output cut to the Tight hull (1) or not (0).
+  static const char* TightHullMarkName() { return "RaystageTightHull"; }
+
+  /// Whether a proxy is marked as cut to a Tight hull.
+  static bool IsTightHull(vtkPolyData* proxy);
+
 protected:
   vtkRaystageProxyGeometry();
   ~vtkRaystageProxyGeometry() override;

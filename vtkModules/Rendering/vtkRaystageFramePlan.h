@@ -15,6 +15,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 
+class vtkPolyData;
 class vtkRaystageEntryExitProvider;
 
 struct vtkRaystageFramePlan
@@ -24,6 +25,7 @@ struct vtkRaystageFramePlan
   vtkRaystageShaderConfiguration Config;
   bool Skipping = false;   ///< empty blocks are skipped
   bool TightProxy = false; ///< the default proxy is cut to the hull of the visible blocks
+  vtkPolyData* Proxy = nullptr; ///< the connected proxy drawn (nullptr: the default one)
   vtkRaystageEntryExitProvider* EntryExit = nullptr;
   vtkNew<vtkMatrix4x4> TextureToWorld; ///< texture -> data -> world (the prop's matrix)
   vtkNew<vtkMatrix4x4> TextureToClip;

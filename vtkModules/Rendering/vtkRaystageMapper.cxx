@@ -284,7 +284,8 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   plan.Interactive = window->GetDesiredUpdateRate() >= this->InteractiveUpdateRate;
   plan.SamplingRate = plan.Interactive ? this->InteractiveSamplingRate : this->SamplingRate;
   this->ComputeFrameGeometry(ren, image, vol, plan);
-  plan.Config = this->ChooseModules(image, vol);
+  std::string note; // fallbacks taken, reported once per distinct text
+  plan.Config = this->ChooseModules(image, vol, note);
   if (!this->UpdateModuleResources(window, image, vol, plan))
   {
     this->ReportError("Raystage: could not upload the textures of the " +
@@ -301,7 +302,9 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   plan.Skipping = skippable && this->EmptySpace->GetEmptyFraction() > 0.0;
   plan.Config.Set(Slot::Skipping, vtkRaystageModules::Find(Slot::Skipping, plan.Skipping ? 1 : 0));
   plan.TightProxy = plan.Skipping && !this->EmptySpace->GetTightPlanes().empty();
-  plan.EntryExit = this->ChooseEntryExit(plan.TightProxy);
+  plan.Proxy = this->ChooseProxy(plan.Config, note);
+  this->ReportConfigurationNote(note);
+  plan.EntryExit = this->ChooseEntryExit(plan.TightProxy || plan.Proxy);
   plan.Config.Set(
     Slot::EntryExit, vtkRaystageModules::FindByName(Slot::EntryExit, plan.EntryExit->GetModuleName()));
   if (!plan.Config.Get(Slot::EntryExit))
@@ -312,7 +315,7 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   }
   if (plan.EntryExit->UsesProxyGeometry())
   {
-    this->UpdateProxyTriangles(image, plan.TightProxy);
+    this->UpdateProxyTriangles(image, plan);
   }
   return true;
 }
@@ -334,10 +337,10 @@ void vtkRaystageMapper::ComputeFrameGeometry(
   ren->GetTiledSizeAndOrigin(&plan.Size[0], &plan.Size[1], &plan.Origin[0], &plan.Origin[1]);
 }
 
-vtkRaystageShaderConfiguration vtkRaystageMapper::ChooseModules(vtkImageData* image, vtkVolume* vol)
+vtkRaystageShaderConfiguration vtkRaystageMapper::ChooseModules(
+  vtkImageData* image, vtkVolume* vol, std::string& note)
 {
   vtkRaystageShaderConfiguration config;
-  std::string note;
   config.Set(Slot::RayStart, vtkRaystageModules::Find(Slot::RayStart, this->Jittering ? 1 : 0));
   config.Set(Slot::Output, vtkRaystageModules::Find(Slot::Output, this->DebugOutput));
   const vtkRaystageModule* compositing = vtkRaystageModules::Find(Slot::Compositing, this->CompositingMode);
@@ -362,7 +365,6 @@ vtkRaystageShaderConfiguration vtkRaystageMapper::ChooseModules(vtkImageData* im
   const bool counts = (config.Get(Slot::Output)->Needs & RS_NEEDS_SAMPLE_COUNTS) != 0;
   config.Set(Slot::Statistics, vtkRaystageModules::Find(Slot::Statistics, counts ? 1 : 0));
   config.Set(Slot::Skipping, vtkRaystageModules::Find(Slot::Skipping, 0));
-  this->ReportConfigurationNote(note);
   return config;
 }
 
@@ -398,7 +400,8 @@ const vtkRaystageModule* vtkRaystageMapper::ChooseGradient(
   return gradient;
 }
 
-bool vtkRaystageMapper::SkipsEmptySpace(const vtkRaystageShaderConfiguration& config) const
+bool vtkRaystageMapper::SkipsEmptySpace(
+  const vtkRaystageShaderConfiguration& config, bool whenSwitchedOn) const
 {
   // Only where invisible samples add nothing (the compositing's record says),
   // where the classification has a block rule (2D only with gradients the
@@ -407,20 +410,34 @@ bool vtkRaystageMapper::SkipsEmptySpace(const vtkRaystageShaderConfiguration& co
   const bool rule = classification->BlockRule != vtkRaystageBlockRule::NotSkippable &&
     (classification->BlockRule != vtkRaystageBlockRule::Table2D ||
       config.Get(Slot::Gradient)->BoundedByBlockGradients);
-  return this->EmptySpaceSkipping && rule &&
+  return (this->EmptySpaceSkipping || !whenSwitchedOn) && rule &&
     config.Get(Slot::Compositing)->ExactWithoutInvisibleSamples &&
     config.Override(Slot::Classification).empty() && config.Override(Slot::Compositing).empty();
 }
 
-vtkRaystageEntryExitProvider* vtkRaystageMapper::ChooseEntryExit(bool tight)
+vtkPolyData* vtkRaystageMapper::ChooseProxy(
+  const vtkRaystageShaderConfiguration& config, std::string& note)
+{
+  vtkPolyData* proxy = this->GetUsableProxy();
+  if (proxy && vtkRaystageProxyGeometry::IsTightHull(proxy) && !this->SkipsEmptySpace(config, false))
+  {
+    // A Tight hull leaves out blocks that are invisible: wrong where they count.
+    note += "Raystage: the proxy geometry is a Tight hull, which leaves out invisible blocks "
+      "that " + config.Get(Slot::Compositing)->Name + " compositing (or this classification or "
+      "override) reads; drawing the box of the volume instead. ";
+    return nullptr;
+  }
+  return proxy;
+}
+
+vtkRaystageEntryExitProvider* vtkRaystageMapper::ChooseEntryExit(bool needsProxy)
 {
   if (this->EntryExitProvider)
   {
     return this->EntryExitProvider;
   }
-  const bool box = !tight && !this->GetUsableProxy();
-  return box ? static_cast<vtkRaystageEntryExitProvider*>(this->BoxEntryExit)
-             : static_cast<vtkRaystageEntryExitProvider*>(this->EntryExitPoints);
+  return needsProxy ? static_cast<vtkRaystageEntryExitProvider*>(this->EntryExitPoints)
+                    : static_cast<vtkRaystageEntryExitProvider*>(this->BoxEntryExit);
 }
 
 //------------------------------------------------------------------------------
@@ -473,13 +490,13 @@ void vtkRaystageMapper::ClassifyBlocks(vtkOpenGLRenderWindow* window, const vtkR
     vtkRaystagePreIntegrationTable::Size);
 }
 
-void vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, bool tight)
+void vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, const vtkRaystageFramePlan& plan)
 {
   vtkRaystageEntryExitProvider* provider =
     this->EntryExitProvider ? this->EntryExitProvider.Get() : this->EntryExitPoints.Get();
   // Equal triangles change nothing.
-  provider->SetProxyTriangles(this->ProxySource->Triangles(image, this->GetUsableProxy(),
-    tight ? &this->EmptySpace->GetTightPlanes() : nullptr,
+  provider->SetProxyTriangles(this->ProxySource->Triangles(image, plan.Proxy,
+    plan.TightProxy ? &this->EmptySpace->GetTightPlanes() : nullptr,
     this->EmptySpace->GetNumberOfClassifications()));
 }
 
@@ -490,7 +507,7 @@ bool vtkRaystageMapper::UpdateEntryExit(vtkRenderer* ren, vtkVolume* vol, vtkRay
 {
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
   const vtkMTimeType geometryTime = plan.EntryExit->UsesProxyGeometry()
-    ? this->ProxySource->GetGeometryTime(image, this->GetUsableProxy())
+    ? this->ProxySource->GetGeometryTime(image, plan.Proxy)
     : image->GetMTime();
   this->EntryExitTimer->ReusableStart();
   const bool ready =

@@ -331,17 +331,22 @@ protected:
     vtkVolume* vol, vtkRaystageFramePlan& plan);
   void ComputeFrameGeometry(
     vtkRenderer* ren, vtkImageData* image, vtkVolume* vol, vtkRaystageFramePlan& plan);
-  vtkRaystageShaderConfiguration ChooseModules(vtkImageData* image, vtkVolume* vol);
+  vtkRaystageShaderConfiguration ChooseModules(
+    vtkImageData* image, vtkVolume* vol, std::string& note);
   const vtkRaystageModule* ChooseGradient(
     vtkImageData* image, const vtkRaystageShaderConfiguration& config, std::string& note);
-  bool SkipsEmptySpace(const vtkRaystageShaderConfiguration& config) const;
-  vtkRaystageEntryExitProvider* ChooseEntryExit(bool tight);
+  /// Whether leaving out invisible blocks is exact for the configuration (and, with
+  /// whenSwitchedOn, EmptySpaceSkipping is on).
+  bool SkipsEmptySpace(const vtkRaystageShaderConfiguration& config, bool whenSwitchedOn = true) const;
+  /// The usable connected proxy, unless it is a Tight hull the configuration must not use.
+  vtkPolyData* ChooseProxy(const vtkRaystageShaderConfiguration& config, std::string& note);
+  vtkRaystageEntryExitProvider* ChooseEntryExit(bool needsProxy);
 
   // Resources.
   bool UpdateModuleResources(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkVolume* vol,
     const vtkRaystageFramePlan& plan);
   void ClassifyBlocks(vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan);
-  void UpdateProxyTriangles(vtkImageData* image, bool tight);
+  void UpdateProxyTriangles(vtkImageData* image, const vtkRaystageFramePlan& plan);
 
   // Drawing.
   bool UpdateEntryExit(vtkRenderer* ren, vtkVolume* vol, vtkRaystageFramePlan& plan);
