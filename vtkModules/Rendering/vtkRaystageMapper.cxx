@@ -5,6 +5,7 @@
 #include "vtkRaystageEntryExitPoints.h"
 #include "vtkRaystageFramePlan.h"
 #include "vtkRaystageMatrixUtilities.h"
+#include "vtkRaystageModuleChoice.h"
 #include "vtkRaystageModuleUniforms.h"
 #include "vtkRaystageModules.h"
 #include "vtkRaystageProgramCache.h"
@@ -47,11 +48,6 @@ using Slot = vtkRaystageSlot;
 constexpr int MaxStepsPerRay = 16384;
 // The Output module of the statistics pass (not a DebugOutput choice).
 constexpr int StatisticsOutput = -1;
-
-bool Mentions(const std::string& text, const char* word)
-{
-  return text.find(word) != std::string::npos;
-}
 
 std::string TextOrEmpty(const char* text)
 {
@@ -340,79 +336,27 @@ void vtkRaystageMapper::ComputeFrameGeometry(
 vtkRaystageShaderConfiguration vtkRaystageMapper::ChooseModules(
   vtkImageData* image, vtkVolume* vol, std::string& note)
 {
-  vtkRaystageShaderConfiguration config;
-  config.Set(Slot::RayStart, vtkRaystageModules::Find(Slot::RayStart, this->Jittering ? 1 : 0));
-  config.Set(Slot::Output, vtkRaystageModules::Find(Slot::Output, this->DebugOutput));
-  const vtkRaystageModule* compositing = vtkRaystageModules::Find(Slot::Compositing, this->CompositingMode);
-  config.Set(Slot::Compositing, compositing);
-  const vtkRaystageModule* classification =
-    vtkRaystageModules::Find(Slot::Classification, this->ClassificationMode);
-  if ((classification->Needs & RS_NEEDS_TRANSFER_FUNCTION_2D) &&
-    !vtkRaystageTransferFunction2DTable::IsAvailable(vol->GetProperty()))
-  {
-    note += "Raystage: " + classification->Name + " classification needs an RGBA 2D transfer "
-      "function (vtkVolumeProperty::SetTransferFunction2D); using the 1D transfer function. ";
-    classification = vtkRaystageModules::Find(Slot::Classification, TRANSFER_FUNCTION_1D);
-  }
-  config.Set(Slot::Classification, classification);
-  const bool shades = compositing->Shades;
-  config.Set(Slot::Shading, vtkRaystageModules::Find(Slot::Shading, shades ? this->ShadingMode : 0));
-  config.Overrides[static_cast<int>(Slot::Gradient)] = TextOrEmpty(this->GradientShader);
-  config.Overrides[static_cast<int>(Slot::Classification)] = TextOrEmpty(this->ClassificationShader);
-  config.Overrides[static_cast<int>(Slot::Shading)] = shades ? TextOrEmpty(this->ShadingShader) : "";
-  config.Overrides[static_cast<int>(Slot::Compositing)] = TextOrEmpty(this->CompositingShader);
-  config.Set(Slot::Gradient, this->ChooseGradient(image, config, note));
-  const bool counts = (config.Get(Slot::Output)->Needs & RS_NEEDS_SAMPLE_COUNTS) != 0;
-  config.Set(Slot::Statistics, vtkRaystageModules::Find(Slot::Statistics, counts ? 1 : 0));
-  config.Set(Slot::Skipping, vtkRaystageModules::Find(Slot::Skipping, 0));
-  return config;
-}
-
-const vtkRaystageModule* vtkRaystageMapper::ChooseGradient(
-  vtkImageData* image, const vtkRaystageShaderConfiguration& config, std::string& note)
-{
-  // A gradient is compiled in only when a module (or a user's text) reads one.
-  bool needed = (config.Needs() & RS_NEEDS_GRADIENT) != 0;
-  for (Slot slot : { Slot::Classification, Slot::Shading, Slot::Compositing })
-  {
-    needed = needed || Mentions(config.Override(slot), "rs_gradient");
-  }
-  if (!needed)
-  {
-    return vtkRaystageModules::Find(Slot::Gradient, GRADIENT_NONE);
-  }
-  int mode = this->GradientMode;
-  if (mode == GRADIENT_NONE)
-  {
-    note += "Raystage: GradientMode None, but the shading, classification or compositing needs "
-            "a gradient; using central differences. ";
-    mode = CENTRAL_DIFFERENCE;
-  }
-  const vtkRaystageModule* gradient = vtkRaystageModules::Find(Slot::Gradient, mode);
-  if ((gradient->Needs & RS_NEEDS_GRADIENT_VOLUME) &&
-    !vtkRaystageGradientTexture::FindArray(image, this->GradientArrayName))
-  {
-    note += "Raystage: GradientMode " + gradient->Name + " needs a 3-component point array '" +
-      TextOrEmpty(this->GradientArrayName) + "' (apply RaystageGradient); using central "
-      "differences. ";
-    gradient = vtkRaystageModules::Find(Slot::Gradient, CENTRAL_DIFFERENCE);
-  }
-  return gradient;
+  vtkRaystageModuleSettings settings;
+  settings.Modes[static_cast<int>(Slot::RayStart)] = this->Jittering ? 1 : 0;
+  settings.Modes[static_cast<int>(Slot::Gradient)] = this->GradientMode;
+  settings.Modes[static_cast<int>(Slot::Classification)] = this->ClassificationMode;
+  settings.Modes[static_cast<int>(Slot::Shading)] = this->ShadingMode;
+  settings.Modes[static_cast<int>(Slot::Compositing)] = this->CompositingMode;
+  settings.Modes[static_cast<int>(Slot::Output)] = this->DebugOutput;
+  settings.Overrides[static_cast<int>(Slot::Gradient)] = TextOrEmpty(this->GradientShader);
+  settings.Overrides[static_cast<int>(Slot::Classification)] =
+    TextOrEmpty(this->ClassificationShader);
+  settings.Overrides[static_cast<int>(Slot::Shading)] = TextOrEmpty(this->ShadingShader);
+  settings.Overrides[static_cast<int>(Slot::Compositing)] = TextOrEmpty(this->CompositingShader);
+  settings.GradientArrayName = this->GradientArrayName;
+  return vtkRaystageModuleChoice::Choose(settings, image, vol->GetProperty(), note);
 }
 
 bool vtkRaystageMapper::SkipsEmptySpace(
   const vtkRaystageShaderConfiguration& config, bool whenSwitchedOn) const
 {
-  // Only where invisible samples add nothing (the compositing's record says),
-  // where the classification has a block rule (2D only with gradients the
-  // block grid bounds), and not with user modules, which may read anything.
-  const vtkRaystageModule* classification = config.Get(Slot::Classification);
-  const bool rule = classification->BlockRule != vtkRaystageBlockRule::NotSkippable &&
-    (classification->BlockRule != vtkRaystageBlockRule::Table2D ||
-      config.Get(Slot::Gradient)->BoundedByBlockGradients);
-  return (this->EmptySpaceSkipping || !whenSwitchedOn) && rule &&
-    config.Get(Slot::Compositing)->ExactWithoutInvisibleSamples &&
-    config.Override(Slot::Classification).empty() && config.Override(Slot::Compositing).empty();
+  return (this->EmptySpaceSkipping || !whenSwitchedOn) &&
+    vtkRaystageModuleChoice::IsExactWithoutInvisibleBlocks(config);
 }
 
 vtkPolyData* vtkRaystageMapper::ChooseProxy(

@@ -333,8 +333,6 @@ protected:
     vtkRenderer* ren, vtkImageData* image, vtkVolume* vol, vtkRaystageFramePlan& plan);
   vtkRaystageShaderConfiguration ChooseModules(
     vtkImageData* image, vtkVolume* vol, std::string& note);
-  const vtkRaystageModule* ChooseGradient(
-    vtkImageData* image, const vtkRaystageShaderConfiguration& config, std::string& note);
   /// Whether leaving out invisible blocks is exact for the configuration (and, with
   /// whenSwitchedOn, EmptySpaceSkipping is on).
   bool SkipsEmptySpace(const vtkRaystageShaderConfiguration& config, bool whenSwitchedOn = true) const;

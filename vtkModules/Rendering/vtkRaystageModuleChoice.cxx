@@ -1,0 +1,97 @@
+// VTK-HeaderTest-Exclude: vtkRaystageModuleChoice.cxx
+#include "vtkRaystageModuleChoice.h"
+
+#include "vtkRaystageMapper.h"
+#include "vtkRaystageResources.h"
+
+namespace
+{
+using Slot = vtkRaystageSlot;
+
+const vtkRaystageModule* Chosen(const vtkRaystageModuleSettings& settings, Slot slot)
+{
+  return vtkRaystageModules::Find(slot, settings.Modes[static_cast<int>(slot)]);
+}
+
+const vtkRaystageModule* ChooseClassification(
+  const vtkRaystageModuleSettings& settings, vtkVolumeProperty* property, std::string& note)
+{
+  const vtkRaystageModule* classification = Chosen(settings, Slot::Classification);
+  if ((classification->Needs & RS_NEEDS_TRANSFER_FUNCTION_2D) &&
+    !vtkRaystageTransferFunction2DTable::IsAvailable(property))
+  {
+    note += "Raystage: " + classification->Name + " classification needs an RGBA 2D transfer "
+      "function (vtkVolumeProperty::SetTransferFunction2D); using the 1D transfer function. ";
+    return vtkRaystageModules::Find(Slot::Classification, vtkRaystageMapper::TRANSFER_FUNCTION_1D);
+  }
+  return classification;
+}
+
+// A gradient is compiled in only when a module (or a user's text) reads one.
+const vtkRaystageModule* ChooseGradient(const vtkRaystageModuleSettings& settings,
+  const vtkRaystageShaderConfiguration& config, vtkImageData* image, std::string& note)
+{
+  bool needed = (config.Needs() & RS_NEEDS_GRADIENT) != 0;
+  for (Slot slot : { Slot::Classification, Slot::Shading, Slot::Compositing })
+  {
+    needed = needed || config.Override(slot).find("rs_gradient") != std::string::npos;
+  }
+  if (!needed)
+  {
+    return vtkRaystageModules::Find(Slot::Gradient, vtkRaystageMapper::GRADIENT_NONE);
+  }
+  const vtkRaystageModule* gradient = Chosen(settings, Slot::Gradient);
+  if (gradient->Mode == vtkRaystageMapper::GRADIENT_NONE)
+  {
+    note += "Raystage: GradientMode None, but the shading, classification or compositing needs "
+            "a gradient; using central differences. ";
+    gradient = vtkRaystageModules::Find(Slot::Gradient, vtkRaystageMapper::CENTRAL_DIFFERENCE);
+  }
+  if ((gradient->Needs & RS_NEEDS_GRADIENT_VOLUME) &&
+    !vtkRaystageGradientTexture::FindArray(image, settings.GradientArrayName))
+  {
+    note += "Raystage: GradientMode " + gradient->Name + " needs a 3-component point array '" +
+      std::string(settings.GradientArrayName ? settings.GradientArrayName : "") +
+      "' (apply RaystageGradient); using central differences. ";
+    gradient = vtkRaystageModules::Find(Slot::Gradient, vtkRaystageMapper::CENTRAL_DIFFERENCE);
+  }
+  return gradient;
+}
+} // namespace
+
+vtkRaystageShaderConfiguration vtkRaystageModuleChoice::Choose(
+  const vtkRaystageModuleSettings& settings, vtkImageData* image, vtkVolumeProperty* property,
+  std::string& note)
+{
+  vtkRaystageShaderConfiguration config;
+  config.Set(Slot::RayStart, Chosen(settings, Slot::RayStart));
+  config.Set(Slot::Output, Chosen(settings, Slot::Output));
+  const vtkRaystageModule* compositing = Chosen(settings, Slot::Compositing);
+  config.Set(Slot::Compositing, compositing);
+  config.Set(Slot::Classification, ChooseClassification(settings, property, note));
+  // Shading (and the user's shading text) only where the compositing shades.
+  const bool shades = compositing->Shades;
+  config.Set(Slot::Shading,
+    shades ? Chosen(settings, Slot::Shading) : vtkRaystageModules::Find(Slot::Shading, 0));
+  config.Overrides = settings.Overrides;
+  if (!shades)
+  {
+    config.Overrides[static_cast<int>(Slot::Shading)].clear();
+  }
+  config.Set(Slot::Gradient, ChooseGradient(settings, config, image, note));
+  const bool counts = (config.Get(Slot::Output)->Needs & RS_NEEDS_SAMPLE_COUNTS) != 0;
+  config.Set(Slot::Statistics, vtkRaystageModules::Find(Slot::Statistics, counts ? 1 : 0));
+  config.Set(Slot::Skipping, vtkRaystageModules::Find(Slot::Skipping, 0));
+  return config;
+}
+
+bool vtkRaystageModuleChoice::IsExactWithoutInvisibleBlocks(
+  const vtkRaystageShaderConfiguration& config)
+{
+  const vtkRaystageModule* classification = config.Get(Slot::Classification);
+  const bool rule = classification->BlockRule != vtkRaystageBlockRule::NotSkippable &&
+    (classification->BlockRule != vtkRaystageBlockRule::Table2D ||
+      config.Get(Slot::Gradient)->BoundedByBlockGradients);
+  return rule && config.Get(Slot::Compositing)->ExactWithoutInvisibleSamples &&
+    config.Override(Slot::Classification).empty() && config.Override(Slot::Compositing).empty();
+}
