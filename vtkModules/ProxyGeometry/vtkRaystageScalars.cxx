@@ -4,7 +4,9 @@
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
+#include "vtkAbstractArray.h"
 #include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
@@ -129,6 +131,15 @@ vtkDataArray* vtkRaystageScalars::Select(vtkImageData* image, int scalarMode,
   int cellFlag = 0;
   vtkDataArray* scalars =
     vtkAbstractMapper::GetScalars(image, scalarMode, arrayAccessMode, arrayId, arrayName, cellFlag);
+  vtkAbstractArray* named = arrayName && *arrayName
+    ? image->GetPointData()->GetAbstractArray(arrayName)
+    : nullptr;
+  if (!scalars && named && !vtkDataArray::SafeDownCast(named))
+  {
+    error = std::string("Raystage: the point array '") + arrayName + "' is a " +
+      named->GetClassName() + ", not numbers; choose a numeric point array.";
+    return nullptr;
+  }
   error = CheckArray(image, scalars, cellFlag != 0, vectorMode, vectorComponent);
   return error.empty() ? scalars : nullptr;
 }

@@ -130,6 +130,43 @@ RAYSTAGE_MODE_SETTER(ShadingMode, Slot::Shading)
 RAYSTAGE_MODE_SETTER(CompositingMode, Slot::Compositing)
 #undef RAYSTAGE_MODE_SETTER
 
+void vtkRaystageMapper::SetFiniteClamped(
+  const char* name, double value, double lo, double hi, double& member)
+{
+  if (std::isnan(value))
+  {
+    vtkErrorMacro(<< "Raystage: " << name << " NaN refused; it stays " << member << ".");
+    return;
+  }
+  const double clamped = std::min(std::max(value, lo), hi);
+  if (clamped != member)
+  {
+    member = clamped;
+    this->Modified();
+  }
+}
+
+void vtkRaystageMapper::SetSamplingRate(double rate)
+{
+  this->SetFiniteClamped("SamplingRate", rate, 0.01, 64.0, this->SamplingRate);
+}
+
+void vtkRaystageMapper::SetEarlyRayTermination(double threshold)
+{
+  this->SetFiniteClamped("EarlyRayTermination", threshold, 0.0, 1.0, this->EarlyRayTermination);
+}
+
+void vtkRaystageMapper::SetInteractiveSamplingRate(double rate)
+{
+  this->SetFiniteClamped(
+    "InteractiveSamplingRate", rate, 0.01, 64.0, this->InteractiveSamplingRate);
+}
+
+void vtkRaystageMapper::SetInteractiveUpdateRate(double rate)
+{
+  this->SetFiniteClamped("InteractiveUpdateRate", rate, 0.0, 1000.0, this->InteractiveUpdateRate);
+}
+
 void vtkRaystageMapper::SetEntryExitProvider(vtkRaystageEntryExitProvider* provider)
 {
   if (provider != this->EntryExitProvider)
@@ -263,12 +300,12 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->EmptySpace->SetVolume(this->Volume->TakeValues(), this->Volume->GetDimensions());
   }
   this->Table1D->Update(window, vol->GetProperty());
-  this->LastError.clear();
   this->ReadTimers();
   vtkRaystageFramePlan plan;
   if (this->PlanFrame(ren, window, image, vol, plan) && this->UpdateEntryExit(ren, vol, plan))
   {
     this->DrawFrame(window, ren, vol, plan);
+    this->LastError.clear(); // a later error is news again
   }
   this->RecordStatistics(plan);
 }
@@ -280,6 +317,10 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   plan.Interactive = window->GetDesiredUpdateRate() >= this->InteractiveUpdateRate;
   plan.SamplingRate = plan.Interactive ? this->InteractiveSamplingRate : this->SamplingRate;
   this->ComputeFrameGeometry(ren, image, vol, plan);
+  if (!this->HasUsableGeometry(plan.TextureToWorld))
+  {
+    return false;
+  }
   std::string note; // fallbacks taken, reported once per distinct text
   plan.Config = this->ChooseModules(image, vol, note);
   if (!this->UpdateModuleResources(window, image, vol, plan))
@@ -299,6 +340,12 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   plan.Config.Set(Slot::Skipping, vtkRaystageModules::Find(Slot::Skipping, plan.Skipping ? 1 : 0));
   plan.TightProxy = plan.Skipping && !this->EmptySpace->GetTightPlanes().empty();
   plan.Proxy = this->ChooseProxy(plan.Config, note);
+  const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
+  if (!(unitDistance > 0.0) || !std::isfinite(unitDistance))
+  {
+    note += "Raystage: the scalar opacity unit distance " + std::to_string(unitDistance) +
+      " is not a positive length; using 1. ";
+  }
   this->ReportConfigurationNote(note);
   plan.EntryExit = this->ChooseEntryExit(plan.TightProxy || plan.Proxy);
   plan.Config.Set(
@@ -331,6 +378,21 @@ void vtkRaystageMapper::ComputeFrameGeometry(
   vtkMatrix4x4::Multiply4x4(camera->GetViewTransformMatrix(), plan.TextureToWorld, textureToView);
   plan.Mirrored = vtkRaystageMatrixUtilities::LinearDeterminant(textureToView) < 0.0;
   ren->GetTiledSizeAndOrigin(&plan.Size[0], &plan.Size[1], &plan.Origin[0], &plan.Origin[1]);
+}
+
+bool vtkRaystageMapper::HasUsableGeometry(vtkMatrix4x4* textureToWorld)
+{
+  const double determinant = vtkRaystageMatrixUtilities::LinearDeterminant(textureToWorld);
+  if (std::isfinite(determinant) && determinant != 0.0)
+  {
+    return true;
+  }
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+  const double* spacing = image->GetSpacing();
+  this->ReportError("Raystage: the image spans no volume (spacing " + std::to_string(spacing[0]) +
+    ", " + std::to_string(spacing[1]) + ", " + std::to_string(spacing[2]) +
+    "; or a singular direction matrix or volume transform); nothing is drawn.");
+  return false;
 }
 
 vtkRaystageShaderConfiguration vtkRaystageMapper::ChooseModules(
@@ -408,7 +470,7 @@ bool vtkRaystageMapper::UpdateModuleResources(vtkOpenGLRenderWindow* window, vtk
     this->PreIntegration->Update(window, *this->Table1D,
       vtkRaystagePreIntegrationTable::NominalStep(
         plan.TextureToWorld, this->Volume->GetDimensions(), plan.SamplingRate),
-      unitDistance > 0 ? unitDistance : 1.0);
+      unitDistance > 0 && std::isfinite(unitDistance) ? unitDistance : 1.0);
   }
   return true;
 }
@@ -589,7 +651,7 @@ void vtkRaystageMapper::SetRayTraversalUniforms(
   inputs.SamplingRate = plan.SamplingRate;
   inputs.MaxSteps = MaxStepsPerRay;
   const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
-  inputs.UnitDistance = unitDistance > 0 ? unitDistance : 1.0;
+  inputs.UnitDistance = unitDistance > 0 && std::isfinite(unitDistance) ? unitDistance : 1.0;
   vtkRaystageModuleUniforms::SetSkeleton(program, inputs);
   if (plan.Config.Get(Slot::Compositing)->TerminatesEarly)
   {

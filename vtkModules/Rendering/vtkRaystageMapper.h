@@ -165,14 +165,15 @@ public:
   };
 
   ///@{
-  /// Samples per voxel along each ray (default 2).
-  vtkSetClampMacro(SamplingRate, double, 0.01, 64.0);
+  /// Samples per voxel along each ray (default 2; clamped to [0.01, 64]; NaN is refused).
+  void SetSamplingRate(double rate);
   vtkGetMacro(SamplingRate, double);
   ///@}
 
   ///@{
-  /// A ray stops once its opacity reaches this threshold; 1 disables early termination.
-  vtkSetClampMacro(EarlyRayTermination, double, 0.0, 1.0);
+  /// A ray stops once its opacity reaches this threshold; 1 disables early termination
+  /// (clamped to [0, 1]; NaN is refused).
+  void SetEarlyRayTermination(double threshold);
   vtkGetMacro(EarlyRayTermination, double);
   ///@}
 
@@ -209,9 +210,9 @@ public:
    * Samples per voxel while the view is interacted with (the render window's
    * desired update rate is at least InteractiveUpdateRate); SamplingRate otherwise.
    */
-  vtkSetClampMacro(InteractiveSamplingRate, double, 0.01, 64.0);
+  void SetInteractiveSamplingRate(double rate); ///< clamped to [0.01, 64]; NaN is refused
   vtkGetMacro(InteractiveSamplingRate, double);
-  vtkSetClampMacro(InteractiveUpdateRate, double, 0.0, 1000.0);
+  void SetInteractiveUpdateRate(double rate); ///< clamped to [0, 1000]; NaN is refused
   vtkGetMacro(InteractiveUpdateRate, double);
   ///@}
 
@@ -371,6 +372,10 @@ protected:
   void ReportError(const std::string& message);
   /// Whether a slot has a module of that mode (else an error is reported).
   bool HasModule(int slot, int mode);
+  /// `value` clamped to [lo, hi] into `member` (Modified if it changed); NaN is refused with an error.
+  void SetFiniteClamped(const char* name, double value, double lo, double hi, double& member);
+  /// False, after saying why, when the image's geometry makes no volume (zero spacing...).
+  bool HasUsableGeometry(vtkMatrix4x4* textureToWorld);
 
   bool EmptySpaceSkipping = true;
   double InteractiveSamplingRate = 1.0;

@@ -68,6 +68,17 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     return true;
   }
   image->GetDimensions(this->Dimensions);
+  const int limit = vtkTextureObject::GetMaximumTextureSize3D(window);
+  const int* d = this->Dimensions;
+  if (limit > 0 && std::max(d[0], std::max(d[1], d[2])) > limit)
+  {
+    error = "Raystage: the volume is " + std::to_string(d[0]) + " x " + std::to_string(d[1]) +
+      " x " + std::to_string(d[2]) + " points, but this OpenGL's 3D textures hold at most " +
+      std::to_string(limit) + " per axis (GL_MAX_3D_TEXTURE_SIZE); resample or extract a "
+      "subset (no bricking yet).";
+    this->UploadedScalars = nullptr;
+    return false;
+  }
   this->Values =
     vtkRaystageScalars::ReadNormalised(scalars, vectorMode, component, this->DataRange);
   this->ResetTexture(window);
