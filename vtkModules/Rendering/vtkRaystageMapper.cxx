@@ -57,11 +57,7 @@ std::string TextOrEmpty(const char* text)
 } // namespace
 
 vtkRaystageMapper::vtkRaystageMapper()
-  : Volume(new vtkRaystageVolumeTexture)
-  , Table1D(new vtkRaystageTransferFunctionTable)
-  , Table2D(new vtkRaystageTransferFunction2DTable)
-  , PreIntegration(new vtkRaystagePreIntegrationTable)
-  , Gradients(new vtkRaystageGradientTexture)
+  : Resources(new vtkRaystageResourceSet)
   , EmptySpace(new vtkRaystageEmptySpace)
   , Programs(new vtkRaystageProgramCache)
   , ProxySource(new vtkRaystageProxySource)
@@ -118,7 +114,7 @@ bool vtkRaystageMapper::HasModule(int slot, int mode)
 #define RAYSTAGE_MODE_SETTER(Name, SlotValue)                                                      \
   void vtkRaystageMapper::Set##Name(int mode)                                                      \
   {                                                                                                \
-    if (mode != this->Name && this->HasModule(static_cast<int>(SlotValue), mode))                 \
+    if (mode != this->Name && this->HasModule(static_cast<int>(SlotValue), mode))                  \
     {                                                                                              \
       this->Name = mode;                                                                           \
       this->Modified();                                                                            \
@@ -130,8 +126,8 @@ RAYSTAGE_MODE_SETTER(ShadingMode, Slot::Shading)
 RAYSTAGE_MODE_SETTER(CompositingMode, Slot::Compositing)
 #undef RAYSTAGE_MODE_SETTER
 
-void vtkRaystageMapper::SetFiniteClamped(
-  const char* name, double value, double lo, double hi, double& member)
+void vtkRaystageMapper::SetFiniteClamped(const char* name, double value, double lo, double hi,
+                                         double& member)
 {
   if (std::isnan(value))
   {
@@ -158,8 +154,8 @@ void vtkRaystageMapper::SetEarlyRayTermination(double threshold)
 
 void vtkRaystageMapper::SetInteractiveSamplingRate(double rate)
 {
-  this->SetFiniteClamped(
-    "InteractiveSamplingRate", rate, 0.01, 64.0, this->InteractiveSamplingRate);
+  this->SetFiniteClamped("InteractiveSamplingRate", rate, 0.01, 64.0,
+                         this->InteractiveSamplingRate);
 }
 
 void vtkRaystageMapper::SetInteractiveUpdateRate(double rate)
@@ -243,7 +239,7 @@ vtkImageData* vtkRaystageMapper::GetInputImage()
   if (!image)
   {
     this->ReportError("Raystage renders vtkImageData; the input is " +
-      std::string(input ? input->GetClassName() : "missing") + ".");
+                      std::string(input ? input->GetClassName() : "missing") + ".");
   }
   return image;
 }
@@ -251,9 +247,9 @@ vtkImageData* vtkRaystageMapper::GetInputImage()
 vtkDataArray* vtkRaystageMapper::SelectScalars(vtkImageData* image)
 {
   std::string error;
-  vtkDataArray* scalars = vtkRaystageScalars::Select(image, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, this->VectorMode,
-    this->VectorComponent, error);
+  vtkDataArray* scalars =
+    vtkRaystageScalars::Select(image, this->ScalarMode, this->ArrayAccessMode, this->ArrayId,
+                               this->ArrayName, this->VectorMode, this->VectorComponent, error);
   if (!scalars)
   {
     this->ReportError(error);
@@ -289,17 +285,18 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   bool uploaded = false;
   std::string error;
-  if (!this->Volume->Update(window, image, scalars, this->VectorMode, this->VectorComponent,
-        uploaded, error))
+  if (!this->Resources->Volume.Update(window, image, scalars, this->VectorMode,
+                                      this->VectorComponent, uploaded, error))
   {
     this->ReportError(error);
     return;
   }
   if (uploaded)
   {
-    this->EmptySpace->SetVolume(this->Volume->TakeValues(), this->Volume->GetDimensions());
+    this->EmptySpace->SetVolume(this->Resources->Volume.TakeValues(),
+                                this->Resources->Volume.GetDimensions());
   }
-  this->Table1D->Update(window, vol->GetProperty());
+  this->Resources->Table1D.Update(window, vol->GetProperty());
   this->ReadTimers();
   vtkRaystageFramePlan plan;
   if (this->PlanFrame(ren, window, image, vol, plan) && this->UpdateEntryExit(ren, vol, plan))
@@ -311,7 +308,7 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 }
 
 bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* window,
-  vtkImageData* image, vtkVolume* vol, vtkRaystageFramePlan& plan)
+                                  vtkImageData* image, vtkVolume* vol, vtkRaystageFramePlan& plan)
 {
   // Coarser sampling while the view is interacted with.
   plan.Interactive = window->GetDesiredUpdateRate() >= this->InteractiveUpdateRate;
@@ -326,8 +323,8 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   if (!this->UpdateModuleResources(window, image, vol, plan))
   {
     this->ReportError("Raystage: could not upload the textures of the " +
-      plan.Config.Get(Slot::Classification)->Name + " classification / " +
-      plan.Config.Get(Slot::Gradient)->Name + " gradient.");
+                      plan.Config.Get(Slot::Classification)->Name + " classification / " +
+                      plan.Config.Get(Slot::Gradient)->Name + " gradient.");
     return false;
   }
   const bool skippable = this->SkipsEmptySpace(plan.Config);
@@ -348,12 +345,12 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   }
   this->ReportConfigurationNote(note);
   plan.EntryExit = this->ChooseEntryExit(plan.TightProxy || plan.Proxy);
-  plan.Config.Set(
-    Slot::EntryExit, vtkRaystageModules::FindByName(Slot::EntryExit, plan.EntryExit->GetModuleName()));
+  plan.Config.Set(Slot::EntryExit,
+                  vtkRaystageModules::FindByName(Slot::EntryExit, plan.EntryExit->GetModuleName()));
   if (!plan.Config.Get(Slot::EntryExit))
   {
     this->ReportError(std::string("Raystage: no EntryExit module named '") +
-      plan.EntryExit->GetModuleName() + "' for the entry/exit provider.");
+                      plan.EntryExit->GetModuleName() + "' for the entry/exit provider.");
     return false;
   }
   if (plan.EntryExit->UsesProxyGeometry())
@@ -363,8 +360,8 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   return true;
 }
 
-void vtkRaystageMapper::ComputeFrameGeometry(
-  vtkRenderer* ren, vtkImageData* image, vtkVolume* vol, vtkRaystageFramePlan& plan)
+void vtkRaystageMapper::ComputeFrameGeometry(vtkRenderer* ren, vtkImageData* image, vtkVolume* vol,
+                                             vtkRaystageFramePlan& plan)
 {
   // texture -> data -> world -> clip, composed in double so huge or tiny
   // coordinates cancel before anything reaches the GPU in float.
@@ -390,13 +387,13 @@ bool vtkRaystageMapper::HasUsableGeometry(vtkMatrix4x4* textureToWorld)
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
   const double* spacing = image->GetSpacing();
   this->ReportError("Raystage: the image spans no volume (spacing " + std::to_string(spacing[0]) +
-    ", " + std::to_string(spacing[1]) + ", " + std::to_string(spacing[2]) +
-    "; or a singular direction matrix or volume transform); nothing is drawn.");
+                    ", " + std::to_string(spacing[1]) + ", " + std::to_string(spacing[2]) +
+                    "; or a singular direction matrix or volume transform); nothing is drawn.");
   return false;
 }
 
-vtkRaystageShaderConfiguration vtkRaystageMapper::ChooseModules(
-  vtkImageData* image, vtkVolume* vol, std::string& note)
+vtkRaystageShaderConfiguration vtkRaystageMapper::ChooseModules(vtkImageData* image, vtkVolume* vol,
+                                                                std::string& note)
 {
   vtkRaystageModuleSettings settings;
   settings.Modes[static_cast<int>(Slot::RayStart)] = this->Jittering ? 1 : 0;
@@ -414,22 +411,25 @@ vtkRaystageShaderConfiguration vtkRaystageMapper::ChooseModules(
   return vtkRaystageModuleChoice::Choose(settings, image, vol->GetProperty(), note);
 }
 
-bool vtkRaystageMapper::SkipsEmptySpace(
-  const vtkRaystageShaderConfiguration& config, bool whenSwitchedOn) const
+bool vtkRaystageMapper::SkipsEmptySpace(const vtkRaystageShaderConfiguration& config,
+                                        bool whenSwitchedOn) const
 {
   return (this->EmptySpaceSkipping || !whenSwitchedOn) &&
     vtkRaystageModuleChoice::IsExactWithoutInvisibleBlocks(config);
 }
 
-vtkPolyData* vtkRaystageMapper::ChooseProxy(
-  const vtkRaystageShaderConfiguration& config, std::string& note)
+vtkPolyData* vtkRaystageMapper::ChooseProxy(const vtkRaystageShaderConfiguration& config,
+                                            std::string& note)
 {
   vtkPolyData* proxy = this->GetUsableProxy();
-  if (proxy && vtkRaystageProxyGeometry::IsTightHull(proxy) && !this->SkipsEmptySpace(config, false))
+  if (proxy && vtkRaystageProxyGeometry::IsTightHull(proxy) &&
+      !this->SkipsEmptySpace(config, false))
   {
     // A Tight hull leaves out blocks that are invisible: wrong where they count.
     note += "Raystage: the proxy geometry is a Tight hull, which leaves out invisible blocks "
-      "that " + config.Get(Slot::Compositing)->Name + " compositing (or this classification or "
+            "that " +
+      config.Get(Slot::Compositing)->Name +
+      " compositing (or this classification or "
       "override) reads; drawing the box of the volume instead. ";
     return nullptr;
   }
@@ -450,50 +450,39 @@ vtkRaystageEntryExitProvider* vtkRaystageMapper::ChooseEntryExit(bool needsProxy
 // Resources.
 
 bool vtkRaystageMapper::UpdateModuleResources(vtkOpenGLRenderWindow* window, vtkImageData* image,
-  vtkVolume* vol, const vtkRaystageFramePlan& plan)
+                                              vtkVolume* vol, const vtkRaystageFramePlan& plan)
 {
-  const unsigned needs = plan.Config.Needs();
   vtkVolumeProperty* property = vol->GetProperty();
-  if ((needs & RS_NEEDS_TRANSFER_FUNCTION_2D) &&
-    !this->Table2D->Update(window, property, image, *this->Volume) && !this->Table2D->IsReady())
-  {
-    return false;
-  }
-  if ((needs & RS_NEEDS_GRADIENT_VOLUME) &&
-    !this->Gradients->Update(window, image, this->GradientArrayName))
-  {
-    return false;
-  }
-  if (needs & RS_NEEDS_PRE_INTEGRATION)
-  {
-    const double unitDistance = property->GetScalarOpacityUnitDistance(0);
-    this->PreIntegration->Update(window, *this->Table1D,
-      vtkRaystagePreIntegrationTable::NominalStep(
-        plan.TextureToWorld, this->Volume->GetDimensions(), plan.SamplingRate),
-      unitDistance > 0 && std::isfinite(unitDistance) ? unitDistance : 1.0);
-  }
-  return true;
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+  return this->Resources->UpdateForModules(
+    window, plan.Config.Needs(), image, property, this->GradientArrayName,
+    vtkRaystagePreIntegrationTable::NominalStep(
+      plan.TextureToWorld, this->Resources->Volume.GetDimensions(), plan.SamplingRate),
+    unitDistance > 0 && std::isfinite(unitDistance) ? unitDistance : 1.0);
 }
 
-void vtkRaystageMapper::ClassifyBlocks(vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan)
+void vtkRaystageMapper::ClassifyBlocks(vtkOpenGLRenderWindow* window,
+                                       const vtkRaystageFramePlan& plan)
 {
-  const double* range = this->Volume->GetDataRange();
+  const double* range = this->Resources->Volume.GetDataRange();
   double differenceToGradient[9];
   vtkRaystageModuleUniforms::CentralDifferenceToGradient(
-    plan.TextureToWorld, range, this->Volume->GetDimensions(), differenceToGradient);
+    plan.TextureToWorld, range, this->Resources->Volume.GetDimensions(), differenceToGradient);
   this->EmptySpace->SetDifferenceToGradient(differenceToGradient);
   const vtkRaystageModule* classification = plan.Config.Get(Slot::Classification);
   if (classification->BlockRule == vtkRaystageBlockRule::Table2D)
   {
-    this->EmptySpace->SetTransferFunction2D(this->Table2D->GetOpacity(), this->Table2D->GetSize()[0],
-      this->Table2D->GetSize()[1], this->Table2D->GetValueTo2D(), this->Table2D->GetGradientTo2D(),
-      static_cast<unsigned long>(this->Table2D->GetVersion()));
+    this->EmptySpace->SetTransferFunction2D(
+      this->Resources->Table2D.GetOpacity(), this->Resources->Table2D.GetSize()[0],
+      this->Resources->Table2D.GetSize()[1], this->Resources->Table2D.GetValueTo2D(),
+      this->Resources->Table2D.GetGradientTo2D(),
+      static_cast<unsigned long>(this->Resources->Table2D.GetVersion()));
   }
   double valueToTable[2];
-  this->Table1D->ValueToTable(range, valueToTable);
-  this->EmptySpace->Classify(window, classification->BlockRule, this->Table1D->GetTable(),
-    static_cast<unsigned long>(this->Table1D->GetVersion()), valueToTable,
-    vtkRaystagePreIntegrationTable::Size);
+  this->Resources->Table1D.ValueToTable(range, valueToTable);
+  this->EmptySpace->Classify(window, classification->BlockRule, this->Resources->Table1D.GetTable(),
+                             static_cast<unsigned long>(this->Resources->Table1D.GetVersion()),
+                             valueToTable, vtkRaystagePreIntegrationTable::Size);
 }
 
 void vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, const vtkRaystageFramePlan& plan)
@@ -501,15 +490,16 @@ void vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, const vtkRayst
   vtkRaystageEntryExitProvider* provider =
     this->EntryExitProvider ? this->EntryExitProvider.Get() : this->EntryExitPoints.Get();
   // Equal triangles change nothing.
-  provider->SetProxyTriangles(this->ProxySource->Triangles(image, plan.Proxy,
-    plan.TightProxy ? &this->EmptySpace->GetTightPlanes() : nullptr,
+  provider->SetProxyTriangles(this->ProxySource->Triangles(
+    image, plan.Proxy, plan.TightProxy ? &this->EmptySpace->GetTightPlanes() : nullptr,
     this->EmptySpace->GetNumberOfClassifications()));
 }
 
 //------------------------------------------------------------------------------
 // Drawing.
 
-bool vtkRaystageMapper::UpdateEntryExit(vtkRenderer* ren, vtkVolume* vol, vtkRaystageFramePlan& plan)
+bool vtkRaystageMapper::UpdateEntryExit(vtkRenderer* ren, vtkVolume* vol,
+                                        vtkRaystageFramePlan& plan)
 {
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
   const vtkMTimeType geometryTime = plan.EntryExit->UsesProxyGeometry()
@@ -523,8 +513,8 @@ bool vtkRaystageMapper::UpdateEntryExit(vtkRenderer* ren, vtkVolume* vol, vtkRay
   return ready;
 }
 
-void vtkRaystageMapper::DrawFrame(
-  vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol, const vtkRaystageFramePlan& plan)
+void vtkRaystageMapper::DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
+                                  const vtkRaystageFramePlan& plan)
 {
   vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, plan.Config, true);
   if (!program)
@@ -548,8 +538,9 @@ void vtkRaystageMapper::DrawFrame(
   }
 }
 
-vtkShaderProgram* vtkRaystageMapper::FindOrBuildProgram(vtkOpenGLRenderWindow* window,
-  vtkVolume* vol, const vtkRaystageShaderConfiguration& config, bool remember)
+vtkShaderProgram* vtkRaystageMapper::FindOrBuildProgram(
+  vtkOpenGLRenderWindow* window, vtkVolume* vol, const vtkRaystageShaderConfiguration& config,
+  bool remember)
 {
   std::string error;
   vtkShaderProgram* program =
@@ -562,7 +553,8 @@ vtkShaderProgram* vtkRaystageMapper::FindOrBuildProgram(vtkOpenGLRenderWindow* w
 }
 
 void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
-  vtkVolume* vol, vtkShaderProgram* program, const vtkRaystageFramePlan& plan)
+                                         vtkVolume* vol, vtkShaderProgram* program,
+                                         const vtkRaystageFramePlan& plan)
 {
   window->GetShaderCache()->ReadyShaderProgram(program);
   vtkOpenGLState* state = window->GetState();
@@ -574,7 +566,8 @@ void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRende
   state->vtkglDepthMask(GL_FALSE);
   this->BindResources(program, vol, plan);
   this->SetRayTraversalUniforms(program, vol, plan);
-  const vtkRaystageUniformContext context{ ren, vol->GetProperty(), this->Volume->GetDataRange() };
+  const vtkRaystageUniformContext context{ ren, vol->GetProperty(),
+                                           this->Resources->Volume.GetDataRange() };
   for (const vtkRaystageModule* module : plan.Config.Modules)
   {
     if (module && module->SetUniforms)
@@ -590,25 +583,11 @@ void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRende
   this->UnbindResources(plan);
 }
 
-void vtkRaystageMapper::BindResources(
-  vtkShaderProgram* program, vtkVolume* vol, const vtkRaystageFramePlan& plan)
+void vtkRaystageMapper::BindResources(vtkShaderProgram* program, vtkVolume* vol,
+                                      const vtkRaystageFramePlan& plan)
 {
-  const unsigned needs = plan.Config.Needs();
-  this->Volume->Bind(program);
-  this->Table1D->Bind(program, this->Volume->GetDataRange());
+  this->Resources->Bind(program, plan.Config.Needs(), vol->GetMatrix());
   plan.EntryExit->Bind(program);
-  if (needs & RS_NEEDS_TRANSFER_FUNCTION_2D)
-  {
-    this->Table2D->Bind(program);
-  }
-  if (needs & RS_NEEDS_PRE_INTEGRATION)
-  {
-    this->PreIntegration->Bind(program);
-  }
-  if (needs & RS_NEEDS_GRADIENT_VOLUME)
-  {
-    this->Gradients->Bind(program, vol->GetMatrix());
-  }
   if (this->EmptySpace->GetDistanceTexture()->GetHandle())
   {
     this->EmptySpace->GetDistanceTexture()->Activate();
@@ -618,36 +597,22 @@ void vtkRaystageMapper::BindResources(
 
 void vtkRaystageMapper::UnbindResources(const vtkRaystageFramePlan& plan)
 {
-  const unsigned needs = plan.Config.Needs();
-  this->Volume->Unbind();
-  this->Table1D->Unbind();
+  this->Resources->Unbind(plan.Config.Needs());
   plan.EntryExit->Unbind();
-  if (needs & RS_NEEDS_TRANSFER_FUNCTION_2D)
-  {
-    this->Table2D->Unbind();
-  }
-  if (needs & RS_NEEDS_PRE_INTEGRATION)
-  {
-    this->PreIntegration->Unbind();
-  }
-  if (needs & RS_NEEDS_GRADIENT_VOLUME)
-  {
-    this->Gradients->Unbind();
-  }
   if (this->EmptySpace->GetDistanceTexture()->GetHandle())
   {
     this->EmptySpace->GetDistanceTexture()->Deactivate();
   }
 }
 
-void vtkRaystageMapper::SetRayTraversalUniforms(
-  vtkShaderProgram* program, vtkVolume* vol, const vtkRaystageFramePlan& plan)
+void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program, vtkVolume* vol,
+                                                const vtkRaystageFramePlan& plan)
 {
   vtkRaystageModuleUniforms::SkeletonInputs inputs;
   inputs.TextureToWorld = plan.TextureToWorld;
   inputs.ViewportSize = plan.Size;
-  inputs.Dimensions = this->Volume->GetDimensions();
-  inputs.DataRange = this->Volume->GetDataRange();
+  inputs.Dimensions = this->Resources->Volume.GetDimensions();
+  inputs.DataRange = this->Resources->Volume.GetDataRange();
   inputs.SamplingRate = plan.SamplingRate;
   inputs.MaxSteps = MaxStepsPerRay;
   const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
@@ -659,8 +624,8 @@ void vtkRaystageMapper::SetRayTraversalUniforms(
   }
 }
 
-void vtkRaystageMapper::RunStatisticsPass(
-  vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol, const vtkRaystageFramePlan& plan)
+void vtkRaystageMapper::RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+                                          vtkVolume* vol, const vtkRaystageFramePlan& plan)
 {
   vtkRaystageFramePlan counting;
   counting.Interactive = plan.Interactive;
@@ -675,9 +640,9 @@ void vtkRaystageMapper::RunStatisticsPass(
   vtkRaystageFrameStatistics& stats = this->Statistics;
   if (program)
   {
-    this->StatisticsPass->Run(window, plan.Size,
-      [&] { this->DrawRayTraversal(window, ren, vol, program, counting); }, stats.RaysCast,
-      stats.SamplesTaken, stats.SamplesInNonEmptyBlocks, stats.TextureSamples);
+    this->StatisticsPass->Run(
+      window, plan.Size, [&] { this->DrawRayTraversal(window, ren, vol, program, counting); },
+      stats.RaysCast, stats.SamplesTaken, stats.SamplesInNonEmptyBlocks, stats.TextureSamples);
   }
 }
 
@@ -691,32 +656,29 @@ void vtkRaystageMapper::RecordStatistics(const vtkRaystageFramePlan& plan)
   stats.Interactive = plan.Interactive;
   stats.SamplingRate = plan.SamplingRate;
   stats.EmptySpaceSkipped = plan.Skipping;
-  stats.EmptyBlockFraction = this->SkipsEmptySpace(plan.Config) ? this->EmptySpace->GetEmptyFraction() : 0.0;
+  stats.EmptyBlockFraction =
+    this->SkipsEmptySpace(plan.Config) ? this->EmptySpace->GetEmptyFraction() : 0.0;
   stats.EntryExitRedrawn = plan.EntryExit && plan.EntryExit->GetLastUpdateRedrew();
-  stats.EntryExitRenders =
-    this->EntryExitPoints->GetNumberOfRedraws() + this->BoxEntryExit->GetNumberOfRedraws() +
+  stats.EntryExitRenders = this->EntryExitPoints->GetNumberOfRedraws() +
+    this->BoxEntryExit->GetNumberOfRedraws() +
     (this->EntryExitProvider ? this->EntryExitProvider->GetNumberOfRedraws() : 0);
-  stats.VolumeUploads = this->Volume->GetNumberOfUploads();
-  stats.TransferFunctionUploads = this->Table1D->GetNumberOfUploads();
+  stats.VolumeUploads = this->Resources->Volume.GetNumberOfUploads();
+  stats.TransferFunctionUploads = this->Resources->Table1D.GetNumberOfUploads();
   stats.OccupancyUpdates = this->EmptySpace->GetNumberOfClassifications();
 }
 
 void vtkRaystageMapper::ReadTimers()
 {
   // Results of earlier frames, read without waiting for the GPU.
-  this->Statistics.EntryExitMilliseconds = 1000.0 * this->EntryExitTimer->GetReusableElapsedSeconds();
+  this->Statistics.EntryExitMilliseconds =
+    1000.0 * this->EntryExitTimer->GetReusableElapsedSeconds();
   this->Statistics.RayTraversalMilliseconds =
     1000.0 * this->RayTraversalTimer->GetReusableElapsedSeconds();
 }
 
 void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  for (vtkRaystageResource* resource : std::initializer_list<vtkRaystageResource*>{
-         this->Volume.get(), this->Table1D.get(), this->Table2D.get(), this->PreIntegration.get(),
-         this->Gradients.get() })
-  {
-    resource->Release(window);
-  }
+  this->Resources->Release(window);
   this->EntryExitPoints->ReleaseGraphicsResources(window);
   this->BoxEntryExit->ReleaseGraphicsResources(window);
   if (this->EntryExitProvider)
@@ -741,22 +703,24 @@ void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VectorMode: " << this->VectorMode << "\n";
   os << indent << "VectorComponent: " << this->VectorComponent << "\n";
   const std::pair<Slot, int> modes[] = { { Slot::Gradient, this->GradientMode },
-    { Slot::Classification, this->ClassificationMode }, { Slot::Shading, this->ShadingMode },
-    { Slot::Compositing, this->CompositingMode } };
+                                         { Slot::Classification, this->ClassificationMode },
+                                         { Slot::Shading, this->ShadingMode },
+                                         { Slot::Compositing, this->CompositingMode } };
   for (const auto& mode : modes)
   {
     os << indent << vtkRaystageModules::SlotName(mode.first)
        << "Mode: " << vtkRaystageModules::Find(mode.first, mode.second)->Name << "\n";
   }
-  os << indent << "GradientArrayName: " << (this->GradientArrayName ? this->GradientArrayName : "(none)")
+  os << indent
+     << "GradientArrayName: " << (this->GradientArrayName ? this->GradientArrayName : "(none)")
      << "\n";
   for (const auto& entry : { std::make_pair("GradientShader", this->GradientShader),
-         std::make_pair("ClassificationShader", this->ClassificationShader),
-         std::make_pair("ShadingShader", this->ShadingShader),
-         std::make_pair("CompositingShader", this->CompositingShader) })
+                             std::make_pair("ClassificationShader", this->ClassificationShader),
+                             std::make_pair("ShadingShader", this->ShadingShader),
+                             std::make_pair("CompositingShader", this->CompositingShader) })
   {
-    os << indent << entry.first << ": " << (entry.second && *entry.second ? "(override)" : "(built in)")
-       << "\n";
+    os << indent << entry.first << ": "
+       << (entry.second && *entry.second ? "(override)" : "(built in)") << "\n";
   }
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "InteractiveSamplingRate: " << this->InteractiveSamplingRate << "\n";

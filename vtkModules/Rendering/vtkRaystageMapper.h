@@ -60,15 +60,11 @@ class vtkRaystageBoxEntryExit;
 class vtkRaystageEmptySpace;
 class vtkRaystageEntryExitPoints;
 class vtkRaystageEntryExitProvider;
-class vtkRaystageGradientTexture;
-class vtkRaystagePreIntegrationTable;
 class vtkRaystageProgramCache;
+class vtkRaystageResourceSet;
 class vtkRaystageProxyGeometry;
 class vtkRaystageProxySource;
 class vtkRaystageStatisticsPass;
-class vtkRaystageTransferFunction2DTable;
-class vtkRaystageTransferFunctionTable;
-class vtkRaystageVolumeTexture;
 class vtkShaderProgram;
 struct vtkRaystageFramePlan;
 struct vtkRaystageModule;
@@ -85,18 +81,18 @@ struct vtkRaystageShaderConfiguration;
  */
 struct vtkRaystageFrameStatistics
 {
-  vtkIdType RaysCast = 0;              ///< pixels whose ray met the volume
-  vtkIdType SamplesTaken = 0;          ///< ray samples composited
+  vtkIdType RaysCast = 0;                ///< pixels whose ray met the volume
+  vtkIdType SamplesTaken = 0;            ///< ray samples composited
   vtkIdType SamplesInNonEmptyBlocks = 0; ///< of those, in blocks that can be visible
-  vtkIdType TextureSamples = 0;        ///< volume texture reads, gradients included
-  double EntryExitMilliseconds = -1;   ///< GPU time of the entry/exit passes (-1: not known)
-  double RayTraversalMilliseconds = -1; ///< GPU time of the ray-traversal pass
-  double SamplingRate = 0;             ///< samples per voxel used (interactive or still)
-  bool Interactive = false;            ///< the frame was rendered at InteractiveSamplingRate
-  bool EntryExitRedrawn = false;       ///< this frame redrew the entry/exit textures
-  bool EmptySpaceSkipped = false;      ///< this frame skipped empty blocks
-  double EmptyBlockFraction = 0;       ///< blocks empty under the current classification
-  int EntryExitRenders = 0;            ///< totals since construction
+  vtkIdType TextureSamples = 0;          ///< volume texture reads, gradients included
+  double EntryExitMilliseconds = -1;     ///< GPU time of the entry/exit passes (-1: not known)
+  double RayTraversalMilliseconds = -1;  ///< GPU time of the ray-traversal pass
+  double SamplingRate = 0;               ///< samples per voxel used (interactive or still)
+  bool Interactive = false;              ///< the frame was rendered at InteractiveSamplingRate
+  bool EntryExitRedrawn = false;         ///< this frame redrew the entry/exit textures
+  bool EmptySpaceSkipped = false;        ///< this frame skipped empty blocks
+  double EmptyBlockFraction = 0;         ///< blocks empty under the current classification
+  int EntryExitRenders = 0;              ///< totals since construction
   int VolumeUploads = 0;
   int TransferFunctionUploads = 0;
   int OccupancyUpdates = 0;
@@ -329,40 +325,41 @@ protected:
 
   // The frame plan: one function decides the rate, modules, skipping and stage 2.
   bool PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* window, vtkImageData* image,
-    vtkVolume* vol, vtkRaystageFramePlan& plan);
-  void ComputeFrameGeometry(
-    vtkRenderer* ren, vtkImageData* image, vtkVolume* vol, vtkRaystageFramePlan& plan);
-  vtkRaystageShaderConfiguration ChooseModules(
-    vtkImageData* image, vtkVolume* vol, std::string& note);
+                 vtkVolume* vol, vtkRaystageFramePlan& plan);
+  void ComputeFrameGeometry(vtkRenderer* ren, vtkImageData* image, vtkVolume* vol,
+                            vtkRaystageFramePlan& plan);
+  vtkRaystageShaderConfiguration ChooseModules(vtkImageData* image, vtkVolume* vol,
+                                               std::string& note);
   /// Whether leaving out invisible blocks is exact for the configuration (and, with
   /// whenSwitchedOn, EmptySpaceSkipping is on).
-  bool SkipsEmptySpace(const vtkRaystageShaderConfiguration& config, bool whenSwitchedOn = true) const;
+  bool SkipsEmptySpace(const vtkRaystageShaderConfiguration& config,
+                       bool whenSwitchedOn = true) const;
   /// The usable connected proxy, unless it is a Tight hull the configuration must not use.
   vtkPolyData* ChooseProxy(const vtkRaystageShaderConfiguration& config, std::string& note);
   vtkRaystageEntryExitProvider* ChooseEntryExit(bool needsProxy);
 
   // Resources.
   bool UpdateModuleResources(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkVolume* vol,
-    const vtkRaystageFramePlan& plan);
+                             const vtkRaystageFramePlan& plan);
   void ClassifyBlocks(vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan);
   void UpdateProxyTriangles(vtkImageData* image, const vtkRaystageFramePlan& plan);
 
   // Drawing.
   bool UpdateEntryExit(vtkRenderer* ren, vtkVolume* vol, vtkRaystageFramePlan& plan);
   void DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
-    const vtkRaystageFramePlan& plan);
+                 const vtkRaystageFramePlan& plan);
   /// The cached program of a configuration, composed and built if new; nullptr if it fails.
   vtkShaderProgram* FindOrBuildProgram(vtkOpenGLRenderWindow* window, vtkVolume* vol,
-    const vtkRaystageShaderConfiguration& config, bool remember);
+                                       const vtkRaystageShaderConfiguration& config, bool remember);
   /// One pass of the program into the bound framebuffer.
   void DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
-    vtkShaderProgram* program, const vtkRaystageFramePlan& plan);
+                        vtkShaderProgram* program, const vtkRaystageFramePlan& plan);
   void BindResources(vtkShaderProgram* program, vtkVolume* vol, const vtkRaystageFramePlan& plan);
   void UnbindResources(const vtkRaystageFramePlan& plan);
-  void SetRayTraversalUniforms(
-    vtkShaderProgram* program, vtkVolume* vol, const vtkRaystageFramePlan& plan);
+  void SetRayTraversalUniforms(vtkShaderProgram* program, vtkVolume* vol,
+                               const vtkRaystageFramePlan& plan);
   void RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
-    const vtkRaystageFramePlan& plan);
+                         const vtkRaystageFramePlan& plan);
   void RecordStatistics(const vtkRaystageFramePlan& plan);
   void ReadTimers();
 
@@ -372,7 +369,8 @@ protected:
   void ReportError(const std::string& message);
   /// Whether a slot has a module of that mode (else an error is reported).
   bool HasModule(int slot, int mode);
-  /// `value` clamped to [lo, hi] into `member` (Modified if it changed); NaN is refused with an error.
+  /// `value` clamped to [lo, hi] into `member` (Modified if it changed); NaN is refused with an
+  /// error.
   void SetFiniteClamped(const char* name, double value, double lo, double hi, double& member);
   /// False, after saying why, when the image's geometry makes no volume (zero spacing...).
   bool HasUsableGeometry(vtkMatrix4x4* textureToWorld);
@@ -401,11 +399,7 @@ protected:
   std::string LastError;
 
   // GPU resources, each knowing when it is stale (vtkRaystageResources.h).
-  std::unique_ptr<vtkRaystageVolumeTexture> Volume;
-  std::unique_ptr<vtkRaystageTransferFunctionTable> Table1D;
-  std::unique_ptr<vtkRaystageTransferFunction2DTable> Table2D;
-  std::unique_ptr<vtkRaystagePreIntegrationTable> PreIntegration;
-  std::unique_ptr<vtkRaystageGradientTexture> Gradients;
+  std::unique_ptr<vtkRaystageResourceSet> Resources;
   std::unique_ptr<vtkRaystageEmptySpace> EmptySpace;
 
   // Stage 2.

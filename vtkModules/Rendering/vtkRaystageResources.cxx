@@ -2,6 +2,7 @@
 #include "vtkRaystageResources.h"
 
 #include "vtkRaystageMatrixUtilities.h"
+#include "vtkRaystageModules.h"
 #include "vtkRaystageScalars.h"
 
 #include "PreIntegration.h"
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace
 {
@@ -54,7 +56,8 @@ void vtkRaystageResource::ResetTexture(vtkOpenGLRenderWindow* window)
 
 //------------------------------------------------------------------------------
 bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageData* image,
-  vtkDataArray* scalars, int vectorMode, int component, bool& changed, std::string& error)
+                                      vtkDataArray* scalars, int vectorMode, int component,
+                                      bool& changed, std::string& error)
 {
   const vtkMTimeType dataTime = std::max(image->GetMTime(), scalars->GetMTime());
   const int mode = vtkRaystageScalars::ReadsMagnitude(scalars, vectorMode)
@@ -74,7 +77,8 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   {
     error = "Raystage: the volume is " + std::to_string(d[0]) + " x " + std::to_string(d[1]) +
       " x " + std::to_string(d[2]) + " points, but this OpenGL's 3D textures hold at most " +
-      std::to_string(limit) + " per axis (GL_MAX_3D_TEXTURE_SIZE); resample or extract a "
+      std::to_string(limit) +
+      " per axis (GL_MAX_3D_TEXTURE_SIZE); resample or extract a "
       "subset (no bricking yet).";
     this->UploadedScalars = nullptr;
     return false;
@@ -82,8 +86,8 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   this->Values =
     vtkRaystageScalars::ReadNormalised(scalars, vectorMode, component, this->DataRange);
   this->ResetTexture(window);
-  if (!this->Texture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1],
-        this->Dimensions[2], 1, VTK_FLOAT, this->Values.data()))
+  if (!this->Texture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2],
+                                      1, VTK_FLOAT, this->Values.data()))
   {
     error = "Raystage: could not create the 3D texture (" + std::to_string(this->Dimensions[0]) +
       " x " + std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) +
@@ -103,7 +107,8 @@ void vtkRaystageVolumeTexture::Bind(vtkShaderProgram* program)
 {
   this->BindTexture(program, "in_volume");
   const float dims[3] = { static_cast<float>(this->Dimensions[0]),
-    static_cast<float>(this->Dimensions[1]), static_cast<float>(this->Dimensions[2]) };
+                          static_cast<float>(this->Dimensions[1]),
+                          static_cast<float>(this->Dimensions[2]) };
   program->SetUniform3f("in_volumeDimensions", dims);
 }
 
@@ -114,8 +119,8 @@ void vtkRaystageVolumeTexture::Release(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
-bool vtkRaystageTransferFunctionTable::Update(
-  vtkOpenGLRenderWindow* window, vtkVolumeProperty* property)
+bool vtkRaystageTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
+                                              vtkVolumeProperty* property)
 {
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
   const bool rgb = property->GetColorChannels(0) == 3;
@@ -196,7 +201,8 @@ bool vtkRaystageTransferFunction2DTable::IsAvailable(vtkVolumeProperty* property
 }
 
 bool vtkRaystageTransferFunction2DTable::Update(vtkOpenGLRenderWindow* window,
-  vtkVolumeProperty* property, vtkImageData* image, const vtkRaystageVolumeTexture& volume)
+                                                vtkVolumeProperty* property, vtkImageData* image,
+                                                const vtkRaystageVolumeTexture& volume)
 {
   if (!IsAvailable(property))
   {
@@ -233,8 +239,8 @@ bool vtkRaystageTransferFunction2DTable::Update(vtkOpenGLRenderWindow* window,
   return true;
 }
 
-void vtkRaystageTransferFunction2DTable::ComputeAxes(
-  vtkImageData* function, vtkImageData* image, const double dataRange[2])
+void vtkRaystageTransferFunction2DTable::ComputeAxes(vtkImageData* function, vtkImageData* image,
+                                                     const double dataRange[2])
 {
   double origin[3], spacing[3];
   function->GetOrigin(origin);
@@ -270,9 +276,9 @@ void vtkRaystageTransferFunction2DTable::Bind(vtkShaderProgram* program)
 {
   this->BindTexture(program, "in_transferFunction2D");
   const float valueTo2D[2] = { static_cast<float>(this->ValueTo2D[0]),
-    static_cast<float>(this->ValueTo2D[1]) };
+                               static_cast<float>(this->ValueTo2D[1]) };
   const float gradientTo2D[2] = { static_cast<float>(this->GradientTo2D[0]),
-    static_cast<float>(this->GradientTo2D[1]) };
+                                  static_cast<float>(this->GradientTo2D[1]) };
   program->SetUniform2f("in_valueTo2D", valueTo2D);
   program->SetUniform2f("in_gradientTo2D", gradientTo2D);
 }
@@ -284,25 +290,26 @@ void vtkRaystageTransferFunction2DTable::Release(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
-double vtkRaystagePreIntegrationTable::NominalStep(
-  vtkMatrix4x4* textureToWorld, const int dimensions[3], double rate)
+double vtkRaystagePreIntegrationTable::NominalStep(vtkMatrix4x4* textureToWorld,
+                                                   const int dimensions[3], double rate)
 {
   double voxelVolume = 1.0;
   for (int axis = 0; axis < 3; ++axis)
   {
     const double length = std::sqrt(std::pow(textureToWorld->GetElement(0, axis), 2) +
-      std::pow(textureToWorld->GetElement(1, axis), 2) +
-      std::pow(textureToWorld->GetElement(2, axis), 2));
+                                    std::pow(textureToWorld->GetElement(1, axis), 2) +
+                                    std::pow(textureToWorld->GetElement(2, axis), 2));
     voxelVolume *= length / std::max(dimensions[axis] - 1, 1);
   }
   return std::cbrt(voxelVolume) / rate;
 }
 
 bool vtkRaystagePreIntegrationTable::Update(vtkOpenGLRenderWindow* window,
-  const vtkRaystageTransferFunctionTable& table, double step, double unitDistance)
+                                            const vtkRaystageTransferFunctionTable& table,
+                                            double step, double unitDistance)
 {
   if (this->IsReady() && this->TableVersion == table.GetVersion() && this->Step == step &&
-    this->UnitDistance == unitDistance)
+      this->UnitDistance == unitDistance)
   {
     return false;
   }
@@ -317,8 +324,8 @@ bool vtkRaystagePreIntegrationTable::Update(vtkOpenGLRenderWindow* window,
   const std::vector<glm::vec4> integrated =
     raystage::ComputePreIntegrationTable(tf, Size, step, unitDistance);
   this->ResetTexture(window);
-  this->Texture->Create2DFromRaw(
-    Size, Size, 4, VTK_FLOAT, const_cast<glm::vec4*>(integrated.data()));
+  this->Texture->Create2DFromRaw(Size, Size, 4, VTK_FLOAT,
+                                 const_cast<glm::vec4*>(integrated.data()));
   this->TableVersion = table.GetVersion();
   this->Step = step;
   this->UnitDistance = unitDistance;
@@ -349,8 +356,8 @@ vtkDataArray* vtkRaystageGradientTexture::FindArray(vtkImageData* image, const c
     : nullptr;
 }
 
-bool vtkRaystageGradientTexture::Update(
-  vtkOpenGLRenderWindow* window, vtkImageData* image, const char* name)
+bool vtkRaystageGradientTexture::Update(vtkOpenGLRenderWindow* window, vtkImageData* image,
+                                        const char* name)
 {
   vtkDataArray* gradients = FindArray(image, name);
   if (!gradients)
@@ -358,22 +365,24 @@ bool vtkRaystageGradientTexture::Update(
     return false;
   }
   if (this->IsReady() && gradients == this->UploadedArray &&
-    gradients->GetMTime() <= this->UploadTime)
+      gradients->GetMTime() <= this->UploadTime)
   {
     return true;
   }
   const vtkIdType count = gradients->GetNumberOfTuples();
   std::vector<float> values(3 * count);
-  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const double v = gradients->GetComponent(i, c);
-        values[3 * i + c] = std::isfinite(v) ? static_cast<float>(v) : 0.f;
-      }
-    }
-  });
+  vtkSMPTools::For(0, count,
+                   [&](vtkIdType begin, vtkIdType end)
+                   {
+                     for (vtkIdType i = begin; i < end; ++i)
+                     {
+                       for (int c = 0; c < 3; ++c)
+                       {
+                         const double v = gradients->GetComponent(i, c);
+                         values[3 * i + c] = std::isfinite(v) ? static_cast<float>(v) : 0.f;
+                       }
+                     }
+                   });
   int dims[3];
   image->GetDimensions(dims);
   this->ResetTexture(window);
@@ -399,4 +408,73 @@ void vtkRaystageGradientTexture::Release(vtkWindow* window)
 {
   this->vtkRaystageResource::Release(window);
   this->UploadedArray = nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRaystageResourceSet::UpdateForModules(vtkOpenGLRenderWindow* window, unsigned needs,
+                                              vtkImageData* image, vtkVolumeProperty* property,
+                                              const char* gradientArrayName,
+                                              double preIntegrationStep, double unitDistance)
+{
+  if ((needs & RS_NEEDS_TRANSFER_FUNCTION_2D) &&
+      !this->Table2D.Update(window, property, image, this->Volume) && !this->Table2D.IsReady())
+  {
+    return false;
+  }
+  if ((needs & RS_NEEDS_GRADIENT_VOLUME) &&
+      !this->Gradients.Update(window, image, gradientArrayName))
+  {
+    return false;
+  }
+  if (needs & RS_NEEDS_PRE_INTEGRATION)
+  {
+    this->PreIntegration.Update(window, this->Table1D, preIntegrationStep, unitDistance);
+  }
+  return true;
+}
+
+void vtkRaystageResourceSet::Bind(vtkShaderProgram* program, unsigned needs,
+                                  vtkMatrix4x4* propMatrix)
+{
+  this->Volume.Bind(program);
+  this->Table1D.Bind(program, this->Volume.GetDataRange());
+  if (needs & RS_NEEDS_TRANSFER_FUNCTION_2D)
+  {
+    this->Table2D.Bind(program);
+  }
+  if (needs & RS_NEEDS_PRE_INTEGRATION)
+  {
+    this->PreIntegration.Bind(program);
+  }
+  if (needs & RS_NEEDS_GRADIENT_VOLUME)
+  {
+    this->Gradients.Bind(program, propMatrix);
+  }
+}
+
+void vtkRaystageResourceSet::Unbind(unsigned needs)
+{
+  this->Volume.Unbind();
+  this->Table1D.Unbind();
+  if (needs & RS_NEEDS_TRANSFER_FUNCTION_2D)
+  {
+    this->Table2D.Unbind();
+  }
+  if (needs & RS_NEEDS_PRE_INTEGRATION)
+  {
+    this->PreIntegration.Unbind();
+  }
+  if (needs & RS_NEEDS_GRADIENT_VOLUME)
+  {
+    this->Gradients.Unbind();
+  }
+}
+
+void vtkRaystageResourceSet::Release(vtkWindow* window)
+{
+  for (vtkRaystageResource* resource : std::initializer_list<vtkRaystageResource*>{
+         &this->Volume, &this->Table1D, &this->Table2D, &this->PreIntegration, &this->Gradients })
+  {
+    resource->Release(window);
+  }
 }

@@ -192,5 +192,29 @@ private:
   vtkDataArray* UploadedArray = nullptr; // identity only
 };
 
+/// The resources of one mapper, updated and bound as the configuration's modules need.
+class vtkRaystageResourceSet
+{
+public:
+  vtkRaystageVolumeTexture Volume;
+  vtkRaystageTransferFunctionTable Table1D;
+  vtkRaystageTransferFunction2DTable Table2D;
+  vtkRaystagePreIntegrationTable PreIntegration;
+  vtkRaystageGradientTexture Gradients;
+
+  /**
+   * Updates what the modules need (vtkRaystageNeeds bits) beyond the volume and
+   * the 1D table; false when one of them cannot be made.
+   */
+  bool UpdateForModules(vtkOpenGLRenderWindow* window, unsigned needs, vtkImageData* image,
+    vtkVolumeProperty* property, const char* gradientArrayName, double preIntegrationStep,
+    double unitDistance);
+
+  /// Binds the volume, the 1D table and what `needs` asks for.
+  void Bind(vtkShaderProgram* program, unsigned needs, vtkMatrix4x4* propMatrix);
+  void Unbind(unsigned needs);
+  void Release(vtkWindow* window);
+};
+
 #endif
 // VTK-HeaderTest-Exclude: vtkRaystageResources.h
