@@ -26,7 +26,8 @@ set(plain_tests
   TestRaystageEntryExitProviders
   TestRaystageProgramCacheBound
   TestRaystageResize
-  TestRaystageTightProxyGuard)
+  TestRaystageTightProxyGuard
+  TestRaystageIsoSurfaces)
 # Issue 4: float framebuffer, numerical stability, convergence, real-data accuracy.
 list(APPEND plain_tests
   TestRaystageFloatFramebuffer

@@ -1,0 +1,166 @@
+// Raystage's ISO compositing against VTK's stock GPU ray caster in ISOSURFACE
+// blend mode, in one process on one scene (Marschner-Lobb 64^3, 512x512, no
+// shading on either side: each crossing composites the transfer function's
+// colour and opacity at its isovalue), with 1, 8, 16, 24, 64 and 200 isovalues
+// spread evenly over the data range. Prints every RMSE. Checks:
+// - every count matches stock within 2/255 (or within 0.5/255 of the 1-value
+//   baseline, if that is larger) and is not blank;
+// - the order of the values does not matter (reversed list: the same image);
+// - more values than vtkRaystageModuleUniforms::MaxIsoValues: one warning naming the
+//   limit, the first MaxIsoValues values used, the image not blank.
+#include "RaystageTestUtilities.h"
+
+#include "vtkRaystageMapper.h"
+#include "vtkRaystageModuleUniforms.h"
+
+#include "vtkCamera.h"
+#include "vtkContourValues.h"
+#include "vtkImageData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+namespace
+{
+const double Background[3] = { 0.1, 0.1, 0.15 };
+
+void PlaceCamera(vtkRenderer* ren)
+{
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetPosition(0, 0, 1);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(30);
+  ren->ResetCamera();
+  camera->Azimuth(30);
+  camera->Elevation(20);
+  ren->ResetCameraClippingRange();
+}
+
+/// count values at the centres of count equal parts of [lo, hi], ascending or descending.
+void SetIsoValues(vtkVolumeProperty* property, int count, const double range[2], bool descending)
+{
+  vtkContourValues* values = property->GetIsoSurfaceValues();
+  values->SetNumberOfContours(0);
+  for (int i = 0; i < count; ++i)
+  {
+    const int k = descending ? count - 1 - i : i;
+    values->SetValue(i, range[0] + (k + 0.5) / count * (range[1] - range[0]));
+  }
+}
+
+struct Scene
+{
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkRenderer* Renderer = nullptr;
+  raystage_test::ComparedVolumes Volumes;
+};
+
+vtkSmartPointer<vtkImageData> Render(Scene& scene, vtkVolume* volume)
+{
+  scene.Renderer->RemoveAllViewProps();
+  scene.Renderer->AddVolume(volume);
+  return raystage_test::Capture(scene.Window);
+}
+
+int CompareCounts(Scene& scene, vtkVolumeProperty* property, const double range[2])
+{
+  int failures = 0;
+  double baseline = -1;
+  for (int count : { 1, 8, 16, 24, 64, 200 })
+  {
+    SetIsoValues(property, count, range, false);
+    auto raystage = Render(scene, scene.Volumes.RaystageVolume);
+    auto stock = Render(scene, scene.Volumes.StockVolume);
+    const double rmse = raystage_test::RMSE255(raystage, stock);
+    const double content = raystage_test::MeanDifferenceFrom(raystage, Background);
+    const double stockContent = raystage_test::MeanDifferenceFrom(stock, Background);
+    baseline = baseline < 0 ? rmse : baseline;
+    const double allowed = std::max(2.0, baseline + 0.5);
+    std::printf("%3d isovalues: RMSE Raystage vs stock = %.3f/255 (allowed %.2f); content "
+                "Raystage %.1f/255, stock %.1f/255 from background\n",
+      count, rmse, allowed, content, stockContent);
+    const std::string suffix = std::to_string(count) + ".png";
+    raystage_test::WritePNG(raystage, "IsoSurfaces-raystage-" + suffix);
+    raystage_test::WritePNG(stock, "IsoSurfaces-stock-" + suffix);
+    if (!(rmse <= allowed) || content < 2.0)
+    {
+      std::printf("FAILED: %d isovalues differ from stock (or the image is blank)\n", count);
+      ++failures;
+    }
+  }
+  return failures;
+}
+
+int CheckOrder(Scene& scene, vtkVolumeProperty* property, const double range[2])
+{
+  SetIsoValues(property, 64, range, false);
+  auto ascending = Render(scene, scene.Volumes.RaystageVolume);
+  SetIsoValues(property, 64, range, true);
+  auto descending = Render(scene, scene.Volumes.RaystageVolume);
+  const double rmse = raystage_test::RMSE255(ascending, descending);
+  std::printf("64 isovalues ascending vs descending: RMSE %.3f/255\n", rmse);
+  if (!(rmse < 0.01))
+  {
+    std::printf("FAILED: the order of the isovalues changes the image\n");
+    return 1;
+  }
+  return 0;
+}
+
+int CheckBeyondLimit(Scene& scene, vtkVolumeProperty* property, const double range[2])
+{
+  const int limit = vtkRaystageModuleUniforms::MaxIsoValues;
+  raystage_test::ErrorWatcher warnings;
+  warnings.WatchWarnings(scene.Volumes.Raystage);
+  // Twice the limit: the first half spans the range, so the first `limit` values do too.
+  vtkContourValues* values = property->GetIsoSurfaceValues();
+  values->SetNumberOfContours(0);
+  for (int i = 0; i < 2 * limit; ++i)
+  {
+    const int k = i % limit;
+    values->SetValue(i, range[0] + (k + 0.5) / limit * (range[1] - range[0]));
+  }
+  auto beyond = Render(scene, scene.Volumes.RaystageVolume);
+  auto again = Render(scene, scene.Volumes.RaystageVolume);
+  const double content = raystage_test::MeanDifferenceFrom(beyond, Background);
+  const std::string limitText = std::to_string(limit);
+  std::printf("%d isovalues (limit %d): %d warning(s) \"%s\"; content %.1f/255\n", 2 * limit,
+    limit, warnings.Count, warnings.Last.c_str(), content);
+  if (warnings.Count != 1 || warnings.Last.find(limitText) == std::string::npos || content < 2.0)
+  {
+    std::printf("FAILED: beyond the limit there must be one warning naming %d and an image\n",
+      limit);
+    return 1;
+  }
+  return 0;
+}
+} // namespace
+
+int TestRaystageIsoSurfaces(int, char*[])
+{
+  auto image = raystage_test::MakeMarschnerLobb(64);
+  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
+  property->ShadeOff();
+  Scene scene;
+  scene.Volumes = raystage_test::MakeComparedVolumes(image, property, 2.0);
+  scene.Volumes.Raystage->SetCompositingMode(vtkRaystageMapper::ISO);
+  scene.Volumes.Raystage->SetShadingMode(vtkRaystageMapper::SHADING_NONE);
+  scene.Volumes.Raystage->SetEarlyRayTermination(1.0 - 1.0 / 255.0); // stock's threshold
+  scene.Volumes.Stock->SetBlendModeToIsoSurface();
+  scene.Window = raystage_test::MakeWindow(512, 512, &scene.Renderer);
+  scene.Renderer->AddVolume(scene.Volumes.RaystageVolume);
+  PlaceCamera(scene.Renderer);
+  double range[2];
+  image->GetScalarRange(range);
+
+  int failures = CompareCounts(scene, property, range);
+  failures += CheckOrder(scene, property, range);
+  failures += CheckBeyondLimit(scene, property, range);
+  return failures == 0 ? 0 : 1;
+}
