@@ -1,17 +1,50 @@
-// Compositing: isosurfaces. Between consecutive samples, each of the
-// in_numIsoValues values (normalised like the volume) that the ray crosses is
-// located by bisection, then shaded there and composited front to back with the
-// transfer function's colour and opacity at that value.
-uniform float in_isoValues[8];
+// Compositing: isosurfaces. in_isoValues holds in_numIsoValues isosurface
+// values, normalised like the volume and sorted ascending, one texel each.
+// The values the ray crosses between consecutive samples are those whose rank
+// in that list lies between the two samples' ranks (rs_isoRank: a binary
+// search, so a step costs O(log n) however many values there are). Each
+// crossing is located by bisection on the data, shaded there and composited
+// front to back, in ray order, with the transfer function's colour and
+// opacity at its value.
+uniform sampler1D in_isoValues;
 uniform int in_numIsoValues;
 uniform float in_earlyRayTermination;
 float rs_previousValue;
 vec3 rs_previousPosition;
+int rs_previousRank;
+
+float rs_isoValue(int i)
+{
+  return texelFetch(in_isoValues, i, 0).r;
+}
+
+// How many isovalues are <= value. A step from value p to value v crosses the
+// values iso with min(p, v) < iso <= max(p, v): ranks rs_isoRank(min) to
+// rs_isoRank(max) - 1.
+int rs_isoRank(float value)
+{
+  int lo = 0;
+  int hi = in_numIsoValues;
+  while (lo < hi)
+  {
+    int mid = (lo + hi) / 2;
+    if (rs_isoValue(mid) <= value)
+    {
+      lo = mid + 1;
+    }
+    else
+    {
+      hi = mid;
+    }
+  }
+  return lo;
+}
 
 void rs_compositeBegin(inout vec4 acc)
 {
   acc = vec4(0.0);
   rs_previousValue = -1.0;
+  rs_previousRank = 0;
 }
 
 // Where between a (value fa) and b the value iso is met: bisection on the data.
@@ -34,29 +67,37 @@ vec3 rs_refineCrossing(vec3 a, float fa, vec3 b, float iso)
   return 0.5 * (a + b);
 }
 
+// The isosurface of value iso, crossed between a (value fa) and b, over acc.
+void rs_compositeCrossing(inout vec4 acc, vec3 a, float fa, vec3 b, float iso, rs_Ray ray)
+{
+  vec3 hit = rs_refineCrossing(a, fa, b, iso);
+  vec4 c = rs_classify(iso, hit);
+  float alpha = clamp(c.a, 0.0, 1.0);
+  vec3 color = rs_shade(c.rgb, hit, ray);
+  acc.rgb += (1.0 - acc.a) * alpha * color;
+  acc.a += (1.0 - acc.a) * alpha;
+}
+
 bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
 {
   float previous = rs_previousValue;
   vec3 previousPosition = rs_previousPosition;
+  int previousRank = rs_previousRank;
+  int rank = rs_isoRank(value);
   rs_previousValue = value;
   rs_previousPosition = t;
-  if (previous < 0.0)
+  rs_previousRank = rank;
+  if (previous < 0.0 || rank == previousRank)
   {
     return true;
   }
-  for (int i = 0; i < in_numIsoValues; ++i)
+  // Rising: ranks previousRank up to rank - 1; falling: previousRank - 1 down to rank.
+  int direction = rank > previousRank ? 1 : -1;
+  int first = rank > previousRank ? previousRank : previousRank - 1;
+  int crossings = abs(rank - previousRank);
+  for (int k = 0; k < crossings && acc.a < in_earlyRayTermination; ++k)
   {
-    float iso = in_isoValues[i];
-    if ((previous - iso) * (value - iso) > 0.0 || previous == value)
-    {
-      continue;
-    }
-    vec3 hit = rs_refineCrossing(previousPosition, previous, t, iso);
-    vec4 c = rs_classify(iso, hit);
-    float alpha = clamp(c.a, 0.0, 1.0);
-    vec3 color = rs_shade(c.rgb, hit, ray);
-    acc.rgb += (1.0 - acc.a) * alpha * color;
-    acc.a += (1.0 - acc.a) * alpha;
+    rs_compositeCrossing(acc, previousPosition, previous, t, rs_isoValue(first + direction * k), ray);
   }
   return acc.a < in_earlyRayTermination;
 }

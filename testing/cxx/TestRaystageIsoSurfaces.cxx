@@ -1,8 +1,16 @@
 // Raystage's ISO compositing against VTK's stock GPU ray caster in ISOSURFACE
 // blend mode, in one process on one scene (Marschner-Lobb 64^3, 512x512, no
 // shading on either side: each crossing composites the transfer function's
-// colour and opacity at its isovalue), with 1, 8, 16, 24, 64 and 200 isovalues
-// spread evenly over the data range. Prints every RMSE. Checks:
+// colour and opacity at its isovalue, as stock's iso mode does), with 1, 8, 16,
+// 24, 64 and 200 isovalues spread evenly over the data range. Prints every RMSE.
+//
+// Stock composites at most one isovalue per step (its index into the sorted
+// values moves by one); the others wait for later steps, and near the
+// silhouette the ray leaves the volume first. Raystage composites every value
+// a step crosses. At 2 samples per voxel a step of this volume crosses up to
+// about 0.09 of the range, so stock falls behind with many values: those
+// figures are printed, not checked. At 16 samples per voxel stock keeps up,
+// and there it is checked:
 // - every count matches stock within 2/255 (or within 0.5/255 of the 1-value
 //   baseline, if that is larger) and is not blank;
 // - the order of the values does not matter (reversed list: the same image);
@@ -58,6 +66,7 @@ struct Scene
 {
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkRenderer* Renderer = nullptr;
+  vtkImageData* Image = nullptr;
   raystage_test::ComparedVolumes Volumes;
 };
 
@@ -68,8 +77,13 @@ vtkSmartPointer<vtkImageData> Render(Scene& scene, vtkVolume* volume)
   return raystage_test::Capture(scene.Window);
 }
 
-int CompareCounts(Scene& scene, vtkVolumeProperty* property, const double range[2])
+int CompareCounts(Scene& scene, vtkVolumeProperty* property, const double range[2], double rate,
+  bool check)
 {
+  scene.Volumes.Raystage->SetSamplingRate(rate);
+  scene.Volumes.Stock->SetSampleDistance(
+    static_cast<float>(raystage_test::MinimumSpacing(scene.Image) / rate));
+  std::printf("%g samples per voxel (%s):\n", rate, check ? "checked" : "printed only");
   int failures = 0;
   double baseline = -1;
   for (int count : { 1, 8, 16, 24, 64, 200 })
@@ -82,13 +96,13 @@ int CompareCounts(Scene& scene, vtkVolumeProperty* property, const double range[
     const double stockContent = raystage_test::MeanDifferenceFrom(stock, Background);
     baseline = baseline < 0 ? rmse : baseline;
     const double allowed = std::max(2.0, baseline + 0.5);
-    std::printf("%3d isovalues: RMSE Raystage vs stock = %.3f/255 (allowed %.2f); content "
+    std::printf("  %3d isovalues: RMSE Raystage vs stock = %.3f/255 (allowed %.2f); content "
                 "Raystage %.1f/255, stock %.1f/255 from background\n",
       count, rmse, allowed, content, stockContent);
-    const std::string suffix = std::to_string(count) + ".png";
+    const std::string suffix = std::to_string(count) + "-rate" + std::to_string(int(rate)) + ".png";
     raystage_test::WritePNG(raystage, "IsoSurfaces-raystage-" + suffix);
     raystage_test::WritePNG(stock, "IsoSurfaces-stock-" + suffix);
-    if (!(rmse <= allowed) || content < 2.0)
+    if (check && (!(rmse <= allowed) || content < 2.0))
     {
       std::printf("FAILED: %d isovalues differ from stock (or the image is blank)\n", count);
       ++failures;
@@ -148,6 +162,7 @@ int TestRaystageIsoSurfaces(int, char*[])
   auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
   property->ShadeOff();
   Scene scene;
+  scene.Image = image;
   scene.Volumes = raystage_test::MakeComparedVolumes(image, property, 2.0);
   scene.Volumes.Raystage->SetCompositingMode(vtkRaystageMapper::ISO);
   scene.Volumes.Raystage->SetShadingMode(vtkRaystageMapper::SHADING_NONE);
@@ -159,7 +174,9 @@ int TestRaystageIsoSurfaces(int, char*[])
   double range[2];
   image->GetScalarRange(range);
 
-  int failures = CompareCounts(scene, property, range);
+  int failures = CompareCounts(scene, property, range, 2.0, false);
+  failures += CompareCounts(scene, property, range, 16.0, true);
+  scene.Volumes.Raystage->SetSamplingRate(2.0); // the order and the limit: Raystage alone
   failures += CheckOrder(scene, property, range);
   failures += CheckBeyondLimit(scene, property, range);
   return failures == 0 ? 0 : 1;

@@ -62,6 +62,7 @@ vtkRaystageMapper::vtkRaystageMapper()
   , Table2D(new vtkRaystageTransferFunction2DTable)
   , PreIntegration(new vtkRaystagePreIntegrationTable)
   , Gradients(new vtkRaystageGradientTexture)
+  , IsoValues(new vtkRaystageIsoValueTable)
   , EmptySpace(new vtkRaystageEmptySpace)
   , Programs(new vtkRaystageProgramCache)
   , ProxySource(new vtkRaystageProxySource)
@@ -410,6 +411,16 @@ bool vtkRaystageMapper::UpdateModuleResources(vtkOpenGLRenderWindow* window, vtk
         plan.TextureToWorld, this->Volume->GetDimensions(), plan.SamplingRate),
       unitDistance > 0 ? unitDistance : 1.0);
   }
+  if ((needs & RS_NEEDS_ISO_VALUES) && this->IsoValues->Update(window, property, *this->Volume) &&
+    this->IsoValues->TakeIgnoredValuesNotice())
+  {
+    const int used = this->IsoValues->GetNumberOfValues();
+    vtkWarningMacro(<< "Raystage: the volume property has "
+                    << used + this->IsoValues->GetNumberOfIgnoredValues()
+                    << " isosurface values; ISO compositing takes at most "
+                    << vtkRaystageModuleUniforms::MaxIsoValues << " and uses the first " << used
+                    << ".");
+  }
   return true;
 }
 
@@ -543,6 +554,10 @@ void vtkRaystageMapper::BindResources(
   {
     this->PreIntegration->Bind(program);
   }
+  if (needs & RS_NEEDS_ISO_VALUES)
+  {
+    this->IsoValues->Bind(program);
+  }
   if (needs & RS_NEEDS_GRADIENT_VOLUME)
   {
     this->Gradients->Bind(program, vol->GetMatrix());
@@ -567,6 +582,10 @@ void vtkRaystageMapper::UnbindResources(const vtkRaystageFramePlan& plan)
   if (needs & RS_NEEDS_PRE_INTEGRATION)
   {
     this->PreIntegration->Unbind();
+  }
+  if (needs & RS_NEEDS_ISO_VALUES)
+  {
+    this->IsoValues->Unbind();
   }
   if (needs & RS_NEEDS_GRADIENT_VOLUME)
   {
@@ -651,7 +670,7 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   for (vtkRaystageResource* resource : std::initializer_list<vtkRaystageResource*>{
          this->Volume.get(), this->Table1D.get(), this->Table2D.get(), this->PreIntegration.get(),
-         this->Gradients.get() })
+         this->Gradients.get(), this->IsoValues.get() })
   {
     resource->Release(window);
   }

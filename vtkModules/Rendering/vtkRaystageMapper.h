@@ -31,7 +31,8 @@
  * Colour and opacity come from the volume property: the 1D colour/opacity
  * transfer function with ParaView's scalar opacity unit distance, its 2D
  * transfer function (vtkVolumeProperty::SetTransferFunction2D), its
- * isosurface values (ISO), and Ambient, Diffuse, Specular, SpecularPower with
+ * isosurface values (ISO: up to vtkRaystageModuleUniforms::MaxIsoValues = 1024,
+ * in any order; beyond that a warning and the first 1024), and Ambient, Diffuse, Specular, SpecularPower with
  * the renderer's lights (as directional lights) for shading.
  * Scalars: any numeric point array with one component, or one component or the
  * magnitude of a multi-component array (VectorMode). Unsupported input (cell
@@ -62,6 +63,7 @@ class vtkRaystageEntryExitPoints;
 class vtkRaystageEntryExitProvider;
 class vtkRaystageGradientTexture;
 class vtkRaystagePreIntegrationTable;
+class vtkRaystageIsoValueTable;
 class vtkRaystageProgramCache;
 class vtkRaystageProxyGeometry;
 class vtkRaystageProxySource;
@@ -401,6 +403,7 @@ protected:
   std::unique_ptr<vtkRaystageTransferFunction2DTable> Table2D;
   std::unique_ptr<vtkRaystagePreIntegrationTable> PreIntegration;
   std::unique_ptr<vtkRaystageGradientTexture> Gradients;
+  std::unique_ptr<vtkRaystageIsoValueTable> IsoValues;
   std::unique_ptr<vtkRaystageEmptySpace> EmptySpace;
 
   // Stage 2.

@@ -65,20 +65,15 @@ void vtkRaystageModuleUniforms::SetLighting(
   SetLights(program, context.Renderer);
 }
 
+int vtkRaystageModuleUniforms::UsedIsoValueCount(vtkVolumeProperty* property)
+{
+  return std::min(property->GetIsoSurfaceValues()->GetNumberOfContours(), MaxIsoValues);
+}
+
 void vtkRaystageModuleUniforms::SetIsosurfaces(
   vtkShaderProgram* program, const vtkRaystageUniformContext& context)
 {
-  float isoValues[MaxIsoValues] = { 0 };
-  vtkContourValues* contours = context.Property->GetIsoSurfaceValues();
-  const int isoCount = std::min(contours->GetNumberOfContours(), MaxIsoValues);
-  const double lo = context.DataRange[0];
-  const double range = context.DataRange[1] - lo;
-  for (int i = 0; i < isoCount; ++i)
-  {
-    isoValues[i] = static_cast<float>(range > 0 ? (contours->GetValue(i) - lo) / range : 0.0);
-  }
-  program->SetUniform1fv("in_isoValues", MaxIsoValues, isoValues);
-  program->SetUniformi("in_numIsoValues", isoCount);
+  program->SetUniformi("in_numIsoValues", UsedIsoValueCount(context.Property));
 }
 
 void vtkRaystageModuleUniforms::SetSkeleton(vtkShaderProgram* program, const SkeletonInputs& inputs)

@@ -48,14 +48,24 @@ void SetSkeleton(vtkShaderProgram* program, const SkeletonInputs& inputs);
 void CentralDifferenceToGradient(vtkMatrix4x4* textureToWorld, const double dataRange[2],
   const int dimensions[3], double matrix[9]);
 
-/// Isosurfaces and lights the shaders take (their uniform arrays' sizes).
-constexpr int MaxIsoValues = 8;
+/**
+ * The isosurface values ISO compositing takes: the first MaxIsoValues of the
+ * property's list (the mapper warns when there are more). They are a 1D
+ * texture (vtkRaystageIsoValueTable), so the limit is 1024, the smallest
+ * GL_MAX_TEXTURE_SIZE OpenGL 3.2 allows; a step's binary search over them
+ * takes at most 10 texel reads.
+ */
+constexpr int MaxIsoValues = 1024;
+/// The lights the shading modules take (their uniform arrays' size).
 constexpr int MaxLights = 8;
+
+/// How many of the property's isosurface values ISO compositing uses.
+int UsedIsoValueCount(vtkVolumeProperty* property);
 
 /// The shading modules: in_ambient, in_diffuse, in_specular, in_specularPower and the lights.
 void SetLighting(vtkShaderProgram* program, const vtkRaystageUniformContext& context);
 
-/// compositing/iso: in_isoValues (normalised like the volume), in_numIsoValues.
+/// compositing/iso: in_numIsoValues (the values are the RS_NEEDS_ISO_VALUES texture).
 void SetIsosurfaces(vtkShaderProgram* program, const vtkRaystageUniformContext& context);
 } // namespace vtkRaystageModuleUniforms
 

@@ -89,7 +89,7 @@ std::deque<vtkRaystageModule> BuiltInModules()
     Compositing(2, "MinIP", "compositing/minip", false, false, false),
     Compositing(3, "Average", "compositing/average", false, false, false),
     Compositing(4, "Additive", "compositing/additive", false, true, false),
-    WithUniforms(Compositing(5, "ISO", "compositing/iso", true, false, true),
+    WithUniforms(Compositing(5, "ISO", "compositing/iso", true, false, true, RS_NEEDS_ISO_VALUES),
       vtkRaystageModuleUniforms::SetIsosurfaces),
     Compositing(6, "FirstHitPoint", "compositing/first_hit_point", false, true, false),
     Compositing(7, "FirstHitNormal", "compositing/first_hit_normal", false, true, false,

@@ -2,11 +2,13 @@
 #include "vtkRaystageResources.h"
 
 #include "vtkRaystageMatrixUtilities.h"
+#include "vtkRaystageModuleUniforms.h"
 #include "vtkRaystageScalars.h"
 
 #include "PreIntegration.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -388,4 +390,62 @@ void vtkRaystageGradientTexture::Release(vtkWindow* window)
 {
   this->vtkRaystageResource::Release(window);
   this->UploadedArray = nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRaystageIsoValueTable::Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property,
+  const vtkRaystageVolumeTexture& volume)
+{
+  vtkContourValues* contours = property->GetIsoSurfaceValues();
+  // The values' own time: editing the transfer function neither rebuilds nor warns again.
+  const vtkMTimeType time = contours->GetMTime();
+  if (this->IsReady() && time <= this->BuildTime && contours == this->BuiltValues &&
+    volume.GetVersion() == this->VolumeVersion)
+  {
+    return false;
+  }
+  const int total = contours->GetNumberOfContours();
+  this->NumberOfValues = vtkRaystageModuleUniforms::UsedIsoValueCount(property);
+  this->NumberOfIgnoredValues = total - this->NumberOfValues;
+  const double* range = volume.GetDataRange();
+  const double width = range[1] - range[0];
+  std::vector<float> values(std::max(this->NumberOfValues, 1), 0.f);
+  for (int i = 0; i < this->NumberOfValues; ++i)
+  {
+    // Values that are not finite sort first and are never crossed.
+    const double value = contours->GetValue(i);
+    values[i] = std::isfinite(value) ? static_cast<float>(width > 0 ? (value - range[0]) / width : 0.0)
+                                     : -1.f;
+  }
+  std::sort(values.begin(), values.begin() + this->NumberOfValues);
+  this->ResetTexture(window);
+  this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  this->Texture->Create1DFromRaw(
+    static_cast<unsigned int>(values.size()), 1, VTK_FLOAT, values.data());
+  this->BuildTime = time;
+  this->BuiltValues = contours;
+  this->VolumeVersion = volume.GetVersion();
+  ++this->Version;
+  this->Notice = this->NumberOfIgnoredValues > 0 && time != this->NoticeTime;
+  this->NoticeTime = this->Notice ? time : this->NoticeTime;
+  return true;
+}
+
+bool vtkRaystageIsoValueTable::TakeIgnoredValuesNotice()
+{
+  const bool notice = this->Notice;
+  this->Notice = false;
+  return notice;
+}
+
+void vtkRaystageIsoValueTable::Bind(vtkShaderProgram* program)
+{
+  this->BindTexture(program, "in_isoValues");
+}
+
+void vtkRaystageIsoValueTable::Release(vtkWindow* window)
+{
+  this->vtkRaystageResource::Release(window);
+  this->BuildTime = 0;
 }

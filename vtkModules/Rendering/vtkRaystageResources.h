@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+class vtkContourValues;
 class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
@@ -190,6 +191,44 @@ public:
 private:
   vtkMTimeType UploadTime = 0;
   vtkDataArray* UploadedArray = nullptr; // identity only
+};
+
+/**
+ * The property's isosurface values (ISO compositing), normalised like the
+ * volume and sorted ascending, as a 1D float texture of one texel per value.
+ */
+class vtkRaystageIsoValueTable : public vtkRaystageResource
+{
+public:
+  /**
+   * Rebuilds if the property's values or the volume (its data range) changed;
+   * returns whether it did. At most vtkRaystageModuleUniforms::MaxIsoValues
+   * values are used, the first ones of the property's list.
+   */
+  bool Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property,
+    const vtkRaystageVolumeTexture& volume);
+
+  /// The values in the texture, and the property's values left out (beyond the limit).
+  int GetNumberOfValues() const { return this->NumberOfValues; }
+  int GetNumberOfIgnoredValues() const { return this->NumberOfIgnoredValues; }
+  /**
+   * True once for each list of values that had some left out (not again when
+   * the same list is uploaded anew after a Release): when to warn.
+   */
+  bool TakeIgnoredValuesNotice();
+
+  /// in_isoValues.
+  void Bind(vtkShaderProgram* program);
+  void Release(vtkWindow* window) override;
+
+private:
+  vtkMTimeType BuildTime = 0;
+  int VolumeVersion = -1;
+  int NumberOfValues = 0;
+  int NumberOfIgnoredValues = 0;
+  vtkContourValues* BuiltValues = nullptr; // identity only (another property's values)
+  vtkMTimeType NoticeTime = 0;              // the values' time the last notice was for
+  bool Notice = false;
 };
 
 #endif
