@@ -27,7 +27,8 @@ set(plain_tests
   TestRaystageProgramCacheBound
   TestRaystageResize
   TestRaystageTightProxyGuard
-  TestRaystageBadProperties)
+  TestRaystageBadProperties
+  TestRaystageIsoSurfaces)
 # Issue 4: float framebuffer, numerical stability, convergence, real-data accuracy.
 list(APPEND plain_tests
   TestRaystageFloatFramebuffer

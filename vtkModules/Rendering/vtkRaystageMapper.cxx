@@ -454,11 +454,22 @@ bool vtkRaystageMapper::UpdateModuleResources(vtkOpenGLRenderWindow* window, vtk
 {
   vtkVolumeProperty* property = vol->GetProperty();
   const double unitDistance = property->GetScalarOpacityUnitDistance(0);
-  return this->Resources->UpdateForModules(
+  const bool ready = this->Resources->UpdateForModules(
     window, plan.Config.Needs(), image, property, this->GradientArrayName,
     vtkRaystagePreIntegrationTable::NominalStep(
       plan.TextureToWorld, this->Resources->Volume.GetDimensions(), plan.SamplingRate),
     unitDistance > 0 && std::isfinite(unitDistance) ? unitDistance : 1.0);
+  if (ready && (plan.Config.Needs() & RS_NEEDS_ISO_VALUES) &&
+    this->Resources->IsoValues.TakeIgnoredValuesNotice())
+  {
+    const int used = this->Resources->IsoValues.GetNumberOfValues();
+    vtkWarningMacro(<< "Raystage: the volume property has "
+                    << used + this->Resources->IsoValues.GetNumberOfIgnoredValues()
+                    << " isosurface values; ISO compositing takes at most "
+                    << vtkRaystageModuleUniforms::MaxIsoValues << " and uses the first " << used
+                    << ".");
+  }
+  return ready;
 }
 
 void vtkRaystageMapper::ClassifyBlocks(vtkOpenGLRenderWindow* window,

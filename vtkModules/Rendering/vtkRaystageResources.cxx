@@ -2,12 +2,14 @@
 #include "vtkRaystageResources.h"
 
 #include "vtkRaystageMatrixUtilities.h"
+#include "vtkRaystageModuleUniforms.h"
 #include "vtkRaystageModules.h"
 #include "vtkRaystageScalars.h"
 
 #include "PreIntegration.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -411,6 +413,64 @@ void vtkRaystageGradientTexture::Release(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
+bool vtkRaystageIsoValueTable::Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property,
+  const vtkRaystageVolumeTexture& volume)
+{
+  vtkContourValues* contours = property->GetIsoSurfaceValues();
+  // The values' own time: editing the transfer function neither rebuilds nor warns again.
+  const vtkMTimeType time = contours->GetMTime();
+  if (this->IsReady() && time <= this->BuildTime && contours == this->BuiltValues &&
+    volume.GetVersion() == this->VolumeVersion)
+  {
+    return false;
+  }
+  const int total = contours->GetNumberOfContours();
+  this->NumberOfValues = vtkRaystageModuleUniforms::UsedIsoValueCount(property);
+  this->NumberOfIgnoredValues = total - this->NumberOfValues;
+  const double* range = volume.GetDataRange();
+  const double width = range[1] - range[0];
+  std::vector<float> values(std::max(this->NumberOfValues, 1), 0.f);
+  for (int i = 0; i < this->NumberOfValues; ++i)
+  {
+    // Values that are not finite sort first and are never crossed.
+    const double value = contours->GetValue(i);
+    values[i] = std::isfinite(value) ? static_cast<float>(width > 0 ? (value - range[0]) / width : 0.0)
+                                     : -1.f;
+  }
+  std::sort(values.begin(), values.begin() + this->NumberOfValues);
+  this->ResetTexture(window);
+  this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  this->Texture->Create1DFromRaw(
+    static_cast<unsigned int>(values.size()), 1, VTK_FLOAT, values.data());
+  this->BuildTime = time;
+  this->BuiltValues = contours;
+  this->VolumeVersion = volume.GetVersion();
+  ++this->Version;
+  this->Notice = this->NumberOfIgnoredValues > 0 && time != this->NoticeTime;
+  this->NoticeTime = this->Notice ? time : this->NoticeTime;
+  return true;
+}
+
+bool vtkRaystageIsoValueTable::TakeIgnoredValuesNotice()
+{
+  const bool notice = this->Notice;
+  this->Notice = false;
+  return notice;
+}
+
+void vtkRaystageIsoValueTable::Bind(vtkShaderProgram* program)
+{
+  this->BindTexture(program, "in_isoValues");
+}
+
+void vtkRaystageIsoValueTable::Release(vtkWindow* window)
+{
+  this->vtkRaystageResource::Release(window);
+  this->BuildTime = 0;
+}
+
+//------------------------------------------------------------------------------
 bool vtkRaystageResourceSet::UpdateForModules(vtkOpenGLRenderWindow* window, unsigned needs,
                                               vtkImageData* image, vtkVolumeProperty* property,
                                               const char* gradientArrayName,
@@ -430,6 +490,10 @@ bool vtkRaystageResourceSet::UpdateForModules(vtkOpenGLRenderWindow* window, uns
   {
     this->PreIntegration.Update(window, this->Table1D, preIntegrationStep, unitDistance);
   }
+  if (needs & RS_NEEDS_ISO_VALUES)
+  {
+    this->IsoValues.Update(window, property, this->Volume);
+  }
   return true;
 }
 
@@ -445,6 +509,10 @@ void vtkRaystageResourceSet::Bind(vtkShaderProgram* program, unsigned needs,
   if (needs & RS_NEEDS_PRE_INTEGRATION)
   {
     this->PreIntegration.Bind(program);
+  }
+  if (needs & RS_NEEDS_ISO_VALUES)
+  {
+    this->IsoValues.Bind(program);
   }
   if (needs & RS_NEEDS_GRADIENT_VOLUME)
   {
@@ -464,6 +532,10 @@ void vtkRaystageResourceSet::Unbind(unsigned needs)
   {
     this->PreIntegration.Unbind();
   }
+  if (needs & RS_NEEDS_ISO_VALUES)
+  {
+    this->IsoValues.Unbind();
+  }
   if (needs & RS_NEEDS_GRADIENT_VOLUME)
   {
     this->Gradients.Unbind();
@@ -473,7 +545,8 @@ void vtkRaystageResourceSet::Unbind(unsigned needs)
 void vtkRaystageResourceSet::Release(vtkWindow* window)
 {
   for (vtkRaystageResource* resource : std::initializer_list<vtkRaystageResource*>{
-         &this->Volume, &this->Table1D, &this->Table2D, &this->PreIntegration, &this->Gradients })
+         &this->Volume, &this->Table1D, &this->Table2D, &this->PreIntegration, &this->Gradients,
+         &this->IsoValues })
   {
     resource->Release(window);
   }
