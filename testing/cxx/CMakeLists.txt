@@ -17,6 +17,7 @@ set(plain_tests
   TestRaystageLazyPasses
   TestRaystageTightProxy
   TestRaystageTransferFunction2DUnits
+  TestRaystageTransferFunction2DStock
   TestRaystageMatchesReference
   TestReferenceRendererInputs
   TestRaystageRealData

@@ -1,0 +1,309 @@
+// Raystage's 2D transfer function against VTK's stock GPU ray caster (what
+// ParaView's "Volume" draws) in the same process, scene and property. The 2D
+// functions are made as ParaView's editor makes them (vtkPVTransferFunction2D::
+// Build): an RGBA image with origin (Range[0], Range[2]) and spacing
+// ((Range[1] - Range[0]) / width, (Range[3] - Range[2]) / height), the value
+// axis over the data range and the gradient axis in data units per world
+// length up to the largest gradient magnitude of the volume (as the editor's
+// histogram shows it, e.g. Range [0, 197, 0, 110]). Boxes at gradient 5-20,
+// 20-60, 40-80 and 70-105 of a 0-110 axis, and one box over everything, each
+// alone; on a field of short waves (gradient magnitudes across the whole axis)
+// at spacing 1 and (0.5, 2, 3), and on ../shared/data/neghip.vti when present.
+// Pass: RMSE < 2/255 against stock per box, and the all-covering 2D function
+// equal to the same 1D function within 1/255 in Raystage. Prints every figure.
+#include "RaystageTestUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkXMLImageDataReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace
+{
+constexpr int FunctionSize = 256;
+constexpr double SamplesPerVoxel = 2.0;
+
+// sin x sin y sin z over wavelengths of 9, 11 and 13 voxels (data range about [-1, 1]).
+vtkSmartPointer<vtkImageData> MakeWaves(int n, const double spacing[3])
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(spacing[0], spacing[1], spacing[2]);
+  image->SetOrigin(-0.5 * (n - 1) * spacing[0], -0.5 * (n - 1) * spacing[1], 0.0);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("waves");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
+  const double pi2 = 2.0 * std::acos(-1.0);
+  vtkIdType id = 0;
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        values->SetValue(id++,
+          static_cast<float>(std::sin(pi2 * (i + 0.3) / 9.0) * std::sin(pi2 * (j + 0.6) / 11.0) *
+            std::sin(pi2 * (k + 0.2) / 13.0)));
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+// The largest central-difference gradient magnitude (data units per world length).
+double LargestGradient(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const double* s = image->GetSpacing();
+  vtkDataArray* v = image->GetPointData()->GetScalars();
+  auto at = [&](int i, int j, int k) {
+    return v->GetComponent((static_cast<vtkIdType>(k) * dims[1] + j) * dims[0] + i, 0);
+  };
+  double largest = 0.0;
+  for (int k = 1; k + 1 < dims[2]; ++k)
+  {
+    for (int j = 1; j + 1 < dims[1]; ++j)
+    {
+      for (int i = 1; i + 1 < dims[0]; ++i)
+      {
+        const double gx = (at(i + 1, j, k) - at(i - 1, j, k)) / (2 * s[0]);
+        const double gy = (at(i, j + 1, k) - at(i, j - 1, k)) / (2 * s[1]);
+        const double gz = (at(i, j, k + 1) - at(i, j, k - 1)) / (2 * s[2]);
+        largest = std::max(largest, std::sqrt(gx * gx + gy * gy + gz * gz));
+      }
+    }
+  }
+  return largest;
+}
+
+// An RGBA image as vtkPVTransferFunction2D::Build makes it over range
+// (xmin, xmax, ymin, ymax), filled by fill(pixel centre x, pixel low edge y, rgba).
+template <typename Fill>
+vtkSmartPointer<vtkImageData> MakeEditorFunction(const double range[4], Fill fill)
+{
+  const int n = FunctionSize;
+  auto function = vtkSmartPointer<vtkImageData>::New();
+  function->SetDimensions(n, n, 1);
+  function->SetOrigin(range[0], range[2], 0.0);
+  const double sx = (range[1] - range[0]) / n, sy = (range[3] - range[2]) / n;
+  function->SetSpacing(sx, sy, 1.0);
+  function->AllocateScalars(VTK_FLOAT, 4);
+  auto* rgba = vtkFloatArray::SafeDownCast(function->GetPointData()->GetScalars());
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      float c[4] = { 0, 0, 0, 0 };
+      fill(range[0] + i * sx, range[2] + j * sy, i, c);
+      rgba->SetTypedTuple(static_cast<vtkIdType>(j) * n + i, c);
+    }
+  }
+  return function;
+}
+
+struct Box
+{
+  const char* Name;
+  double Y0, Y1; // on a 0-110 gradient axis (fractions of the editor's range x 110)
+  float Rgba[4];
+};
+
+const Box Boxes[] = {
+  { "gradient 5-20", 5, 20, { 1.0f, 0.3f, 0.1f, 0.35f } },
+  { "gradient 20-60", 20, 60, { 0.2f, 0.9f, 0.3f, 0.25f } },
+  { "gradient 40-80", 40, 80, { 0.2f, 0.4f, 1.0f, 0.25f } },
+  { "gradient 70-105", 70, 105, { 1.0f, 0.9f, 0.2f, 0.3f } },
+  { "everything", 0, 110, { 0.9f, 0.6f, 0.8f, 0.15f } },
+};
+
+// One box over values [25%, 95%] of the data range (everything: all values).
+vtkSmartPointer<vtkImageData> MakeBoxFunction(const double range[4], const Box& box)
+{
+  const bool all = box.Y1 - box.Y0 >= 110;
+  const double x0 = all ? range[0] : range[0] + 0.25 * (range[1] - range[0]);
+  const double x1 = all ? range[1] : range[0] + 0.95 * (range[1] - range[0]);
+  const double y0 = range[2] + box.Y0 / 110 * (range[3] - range[2]);
+  const double y1 = range[2] + box.Y1 / 110 * (range[3] - range[2]);
+  return MakeEditorFunction(range, [&](double x, double y, int, float c[4]) {
+    if (x >= x0 && x < x1 && y >= y0 && y < y1)
+    {
+      std::copy(box.Rgba, box.Rgba + 4, c);
+    }
+  });
+}
+
+// A 1D function over the data range and the 2D function whose every row equals it.
+void MakeEqualFunctions(const double range[4], vtkVolumeProperty* property1D,
+  vtkSmartPointer<vtkImageData>& function2D)
+{
+  const double lo = range[0], hi = range[1];
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(lo, 0.1, 0.2, 0.8);
+  color->AddRGBPoint(lo + 0.5 * (hi - lo), 0.2, 0.8, 0.3);
+  color->AddRGBPoint(hi, 0.9, 0.3, 0.1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(lo, 0.0);
+  opacity->AddPoint(lo + 0.3 * (hi - lo), 0.02);
+  opacity->AddPoint(hi, 0.4);
+  property1D->SetColor(color);
+  property1D->SetScalarOpacity(opacity);
+  // Column i sits at fraction i / (width - 1) of the value axis (VTK's image convention).
+  function2D = MakeEditorFunction(range, [&](double, double, int i, float c[4]) {
+    const double v = lo + (hi - lo) * i / (FunctionSize - 1.0);
+    double rgb[3];
+    color->GetColor(v, rgb);
+    c[0] = static_cast<float>(rgb[0]), c[1] = static_cast<float>(rgb[1]);
+    c[2] = static_cast<float>(rgb[2]), c[3] = static_cast<float>(opacity->GetValue(v));
+  });
+}
+} // namespace
+
+namespace
+{
+struct Scene
+{
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkRenderer* Renderer = nullptr;
+};
+
+// Renders one volume prop alone in the scene's window (same camera every time).
+vtkSmartPointer<vtkImageData> RenderAlone(Scene& scene, vtkVolume* volume)
+{
+  scene.Renderer->RemoveAllViewProps();
+  scene.Renderer->AddVolume(volume);
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetPosition(0, 0, 1);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  raystage_test::FrameCamera(scene.Renderer, 30, 20);
+  return raystage_test::Capture(scene.Window);
+}
+
+vtkSmartPointer<vtkVolumeProperty> MakeBaseProperty(vtkImageData* image)
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOff();
+  property->SetScalarOpacityUnitDistance(raystage_test::MinimumSpacing(image) / SamplesPerVoxel);
+  return property;
+}
+
+// Every box alone, Raystage against stock; returns the number of failures.
+int CompareBoxes(Scene& scene, vtkImageData* image, const double range[4])
+{
+  auto property = MakeBaseProperty(image);
+  property->SetTransferFunctionModeTo2D();
+  const auto volumes = raystage_test::MakeComparedVolumes(image, property, SamplesPerVoxel);
+  volumes.Raystage->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_2D);
+  const double background[3] = { 0.1, 0.1, 0.15 };
+  int failures = 0;
+  for (const Box& box : Boxes)
+  {
+    property->SetTransferFunction2D(MakeBoxFunction(range, box));
+    auto raystage = RenderAlone(scene, volumes.RaystageVolume);
+    auto stock = RenderAlone(scene, volumes.StockVolume);
+    const double rmse = raystage_test::RMSE255(raystage, stock);
+    const double content = raystage_test::MeanDifferenceFrom(stock, background);
+    const double raystageContent = raystage_test::MeanDifferenceFrom(raystage, background);
+    const bool pass = rmse < 2.0 && content > 0.5;
+    std::printf("  box %-16s RMSE Raystage vs stock %7.3f/255 (content: stock %6.2f, "
+                "Raystage %6.2f /255) %s\n",
+      box.Name, rmse, content, raystageContent, pass ? "ok" : "FAILED");
+    failures += pass ? 0 : 1;
+  }
+  return failures;
+}
+
+// The all-covering 2D function against the equal 1D function, in Raystage (and stock, for information).
+int CompareWith1D(Scene& scene, vtkImageData* image, const double range[4])
+{
+  auto property1D = MakeBaseProperty(image);
+  auto property2D = MakeBaseProperty(image);
+  vtkSmartPointer<vtkImageData> function2D;
+  MakeEqualFunctions(range, property1D, function2D);
+  property2D->SetColor(property1D->GetRGBTransferFunction());
+  property2D->SetScalarOpacity(property1D->GetScalarOpacity());
+  property2D->SetTransferFunction2D(function2D);
+  property2D->SetTransferFunctionModeTo2D();
+  const auto one = raystage_test::MakeComparedVolumes(image, property1D, SamplesPerVoxel);
+  const auto two = raystage_test::MakeComparedVolumes(image, property2D, SamplesPerVoxel);
+  one.Raystage->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_1D);
+  two.Raystage->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_2D);
+  auto raystage1D = RenderAlone(scene, one.RaystageVolume);
+  auto raystage2D = RenderAlone(scene, two.RaystageVolume);
+  auto stock1D = RenderAlone(scene, one.StockVolume);
+  auto stock2D = RenderAlone(scene, two.StockVolume);
+  const double raystage = raystage_test::RMSE255(raystage1D, raystage2D);
+  const double stock = raystage_test::RMSE255(stock1D, stock2D);
+  const double across = raystage_test::RMSE255(raystage2D, stock2D);
+  const double background[3] = { 0.1, 0.1, 0.15 };
+  const double content = raystage_test::MeanDifferenceFrom(raystage1D, background);
+  const bool pass = raystage < 1.0 && content > 0.5;
+  std::printf("  2D over everything vs equal 1D: Raystage %7.3f/255 %s; stock %7.3f/255; "
+              "Raystage 2D vs stock 2D %7.3f/255 (content %.2f/255)\n",
+    raystage, pass ? "ok" : "FAILED", stock, across, content);
+  return pass ? 0 : 1;
+}
+
+int CompareVolume(Scene& scene, const std::string& name, vtkImageData* image)
+{
+  double range[4] = { 0, 1, 0, LargestGradient(image) };
+  image->GetPointData()->GetScalars()->GetRange(range, 0);
+  const double* s = image->GetSpacing();
+  std::printf("%s: spacing (%g, %g, %g), editor Range [%g, %g, %g, %g] (gradient axis in data "
+              "units per world length)\n",
+    name.c_str(), s[0], s[1], s[2], range[0], range[1], range[2], range[3]);
+  return CompareBoxes(scene, image, range) + CompareWith1D(scene, image, range);
+}
+} // namespace
+
+int TestRaystageTransferFunction2DStock(int, char*[])
+{
+  Scene scene;
+  scene.Window = raystage_test::MakeWindow(200, 200, &scene.Renderer);
+  int failures = 0;
+  const double unit[3] = { 1, 1, 1 }, uneven[3] = { 0.5, 2, 3 };
+  failures += CompareVolume(scene, "waves 48^3", MakeWaves(48, unit));
+  failures += CompareVolume(scene, "waves 48^3", MakeWaves(48, uneven));
+  const std::string dir = raystage_test::SharedDataDirectory();
+  if (dir.empty())
+  {
+    std::printf("neghip: SKIPPED (../shared/data is absent)\n");
+  }
+  else
+  {
+    vtkNew<vtkXMLImageDataReader> reader;
+    reader->SetFileName((dir + "/neghip.vti").c_str());
+    reader->Update();
+    vtkImageData* neghip = reader->GetOutput();
+    if (neghip->GetPointData()->GetScalars())
+    {
+      failures += CompareVolume(scene, "neghip", neghip);
+      vtkNew<vtkImageData> stretched;
+      stretched->ShallowCopy(neghip);
+      stretched->SetSpacing(0.5, 2, 3);
+      failures += CompareVolume(scene, "neghip stretched", stretched);
+    }
+    else
+    {
+      std::printf("neghip: SKIPPED (no scalars in %s/neghip.vti)\n", dir.c_str());
+    }
+  }
+  std::printf("%s\n", failures ? "FAILED" : "PASSED");
+  return failures ? 1 : 0;
+}
