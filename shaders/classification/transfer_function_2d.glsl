@@ -1,11 +1,12 @@
 // Classification: 2D transfer function over (value, gradient magnitude), the
 // RGBA image of vtkVolumeProperty::GetTransferFunction2D() (ParaView's
-// TransferFunction2D). Its axes are the data value and VTK's normalised gradient
+// TransferFunction2D), looked up as vtkOpenGLGPUVolumeRayCastMapper does: the
+// whole image (resampled to the stock texture size) spans [0, 1] on both axes,
+// the value normalised over the data range and VTK's normalised gradient
 // magnitude (|grad f| times the mean voxel size over a quarter of the data
-// range, as vtkOpenGLGPUVolumeRayCastMapper and ParaView's editor use).
-// in_valueTo2D maps the normalised value and in_gradientTo2D the gradient
-// magnitude (data units per world length, rs_gradient) to texture coordinates,
-// from the image's origin and spacing (pixel i covers [o + i s, o + (i + 1) s]).
+// range); the image's origin and spacing are not read. in_valueTo2D maps the
+// normalised value and in_gradientTo2D the gradient magnitude (data units per
+// world length, rs_gradient) to texture coordinates.
 uniform sampler2D in_transferFunction2D;
 uniform vec2 in_valueTo2D;
 uniform vec2 in_gradientTo2D;

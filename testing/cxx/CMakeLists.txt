@@ -47,7 +47,7 @@ set(test_modules
 add_executable(RaystageCxxTests ${driver_sources})
 target_link_libraries(RaystageCxxTests PRIVATE
   RaystageTestUtilities Raystage::Rendering Raystage::ProxyGeometry Raystage::Filters
-  VTK::ImagingCore ${test_modules})
+  VTK::ImagingCore ParaView::RemotingViews ${test_modules})
 # The CPU reference renderer and its VTK helpers (mapper-vs-reference tests).
 target_link_libraries(RaystageCxxTests PRIVATE Raystage::Reference)
 vtk_module_autoinit(TARGETS RaystageCxxTests MODULES ${test_modules} Raystage::Rendering)

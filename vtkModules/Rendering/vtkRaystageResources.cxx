@@ -9,12 +9,16 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkImageResize.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
@@ -200,7 +204,39 @@ bool vtkRaystageTransferFunction2DTable::Update(vtkOpenGLRenderWindow* window,
   }
   int dims[3];
   function->GetDimensions(dims);
-  const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1];
+  const int width = StockTextureSize(window, dims[0]);
+  const int height = dims[1] > 1 ? StockTextureSize(window, dims[1]) : 1;
+  vtkSmartPointer<vtkImageData> resampled = function;
+  if (width != dims[0] || height != dims[1])
+  {
+    vtkNew<vtkImageResize> resize; // VTK's defaults: 5-lobe Lanczos sinc, Border off
+    resize->SetInputData(function);
+    resize->SetResizeMethodToOutputDimensions();
+    resize->SetOutputDimensions(width, height, 1);
+    resize->Update();
+    resampled = resize->GetOutput();
+  }
+  this->Upload(window, resampled->GetPointData()->GetScalars(), width, height);
+  this->ComputeAxes(image, volume.GetDataRange());
+  this->BuildTime = time;
+  this->VolumeVersion = volume.GetVersion();
+  ++this->Version;
+  return true;
+}
+
+int vtkRaystageTransferFunction2DTable::StockTextureSize(vtkOpenGLRenderWindow* window, int n)
+{
+  // vtkOpenGLVolumeLookupTable::GetMaximumSupportedTextureWidth: the next power
+  // of two, at least 1024, at most the largest texture.
+  const int ideal = std::max(1024, vtkMath::NearestPowerOfTwo(std::max(n, 1)));
+  const int largest = vtkTextureObject::GetMaximumTextureSize(window);
+  return largest > 0 ? std::min(ideal, largest) : ideal;
+}
+
+void vtkRaystageTransferFunction2DTable::Upload(
+  vtkOpenGLRenderWindow* window, vtkDataArray* rgba, int width, int height)
+{
+  const vtkIdType count = static_cast<vtkIdType>(width) * height;
   std::vector<float> texels(4 * count);
   this->Opacity.resize(count);
   for (vtkIdType i = 0; i < count; ++i)
@@ -212,47 +248,27 @@ bool vtkRaystageTransferFunction2DTable::Update(vtkOpenGLRenderWindow* window,
     this->Opacity[i] = texels[4 * i + 3];
   }
   this->ResetTexture(window);
-  this->Texture->Create2DFromRaw(dims[0], dims[1], 4, VTK_FLOAT, texels.data());
-  this->Size[0] = dims[0];
-  this->Size[1] = dims[1];
-  this->ComputeAxes(function, image, volume.GetDataRange());
-  this->BuildTime = time;
-  this->VolumeVersion = volume.GetVersion();
-  ++this->Version;
-  return true;
+  this->Texture->Create2DFromRaw(width, height, 4, VTK_FLOAT, texels.data());
+  this->Size[0] = width;
+  this->Size[1] = height;
 }
 
-void vtkRaystageTransferFunction2DTable::ComputeAxes(
-  vtkImageData* function, vtkImageData* image, const double dataRange[2])
+void vtkRaystageTransferFunction2DTable::ComputeAxes(vtkImageData* image, const double dataRange[2])
 {
-  double origin[3], spacing[3];
-  function->GetOrigin(origin);
-  function->GetSpacing(spacing);
-  // The second axis is VTK's (and ParaView's) normalised gradient magnitude:
-  // |grad f| in data units per mean voxel size, over a quarter of the data
-  // range (what vtkOpenGLGPUVolumeRayCastMapper and ParaView's 2D transfer
-  // function editor use, with ParaView's default axis range [0, 1]).
+  // What vtkOpenGLGPUVolumeRayCastMapper does (vtkVolumeShaderComposer.h,
+  // ComputeGradientDeclaration and the 2D computeColor/computeOpacity): the
+  // texture is looked up at (normalised value, normalised gradient magnitude),
+  // both in [0, 1] over the whole image; the image's origin and spacing (the
+  // axis units ParaView's editor shows) are not read. The normalised gradient
+  // magnitude is |grad f| (data units per world length) times the mean voxel
+  // size over a quarter of the data range, clamped to [0, 1].
   const double range = dataRange[1] - dataRange[0];
   const double* voxel = image->GetSpacing();
   const double meanVoxel = (std::abs(voxel[0]) + std::abs(voxel[1]) + std::abs(voxel[2])) / 3.0;
-  const double gradientToAxis = range > 0 ? meanVoxel / (0.25 * range) : 1.0;
-  if (spacing[0] == 1.0 && spacing[1] == 1.0 && origin[0] == 0.0 && origin[1] == 0.0)
-  {
-    // An image without geometry (VTK's convention): the value over the data
-    // range and the normalised gradient magnitude span the texture.
-    this->ValueTo2D[0] = 1.0;
-    this->ValueTo2D[1] = 0.0;
-    this->GradientTo2D[0] = gradientToAxis;
-    this->GradientTo2D[1] = 0.0;
-    return;
-  }
-  // ParaView's vtkPVTransferFunction2D: pixel i covers [o + i s, o + (i + 1) s]
-  // of the axes (data value, normalised gradient magnitude).
-  const double width = this->Size[0] * spacing[0], height = this->Size[1] * spacing[1];
-  this->ValueTo2D[0] = range / width;
-  this->ValueTo2D[1] = (dataRange[0] - origin[0]) / width;
-  this->GradientTo2D[0] = gradientToAxis / height;
-  this->GradientTo2D[1] = -origin[1] / height;
+  this->ValueTo2D[0] = 1.0;
+  this->ValueTo2D[1] = 0.0;
+  this->GradientTo2D[0] = range > 0 ? meanVoxel / (0.25 * range) : meanVoxel;
+  this->GradientTo2D[1] = 0.0;
 }
 
 void vtkRaystageTransferFunction2DTable::Bind(vtkShaderProgram* program)

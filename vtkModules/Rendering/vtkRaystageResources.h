@@ -111,7 +111,13 @@ private:
   std::vector<float> Table;
 };
 
-/// The property's 2D transfer function (value x gradient magnitude) as a texture.
+/**
+ * The property's 2D transfer function (value x gradient magnitude) as a
+ * texture, as vtkOpenGLGPUVolumeRayCastMapper makes and reads it: resampled
+ * (vtkImageResize) to at least 1024 texels a side, its whole extent looked up
+ * at (normalised value, normalised gradient magnitude) in [0, 1]^2; the image's
+ * origin and spacing are not read.
+ */
 class vtkRaystageTransferFunction2DTable : public vtkRaystageResource
 {
 public:
@@ -136,7 +142,12 @@ public:
   void Release(vtkWindow* window) override;
 
 private:
-  void ComputeAxes(vtkImageData* function, vtkImageData* image, const double dataRange[2]);
+  /// The texture size the stock mapper resamples an axis of n pixels to.
+  static int StockTextureSize(vtkOpenGLRenderWindow* window, int n);
+  /// The RGBA texels (clamped to [0, 1]) as the texture and the opacity table.
+  void Upload(vtkOpenGLRenderWindow* window, vtkDataArray* rgba, int width, int height);
+  /// The maps of the normalised value and of |grad f| to texture coordinates.
+  void ComputeAxes(vtkImageData* image, const double dataRange[2]);
 
   vtkMTimeType BuildTime = 0;
   int VolumeVersion = -1;
