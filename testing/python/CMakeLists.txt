@@ -6,7 +6,8 @@ set(python_tests
   TestRaystageGradientFilter
   TestRaystageShaderModules
   TestRaystageShaderOverrides
-  TestRaystageSpeedFeatures)
+  TestRaystageSpeedFeatures
+  TestRaystageResize)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)
