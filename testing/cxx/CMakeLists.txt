@@ -29,7 +29,8 @@ set(plain_tests
   TestRaystageResize
   TestRaystageTightProxyGuard
   TestRaystageBadProperties
-  TestRaystageIsoSurfaces)
+  TestRaystageIsoSurfaces
+  TestRaystageCropping)
 # Issue 4: float framebuffer, numerical stability, convergence, real-data accuracy.
 list(APPEND plain_tests
   TestRaystageFloatFramebuffer

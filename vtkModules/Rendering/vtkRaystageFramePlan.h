@@ -26,6 +26,8 @@ struct vtkRaystageFramePlan
   bool Skipping = false;   ///< empty blocks are skipped
   bool TightProxy = false; ///< the default proxy is cut to the hull of the visible blocks
   vtkPolyData* Proxy = nullptr; ///< the connected proxy drawn (nullptr: the default one)
+  bool Cropped = false;         ///< the default proxy is cut to the mapper's cropping sub-volume
+  double CropBox[6] = { 0, 1, 0, 1, 0, 1 }; ///< texture space
   vtkRaystageEntryExitProvider* EntryExit = nullptr;
   vtkNew<vtkMatrix4x4> TextureToWorld; ///< texture -> data -> world (the prop's matrix)
   vtkNew<vtkMatrix4x4> TextureToClip;

@@ -343,8 +343,9 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
     note += "Raystage: the scalar opacity unit distance " + std::to_string(unitDistance) +
       " is not a positive length; using 1. ";
   }
+  plan.Cropped = this->ChooseCropBox(image, plan, note);
   this->ReportConfigurationNote(note);
-  plan.EntryExit = this->ChooseEntryExit(plan.TightProxy || plan.Proxy);
+  plan.EntryExit = this->ChooseEntryExit(plan.TightProxy || plan.Proxy || plan.Cropped);
   plan.Config.Set(Slot::EntryExit,
                   vtkRaystageModules::FindByName(Slot::EntryExit, plan.EntryExit->GetModuleName()));
   if (!plan.Config.Get(Slot::EntryExit))
@@ -436,6 +437,39 @@ vtkPolyData* vtkRaystageMapper::ChooseProxy(const vtkRaystageShaderConfiguration
   return proxy;
 }
 
+bool vtkRaystageMapper::ChooseCropBox(
+  vtkImageData* image, vtkRaystageFramePlan& plan, std::string& note)
+{
+  if (!this->Cropping)
+  {
+    return false;
+  }
+  if (this->CroppingRegionFlags != VTK_CROP_SUBVOLUME || plan.Proxy)
+  {
+    note += plan.Proxy
+      ? "Raystage: Cropping is ignored with a connected proxy geometry (use its crop box). "
+      : "Raystage: Cropping draws only the central sub-volume (VTK_CROP_SUBVOLUME); other "
+        "region flags are ignored. ";
+    return false;
+  }
+  // The planes are in data coordinates: their corners in texture space.
+  const double* planes = this->CroppingRegionPlanes;
+  double lo[3], hi[3];
+  const double cornerLo[3] = { planes[0], planes[2], planes[4] };
+  const double cornerHi[3] = { planes[1], planes[3], planes[5] };
+  image->TransformPhysicalPointToContinuousIndex(cornerLo, lo);
+  image->TransformPhysicalPointToContinuousIndex(cornerHi, hi);
+  const int* extent = image->GetExtent();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double first = extent[2 * axis], count = extent[2 * axis + 1] - first;
+    const double a = (lo[axis] - first) / count, b = (hi[axis] - first) / count;
+    plan.CropBox[2 * axis] = std::min(std::max(std::min(a, b), 0.0), 1.0);
+    plan.CropBox[2 * axis + 1] = std::min(std::max(std::max(a, b), 0.0), 1.0);
+  }
+  return true;
+}
+
 vtkRaystageEntryExitProvider* vtkRaystageMapper::ChooseEntryExit(bool needsProxy)
 {
   if (this->EntryExitProvider)
@@ -503,7 +537,7 @@ void vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, const vtkRayst
   // Equal triangles change nothing.
   provider->SetProxyTriangles(this->ProxySource->Triangles(
     image, plan.Proxy, plan.TightProxy ? &this->EmptySpace->GetTightPlanes() : nullptr,
-    this->EmptySpace->GetNumberOfClassifications()));
+    this->EmptySpace->GetNumberOfClassifications(), plan.CropBox));
 }
 
 //------------------------------------------------------------------------------

@@ -336,6 +336,8 @@ protected:
                        bool whenSwitchedOn = true) const;
   /// The usable connected proxy, unless it is a Tight hull the configuration must not use.
   vtkPolyData* ChooseProxy(const vtkRaystageShaderConfiguration& config, std::string& note);
+  /// The vtkVolumeMapper cropping sub-volume in texture space (plan.CropBox), if it applies.
+  bool ChooseCropBox(vtkImageData* image, vtkRaystageFramePlan& plan, std::string& note);
   vtkRaystageEntryExitProvider* ChooseEntryExit(bool needsProxy);
 
   // Resources.

@@ -65,13 +65,14 @@ vtkPolyData* vtkRaystageProxySource::Usable(vtkPolyData* proxy, std::string& war
 }
 
 std::vector<float> vtkRaystageProxySource::Triangles(vtkImageData* image, vtkPolyData* connected,
-  const std::vector<double>* tightPlanes, int classification)
+  const std::vector<double>* tightPlanes, int classification, const double cropBox[6])
 {
   if (connected)
   {
     return PolygonsAsTriangles(connected);
   }
   this->DefaultProxy->SetInputData(image);
+  this->DefaultProxy->SetCropBox(cropBox[0], cropBox[1], cropBox[2], cropBox[3], cropBox[4], cropBox[5]);
   this->UpdateDefaultPlanes(tightPlanes, classification);
   this->DefaultProxy->Update();
   return PolygonsAsTriangles(this->DefaultProxy->GetOutput());

@@ -34,10 +34,11 @@ public:
    * The triangles to draw: of `connected` (a usable proxy) or else of the
    * default proxy of `image`, cut by `tightPlanes` (nx, ny, nz, d per plane;
    * none: the box). The planes are taken anew only when `classification` (a
-   * counter of block classifications) changed.
+   * counter of block classifications) changed, and cropped to `cropBox`
+   * (texture space; the whole box [0,1]^3 for none).
    */
   std::vector<float> Triangles(vtkImageData* image, vtkPolyData* connected,
-    const std::vector<double>* tightPlanes, int classification);
+    const std::vector<double>* tightPlanes, int classification, const double cropBox[6]);
 
   /// When the drawn geometry last changed (the lazy entry/exit key).
   vtkMTimeType GetGeometryTime(vtkImageData* image, vtkPolyData* connected) const;
