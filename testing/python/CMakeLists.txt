@@ -7,7 +7,8 @@ set(python_tests
   TestRaystageShaderModules
   TestRaystageShaderOverrides
   TestRaystageSpeedFeatures
-  TestRaystageResize)
+  TestRaystageResize
+  TestRaystageCropping)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)
