@@ -34,11 +34,7 @@ int TestRaystageCropping(int, char*[])
   auto render = [&](vtkVolume* volume) {
     ren->RemoveAllViewProps();
     ren->AddVolume(volume);
-    vtkCamera* camera = ren->GetActiveCamera();
-    camera->SetPosition(0, 0, 1);
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 1, 0);
-    raystage_test::FrameCamera(ren, 30, 20);
+    raystage_test::FrameCameraFromFront(ren, 30, 20);
     return raystage_test::Capture(window);
   };
   auto whole = render(volumes.RaystageVolume);

@@ -39,15 +39,7 @@ const double Background[3] = { 0.1, 0.1, 0.15 };
 
 void PlaceCamera(vtkRenderer* ren)
 {
-  vtkCamera* camera = ren->GetActiveCamera();
-  camera->SetPosition(0, 0, 1);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetViewAngle(30);
-  ren->ResetCamera();
-  camera->Azimuth(30);
-  camera->Elevation(20);
-  ren->ResetCameraClippingRange();
+  raystage_test::FrameCameraFromFront(ren, 30, 20);
 }
 
 /// count values at the centres of count equal parts of [lo, hi], ascending or descending.

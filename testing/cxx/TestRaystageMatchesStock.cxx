@@ -20,15 +20,7 @@ namespace
 {
 void Outside(vtkRenderer* ren)
 {
-  vtkCamera* camera = ren->GetActiveCamera();
-  camera->SetPosition(0, 0, 1);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetViewAngle(30);
-  ren->ResetCamera();
-  camera->Azimuth(30);
-  camera->Elevation(20);
-  ren->ResetCameraClippingRange();
+  raystage_test::FrameCameraFromFront(ren, 30, 20);
 }
 
 } // namespace

@@ -22,11 +22,7 @@ vtkSmartPointer<vtkImageData> RenderAt(vtkImageData* image, vtkRenderWindow* win
   vtkRenderer* ren, int width, int height)
 {
   window->SetSize(width, height);
-  vtkCamera* camera = ren->GetActiveCamera();
-  camera->SetPosition(0, 0, 1);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewUp(0, 1, 0);
-  raystage_test::FrameCamera(ren, 30, 20);
+  raystage_test::FrameCameraFromFront(ren, 30, 20);
   return raystage_test::Capture(window);
 }
 

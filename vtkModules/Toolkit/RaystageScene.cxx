@@ -45,6 +45,16 @@ void FrameCamera(vtkRenderer* renderer, double azimuth, double elevation)
   renderer->ResetCameraClippingRange();
 }
 
+void FrameCameraFromFront(vtkRenderer* renderer, double azimuth, double elevation)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0, 0, 1);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(30);
+  FrameCamera(renderer, azimuth, elevation);
+}
+
 vtkSmartPointer<vtkGPUVolumeRayCastMapper> MakeStockMapper(
   vtkImageData* image, double sampleDistance)
 {

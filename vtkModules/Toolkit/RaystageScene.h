@@ -28,6 +28,9 @@ vtkSmartPointer<vtkVolume> MakeVolume(vtkVolumeMapper* mapper, vtkVolumeProperty
 /// Resets the camera on the visible props, then orbits it (degrees).
 void FrameCamera(vtkRenderer* renderer, double azimuth, double elevation);
 
+/// The camera put back on the +z axis looking at the origin (30 degree view), then framed and orbited.
+void FrameCameraFromFront(vtkRenderer* renderer, double azimuth, double elevation);
+
 /// VTK's stock GPU ray caster at a fixed sample distance (no auto adjustment).
 vtkSmartPointer<vtkGPUVolumeRayCastMapper> MakeStockMapper(
   vtkImageData* image, double sampleDistance);
