@@ -22,7 +22,9 @@ struct vtkRaystageFramePlan
 {
   bool Interactive = false;  ///< rendered at the interactive sampling rate
   double SamplingRate = 2.0; ///< samples per voxel this frame
+  double UnitDistance = 1.0; ///< the property's scalar opacity unit distance (1 if not positive)
   vtkRaystageShaderConfiguration Config;
+  bool Classified = false; ///< the blocks were classified for this configuration
   bool Skipping = false;   ///< empty blocks are skipped
   bool TightProxy = false; ///< the default proxy is cut to the hull of the visible blocks
   vtkPolyData* Proxy = nullptr; ///< the connected proxy drawn (nullptr: the default one)

@@ -299,7 +299,8 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->Resources->Table1D.Update(window, vol->GetProperty());
   this->ReadTimers();
   vtkRaystageFramePlan plan;
-  if (this->PlanFrame(ren, window, image, vol, plan) && this->UpdateEntryExit(ren, vol, plan))
+  if (this->PlanFrame(ren, window, image, vol, plan) &&
+      this->UpdateEntryExit(ren, image, vol, plan))
   {
     this->DrawFrame(window, ren, vol, plan);
     this->LastError.clear(); // a later error is news again
@@ -319,6 +320,13 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
     return false;
   }
   std::string note; // fallbacks taken, reported once per distinct text
+  const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
+  plan.UnitDistance = unitDistance > 0.0 && std::isfinite(unitDistance) ? unitDistance : 1.0;
+  if (plan.UnitDistance != unitDistance)
+  {
+    note += "Raystage: the scalar opacity unit distance " + std::to_string(unitDistance) +
+      " is not a positive length; using 1. ";
+  }
   plan.Config = this->ChooseModules(image, vol, note);
   if (!this->UpdateModuleResources(window, image, vol, plan))
   {
@@ -327,22 +335,16 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
                       plan.Config.Get(Slot::Gradient)->Name + " gradient.");
     return false;
   }
-  const bool skippable = this->SkipsEmptySpace(plan.Config);
-  if (skippable)
+  plan.Classified = this->SkipsEmptySpace(plan.Config);
+  if (plan.Classified)
   {
     this->ClassifyBlocks(window, plan);
   }
   // Nothing to skip: do not pay for looking.
-  plan.Skipping = skippable && this->EmptySpace->GetEmptyFraction() > 0.0;
+  plan.Skipping = plan.Classified && this->EmptySpace->GetEmptyFraction() > 0.0;
   plan.Config.Set(Slot::Skipping, vtkRaystageModules::Find(Slot::Skipping, plan.Skipping ? 1 : 0));
   plan.TightProxy = plan.Skipping && !this->EmptySpace->GetTightPlanes().empty();
   plan.Proxy = this->ChooseProxy(plan.Config, note);
-  const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
-  if (!(unitDistance > 0.0) || !std::isfinite(unitDistance))
-  {
-    note += "Raystage: the scalar opacity unit distance " + std::to_string(unitDistance) +
-      " is not a positive length; using 1. ";
-  }
   plan.Cropped = this->ChooseCropBox(image, plan, note);
   this->ReportConfigurationNote(note);
   plan.EntryExit = this->ChooseEntryExit(plan.TightProxy || plan.Proxy || plan.Cropped);
@@ -437,8 +439,8 @@ vtkPolyData* vtkRaystageMapper::ChooseProxy(const vtkRaystageShaderConfiguration
   return proxy;
 }
 
-bool vtkRaystageMapper::ChooseCropBox(
-  vtkImageData* image, vtkRaystageFramePlan& plan, std::string& note)
+bool vtkRaystageMapper::ChooseCropBox(vtkImageData* image, vtkRaystageFramePlan& plan,
+                                      std::string& note)
 {
   if (!this->Cropping)
   {
@@ -486,15 +488,13 @@ vtkRaystageEntryExitProvider* vtkRaystageMapper::ChooseEntryExit(bool needsProxy
 bool vtkRaystageMapper::UpdateModuleResources(vtkOpenGLRenderWindow* window, vtkImageData* image,
                                               vtkVolume* vol, const vtkRaystageFramePlan& plan)
 {
-  vtkVolumeProperty* property = vol->GetProperty();
-  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
   const bool ready = this->Resources->UpdateForModules(
-    window, plan.Config.Needs(), image, property, this->GradientArrayName,
+    window, plan.Config.Needs(), image, vol->GetProperty(), this->GradientArrayName,
     vtkRaystagePreIntegrationTable::NominalStep(
       plan.TextureToWorld, this->Resources->Volume.GetDimensions(), plan.SamplingRate),
-    unitDistance > 0 && std::isfinite(unitDistance) ? unitDistance : 1.0);
+    plan.UnitDistance);
   if (ready && (plan.Config.Needs() & RS_NEEDS_ISO_VALUES) &&
-    this->Resources->IsoValues.TakeIgnoredValuesNotice())
+      this->Resources->IsoValues.TakeIgnoredValuesNotice())
   {
     const int used = this->Resources->IsoValues.GetNumberOfValues();
     vtkWarningMacro(<< "Raystage: the volume property has "
@@ -532,10 +532,8 @@ void vtkRaystageMapper::ClassifyBlocks(vtkOpenGLRenderWindow* window,
 
 void vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, const vtkRaystageFramePlan& plan)
 {
-  vtkRaystageEntryExitProvider* provider =
-    this->EntryExitProvider ? this->EntryExitProvider.Get() : this->EntryExitPoints.Get();
-  // Equal triangles change nothing.
-  provider->SetProxyTriangles(this->ProxySource->Triangles(
+  // Rebuilt only when the geometry changed; equal triangles change nothing.
+  plan.EntryExit->SetProxyTriangles(this->ProxySource->Triangles(
     image, plan.Proxy, plan.TightProxy ? &this->EmptySpace->GetTightPlanes() : nullptr,
     this->EmptySpace->GetNumberOfClassifications(), plan.CropBox));
 }
@@ -543,10 +541,9 @@ void vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, const vtkRayst
 //------------------------------------------------------------------------------
 // Drawing.
 
-bool vtkRaystageMapper::UpdateEntryExit(vtkRenderer* ren, vtkVolume* vol,
-                                        vtkRaystageFramePlan& plan)
+bool vtkRaystageMapper::UpdateEntryExit(vtkRenderer* ren, vtkImageData* image, vtkVolume* vol,
+                                        const vtkRaystageFramePlan& plan)
 {
-  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
   const vtkMTimeType geometryTime = plan.EntryExit->UsesProxyGeometry()
     ? this->ProxySource->GetGeometryTime(image, plan.Proxy)
     : image->GetMTime();
@@ -575,7 +572,7 @@ void vtkRaystageMapper::DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* re
   // The program writes premultiplied colour: composite it over the scene.
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   this->RayTraversalTimer->ReusableStart();
-  this->DrawRayTraversal(window, ren, vol, program, plan);
+  this->DrawRayTraversal(window, ren, vol, program, plan.Config, plan);
   this->RayTraversalTimer->ReusableStop();
   if (this->CollectStatistics)
   {
@@ -599,6 +596,7 @@ vtkShaderProgram* vtkRaystageMapper::FindOrBuildProgram(
 
 void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
                                          vtkVolume* vol, vtkShaderProgram* program,
+                                         const vtkRaystageShaderConfiguration& config,
                                          const vtkRaystageFramePlan& plan)
 {
   window->GetShaderCache()->ReadyShaderProgram(program);
@@ -609,29 +607,29 @@ void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRende
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_CULL_FACE);
   state->vtkglDepthMask(GL_FALSE);
-  this->BindResources(program, vol, plan);
-  this->SetRayTraversalUniforms(program, vol, plan);
+  this->BindResources(program, vol, config.Needs(), plan);
+  this->SetRayTraversalUniforms(program, config, plan);
   const vtkRaystageUniformContext context{ ren, vol->GetProperty(),
                                            this->Resources->Volume.GetDataRange() };
-  for (const vtkRaystageModule* module : plan.Config.Modules)
+  for (const vtkRaystageModule* module : config.Modules)
   {
     if (module && module->SetUniforms)
     {
       module->SetUniforms(program, context);
     }
   }
-  if (!plan.Config.Override(Slot::Shading).empty())
+  if (!config.Override(Slot::Shading).empty())
   {
     vtkRaystageModuleUniforms::SetLighting(program, context); // a user's shading may light
   }
-  this->Programs->DrawQuad(window, program);
-  this->UnbindResources(plan);
+  this->Programs->DrawQuad(program);
+  this->UnbindResources(config.Needs(), plan);
 }
 
-void vtkRaystageMapper::BindResources(vtkShaderProgram* program, vtkVolume* vol,
+void vtkRaystageMapper::BindResources(vtkShaderProgram* program, vtkVolume* vol, unsigned needs,
                                       const vtkRaystageFramePlan& plan)
 {
-  this->Resources->Bind(program, plan.Config.Needs(), vol->GetMatrix());
+  this->Resources->Bind(program, needs, vol->GetMatrix());
   plan.EntryExit->Bind(program);
   if (this->EmptySpace->GetDistanceTexture()->GetHandle())
   {
@@ -640,9 +638,9 @@ void vtkRaystageMapper::BindResources(vtkShaderProgram* program, vtkVolume* vol,
   }
 }
 
-void vtkRaystageMapper::UnbindResources(const vtkRaystageFramePlan& plan)
+void vtkRaystageMapper::UnbindResources(unsigned needs, const vtkRaystageFramePlan& plan)
 {
-  this->Resources->Unbind(plan.Config.Needs());
+  this->Resources->Unbind(needs);
   plan.EntryExit->Unbind();
   if (this->EmptySpace->GetDistanceTexture()->GetHandle())
   {
@@ -650,7 +648,8 @@ void vtkRaystageMapper::UnbindResources(const vtkRaystageFramePlan& plan)
   }
 }
 
-void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program, vtkVolume* vol,
+void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program,
+                                                const vtkRaystageShaderConfiguration& config,
                                                 const vtkRaystageFramePlan& plan)
 {
   vtkRaystageModuleUniforms::SkeletonInputs inputs;
@@ -660,10 +659,9 @@ void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program, vtkVo
   inputs.DataRange = this->Resources->Volume.GetDataRange();
   inputs.SamplingRate = plan.SamplingRate;
   inputs.MaxSteps = MaxStepsPerRay;
-  const double unitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
-  inputs.UnitDistance = unitDistance > 0 && std::isfinite(unitDistance) ? unitDistance : 1.0;
+  inputs.UnitDistance = plan.UnitDistance;
   vtkRaystageModuleUniforms::SetSkeleton(program, inputs);
-  if (plan.Config.Get(Slot::Compositing)->TerminatesEarly)
+  if (config.Get(Slot::Compositing)->TerminatesEarly)
   {
     program->SetUniformf("in_earlyRayTermination", static_cast<float>(this->EarlyRayTermination));
   }
@@ -672,21 +670,16 @@ void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program, vtkVo
 void vtkRaystageMapper::RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
                                           vtkVolume* vol, const vtkRaystageFramePlan& plan)
 {
-  vtkRaystageFramePlan counting;
-  counting.Interactive = plan.Interactive;
-  counting.SamplingRate = plan.SamplingRate;
-  counting.Config = plan.Config;
-  counting.Config.Set(Slot::Output, vtkRaystageModules::Find(Slot::Output, StatisticsOutput));
-  counting.Config.Set(Slot::Statistics, vtkRaystageModules::Find(Slot::Statistics, 1));
-  counting.EntryExit = plan.EntryExit;
-  counting.TextureToWorld->DeepCopy(plan.TextureToWorld);
-  std::copy(plan.Size, plan.Size + 2, counting.Size);
-  vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, counting.Config, false);
+  // The frame's modules with the counting output and statistics.
+  vtkRaystageShaderConfiguration counting = plan.Config;
+  counting.Set(Slot::Output, vtkRaystageModules::Find(Slot::Output, StatisticsOutput));
+  counting.Set(Slot::Statistics, vtkRaystageModules::Find(Slot::Statistics, 1));
+  vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, counting, false);
   vtkRaystageFrameStatistics& stats = this->Statistics;
   if (program)
   {
     this->StatisticsPass->Run(
-      window, plan.Size, [&] { this->DrawRayTraversal(window, ren, vol, program, counting); },
+      window, plan.Size, [&] { this->DrawRayTraversal(window, ren, vol, program, counting, plan); },
       stats.RaysCast, stats.SamplesTaken, stats.SamplesInNonEmptyBlocks, stats.TextureSamples);
   }
 }
@@ -701,8 +694,7 @@ void vtkRaystageMapper::RecordStatistics(const vtkRaystageFramePlan& plan)
   stats.Interactive = plan.Interactive;
   stats.SamplingRate = plan.SamplingRate;
   stats.EmptySpaceSkipped = plan.Skipping;
-  stats.EmptyBlockFraction =
-    this->SkipsEmptySpace(plan.Config) ? this->EmptySpace->GetEmptyFraction() : 0.0;
+  stats.EmptyBlockFraction = plan.Classified ? this->EmptySpace->GetEmptyFraction() : 0.0;
   stats.EntryExitRedrawn = plan.EntryExit && plan.EntryExit->GetLastUpdateRedrew();
   stats.EntryExitRenders = this->EntryExitPoints->GetNumberOfRedraws() +
     this->BoxEntryExit->GetNumberOfRedraws() +

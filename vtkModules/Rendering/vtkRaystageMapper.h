@@ -347,18 +347,23 @@ protected:
   void UpdateProxyTriangles(vtkImageData* image, const vtkRaystageFramePlan& plan);
 
   // Drawing.
-  bool UpdateEntryExit(vtkRenderer* ren, vtkVolume* vol, vtkRaystageFramePlan& plan);
+  bool UpdateEntryExit(vtkRenderer* ren, vtkImageData* image, vtkVolume* vol,
+                       const vtkRaystageFramePlan& plan);
   void DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
                  const vtkRaystageFramePlan& plan);
   /// The cached program of a configuration, composed and built if new; nullptr if it fails.
   vtkShaderProgram* FindOrBuildProgram(vtkOpenGLRenderWindow* window, vtkVolume* vol,
                                        const vtkRaystageShaderConfiguration& config, bool remember);
-  /// One pass of the program into the bound framebuffer.
+  /// One pass of the program (built for `config`: the frame's or the counting one) into the
+  /// bound framebuffer.
   void DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
-                        vtkShaderProgram* program, const vtkRaystageFramePlan& plan);
-  void BindResources(vtkShaderProgram* program, vtkVolume* vol, const vtkRaystageFramePlan& plan);
-  void UnbindResources(const vtkRaystageFramePlan& plan);
-  void SetRayTraversalUniforms(vtkShaderProgram* program, vtkVolume* vol,
+                        vtkShaderProgram* program, const vtkRaystageShaderConfiguration& config,
+                        const vtkRaystageFramePlan& plan);
+  void BindResources(vtkShaderProgram* program, vtkVolume* vol, unsigned needs,
+                     const vtkRaystageFramePlan& plan);
+  void UnbindResources(unsigned needs, const vtkRaystageFramePlan& plan);
+  void SetRayTraversalUniforms(vtkShaderProgram* program,
+                               const vtkRaystageShaderConfiguration& config,
                                const vtkRaystageFramePlan& plan);
   void RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
                          const vtkRaystageFramePlan& plan);

@@ -174,10 +174,7 @@ void vtkRaystageProgramCache::EvictBeyondCapacity(vtkWindow* window)
     Entry& oldest = this->Entries.back();
     if (oldest.Program)
     {
-      if (oldest.Program == this->QuadVAOProgram)
-      {
-        this->QuadVAOProgram = nullptr;
-      }
+      this->ReleaseQuadVAO(oldest.Program);
       oldest.Program->ReleaseGraphicsResources(window);
     }
     this->BySource.erase(oldest.Source);
@@ -185,26 +182,38 @@ void vtkRaystageProgramCache::EvictBeyondCapacity(vtkWindow* window)
   }
 }
 
-void vtkRaystageProgramCache::DrawQuad(vtkOpenGLRenderWindow* window, vtkShaderProgram* program)
+void vtkRaystageProgramCache::DrawQuad(vtkShaderProgram* program)
 {
   if (!this->QuadBuffer->GetHandle())
   {
     const std::vector<float> corners = { -1.f, -1.f, 1.f, -1.f, -1.f, 1.f, 1.f, 1.f };
     this->QuadBuffer->Upload(corners, vtkOpenGLBufferObject::ArrayBuffer);
-    this->QuadVAOProgram = nullptr;
   }
-  window->GetShaderCache()->ReadyShaderProgram(program);
-  this->QuadVAO->Bind();
-  if (this->QuadVAOProgram != program)
+  // One vertex array per program, set up once (the statistics pass alternates with the frame's).
+  vtkSmartPointer<vtkOpenGLVertexArrayObject>& vao = this->QuadVAOs[program];
+  const bool created = !vao;
+  if (created)
   {
-    this->QuadVAO->ReleaseGraphicsResources();
-    this->QuadVAO->Bind();
-    this->QuadVAO->AddAttributeArray(
+    vao = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+  }
+  vao->Bind();
+  if (created)
+  {
+    vao->AddAttributeArray(
       program, this->QuadBuffer, "vertexNDC", 0, 2 * sizeof(float), VTK_FLOAT, 2, false);
-    this->QuadVAOProgram = program;
   }
   glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-  this->QuadVAO->Release();
+  vao->Release();
+}
+
+void vtkRaystageProgramCache::ReleaseQuadVAO(vtkShaderProgram* program)
+{
+  auto found = this->QuadVAOs.find(program);
+  if (found != this->QuadVAOs.end())
+  {
+    found->second->ReleaseGraphicsResources();
+    this->QuadVAOs.erase(found);
+  }
 }
 
 void vtkRaystageProgramCache::Release(vtkWindow* window)
@@ -220,7 +229,10 @@ void vtkRaystageProgramCache::Release(vtkWindow* window)
   this->BySource.clear();
   this->SourceByKey.clear();
   this->LastGoodKey.clear();
-  this->QuadVAO->ReleaseGraphicsResources();
+  for (auto& vao : this->QuadVAOs)
+  {
+    vao.second->ReleaseGraphicsResources();
+  }
+  this->QuadVAOs.clear();
   this->QuadBuffer->ReleaseGraphicsResources();
-  this->QuadVAOProgram = nullptr;
 }

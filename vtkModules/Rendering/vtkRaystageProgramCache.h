@@ -67,8 +67,8 @@ public:
   const Entry* Build(
     vtkOpenGLRenderWindow* window, const std::string& key, const vtkRaystageComposedShader& composed);
 
-  /// Draws a quad over the current viewport with a program of the cache.
-  void DrawQuad(vtkOpenGLRenderWindow* window, vtkShaderProgram* program);
+  /// Draws a quad over the current viewport with a program of the cache, already bound.
+  void DrawQuad(vtkShaderProgram* program);
 
   /// Programs compiled so far (failed ones included).
   int GetNumberOfBuilds() const { return this->Builds; }
@@ -92,9 +92,10 @@ private:
   std::list<Entry> Entries; // most recently used first
   std::map<std::string, std::list<Entry>::iterator> BySource;
   std::map<std::string, std::string> SourceByKey;
+  void ReleaseQuadVAO(vtkShaderProgram* program);
+
   vtkNew<vtkOpenGLBufferObject> QuadBuffer;
-  vtkNew<vtkOpenGLVertexArrayObject> QuadVAO;
-  vtkShaderProgram* QuadVAOProgram = nullptr; // the program the VAO's attribute is bound for
+  std::map<vtkShaderProgram*, vtkSmartPointer<vtkOpenGLVertexArrayObject>> QuadVAOs;
 };
 
 #endif

@@ -64,18 +64,28 @@ vtkPolyData* vtkRaystageProxySource::Usable(vtkPolyData* proxy, std::string& war
   return tcoords && tcoords->GetNumberOfComponents() == 3 ? proxy : nullptr;
 }
 
-std::vector<float> vtkRaystageProxySource::Triangles(vtkImageData* image, vtkPolyData* connected,
-  const std::vector<double>* tightPlanes, int classification, const double cropBox[6])
+const std::vector<float>& vtkRaystageProxySource::Triangles(vtkImageData* image,
+  vtkPolyData* connected, const std::vector<double>* tightPlanes, int classification,
+  const double cropBox[6])
 {
-  if (connected)
+  vtkPolyData* proxy = connected;
+  if (!proxy)
   {
-    return PolygonsAsTriangles(connected);
+    this->DefaultProxy->SetInputData(image);
+    this->DefaultProxy->SetCropBox(
+      cropBox[0], cropBox[1], cropBox[2], cropBox[3], cropBox[4], cropBox[5]);
+    this->UpdateDefaultPlanes(tightPlanes, classification);
+    this->DefaultProxy->Update();
+    proxy = this->DefaultProxy->GetOutput();
   }
-  this->DefaultProxy->SetInputData(image);
-  this->DefaultProxy->SetCropBox(cropBox[0], cropBox[1], cropBox[2], cropBox[3], cropBox[4], cropBox[5]);
-  this->UpdateDefaultPlanes(tightPlanes, classification);
-  this->DefaultProxy->Update();
-  return PolygonsAsTriangles(this->DefaultProxy->GetOutput());
+  // Made anew only when the drawn polydata is another one or has changed.
+  if (proxy != this->TrianglesSource || proxy->GetMTime() != this->TrianglesTime)
+  {
+    this->CachedTriangles = PolygonsAsTriangles(proxy);
+    this->TrianglesSource = proxy;
+    this->TrianglesTime = proxy->GetMTime();
+  }
+  return this->CachedTriangles;
 }
 
 void vtkRaystageProxySource::UpdateDefaultPlanes(

@@ -37,7 +37,7 @@ public:
    * counter of block classifications) changed, and cropped to `cropBox`
    * (texture space; the whole box [0,1]^3 for none).
    */
-  std::vector<float> Triangles(vtkImageData* image, vtkPolyData* connected,
+  const std::vector<float>& Triangles(vtkImageData* image, vtkPolyData* connected,
     const std::vector<double>* tightPlanes, int classification, const double cropBox[6]);
 
   /// When the drawn geometry last changed (the lazy entry/exit key).
@@ -48,6 +48,9 @@ private:
 
   vtkNew<vtkRaystageProxyGeometry> DefaultProxy;
   int PlanesClassification = -1; // the classification the default proxy's planes are from
+  std::vector<float> CachedTriangles;
+  vtkPolyData* TrianglesSource = nullptr; // identity only: what CachedTriangles were made of
+  vtkMTimeType TrianglesTime = 0;
 };
 
 #endif
