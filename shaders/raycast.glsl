@@ -69,12 +69,15 @@
 //   //RAYSTAGE::Output          shaders/output/*.glsl
 //       must define  vec4 rs_output(rs_Ray ray);
 //       "final" returns rs_march(ray); the debug views show a stage's image.
+//       "partial" returns rs_accumulate(ray) and "resolve" rs_compositeEnd of the
+//       ranks' combined accumulators (pieces of a dataset on several ranks).
 //
 //   //RAYSTAGE::EntryExit       shaders/entryexit/*.glsl
 //       must define  bool rs_entryExit(ivec2 pixel, out vec3 entry, out vec3 exit);
 //           the texture coordinates where the pixel's ray enters and leaves the
 //           volume (false: no ray). "textures" reads the rasterised entry/exit
-//           points of a proxy geometry; "box" intersects the plain box.
+//           points of a proxy geometry; "box" intersects the plain box;
+//           "everywhere" gives every pixel a ray (the resolve pass).
 //
 // The sample lattice belongs to the whole box: samples sit at
 // origin + (i + rs_rayStartOffset()) * step, with origin and step from the ray's
@@ -97,6 +100,15 @@ uniform mat3 in_gradientToWorld;      // d(value)/d(texture) -> d(scalar)/d(worl
 uniform int in_maxSteps;
 uniform float in_unitDistance;        // world length the opacities are given for
 uniform float in_sampleCountScale;    // samples shown white by the sample-count view
+// The whole dataset's box in this image's texture space: [0,1]^3 unless the
+// image is one piece of a larger one (several ranks). The sample lattice is
+// laid over it, so pieces take exactly the samples the whole would.
+uniform vec3 in_latticeMin;
+uniform vec3 in_latticeMax;
+// 1 where that face of the image (low x, y, z / high x, y, z) is shared with
+// another piece rather than being the whole dataset's boundary.
+uniform vec3 in_internalFacesLow;
+uniform vec3 in_internalFacesHigh;
 
 // True for the first sample after a skip: modules that pair a sample with the
 // one before it (pre-integration) treat it as the first of the ray.
@@ -123,6 +135,26 @@ float rs_sampleVolume(vec3 t)
   return texture(in_volume, (t * (in_volumeDimensions - 1.0) + 0.5) / in_volumeDimensions).r;
 }
 
+// True where texture position t lies on a face shared with another piece: a
+// ray that enters or leaves there continues in that piece.
+bool rs_onInternalFace(vec3 t)
+{
+  const float eps = 1e-4;
+  bvec3 low = lessThan(t, vec3(eps));
+  bvec3 high = greaterThan(t, vec3(1.0 - eps));
+  return any(bvec3(low.x && in_internalFacesLow.x > 0.5, low.y && in_internalFacesLow.y > 0.5,
+           low.z && in_internalFacesLow.z > 0.5)) ||
+    any(bvec3(high.x && in_internalFacesHigh.x > 0.5, high.y && in_internalFacesHigh.y > 0.5,
+      high.z && in_internalFacesHigh.z > 0.5));
+}
+
+// Texture position t in the whole dataset's texture space (equal to t for a
+// whole image).
+vec3 rs_wholeTexture(vec3 t)
+{
+  return (t - in_latticeMin) / (in_latticeMax - in_latticeMin);
+}
+
 // Opacity of one step for an opacity a given per in_unitDistance:
 // 1 - (1 - a)^(stepWorld / unitDistance).
 float rs_stepOpacity(float a, rs_Ray ray)
@@ -142,7 +174,9 @@ float rs_stepOpacity(float a, rs_Ray ray)
 
 //RAYSTAGE::Skipping
 
-vec4 rs_march(rs_Ray ray)
+// The ray's accumulator after its last sample, before rs_compositeEnd: what
+// pieces of a dataset on several ranks combine (vtkRaystagePieceCompositor).
+vec4 rs_accumulate(rs_Ray ray)
 {
   vec4 acc;
   rs_compositeBegin(acc);
@@ -165,7 +199,12 @@ vec4 rs_march(rs_Ray ray)
     }
     rs_resumed = false;
   }
-  return rs_compositeEnd(acc, ray);
+  return acc;
+}
+
+vec4 rs_march(rs_Ray ray)
+{
+  return rs_compositeEnd(rs_accumulate(ray), ray);
 }
 
 //RAYSTAGE::Output
@@ -180,11 +219,11 @@ void main()
     discard; // no proxy here, or opaque geometry hides the volume
   }
   vec3 span = ray.exit - ray.entry;
-  // The ray's line through the whole box [0,1]^3 (slab test): s in [sIn, sOut],
+  // The ray's line through the whole dataset's box (slab test): s in [sIn, sOut],
   // point = entry + s * span; the sample lattice is laid over that segment.
   vec3 safeSpan = mix(span, vec3(1e-20), lessThan(abs(span), vec3(1e-20)));
-  vec3 s0 = (vec3(0.0) - ray.entry) / safeSpan;
-  vec3 s1 = (vec3(1.0) - ray.entry) / safeSpan;
+  vec3 s0 = (in_latticeMin - ray.entry) / safeSpan;
+  vec3 s1 = (in_latticeMax - ray.entry) / safeSpan;
   vec3 sNear = min(s0, s1), sFar = max(s0, s1);
   float sIn = min(0.0, max(sNear.x, max(sNear.y, sNear.z)));
   float sOut = max(1.0, min(sFar.x, min(sFar.y, sFar.z)));

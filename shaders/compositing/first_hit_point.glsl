@@ -1,5 +1,6 @@
 // Compositing: first-hit point. The texture coordinate (as RGB) of the first
-// sample whose opacity is not zero; the ray ends there.
+// sample whose opacity is not zero, in the whole dataset's texture space (the
+// same colours on one rank and on several); the ray ends there.
 void rs_compositeBegin(inout vec4 acc)
 {
   acc = vec4(0.0);
@@ -9,7 +10,7 @@ bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
 {
   if (rs_classify(value, t).a > 0.0)
   {
-    acc = vec4(t, 1.0);
+    acc = vec4(rs_wholeTexture(t), 1.0);
     return false;
   }
   return true;

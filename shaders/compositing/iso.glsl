@@ -78,31 +78,55 @@ void rs_compositeCrossing(inout vec4 acc, vec3 a, float fa, vec3 b, float iso, r
   acc.a += (1.0 - acc.a) * alpha;
 }
 
+// The isosurfaces crossed on the way from a (value fa, rank ra) to b (rank rb),
+// composited over acc in ray order.
+void rs_compositeCrossings(inout vec4 acc, vec3 a, float fa, int ra, vec3 b, int rb, rs_Ray ray)
+{
+  // Rising: ranks ra up to rb - 1; falling: ra - 1 down to rb.
+  int direction = rb > ra ? 1 : -1;
+  int first = rb > ra ? ra : ra - 1;
+  int crossings = abs(rb - ra);
+  for (int k = 0; k < crossings && acc.a < in_earlyRayTermination; ++k)
+  {
+    rs_compositeCrossing(acc, a, fa, b, rs_isoValue(first + direction * k), ray);
+  }
+}
+
 bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
 {
   float previous = rs_previousValue;
   vec3 previousPosition = rs_previousPosition;
   int previousRank = rs_previousRank;
+  if (previous < 0.0 && rs_onInternalFace(ray.entry))
+  {
+    // The ray comes from another piece: the part of the step in this piece
+    // starts at the shared face (the other piece ends its part there).
+    previousPosition = ray.entry;
+    previous = rs_sampleVolume(ray.entry);
+    previousRank = rs_isoRank(previous);
+  }
   int rank = rs_isoRank(value);
   rs_previousValue = value;
   rs_previousPosition = t;
   rs_previousRank = rank;
-  if (previous < 0.0 || rank == previousRank)
+  if (previous >= 0.0 && rank != previousRank)
   {
-    return true;
-  }
-  // Rising: ranks previousRank up to rank - 1; falling: previousRank - 1 down to rank.
-  int direction = rank > previousRank ? 1 : -1;
-  int first = rank > previousRank ? previousRank : previousRank - 1;
-  int crossings = abs(rank - previousRank);
-  for (int k = 0; k < crossings && acc.a < in_earlyRayTermination; ++k)
-  {
-    rs_compositeCrossing(acc, previousPosition, previous, t, rs_isoValue(first + direction * k), ray);
+    rs_compositeCrossings(acc, previousPosition, previous, previousRank, t, rank, ray);
   }
   return acc.a < in_earlyRayTermination;
 }
 
 vec4 rs_compositeEnd(vec4 acc, rs_Ray ray)
 {
+  if (rs_previousValue >= 0.0 && acc.a < in_earlyRayTermination && rs_onInternalFace(ray.exit))
+  {
+    // The ray goes on in another piece: this piece's part of the step ends at the face.
+    int rank = rs_isoRank(rs_sampleVolume(ray.exit));
+    if (rank != rs_previousRank)
+    {
+      rs_compositeCrossings(acc, rs_previousPosition, rs_previousValue, rs_previousRank,
+        ray.exit, rank, ray);
+    }
+  }
   return acc;
 }

@@ -7,6 +7,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
 #include "vtkPolyData.h"
@@ -14,6 +15,16 @@
 #include "vtkVolumeProperty.h"
 
 vtkStandardNewMacro(vtkRaystageVolumeRepresentation);
+
+namespace
+{
+// The ranks rendering together with this process (1 in builtin sessions and on the client).
+int RanksOfThisProcess()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller ? controller->GetNumberOfProcesses() : 1;
+}
+}
 
 vtkRaystageVolumeRepresentation::vtkRaystageVolumeRepresentation()
 {
@@ -68,6 +79,12 @@ int vtkRaystageVolumeRepresentation::ProcessViewRequest(
     // Delivered as the image (the view's mode, no redistribution): each
     // rendering rank gets the proxy of the image piece it renders.
     vtkPVView::SetPiece(inInfo, this, this->ProxyPiece, 0, ProxyGeometryPiece);
+    if (RanksOfThisProcess() > 1)
+    {
+      // The mapper combines the ranks' pieces with collectives in its render:
+      // IceT must not skip a rank whose piece looks empty.
+      outInfo->Set(vtkPVRenderView::RENDER_EMPTY_IMAGES(), 1);
+    }
   }
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
@@ -81,6 +98,11 @@ int vtkRaystageVolumeRepresentation::ProcessViewRequest(
 void vtkRaystageVolumeRepresentation::UpdateMapperParameters()
 {
   this->Superclass::UpdateMapperParameters();
+  // Pieces on several ranks: one sample lattice over the whole extent, and
+  // the ranks' images combined where "over" is not exact.
+  this->GetRaystageMapper()->SetWholeExtent(this->WholeExtent);
+  this->GetRaystageMapper()->SetController(
+    RanksOfThisProcess() > 1 ? vtkMultiProcessController::GetGlobalController() : nullptr);
   // The base class forwards the vector mode only to ParaView's own mappers.
   vtkColorTransferFunction* ctf =
     this->Property ? this->Property->GetRGBTransferFunction(0) : nullptr;

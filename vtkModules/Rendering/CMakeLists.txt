@@ -35,6 +35,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageEmptySpace
     vtkRaystageModuleChoice
     vtkRaystageModuleUniforms
+    vtkRaystagePieceCompositor
     vtkRaystageProgramCache
     vtkRaystageProxySource
     vtkRaystageResources

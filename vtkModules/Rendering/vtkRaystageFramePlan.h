@@ -34,6 +34,12 @@ struct vtkRaystageFramePlan
   vtkNew<vtkMatrix4x4> TextureToWorld; ///< texture -> data -> world (the prop's matrix)
   vtkNew<vtkMatrix4x4> TextureToClip;
   bool Mirrored = false; ///< textureToView flips handedness
+  /// The whole dataset's box in this image's texture space ([0,1]^3 for a whole image).
+  double LatticeMin[3] = { 0, 0, 0 };
+  double LatticeMax[3] = { 1, 1, 1 };
+  /// 1 where the image's low / high face on an axis is shared with another piece.
+  double InternalFacesLow[3] = { 0, 0, 0 };
+  double InternalFacesHigh[3] = { 0, 0, 0 };
   int Size[2] = { 0, 0 };   ///< the renderer's tiled viewport
   int Origin[2] = { 0, 0 };
 };

@@ -8,6 +8,7 @@
 #include "vtkRaystageModuleChoice.h"
 #include "vtkRaystageModuleUniforms.h"
 #include "vtkRaystageModules.h"
+#include "vtkRaystagePieceCompositor.h"
 #include "vtkRaystageProgramCache.h"
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRaystageProxySource.h"
@@ -20,6 +21,7 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderTimer.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -48,6 +50,10 @@ using Slot = vtkRaystageSlot;
 constexpr int MaxStepsPerRay = 16384;
 // The Output module of the statistics pass (not a DebugOutput choice).
 constexpr int StatisticsOutput = -1;
+// The modules of the two passes that combine pieces on several ranks.
+const char* const PartialOutput = "Partial";
+const char* const ResolveOutput = "Resolve";
+const char* const ResolveEntryExit = "Everywhere";
 
 std::string TextOrEmpty(const char* text)
 {
@@ -62,6 +68,7 @@ vtkRaystageMapper::vtkRaystageMapper()
   , Programs(new vtkRaystageProgramCache)
   , ProxySource(new vtkRaystageProxySource)
   , StatisticsPass(new vtkRaystageStatisticsPass)
+  , PieceCompositor(new vtkRaystagePieceCompositor)
   , EntryExitTimer(new vtkOpenGLRenderTimer)
   , RayTraversalTimer(new vtkOpenGLRenderTimer)
 {
@@ -279,17 +286,30 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   vtkImageData* image = window && vol && vol->GetProperty() ? this->GetInputImage() : nullptr;
   vtkDataArray* scalars = image ? this->SelectScalars(image) : nullptr;
-  if (!scalars)
+  // On several ranks every rank gets here every frame: the collectives below
+  // are made whether this rank has data or not.
+  double sharedRange[2];
+  const double* range = this->ShareDataRange(scalars, sharedRange);
+  vtkRaystageFramePlan plan;
+  const bool drawn = scalars && this->DrawPiece(window, ren, image, scalars, vol, range, plan);
+  if (this->CombinesPieces())
   {
-    return;
+    this->CompositePieces(window, ren, vol, plan, drawn);
   }
+  this->RecordStatistics(plan);
+}
+
+bool vtkRaystageMapper::DrawPiece(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+                                  vtkImageData* image, vtkDataArray* scalars, vtkVolume* vol,
+                                  const double* sharedRange, vtkRaystageFramePlan& plan)
+{
   bool uploaded = false;
   std::string error;
   if (!this->Resources->Volume.Update(window, image, scalars, this->VectorMode,
-                                      this->VectorComponent, uploaded, error))
+                                      this->VectorComponent, sharedRange, uploaded, error))
   {
     this->ReportError(error);
-    return;
+    return false;
   }
   if (uploaded)
   {
@@ -298,14 +318,99 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   this->Resources->Table1D.Update(window, vol->GetProperty());
   this->ReadTimers();
-  vtkRaystageFramePlan plan;
-  if (this->PlanFrame(ren, window, image, vol, plan) &&
-      this->UpdateEntryExit(ren, image, vol, plan))
+  if (!this->PlanFrame(ren, window, image, vol, plan) ||
+      !this->UpdateEntryExit(ren, image, vol, plan))
   {
-    this->DrawFrame(window, ren, vol, plan);
-    this->LastError.clear(); // a later error is news again
+    return false;
   }
-  this->RecordStatistics(plan);
+  this->DrawFrame(window, ren, vol, plan);
+  this->LastError.clear(); // a later error is news again
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Pieces on several ranks.
+
+void vtkRaystageMapper::SetController(vtkMultiProcessController* controller)
+{
+  if (controller != this->PieceCompositor->GetController())
+  {
+    this->PieceCompositor->SetController(controller);
+    this->Modified();
+  }
+}
+
+vtkMultiProcessController* vtkRaystageMapper::GetController()
+{
+  return this->PieceCompositor->GetController();
+}
+
+const double* vtkRaystageMapper::ShareDataRange(vtkDataArray* scalars, double shared[2])
+{
+  if (!this->PieceCompositor->IsDistributed())
+  {
+    return nullptr;
+  }
+  double local[2];
+  const bool has = scalars != nullptr;
+  if (has)
+  {
+    const int component = vtkRaystageScalars::ReadsMagnitude(scalars, this->VectorMode)
+      ? -1
+      : vtkRaystageScalars::ReadComponent(scalars, this->VectorMode, this->VectorComponent);
+    scalars->GetFiniteRange(local, component);
+  }
+  return this->PieceCompositor->ShareRange(has ? local : nullptr, shared) ? shared : nullptr;
+}
+
+vtkRaystagePieceCombine vtkRaystageMapper::GetPieceCombine() const
+{
+  const vtkRaystageModule* compositing =
+    vtkRaystageModules::Find(Slot::Compositing, this->CompositingMode);
+  return compositing ? compositing->PieceCombine : vtkRaystagePieceCombine::Over;
+}
+
+bool vtkRaystageMapper::CombinesPieces() const
+{
+  // Debug outputs show one stage's image per piece: "over" is what they mean.
+  return this->PieceCompositor->IsDistributed() && this->DebugOutput == 0 &&
+    this->GetPieceCombine() != vtkRaystagePieceCombine::Over;
+}
+
+void vtkRaystageMapper::CompositePieces(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+                                        vtkVolume* vol, const vtkRaystageFramePlan& plan,
+                                        bool hasPartial)
+{
+  std::string error;
+  const bool draws =
+    this->PieceCompositor->Combine(window, this->GetPieceCombine(), hasPartial, error);
+  if (!error.empty())
+  {
+    this->ReportError(error);
+  }
+  if (!draws)
+  {
+    return;
+  }
+  vtkRaystageShaderConfiguration resolve = plan.Config;
+  resolve.Set(Slot::Output, vtkRaystageModules::FindByName(Slot::Output, ResolveOutput));
+  resolve.Set(Slot::EntryExit, vtkRaystageModules::FindByName(Slot::EntryExit, ResolveEntryExit));
+  vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, resolve, false);
+  if (!program)
+  {
+    return;
+  }
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(state);
+  vtkOpenGLState::ScopedglViewport savedViewport(state);
+  state->vtkglViewport(plan.Origin[0], plan.Origin[1], plan.Size[0], plan.Size[1]);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  window->GetShaderCache()->ReadyShaderProgram(program);
+  this->PieceCompositor->BindCombined(program);
+  this->DrawRayTraversal(window, ren, vol, program, resolve, plan);
+  this->PieceCompositor->UnbindCombined();
 }
 
 bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* window,
@@ -315,6 +420,7 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   plan.Interactive = window->GetDesiredUpdateRate() >= this->InteractiveUpdateRate;
   plan.SamplingRate = plan.Interactive ? this->InteractiveSamplingRate : this->SamplingRate;
   this->ComputeFrameGeometry(ren, image, vol, plan);
+  this->ComputeLattice(image, plan);
   if (!this->HasUsableGeometry(plan.TextureToWorld))
   {
     return false;
@@ -378,6 +484,27 @@ void vtkRaystageMapper::ComputeFrameGeometry(vtkRenderer* ren, vtkImageData* ima
   vtkMatrix4x4::Multiply4x4(camera->GetViewTransformMatrix(), plan.TextureToWorld, textureToView);
   plan.Mirrored = vtkRaystageMatrixUtilities::LinearDeterminant(textureToView) < 0.0;
   ren->GetTiledSizeAndOrigin(&plan.Size[0], &plan.Size[1], &plan.Origin[0], &plan.Origin[1]);
+}
+
+void vtkRaystageMapper::ComputeLattice(vtkImageData* image, vtkRaystageFramePlan& plan) const
+{
+  const int* extent = image->GetExtent();
+  const int* whole = this->WholeExtent;
+  bool inside = true; // an unset or unrelated whole extent: the image is the whole
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    inside = inside && whole[2 * axis] <= extent[2 * axis] &&
+      extent[2 * axis + 1] <= whole[2 * axis + 1];
+  }
+  for (int axis = 0; axis < 3 && inside; ++axis)
+  {
+    const double first = extent[2 * axis];
+    const double count = std::max(extent[2 * axis + 1] - extent[2 * axis], 1);
+    plan.LatticeMin[axis] = (whole[2 * axis] - first) / count;
+    plan.LatticeMax[axis] = (whole[2 * axis + 1] - first) / count;
+    plan.InternalFacesLow[axis] = extent[2 * axis] > whole[2 * axis] ? 1.0 : 0.0;
+    plan.InternalFacesHigh[axis] = extent[2 * axis + 1] < whole[2 * axis + 1] ? 1.0 : 0.0;
+  }
 }
 
 bool vtkRaystageMapper::HasUsableGeometry(vtkMatrix4x4* textureToWorld)
@@ -558,6 +685,11 @@ bool vtkRaystageMapper::UpdateEntryExit(vtkRenderer* ren, vtkImageData* image, v
 void vtkRaystageMapper::DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
                                   const vtkRaystageFramePlan& plan)
 {
+  if (this->CombinesPieces())
+  {
+    this->DrawPartial(window, ren, vol, plan);
+    return;
+  }
   vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, plan.Config, true);
   if (!program)
   {
@@ -577,6 +709,21 @@ void vtkRaystageMapper::DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* re
   if (this->CollectStatistics)
   {
     this->RunStatisticsPass(window, ren, vol, plan);
+  }
+}
+
+void vtkRaystageMapper::DrawPartial(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+                                    vtkVolume* vol, const vtkRaystageFramePlan& plan)
+{
+  // The frame's modules with the accumulator as output, combined in CompositePieces.
+  vtkRaystageShaderConfiguration partial = plan.Config;
+  partial.Set(Slot::Output, vtkRaystageModules::FindByName(Slot::Output, PartialOutput));
+  vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, partial, false);
+  if (program)
+  {
+    this->PieceCompositor->DrawPartial(window, plan.Size, this->GetPieceCombine(), [&] {
+      this->DrawRayTraversal(window, ren, vol, program, partial, plan);
+    });
   }
 }
 
@@ -660,6 +807,10 @@ void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program,
   inputs.SamplingRate = plan.SamplingRate;
   inputs.MaxSteps = MaxStepsPerRay;
   inputs.UnitDistance = plan.UnitDistance;
+  inputs.LatticeMin = plan.LatticeMin;
+  inputs.LatticeMax = plan.LatticeMax;
+  inputs.InternalFacesLow = plan.InternalFacesLow;
+  inputs.InternalFacesHigh = plan.InternalFacesHigh;
   vtkRaystageModuleUniforms::SetSkeleton(program, inputs);
   if (config.Get(Slot::Compositing)->TerminatesEarly)
   {
@@ -725,6 +876,7 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Programs->Release(window);
   this->EmptySpace->ReleaseGraphicsResources(window);
   this->StatisticsPass->Release(window);
+  this->PieceCompositor->Release(window);
   this->EntryExitTimer->ReleaseGraphicsResources();
   this->RayTraversalTimer->ReleaseGraphicsResources();
   this->Superclass::ReleaseGraphicsResources(window);
@@ -763,6 +915,10 @@ void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InteractiveSamplingRate: " << this->InteractiveSamplingRate << "\n";
   os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
   os << indent << "CollectStatistics: " << this->CollectStatistics << "\n";
+  os << indent << "Controller: " << this->PieceCompositor->GetController() << "\n";
+  os << indent << "WholeExtent: " << this->WholeExtent[0] << " " << this->WholeExtent[1] << " "
+     << this->WholeExtent[2] << " " << this->WholeExtent[3] << " " << this->WholeExtent[4] << " "
+     << this->WholeExtent[5] << "\n";
   os << indent << "EntryExitProvider: "
      << (this->EntryExitProvider ? this->EntryExitProvider->GetClassName() : "(automatic)") << "\n";
   os << indent << "Programs cached: " << this->GetNumberOfCachedPrograms() << " of at most "

@@ -42,6 +42,7 @@
 #define vtkRaystageMapper_h
 
 #include "RaystageRenderingModule.h" // for export macro
+#include "vtkRaystageModules.h"      // for vtkRaystagePieceCombine
 #include "vtkNew.h"                  // for vtkNew
 #include "vtkSmartPointer.h"         // for vtkSmartPointer
 #include "vtkVolumeMapper.h"
@@ -65,6 +66,8 @@ class vtkRaystageResourceSet;
 class vtkRaystageProxyGeometry;
 class vtkRaystageProxySource;
 class vtkRaystageStatisticsPass;
+class vtkRaystagePieceCompositor;
+class vtkMultiProcessController;
 class vtkShaderProgram;
 struct vtkRaystageFramePlan;
 struct vtkRaystageModule;
@@ -270,6 +273,32 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Pieces on several ranks. The controller of the ranks that each ray cast one
+   * piece of the dataset and whose images are composited front to back
+   * (ParaView's IceT): with more than one process, the mapper shares one data
+   * range and, for the compositing modes whose pieces do not composite "over"
+   * (MIP, MinIP, Average, Additive), combines the ranks' ray accumulators itself
+   * (vtkRaystagePieceCompositor). Then every rank must render every frame, with
+   * or without data. nullptr (the default): this image is the whole dataset.
+   */
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController();
+  ///@}
+
+  ///@{
+  /**
+   * The extent of the whole dataset the input image is a piece of, in the
+   * input's index space: the sample lattice is laid over it, so pieces on
+   * several ranks take exactly the samples the whole would, and faces inside it
+   * are known to continue in another piece. Unset (the default, an empty
+   * extent): the input's own extent.
+   */
+  vtkSetVector6Macro(WholeExtent, int);
+  vtkGetVector6Macro(WholeExtent, int);
+  ///@}
+
+  ///@{
   /// The proxy geometry (input port 1): a vtkRaystageProxyGeometry output.
   void SetProxyGeometryConnection(vtkAlgorithmOutput* output);
   void SetProxyGeometryData(vtkPolyData* proxy);
@@ -324,6 +353,12 @@ protected:
   vtkPolyData* GetUsableProxy();
 
   // The frame plan: one function decides the rate, modules, skipping and stage 2.
+  /// Uploads, plans and draws this rank's image (or its partial); false if nothing was drawn.
+  bool DrawPiece(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkImageData* image,
+                 vtkDataArray* scalars, vtkVolume* vol, const double* sharedRange,
+                 vtkRaystageFramePlan& plan);
+  void DrawPartial(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
+                   const vtkRaystageFramePlan& plan);
   bool PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* window, vtkImageData* image,
                  vtkVolume* vol, vtkRaystageFramePlan& plan);
   void ComputeFrameGeometry(vtkRenderer* ren, vtkImageData* image, vtkVolume* vol,
@@ -339,6 +374,19 @@ protected:
   /// The vtkVolumeMapper cropping sub-volume in texture space (plan.CropBox), if it applies.
   bool ChooseCropBox(vtkImageData* image, vtkRaystageFramePlan& plan, std::string& note);
   vtkRaystageEntryExitProvider* ChooseEntryExit(bool needsProxy);
+
+  /// The whole dataset's box and shared faces in this image's texture space.
+  void ComputeLattice(vtkImageData* image, vtkRaystageFramePlan& plan) const;
+
+  // Pieces on several ranks.
+  /// Collective: the range all ranks normalise with (nullptr when not distributed).
+  const double* ShareDataRange(vtkDataArray* scalars, double shared[2]);
+  /// How the compositing mode's pieces combine (Over where "over" is exact).
+  vtkRaystagePieceCombine GetPieceCombine() const;
+  /// Collective: combines the ranks' partial images; each pixel is drawn by one rank.
+  void CompositePieces(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
+                       const vtkRaystageFramePlan& plan, bool hasPartial);
+  bool CombinesPieces() const;
 
   // Resources.
   bool UpdateModuleResources(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkVolume* vol,
@@ -419,6 +467,8 @@ protected:
   std::unique_ptr<vtkRaystageProgramCache> Programs;
   std::unique_ptr<vtkRaystageProxySource> ProxySource;
   std::unique_ptr<vtkRaystageStatisticsPass> StatisticsPass;
+  std::unique_ptr<vtkRaystagePieceCompositor> PieceCompositor;
+  int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   std::unique_ptr<vtkOpenGLRenderTimer> EntryExitTimer;
   std::unique_ptr<vtkOpenGLRenderTimer> RayTraversalTimer;
 

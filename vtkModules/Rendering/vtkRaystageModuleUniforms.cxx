@@ -76,6 +76,17 @@ void vtkRaystageModuleUniforms::SetIsosurfaces(
   program->SetUniformi("in_numIsoValues", UsedIsoValueCount(context.Property));
 }
 
+namespace
+{
+// A vec3 uniform from doubles, or `fallback` in every component without them.
+void SetVector3(vtkShaderProgram* program, const char* name, const double* v, double fallback)
+{
+  const float value[3] = { static_cast<float>(v ? v[0] : fallback),
+    static_cast<float>(v ? v[1] : fallback), static_cast<float>(v ? v[2] : fallback) };
+  program->SetUniform3f(name, value);
+}
+}
+
 void vtkRaystageModuleUniforms::SetSkeleton(vtkShaderProgram* program, const SkeletonInputs& inputs)
 {
   const float viewportSize[2] = { static_cast<float>(inputs.ViewportSize[0]),
@@ -96,6 +107,10 @@ void vtkRaystageModuleUniforms::SetSkeleton(vtkShaderProgram* program, const Ske
   vtkRaystageMatrixUtilities::InverseTransposeLinear(
     inputs.TextureToWorld, inputs.DataRange[1] - inputs.DataRange[0], gradientToWorld);
   program->SetUniformMatrix3x3("in_gradientToWorld", gradientToWorld);
+  SetVector3(program, "in_latticeMin", inputs.LatticeMin, 0.0);
+  SetVector3(program, "in_latticeMax", inputs.LatticeMax, 1.0);
+  SetVector3(program, "in_internalFacesLow", inputs.InternalFacesLow, 0.0);
+  SetVector3(program, "in_internalFacesHigh", inputs.InternalFacesHigh, 0.0);
 }
 
 void vtkRaystageModuleUniforms::CentralDifferenceToGradient(vtkMatrix4x4* textureToWorld,

@@ -30,12 +30,17 @@ struct SkeletonInputs
   double SamplingRate = 1.0;
   int MaxSteps = 1;
   double UnitDistance = 1.0;
+  const double* LatticeMin = nullptr; ///< the whole dataset's box, texture space
+  const double* LatticeMax = nullptr;
+  const double* InternalFacesLow = nullptr; ///< 1 for faces shared with another piece
+  const double* InternalFacesHigh = nullptr;
 };
 
 /**
  * shaders/raycast.glsl's uniforms: in_viewportSize, in_textureToWorldLinear,
  * in_samplingRate, in_sampleCountScale, in_maxSteps, in_unitDistance,
- * in_gradientToWorld.
+ * in_gradientToWorld, in_latticeMin, in_latticeMax, in_internalFacesLow,
+ * in_internalFacesHigh.
  */
 void SetSkeleton(vtkShaderProgram* program, const SkeletonInputs& inputs);
 

@@ -61,6 +61,12 @@ vtkRaystageModule Compositing(int mode, const char* name, const char* file, bool
   return m;
 }
 
+vtkRaystageModule CombinedBy(vtkRaystageModule m, vtkRaystagePieceCombine combine)
+{
+  m.PieceCombine = combine;
+  return m;
+}
+
 // The built-in modules. Modes are the values of vtkRaystageMapper's enums.
 std::deque<vtkRaystageModule> BuiltInModules()
 {
@@ -85,10 +91,10 @@ std::deque<vtkRaystageModule> BuiltInModules()
     Lit(2, "Phong", "shading/phong"),
     Lit(3, "BlinnPhong", "shading/blinn_phong"),
     Compositing(0, "DVR", "compositing/dvr", true, true, true),
-    Compositing(1, "MIP", "compositing/mip", false, false, false),
-    Compositing(2, "MinIP", "compositing/minip", false, false, false),
-    Compositing(3, "Average", "compositing/average", false, false, false),
-    Compositing(4, "Additive", "compositing/additive", false, true, false),
+    CombinedBy(Compositing(1, "MIP", "compositing/mip", false, false, false), vtkRaystagePieceCombine::MaximumValue),
+    CombinedBy(Compositing(2, "MinIP", "compositing/minip", false, false, false), vtkRaystagePieceCombine::MinimumValue),
+    CombinedBy(Compositing(3, "Average", "compositing/average", false, false, false), vtkRaystagePieceCombine::ValueSum),
+    CombinedBy(Compositing(4, "Additive", "compositing/additive", false, true, false), vtkRaystagePieceCombine::Sum),
     WithUniforms(Compositing(5, "ISO", "compositing/iso", true, false, true, RS_NEEDS_ISO_VALUES),
       vtkRaystageModuleUniforms::SetIsosurfaces),
     Compositing(6, "FirstHitPoint", "compositing/first_hit_point", false, true, false),
@@ -101,12 +107,15 @@ std::deque<vtkRaystageModule> BuiltInModules()
     Module(Slot::Output, 3, "RayLength", "output/ray_length"),
     Module(Slot::Output, 4, "SampleCount", "output/sample_count", RS_NEEDS_SAMPLE_COUNTS),
     Module(Slot::Output, -1, "Statistics", "output/statistics", RS_NEEDS_SAMPLE_COUNTS),
+    Module(Slot::Output, -1, "Partial", "output/partial"),
+    Module(Slot::Output, -1, "Resolve", "output/resolve"),
     Module(Slot::Skipping, 0, "None", "skipping/none"),
     Module(Slot::Skipping, 1, "EmptyBlocks", "skipping/empty_blocks"),
     Module(Slot::Statistics, 0, "None", "statistics/none"),
     Module(Slot::Statistics, 1, "Count", "statistics/count"),
     Module(Slot::EntryExit, 0, "Textures", "entryexit/textures", RS_NEEDS_ENTRY_EXIT_TEXTURES),
     Module(Slot::EntryExit, 1, "Box", "entryexit/box"),
+    Module(Slot::EntryExit, -1, "Everywhere", "entryexit/everywhere"),
   };
   return all;
 }

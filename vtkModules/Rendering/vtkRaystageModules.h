@@ -57,6 +57,19 @@ enum class vtkRaystageBlockRule
   Table2D       ///< the 2D function over the block's value and gradient ranges
 };
 
+/**
+ * How the ray accumulators of pieces of one dataset, ray cast on several ranks,
+ * combine into the serial image (vtkRaystagePieceCompositor).
+ */
+enum class vtkRaystagePieceCombine
+{
+  Over,         ///< each piece's image composites front to back ("over"): ParaView does it
+  MaximumValue, ///< acc.x is a value; the ranks' maximum
+  MinimumValue, ///< acc.x is a value; the ranks' minimum
+  ValueSum,     ///< acc.x is a sum of values over acc.y samples; both summed
+  Sum           ///< all four components summed (no values in them)
+};
+
 class vtkShaderProgram;
 struct vtkRaystageUniformContext; // vtkRaystageModuleUniforms.h
 
@@ -79,6 +92,8 @@ struct vtkRaystageModule
   bool ExactWithoutInvisibleSamples = false;
   /// Compositing: ends rays at in_earlyRayTermination.
   bool TerminatesEarly = false;
+  /// Compositing: how the pieces' accumulators combine across ranks.
+  vtkRaystagePieceCombine PieceCombine = vtkRaystagePieceCombine::Over;
   /// Classification: how empty blocks are found (NotSkippable: never skip).
   vtkRaystageBlockRule BlockRule = vtkRaystageBlockRule::NotSkippable;
   /**

@@ -63,7 +63,8 @@ void vtkRaystageResource::ResetTexture(vtkOpenGLRenderWindow* window)
 //------------------------------------------------------------------------------
 bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageData* image,
                                       vtkDataArray* scalars, int vectorMode, int component,
-                                      bool& changed, std::string& error)
+                                      const double* sharedRange, bool& changed,
+                                      std::string& error)
 {
   const vtkMTimeType dataTime = std::max(image->GetMTime(), scalars->GetMTime());
   const int mode = vtkRaystageScalars::ReadsMagnitude(scalars, vectorMode)
@@ -71,7 +72,10 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     : vtkRaystageScalars::COMPONENT;
   component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, component);
   changed = !this->IsReady() || dataTime > this->UploadTime || scalars != this->UploadedScalars ||
-    mode != this->UploadedMode || component != this->UploadedComponent;
+    mode != this->UploadedMode || component != this->UploadedComponent ||
+    (sharedRange != nullptr) != this->SharedRange ||
+    (sharedRange &&
+     (sharedRange[0] != this->DataRange[0] || sharedRange[1] != this->DataRange[1]));
   if (!changed)
   {
     return true;
@@ -89,8 +93,19 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     this->UploadedScalars = nullptr;
     return false;
   }
-  this->Values =
-    vtkRaystageScalars::ReadNormalised(scalars, vectorMode, component, this->DataRange);
+  this->SharedRange = sharedRange != nullptr;
+  if (sharedRange)
+  {
+    this->DataRange[0] = sharedRange[0];
+    this->DataRange[1] = sharedRange[1];
+    this->Values = vtkRaystageScalars::ReadFloat(scalars, vectorMode, component);
+    vtkRaystageScalars::Normalise(this->Values, this->DataRange);
+  }
+  else
+  {
+    this->Values =
+      vtkRaystageScalars::ReadNormalised(scalars, vectorMode, component, this->DataRange);
+  }
   this->ResetTexture(window);
   if (!this->Texture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2],
                                       1, VTK_FLOAT, this->Values.data()))

@@ -63,11 +63,13 @@ class vtkRaystageVolumeTexture : public vtkRaystageResource
 public:
   /**
    * Uploads `scalars` (one component or, by mode/component, of a vector) if
-   * they, their values or the mode changed since the last upload. False with
+   * they, their values, the mode or the shared range changed since the last
+   * upload. The values are normalised over their own finite range, or over
+   * `sharedRange` when given (all ranks' pieces of one dataset). False with
    * `error` set when the texture cannot be made.
    */
   bool Update(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkDataArray* scalars,
-    int vectorMode, int component, bool& changed, std::string& error);
+    int vectorMode, int component, const double* sharedRange, bool& changed, std::string& error);
 
   const double* GetDataRange() const { return this->DataRange; }
   const int* GetDimensions() const { return this->Dimensions; }
@@ -84,6 +86,7 @@ private:
   int UploadedMode = -2;
   int UploadedComponent = -1;
   double DataRange[2] = { 0, 1 };
+  bool SharedRange = false; // DataRange was given, not found
   int Dimensions[3] = { 0, 0, 0 };
   std::vector<float> Values;
 };

@@ -1,0 +1,229 @@
+// VTK-HeaderTest-Exclude: vtkRaystagePieceCompositor.cxx
+#include "vtkRaystagePieceCompositor.h"
+
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <climits>
+#include <cmath>
+
+namespace
+{
+// A rank's viewport and whether it has a partial, reduced with one maximum:
+// {w, h, -w, -h, has} gives the largest and smallest size and whether any has.
+constexpr int HeaderLength = 5;
+}
+
+vtkRaystagePieceCompositor::vtkRaystagePieceCompositor() = default;
+
+vtkRaystagePieceCompositor::~vtkRaystagePieceCompositor() = default;
+
+void vtkRaystagePieceCompositor::SetController(vtkMultiProcessController* controller)
+{
+  this->Controller = controller;
+}
+
+vtkMultiProcessController* vtkRaystagePieceCompositor::GetController() const
+{
+  return this->Controller;
+}
+
+bool vtkRaystagePieceCompositor::IsDistributed() const
+{
+  return this->Controller && this->Controller->GetNumberOfProcesses() > 1;
+}
+
+float vtkRaystagePieceCompositor::Neutral(vtkRaystagePieceCombine rule)
+{
+  // Finite, so a float target holds it; far outside the normalised values [0, 1].
+  switch (rule)
+  {
+    case vtkRaystagePieceCombine::MaximumValue:
+      return -1e30f;
+    case vtkRaystagePieceCombine::MinimumValue:
+      return 1e30f;
+    default:
+      return 0.0f;
+  }
+}
+
+int vtkRaystagePieceCompositor::Operation(vtkRaystagePieceCombine rule)
+{
+  switch (rule)
+  {
+    case vtkRaystagePieceCombine::MaximumValue:
+      return vtkCommunicator::MAX_OP;
+    case vtkRaystagePieceCombine::MinimumValue:
+      return vtkCommunicator::MIN_OP;
+    default:
+      return vtkCommunicator::SUM_OP;
+  }
+}
+
+bool vtkRaystagePieceCompositor::ShareRange(const double* local, double shared[2])
+{
+  // One maximum over {-lo, hi}; a rank without scalars adds nothing.
+  const bool usable = local && std::isfinite(local[0]) && std::isfinite(local[1]);
+  const double mine[2] = { usable ? -local[0] : -DBL_MAX, usable ? local[1] : -DBL_MAX };
+  double all[2] = { mine[0], mine[1] };
+  if (this->IsDistributed())
+  {
+    this->Controller->AllReduce(mine, all, 2, vtkCommunicator::MAX_OP);
+  }
+  shared[0] = -all[0];
+  shared[1] = all[1];
+  return all[0] > -DBL_MAX && all[1] > -DBL_MAX;
+}
+
+void vtkRaystagePieceCompositor::AllocateTarget(vtkOpenGLRenderWindow* window, const int size[2])
+{
+  if (this->Target->GetHandle() && static_cast<int>(this->Target->GetWidth()) == size[0] &&
+    static_cast<int>(this->Target->GetHeight()) == size[1])
+  {
+    return;
+  }
+  this->Target->ReleaseGraphicsResources(window);
+  this->Target->SetContext(window);
+  this->Target->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->Target->SetMagnificationFilter(vtkTextureObject::Nearest);
+  this->Target->Allocate2D(size[0], size[1], 4, VTK_FLOAT);
+}
+
+void vtkRaystagePieceCompositor::DrawPartial(vtkOpenGLRenderWindow* window, const int size[2],
+  vtkRaystagePieceCombine rule, const std::function<void()>& draw)
+{
+  this->AllocateTarget(window, size);
+  vtkOpenGLState* state = window->GetState();
+  state->PushFramebufferBindings();
+  this->Framebuffer->SetContext(window);
+  this->Framebuffer->Bind();
+  this->Framebuffer->RemoveColorAttachments(1);
+  this->Framebuffer->AddColorAttachment(0, this->Target);
+  this->Framebuffer->ActivateDrawBuffers(1);
+  this->Framebuffer->ActivateReadBuffer(0);
+  {
+    vtkOpenGLState::ScopedglViewport savedViewport(state);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglClearColor savedClear(state);
+    state->vtkglViewport(0, 0, size[0], size[1]);
+    state->vtkglDisable(GL_BLEND);
+    const float neutral = Neutral(rule);
+    state->vtkglClearColor(neutral, neutral, neutral, neutral);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+    draw();
+  }
+  this->Size[0] = size[0];
+  this->Size[1] = size[1];
+  this->Values.resize(4 * static_cast<size_t>(size[0]) * size[1]);
+  glReadPixels(0, 0, size[0], size[1], GL_RGBA, GL_FLOAT, this->Values.data());
+  state->PopFramebufferBindings();
+}
+
+bool vtkRaystagePieceCompositor::HasRay(vtkRaystagePieceCombine rule, const float* acc)
+{
+  switch (rule)
+  {
+    case vtkRaystagePieceCombine::MaximumValue:
+      return acc[0] > -1e29f;
+    case vtkRaystagePieceCombine::MinimumValue:
+      return acc[0] < 1e29f;
+    case vtkRaystagePieceCombine::ValueSum:
+      return acc[1] > 0.0f;
+    default:
+      return acc[0] != 0.0f || acc[1] != 0.0f || acc[2] != 0.0f || acc[3] != 0.0f;
+  }
+}
+
+bool vtkRaystagePieceCompositor::AgreeOnSize(bool hasPartial, int size[2], std::string& error)
+{
+  const int mine[HeaderLength] = { hasPartial ? this->Size[0] : 0, hasPartial ? this->Size[1] : 0,
+    hasPartial ? -this->Size[0] : -INT_MAX, hasPartial ? -this->Size[1] : -INT_MAX,
+    hasPartial ? 1 : 0 };
+  int all[HeaderLength];
+  this->Controller->AllReduce(mine, all, HeaderLength, vtkCommunicator::MAX_OP);
+  if (all[4] == 0)
+  {
+    return false; // no rank has a ray to show
+  }
+  if (all[0] != -all[2] || all[1] != -all[3])
+  {
+    error = "Raystage: the ranks render viewports of different sizes (" + std::to_string(-all[2]) +
+      " to " + std::to_string(all[0]) + " pixels wide); their pieces cannot be combined.";
+    return false;
+  }
+  size[0] = all[0];
+  size[1] = all[1];
+  return true;
+}
+
+bool vtkRaystagePieceCompositor::Combine(vtkOpenGLRenderWindow* window,
+  vtkRaystagePieceCombine rule, bool hasPartial, std::string& error)
+{
+  int size[2];
+  if (!this->AgreeOnSize(hasPartial, size, error))
+  {
+    return false;
+  }
+  const size_t pixels = static_cast<size_t>(size[0]) * size[1];
+  if (!hasPartial)
+  {
+    this->Values.assign(4 * pixels, Neutral(rule));
+  }
+  // Each pixel is drawn by one rank: the lowest that has a ray there. IceT
+  // reads a rank's image only inside its piece's projected bounds, so the
+  // rank that draws a pixel must be one whose piece covers it.
+  const int rank = this->Controller->GetLocalProcessId();
+  std::vector<int> mine(pixels), owner(pixels);
+  for (size_t p = 0; p < pixels; ++p)
+  {
+    mine[p] = HasRay(rule, &this->Values[4 * p]) ? rank : INT_MAX;
+  }
+  std::vector<float> combined(4 * pixels);
+  this->Controller->AllReduce(
+    this->Values.data(), combined.data(), static_cast<vtkIdType>(4 * pixels), Operation(rule));
+  this->Controller->AllReduce(
+    mine.data(), owner.data(), static_cast<vtkIdType>(pixels), vtkCommunicator::MIN_OP);
+  bool owns = false;
+  for (size_t p = 0; p < pixels; ++p)
+  {
+    if (owner[p] != rank)
+    {
+      std::fill_n(&combined[4 * p], 4, Neutral(rule)); // drawn as nothing here
+    }
+    owns = owns || owner[p] == rank;
+  }
+  if (!owns || !window)
+  {
+    return false;
+  }
+  this->CombinedTexture->SetContext(window);
+  this->CombinedTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->CombinedTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  return this->CombinedTexture->Create2DFromRaw(size[0], size[1], 4, VTK_FLOAT, combined.data());
+}
+
+void vtkRaystagePieceCompositor::BindCombined(vtkShaderProgram* program)
+{
+  this->CombinedTexture->Activate();
+  program->SetUniformi("in_combined", this->CombinedTexture->GetTextureUnit());
+}
+
+void vtkRaystagePieceCompositor::UnbindCombined()
+{
+  this->CombinedTexture->Deactivate();
+}
+
+void vtkRaystagePieceCompositor::Release(vtkWindow* window)
+{
+  this->Target->ReleaseGraphicsResources(window);
+  this->CombinedTexture->ReleaseGraphicsResources(window);
+  this->Framebuffer->ReleaseGraphicsResources(window);
+}

@@ -1,0 +1,104 @@
+/**
+ * @class   vtkRaystagePieceCompositor
+ * @brief   Makes pieces of one dataset, ray cast on several ranks, add up to the serial image.
+ *
+ * ParaView (IceT) composites the ranks' images front to back with "over". That
+ * is exact for compositing whose partial images are themselves "over" layers
+ * (DVR, ISO, first hit), but not for maxima, minima or sums. For those
+ * (vtkRaystageModule::PieceCombine) each rank draws its ray accumulators
+ * (shaders/output/partial.glsl) into a float target; the ranks combine them with
+ * one reduction (maximum, minimum or sum), and each pixel's combined
+ * accumulator is finished (shaders/output/resolve.glsl) by exactly one rank,
+ * the lowest with a ray there, while the others draw nothing there; so "over"
+ * leaves the result unchanged.
+ * All ranks also share one data range, so the values they compare are
+ * normalised alike.
+ *
+ * Every call marked "collective" must be made by every rank of the controller
+ * in the same order, once per frame, whether the rank has data or not
+ * (vtkRaystageMapper does so in Render). ParaView must then not skip a rank's
+ * render: vtkRaystageVolumeRepresentation asks for RENDER_EMPTY_IMAGES.
+ */
+#ifndef vtkRaystagePieceCompositor_h
+#define vtkRaystagePieceCompositor_h
+
+#include "vtkNew.h"
+#include "vtkRaystageModules.h" // for vtkRaystagePieceCombine
+#include "vtkSmartPointer.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+class vtkMultiProcessController;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkWindow;
+
+class vtkRaystagePieceCompositor
+{
+public:
+  vtkRaystagePieceCompositor();
+  ~vtkRaystagePieceCompositor();
+  vtkRaystagePieceCompositor(const vtkRaystagePieceCompositor&) = delete;
+  void operator=(const vtkRaystagePieceCompositor&) = delete;
+
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController() const;
+
+  /// True with a controller of more than one process: this image is one piece.
+  bool IsDistributed() const;
+
+  /**
+   * Collective: the finite data range over the ranks' `local` ranges (nullptr
+   * for a rank without scalars). False when no rank has one.
+   */
+  bool ShareRange(const double* local, double shared[2]);
+
+  /**
+   * Runs `draw` (a program with the partial output) into a float target of
+   * `size` cleared to the combination's neutral value, and reads it back.
+   */
+  void DrawPartial(vtkOpenGLRenderWindow* window, const int size[2], vtkRaystagePieceCombine rule,
+    const std::function<void()>& draw);
+
+  /**
+   * Collective: combines the ranks' partial accumulators (those of DrawPartial
+   * this frame, or none when `hasPartial` is false). True when this rank
+   * draws some pixels of the resolve pass (those where it is the lowest rank
+   * with a ray); its combined texture, neutral elsewhere, is then ready.
+   * `error` is set (on every rank) when the ranks' viewports differ.
+   */
+  bool Combine(vtkOpenGLRenderWindow* window, vtkRaystagePieceCombine rule, bool hasPartial,
+    std::string& error);
+
+  /// in_combined.
+  void BindCombined(vtkShaderProgram* program);
+  void UnbindCombined();
+
+  void Release(vtkWindow* window);
+
+  /// The value a rank without a ray contributes (and the reduction's neutral element).
+  static float Neutral(vtkRaystagePieceCombine rule);
+  /// The reduction of the rule (vtkCommunicator::MAX_OP, MIN_OP or SUM_OP).
+  static int Operation(vtkRaystagePieceCombine rule);
+  /// Whether a partial accumulator (4 floats) holds a ray's result, not the neutral value.
+  static bool HasRay(vtkRaystagePieceCombine rule, const float* acc);
+
+private:
+  /// Collective: the viewport all ranks with a partial share; false if none has or they differ.
+  bool AgreeOnSize(bool hasPartial, int size[2], std::string& error);
+  void AllocateTarget(vtkOpenGLRenderWindow* window, const int size[2]);
+
+  vtkSmartPointer<vtkMultiProcessController> Controller;
+  vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkNew<vtkTextureObject> Target;
+  vtkNew<vtkTextureObject> CombinedTexture;
+  std::vector<float> Values; // this frame's partial, then the combination
+  int Size[2] = { 0, 0 };
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRaystagePieceCompositor.h
