@@ -37,10 +37,12 @@ int Check(bool ok, const std::string& what)
 }
 
 // What vtkRaystageMapper::UploadVolume computed before vtkRaystageScalars:
-// GetComponent per tuple, floats, their finite range, then normalisation.
+// GetComponent per tuple, floats (doubles for the types float cannot hold: double,
+// 32- and 64-bit integers), their finite range, then normalisation to float.
 std::vector<float> LegacyNormalised(vtkDataArray* array, bool magnitude, int component, double range[2])
 {
-  std::vector<float> values(array->GetNumberOfTuples());
+  const bool wide = vtkRaystageScalars::NeedsDoublePrecision(array);
+  std::vector<double> values(array->GetNumberOfTuples());
   for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
   {
     double v = 0.0;
@@ -48,11 +50,12 @@ std::vector<float> LegacyNormalised(vtkDataArray* array, bool magnitude, int com
     {
       v += array->GetComponent(i, c) * array->GetComponent(i, c);
     }
-    values[i] = static_cast<float>(magnitude ? std::sqrt(v) : array->GetComponent(i, component));
+    values[i] = magnitude ? std::sqrt(v) : array->GetComponent(i, component);
+    values[i] = wide ? values[i] : static_cast<double>(static_cast<float>(values[i]));
   }
   range[0] = std::numeric_limits<double>::max();
   range[1] = std::numeric_limits<double>::lowest();
-  for (float v : values)
+  for (double v : values)
   {
     if (std::isfinite(v))
     {
@@ -65,11 +68,13 @@ std::vector<float> LegacyNormalised(vtkDataArray* array, bool magnitude, int com
     range[0] = range[1] = 0.0;
   }
   const double scale = range[1] > range[0] ? 1.0 / (range[1] - range[0]) : 0.0;
-  for (float& v : values)
+  std::vector<float> normalised(values.size());
+  for (size_t i = 0; i < values.size(); ++i)
   {
-    v = std::isfinite(v) ? static_cast<float>((v - range[0]) * scale) : 0.0f;
+    const double v = (values[i] - range[0]) * scale;
+    normalised[i] = std::isfinite(values[i]) && std::isfinite(v) ? static_cast<float>(v) : 0.0f;
   }
-  return values;
+  return normalised;
 }
 
 // A 3-component array of `count` tuples with values of every sign and size.
@@ -142,9 +147,10 @@ int TestNonFinite()
   double range[2];
   const std::vector<float> values =
     vtkRaystageScalars::ReadNormalised(array, vtkRaystageScalars::NO_VECTOR_MODE, 0, range);
-  // 1e300 is finite as a double but Inf as a float: left out like the mapper does.
-  const std::vector<float> expected = { 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.5f, 0.0f };
-  int failures = Check(range[0] == 2.0 && range[1] == 6.0 && values == expected,
+  // Doubles are ranged and normalised in double: 1e300 is the top of the range (it was Inf
+  // when they were read as floats), and 2, 4 and 6 all become 0 against it.
+  const std::vector<float> expected = { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f };
+  int failures = Check(range[0] == 2.0 && range[1] == 1e300 && values == expected,
     "NaN/Inf: range [" + std::to_string(range[0]) + ", " + std::to_string(range[1]) +
       "], normalised to 0");
   double doubleRange[2];

@@ -240,11 +240,44 @@ void vtkRaystageScalars::Normalise(std::vector<float>& values, const double rang
   });
 }
 
+bool vtkRaystageScalars::HasFiniteValue(vtkDataArray* scalars, int vectorMode, int vectorComponent)
+{
+  const std::vector<double> values = Read(scalars, vectorMode, vectorComponent);
+  return std::any_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
+bool vtkRaystageScalars::NeedsDoublePrecision(vtkDataArray* scalars)
+{
+  // Types float cannot hold exactly: a large offset with a small range (1e6 + [0, 1e-3])
+  // would collapse to one value, and doubles past 3.4e38 would become Inf.
+  const int type = scalars ? scalars->GetDataType() : VTK_FLOAT;
+  return type == VTK_DOUBLE || type == VTK_INT || type == VTK_UNSIGNED_INT ||
+    type == VTK_LONG || type == VTK_UNSIGNED_LONG || type == VTK_LONG_LONG ||
+    type == VTK_UNSIGNED_LONG_LONG || type == VTK_ID_TYPE;
+}
+
 std::vector<float> vtkRaystageScalars::ReadNormalised(
   vtkDataArray* scalars, int vectorMode, int vectorComponent, double range[2])
 {
-  std::vector<float> values = ReadFloat(scalars, vectorMode, vectorComponent);
-  FiniteRange(values, range);
-  Normalise(values, range);
+  if (!NeedsDoublePrecision(scalars))
+  {
+    std::vector<float> values = ReadFloat(scalars, vectorMode, vectorComponent);
+    FiniteRange(values, range);
+    Normalise(values, range);
+    return values;
+  }
+  // Range and normalisation in double; only the values in [0,1] become float.
+  const std::vector<double> wide = Read(scalars, vectorMode, vectorComponent);
+  FiniteRange(wide, range);
+  const double lo = range[0];
+  const double scale = range[1] > lo ? 1.0 / (range[1] - lo) : 0.0;
+  std::vector<float> values(wide.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(wide.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const double v = (wide[i] - lo) * scale;
+      values[i] = std::isfinite(wide[i]) && std::isfinite(v) ? static_cast<float>(v) : 0.0f;
+    }
+  });
   return values;
 }

@@ -92,10 +92,18 @@ public:
 
   /**
    * ReadFloat(), FiniteRange() of those floats into `range`, Normalise(): the
-   * values vtkRaystageMapper uploads.
+   * values vtkRaystageMapper uploads. For the types of NeedsDoublePrecision the
+   * values are read, ranged and normalised in double, and only the normalised
+   * values become float.
    */
   static std::vector<float> ReadNormalised(
     vtkDataArray* scalars, int vectorMode, int vectorComponent, double range[2]);
+
+  /// Whether any value read (as Read()) is finite: false for all-NaN/Inf scalars.
+  static bool HasFiniteValue(vtkDataArray* scalars, int vectorMode, int vectorComponent);
+
+  /// Whether float cannot hold the type's values (double, 32- and 64-bit integers).
+  static bool NeedsDoublePrecision(vtkDataArray* scalars);
 
   vtkRaystageScalars() = delete;
 };
