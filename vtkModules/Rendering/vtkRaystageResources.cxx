@@ -60,6 +60,23 @@ void vtkRaystageResource::ResetTexture(vtkOpenGLRenderWindow* window)
   texture->SetWrapR(vtkTextureObject::ClampToEdge);
 }
 
+namespace
+{
+// Why a volume of these dimensions cannot be one 3D texture here, or "".
+std::string TextureLimitError(vtkOpenGLRenderWindow* window, const int d[3])
+{
+  const int limit = vtkTextureObject::GetMaximumTextureSize3D(window);
+  if (limit <= 0 || std::max(d[0], std::max(d[1], d[2])) <= limit)
+  {
+    return {};
+  }
+  return "Raystage: the volume is " + std::to_string(d[0]) + " x " + std::to_string(d[1]) + " x " +
+    std::to_string(d[2]) + " points, but this OpenGL's 3D textures hold at most " +
+    std::to_string(limit) +
+    " per axis (GL_MAX_3D_TEXTURE_SIZE); resample or extract a subset (no bricking yet).";
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageData* image,
                                       vtkDataArray* scalars, int vectorMode, int component,
@@ -77,20 +94,23 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     return true;
   }
   image->GetDimensions(this->Dimensions);
-  const int limit = vtkTextureObject::GetMaximumTextureSize3D(window);
-  const int* d = this->Dimensions;
-  if (limit > 0 && std::max(d[0], std::max(d[1], d[2])) > limit)
+  error = TextureLimitError(window, this->Dimensions);
+  if (!error.empty())
   {
-    error = "Raystage: the volume is " + std::to_string(d[0]) + " x " + std::to_string(d[1]) +
-      " x " + std::to_string(d[2]) + " points, but this OpenGL's 3D textures hold at most " +
-      std::to_string(limit) +
-      " per axis (GL_MAX_3D_TEXTURE_SIZE); resample or extract a "
-      "subset (no bricking yet).";
     this->UploadedScalars = nullptr;
     return false;
   }
   this->Values =
     vtkRaystageScalars::ReadNormalised(scalars, vectorMode, component, this->DataRange);
+  if (this->DataRange[0] == this->DataRange[1] &&
+    !vtkRaystageScalars::HasFiniteValue(scalars, vectorMode, component))
+  {
+    error = std::string("Raystage: the scalars '") +
+      (scalars->GetName() ? scalars->GetName() : "(unnamed)") +
+      "' hold no finite value (all NaN or Inf); nothing is drawn.";
+    this->UploadedScalars = nullptr;
+    return false;
+  }
   this->ResetTexture(window);
   if (!this->Texture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2],
                                       1, VTK_FLOAT, this->Values.data()))
