@@ -11,6 +11,8 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 namespace
 {
@@ -19,19 +21,44 @@ vtkDataArray* TextureCoordinates(vtkPolyData* proxy)
   return proxy->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
 }
 
-// Appends a polygon's texture coordinates as a triangle fan.
+// Appends a polygon's texture coordinates as a triangle fan (triangles with a
+// non-finite corner are left out: they would poison the entry/exit textures).
 void AppendFan(vtkDataArray* tcoords, vtkIdType count, const vtkIdType* ids, std::vector<float>& out)
 {
   for (vtkIdType i = 1; i + 1 < count; ++i)
   {
+    float corners[9];
+    bool finite = true;
+    int c = 0;
     for (vtkIdType id : { ids[0], ids[i], ids[i + 1] })
     {
       double t[3];
       tcoords->GetTuple(id, t);
-      out.insert(out.end(), { static_cast<float>(t[0]), static_cast<float>(t[1]),
-                              static_cast<float>(t[2]) });
+      for (double v : t)
+      {
+        finite = finite && std::isfinite(v);
+        corners[c++] = static_cast<float>(v);
+      }
+    }
+    if (finite)
+    {
+      out.insert(out.end(), corners, corners + 9);
     }
   }
+}
+
+// Six times the signed volume the triangles enclose (positive when they face outwards).
+double SignedVolume(const std::vector<float>& t)
+{
+  double sum = 0.0;
+  for (size_t i = 0; i + 8 < t.size(); i += 9)
+  {
+    const double a[3] = { t[i], t[i + 1], t[i + 2] }, b[3] = { t[i + 3], t[i + 4], t[i + 5] },
+                 c[3] = { t[i + 6], t[i + 7], t[i + 8] };
+    sum += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+      a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  return sum;
 }
 
 std::vector<float> PolygonsAsTriangles(vtkPolyData* proxy)
@@ -44,6 +71,16 @@ std::vector<float> PolygonsAsTriangles(vtkPolyData* proxy)
   for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
   {
     AppendFan(tcoords, count, ids, triangles);
+  }
+  // Inward-facing polygons (reversed winding) would make every entry a back face
+  // and draw nothing: turn them outwards.
+  if (SignedVolume(triangles) < 0.0)
+  {
+    for (size_t i = 0; i + 8 < triangles.size(); i += 9)
+    {
+      std::swap_ranges(triangles.begin() + i + 3, triangles.begin() + i + 6,
+        triangles.begin() + i + 6);
+    }
   }
   return triangles;
 }
@@ -60,6 +97,12 @@ vtkPolyData* vtkRaystageProxySource::Usable(vtkPolyData* proxy, std::string& war
   {
     warning = "Raystage: the proxy geometry has no 3-component 'TextureCoordinates' point "
               "array; using the box of the volume.";
+  }
+  else if (tcoords && proxy->GetNumberOfPolys() == 0)
+  {
+    warning = "Raystage: the proxy geometry has no polygons (" +
+      std::to_string(proxy->GetNumberOfPoints()) + " points, " +
+      std::to_string(proxy->GetNumberOfCells()) + " other cells); nothing is drawn.";
   }
   return tcoords && tcoords->GetNumberOfComponents() == 3 ? proxy : nullptr;
 }
