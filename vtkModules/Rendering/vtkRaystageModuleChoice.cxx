@@ -4,6 +4,9 @@
 #include "vtkRaystageMapper.h"
 #include "vtkRaystageResources.h"
 
+#include "vtkContourValues.h"
+#include "vtkVolumeProperty.h"
+
 namespace
 {
 using Slot = vtkRaystageSlot;
@@ -68,6 +71,12 @@ vtkRaystageShaderConfiguration vtkRaystageModuleChoice::Choose(
   config.Set(Slot::Output, Chosen(settings, Slot::Output));
   const vtkRaystageModule* compositing = Chosen(settings, Slot::Compositing);
   config.Set(Slot::Compositing, compositing);
+  if ((compositing->Needs & RS_NEEDS_ISO_VALUES) && property &&
+    property->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
+  {
+    note += "Raystage: " + compositing->Name + " compositing has no isosurface values "
+      "(vtkVolumeProperty::GetIsoSurfaceValues); nothing is drawn. ";
+  }
   config.Set(Slot::Classification, ChooseClassification(settings, property, note));
   // Shading (and the user's shading text) only where the compositing shades.
   const bool shades = compositing->Shades;
