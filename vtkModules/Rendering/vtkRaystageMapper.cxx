@@ -225,6 +225,22 @@ void vtkRaystageMapper::ReportError(const std::string& message)
   }
 }
 
+double* vtkRaystageMapper::GetBounds()
+{
+  double* bounds = this->Superclass::GetBounds();
+  if (!std::all_of(bounds, bounds + 6, [](double b) { return std::isfinite(b); }))
+  {
+    vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+    const double* o = image ? image->GetOrigin() : bounds;
+    const double* s = image ? image->GetSpacing() : bounds;
+    this->ReportError("Raystage: the image's bounds are not finite (origin " + std::to_string(o[0]) +
+      ", " + std::to_string(o[1]) + ", " + std::to_string(o[2]) + "; spacing " +
+      std::to_string(s[0]) + ", " + std::to_string(s[1]) + ", " + std::to_string(s[2]) +
+      "); nothing is drawn.");
+  }
+  return bounds;
+}
+
 vtkImageData* vtkRaystageMapper::GetInputImage()
 {
   for (int port = 0; port < 2; ++port)

@@ -310,6 +310,11 @@ public:
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
+  /// The input's bounds; non-finite ones (NaN/Inf spacing or origin) are reported, since the
+  /// renderer then culls the volume before Render could say why nothing is drawn.
+  double* GetBounds() VTK_SIZEHINT(6) override;
+  using Superclass::GetBounds;
+
 protected:
   vtkRaystageMapper();
   ~vtkRaystageMapper() override;
