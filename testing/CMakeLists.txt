@@ -2,6 +2,8 @@
 add_subdirectory(common)
 add_subdirectory(cxx)
 add_subdirectory(python)
+# The hostile-input suite (raystage-stress, run_stress.py).
+add_subdirectory(stress)
 
 # raystage-bench: a smoke test, not a benchmark (one tiny run, then the files and
 # the JSON keys are checked).

@@ -1,0 +1,421 @@
+// Hostile input data: degenerate and huge dimensions, every scalar type, arrays
+// that cannot be volumes, NaN/Inf, large offsets and tiny ranges, and data that
+// changes between renders.
+#include "StressHarness.h"
+
+#include "RaystageToolkit.h"
+
+#include "vtkBitArray.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkCharArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkLongLongArray.h"
+#include "vtkPointData.h"
+#include "vtkCellData.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRenderer.h"
+#include "vtkVolumeProperty.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedShortArray.h"
+
+#include <cmath>
+#include <limits>
+
+using namespace stress;
+
+namespace
+{
+Outcome Dims(int nx, int ny, int nz, Expect expect, const char* words = "",
+  double minCoverage = 0.01)
+{
+  auto image = MakeBlob(nx, ny, nz);
+  Scene scene = MakeScene(image);
+  Check check;
+  check.MustSay = words;
+  check.MinCoverage = minCoverage;
+  return Judge(scene, expect, check);
+}
+
+Frame ReferenceFrame();
+
+// Marschner-Lobb of a scalar type with values lo + [0,1] * (hi - lo): the image of
+// the data in [0,1], and (where it can) the stock mapper's.
+Outcome Type(int type, double lo, double hi, bool stock = true)
+{
+  const Frame reference = ReferenceFrame();
+  auto image = raystage_toolkit::MakeMarschnerLobb(33, type, hi - lo, lo);
+  Scene scene = MakeScene(image, lo, hi);
+  Check check;
+  check.Reference = &reference;
+  check.ReferenceTolerance = 3.0;
+  check.CompareStock = stock;
+  return Judge(scene, Expect::Image, check);
+}
+
+// Sets every `stride`-th value of the image's scalars to `value`.
+void Poison(vtkImageData* image, int stride, double value)
+{
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); i += stride)
+  {
+    scalars->SetTuple1(i, value);
+  }
+  scalars->Modified();
+}
+
+// A reference scene of Marschner-Lobb in [0,1], for inputs that must look the same.
+Frame ReferenceFrame()
+{
+  Scene reference = MakeScene(MakeVolume());
+  return Render(reference);
+}
+
+// Rendered once, `change` applied, rendered again: must equal a fresh scene of the result.
+Outcome AfterChange(vtkImageData* image, const std::function<vtkImageData*(Scene&)>& change,
+  double lo = 0.0, double hi = 1.0)
+{
+  Scene scene = MakeScene(image, lo, hi);
+  Render(scene);
+  vtkImageData* changed = change(scene);
+  const Frame frame = Render(scene);
+  Scene fresh = MakeScene(changed, lo, hi);
+  fresh.Renderer->SetActiveCamera(scene.Renderer->GetActiveCamera());
+  const Frame expected = Render(fresh);
+  Check check;
+  check.Reference = &expected;
+  check.ReferenceTolerance = 0.5;
+  return JudgeFrame(scene, frame, Expect::Image, check);
+}
+} // namespace
+
+// Degenerate and huge dimensions.
+STRESS_CASE(dims, 1x1x1) { return Dims(1, 1, 1, Expect::Error); }
+STRESS_CASE(dims, 1x32x32_2d) { return Dims(1, 32, 32, Expect::Error, "3D"); }
+STRESS_CASE(dims, 32x32x1_2d) { return Dims(32, 32, 1, Expect::Error, "3D"); }
+STRESS_CASE(dims, 1x1x4096_line) { return Dims(1, 1, 4096, Expect::Error); }
+STRESS_CASE(dims, 4096x2x2_past_texture_limit)
+{
+  return Dims(4096, 2, 2, Expect::ImageOrError);
+}
+STRESS_CASE(dims, 2x2x2_smallest) { return Dims(2, 2, 2, Expect::Image); }
+STRESS_CASE(dims, 2x2x2000_square_box)
+{
+  // 2 x 2 x 2000 points spaced to a cube: the extreme shape is in the lattice, not the view.
+  auto image = MakeBlob(2, 2, 2000);
+  image->SetSpacing(1000, 1000, 1);
+  Scene scene = MakeScene(image);
+  scene.Property->SetScalarOpacityUnitDistance(100);
+  Check check;
+  check.CompareStock = true;
+  return Judge(scene, Expect::ImageOrError, check);
+}
+STRESS_CASE(dims, 96x3x64_thin)
+{
+  auto image = MakeBlob(96, 3, 64);
+  Scene scene = MakeScene(image);
+  Check check;
+  check.CompareStock = true;
+  return Judge(scene, Expect::Image, check);
+}
+STRESS_CASE(dims, empty_image)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  Scene scene = MakeScene(image);
+  return Judge(scene, Expect::Error);
+}
+STRESS_CASE(dims, empty_extent_with_array)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetExtent(0, -1, 0, -1, 0, -1);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("values");
+  image->GetPointData()->SetScalars(values);
+  Scene scene = MakeScene(image);
+  return Judge(scene, Expect::Error);
+}
+STRESS_CASE(dims, negative_extent)
+{
+  auto image = MakeVolume();
+  image->SetExtent(-16, 16, -20, 12, 100, 132);
+  Scene scene = MakeScene(image);
+  Check check;
+  check.CompareStock = true;
+  return Judge(scene, Expect::Image, check);
+}
+STRESS_SLOW_CASE(dims, 256_cubed)
+{
+  auto image = MakeBlob(256, 256, 256, VTK_UNSIGNED_CHAR);
+  image->GetPointData()->GetScalars()->SetName("values");
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+  {
+    const int x = i % 256, y = (i / 256) % 256, z = static_cast<int>(i / 65536);
+    scalars->SetTuple1(i, (std::abs(x - 128) + std::abs(y - 128) + std::abs(z - 128)) % 256);
+  }
+  Scene scene = MakeScene(image, 0, 255);
+  Check check;
+  check.CompareStock = true;
+  return Judge(scene, Expect::Image, check);
+}
+
+// Every scalar type, against stock.
+STRESS_CASE(type, char) { return Type(VTK_CHAR, -100, 100); }
+STRESS_CASE(type, signed_char) { return Type(VTK_SIGNED_CHAR, -100, 100); }
+STRESS_CASE(type, unsigned_char) { return Type(VTK_UNSIGNED_CHAR, 0, 255); }
+STRESS_CASE(type, short) { return Type(VTK_SHORT, -30000, 30000); }
+STRESS_CASE(type, unsigned_short) { return Type(VTK_UNSIGNED_SHORT, 0, 65535); }
+STRESS_CASE(type, int) { return Type(VTK_INT, -2e9, 2e9); }
+STRESS_CASE(type, unsigned_int) { return Type(VTK_UNSIGNED_INT, 0, 4e9); }
+STRESS_CASE(type, long_long) { return Type(VTK_LONG_LONG, -1e15, 1e15); }
+STRESS_CASE(type, unsigned_long_long) { return Type(VTK_UNSIGNED_LONG_LONG, 0, 1e15); }
+STRESS_CASE(type, float) { return Type(VTK_FLOAT, -1e30, 1e30); }
+STRESS_CASE(type, double) { return Type(VTK_DOUBLE, -1e300, 1e300, false); }
+STRESS_CASE(type, string_array)
+{
+  auto image = MakeVolume(17);
+  vtkNew<vtkStringArray> names;
+  names->SetName("names");
+  names->SetNumberOfValues(image->GetNumberOfPoints());
+  image->GetPointData()->AddArray(names);
+  Scene scene = MakeScene(image);
+  scene.Mapper->SetScalarModeToUsePointFieldData();
+  scene.Mapper->SelectScalarArray("names");
+  Check check;
+  check.MustSay = "vtkStringArray";
+  return Judge(scene, Expect::Error, check);
+}
+STRESS_CASE(type, bit_array)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(16, 16, 16);
+  vtkNew<vtkBitArray> bits;
+  bits->SetName("bits");
+  bits->SetNumberOfValues(image->GetNumberOfPoints());
+  image->GetPointData()->SetScalars(bits);
+  Scene scene = MakeScene(image);
+  return Judge(scene, Expect::Error);
+}
+STRESS_CASE(type, cell_data_only)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(16, 16, 16);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("cells");
+  values->SetNumberOfValues(image->GetNumberOfCells());
+  values->Fill(0.5);
+  image->GetCellData()->SetScalars(values);
+  Scene scene = MakeScene(image);
+  return Judge(scene, Expect::Error);
+}
+STRESS_CASE(type, no_scalars)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(16, 16, 16);
+  Scene scene = MakeScene(image);
+  return Judge(scene, Expect::Error);
+}
+STRESS_CASE(type, three_components_without_mode)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(16, 16, 16);
+  image->AllocateScalars(VTK_FLOAT, 3);
+  Scene scene = MakeScene(image);
+  return Judge(scene, Expect::Error);
+}
+STRESS_CASE(type, vector_component_past_end)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(16, 16, 16);
+  image->AllocateScalars(VTK_FLOAT, 2);
+  image->GetPointData()->GetScalars()->Fill(0.8);
+  Scene scene = MakeScene(image);
+  scene.Mapper->SetVectorMode(vtkRaystageMapper::COMPONENT);
+  scene.Mapper->SetVectorComponent(3);
+  return Judge(scene, Expect::ImageOrError);
+}
+
+// NaN and Inf in the scalars.
+STRESS_CASE(nan, some_nan_voxels)
+{
+  auto image = MakeVolume();
+  Poison(image, 7, std::numeric_limits<double>::quiet_NaN());
+  Scene scene = MakeScene(image);
+  return Judge(scene, Expect::Image);
+}
+STRESS_CASE(nan, some_inf_voxels)
+{
+  auto image = MakeVolume();
+  Poison(image, 11, std::numeric_limits<double>::infinity());
+  Poison(image, 13, -std::numeric_limits<double>::infinity());
+  Scene scene = MakeScene(image);
+  return Judge(scene, Expect::Image);
+}
+STRESS_CASE(nan, all_nan)
+{
+  auto image = MakeVolume(17);
+  Poison(image, 1, std::numeric_limits<double>::quiet_NaN());
+  Scene scene = MakeScene(image);
+  return Judge(scene, Expect::Error);
+}
+STRESS_CASE(nan, nan_in_double)
+{
+  auto image = MakeVolume(33, VTK_DOUBLE);
+  Poison(image, 5, std::numeric_limits<double>::quiet_NaN());
+  Scene scene = MakeScene(image);
+  return Judge(scene, Expect::Image);
+}
+STRESS_CASE(nan, constant_volume)
+{
+  // A flat data range: every voxel is 0.8, so it must draw what a transfer function that is
+  // constant at its value for 0.8 draws on any data.
+  auto image = MakeBlob(17, 17, 17);
+  Poison(image, 1, 0.8);
+  Scene scene = MakeScene(image);
+  auto reference = MakeBlob(17, 17, 17);
+  Scene constant = MakeScene(reference);
+  double rgb[3];
+  scene.Property->GetRGBTransferFunction()->GetColor(0.8, rgb);
+  const double alpha = scene.Property->GetScalarOpacity()->GetValue(0.8);
+  constant.Property->GetRGBTransferFunction()->RemoveAllPoints();
+  constant.Property->GetRGBTransferFunction()->AddRGBPoint(0, rgb[0], rgb[1], rgb[2]);
+  constant.Property->GetRGBTransferFunction()->AddRGBPoint(1, rgb[0], rgb[1], rgb[2]);
+  constant.Property->GetScalarOpacity()->RemoveAllPoints();
+  constant.Property->GetScalarOpacity()->AddPoint(0, alpha);
+  constant.Property->GetScalarOpacity()->AddPoint(1, alpha);
+  const Frame expected = Render(constant);
+  Check check;
+  check.Reference = &expected;
+  check.CompareStock = true; // reported, not held against Raystage
+  check.StockTolerance = 1e9;
+  return Judge(scene, Expect::Image, check);
+}
+
+// Large offsets, tiny ranges: must look like the same data in [0,1].
+STRESS_CASE(offset, float64_1e6_plus_1em3)
+{
+  const Frame reference = ReferenceFrame();
+  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_DOUBLE, 1e-3, 1e6);
+  Scene scene = MakeScene(image, 1e6, 1e6 + 1e-3);
+  Check check;
+  check.Reference = &reference;
+  return Judge(scene, Expect::Image, check);
+}
+STRESS_CASE(offset, int64_1e15_plus_1000)
+{
+  const Frame reference = ReferenceFrame();
+  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_LONG_LONG, 1000, 1e15);
+  Scene scene = MakeScene(image, 1e15, 1e15 + 1000);
+  Check check;
+  check.Reference = &reference;
+  return Judge(scene, Expect::Image, check);
+}
+STRESS_CASE(offset, float32_tiny_range_1em30)
+{
+  const Frame reference = ReferenceFrame();
+  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_FLOAT, 1e-30, 0);
+  Scene scene = MakeScene(image, 0, 1e-30);
+  Check check;
+  check.Reference = &reference;
+  return Judge(scene, Expect::Image, check);
+}
+STRESS_CASE(offset, float32_1e4_plus_1)
+{
+  // float32 holds 1e4 + [0,1] to about 1e-3: the image must stay close to [0,1]'s.
+  const Frame reference = ReferenceFrame();
+  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_FLOAT, 1, 1e4);
+  Scene scene = MakeScene(image, 1e4, 1e4 + 1);
+  Check check;
+  check.Reference = &reference;
+  return Judge(scene, Expect::Image, check);
+}
+
+// Changes between renders.
+STRESS_CASE(change, dimensions)
+{
+  return AfterChange(MakeVolume(33), [](Scene& scene) {
+    auto* image = vtkImageData::SafeDownCast(scene.Mapper->GetInputDataObject(0, 0));
+    auto smaller = MakeVolume(20);
+    image->ShallowCopy(smaller);
+    return image;
+  });
+}
+STRESS_CASE(change, scalar_type)
+{
+  return AfterChange(MakeVolume(33), [](Scene& scene) {
+    auto* image = vtkImageData::SafeDownCast(scene.Mapper->GetInputDataObject(0, 0));
+    auto bytes = raystage_toolkit::MakeMarschnerLobb(33, VTK_UNSIGNED_SHORT, 1000, 0);
+    image->GetPointData()->SetScalars(bytes->GetPointData()->GetScalars());
+    scene.Property->DeepCopy(raystage_toolkit::MakeProperty(0, 1000, 0.1));
+    return image;
+  }, 0, 1000);
+}
+STRESS_CASE(change, array_name)
+{
+  auto image = MakeVolume(33);
+  auto other = MakeBlob(33, 33, 33);
+  other->GetPointData()->GetScalars()->SetName("blob");
+  image->GetPointData()->AddArray(other->GetPointData()->GetScalars());
+  return AfterChange(image, [](Scene& scene) {
+    auto* input = vtkImageData::SafeDownCast(scene.Mapper->GetInputDataObject(0, 0));
+    input->GetPointData()->SetActiveScalars("blob");
+    return input;
+  });
+}
+STRESS_CASE(change, new_input_object)
+{
+  return AfterChange(MakeVolume(33), [](Scene& scene) {
+    auto blob = MakeBlob(40, 30, 20);
+    scene.Mapper->SetInputData(blob);
+    scene.Renderer->ResetCamera();
+    return blob.GetPointer();
+  });
+}
+STRESS_CASE(change, values_in_place)
+{
+  return AfterChange(MakeVolume(33), [](Scene& scene) {
+    auto* image = vtkImageData::SafeDownCast(scene.Mapper->GetInputDataObject(0, 0));
+    vtkDataArray* scalars = image->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+    {
+      scalars->SetTuple1(i, 1.0 - scalars->GetTuple1(i));
+    }
+    scalars->Modified();
+    return image;
+  });
+}
+STRESS_CASE(change, to_2d_and_back)
+{
+  auto image = MakeVolume(33);
+  Scene scene = MakeScene(image);
+  const Frame before = Render(scene);
+  auto flat = MakeBlob(33, 33, 1);
+  scene.Mapper->SetInputData(flat);
+  Render(scene);
+  const bool said2D = !Errors().empty();
+  const std::string message = FirstMessage();
+  scene.Mapper->SetInputData(image);
+  ClearMessages();
+  const Frame after = Render(scene);
+  if (!said2D)
+  {
+    return Fail("BLACK", "the 2D image in between drew nothing and said nothing");
+  }
+  Check check;
+  check.Reference = &before;
+  check.ReferenceTolerance = 0.5;
+  Outcome outcome = JudgeFrame(scene, after, Expect::Image, check);
+  outcome.Message = "in between: " + message + "; back: " + outcome.Message;
+  return outcome;
+}
+STRESS_CASE(change, scalars_removed)
+{
+  auto image = MakeVolume(33);
+  Scene scene = MakeScene(image);
+  Render(scene);
+  image->GetPointData()->RemoveArray(image->GetPointData()->GetScalars()->GetName());
+  image->Modified();
+  return Judge(scene, Expect::Error);
+}
