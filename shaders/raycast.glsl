@@ -148,6 +148,35 @@ bool rs_onInternalFace(vec3 t)
       high.z && in_internalFacesHigh.z > 0.5));
 }
 
+// Cuts the segment entry -> exit to the image's box [0,1]^3: a proxy geometry
+// whose texture coordinates reach past the volume adds no samples there. False
+// when nothing of it is inside (or it is not finite).
+bool rs_clipToImage(inout vec3 entry, inout vec3 exit)
+{
+  vec3 span = exit - entry;
+  vec3 safeSpan = mix(span, vec3(1e-20), lessThan(abs(span), vec3(1e-20)));
+  vec3 s0 = (vec3(0.0) - entry) / safeSpan;
+  vec3 s1 = (vec3(1.0) - entry) / safeSpan;
+  vec3 sNear = min(s0, s1), sFar = max(s0, s1);
+  // Axes the segment does not move along keep it only if it lies within the box.
+  bvec3 still = lessThan(abs(span), vec3(1e-20));
+  bvec3 within = bvec3(entry.x >= -1e-6 && entry.x <= 1.0 + 1e-6,
+    entry.y >= -1e-6 && entry.y <= 1.0 + 1e-6, entry.z >= -1e-6 && entry.z <= 1.0 + 1e-6);
+  sNear = mix(sNear, vec3(-1e30), still);
+  sFar = mix(sFar, vec3(1e30), still);
+  float sIn = max(0.0, max(sNear.x, max(sNear.y, sNear.z)));
+  float sOut = min(1.0, min(sFar.x, min(sFar.y, sFar.z)));
+  bvec3 outside = bvec3(still.x && !within.x, still.y && !within.y, still.z && !within.z);
+  if (!(sIn <= sOut) || any(outside))
+  {
+    return false;
+  }
+  vec3 start = entry;
+  entry = start + sIn * span;
+  exit = start + sOut * span;
+  return true;
+}
+
 // Texture position t in the whole dataset's texture space (equal to t for a
 // whole image).
 vec3 rs_wholeTexture(vec3 t)
@@ -218,6 +247,10 @@ void main()
   {
     discard; // no proxy here, or opaque geometry hides the volume
   }
+  if (!rs_clipToImage(ray.entry, ray.exit))
+  {
+    discard; // the proxy reaches past the volume here, or gave no number
+  }
   vec3 span = ray.exit - ray.entry;
   // The ray's line through the whole dataset's box (slab test): s in [sIn, sOut],
   // point = entry + s * span; the sample lattice is laid over that segment.
@@ -240,5 +273,9 @@ void main()
   ray.lastStep = min(numSteps - 1, int(floor((1.0 - sIn) * stepsPerS - offset)));
   vec3 spanWorld = in_textureToWorldLinear * span;
   ray.viewDirWorld = length(spanWorld) > 0.0 ? normalize(spanWorld) : vec3(0.0, 0.0, -1.0);
-  fragOutput0 = rs_output(ray);
+  vec4 color = rs_output(ray);
+  // A module (a user's override) that computed no number: show it in magenta
+  // rather than let NaN or Inf into the framebuffer and everything blended after it.
+  bool finite = !any(isnan(color)) && !any(isinf(color));
+  fragOutput0 = finite ? color : vec4(1.0, 0.0, 1.0, 1.0);
 }

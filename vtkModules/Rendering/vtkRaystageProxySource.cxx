@@ -37,7 +37,8 @@ void AppendFan(vtkDataArray* tcoords, vtkIdType count, const vtkIdType* ids, std
       for (double v : t)
       {
         finite = finite && std::isfinite(v);
-        corners[c++] = static_cast<float>(v);
+        // The volume's box is where the rays are: a corner past it is moved onto it.
+        corners[c++] = static_cast<float>(std::min(std::max(v, 0.0), 1.0));
       }
     }
     if (finite)
@@ -84,6 +85,32 @@ std::vector<float> PolygonsAsTriangles(vtkPolyData* proxy)
   }
   return triangles;
 }
+// False, with a warning, when a texture coordinate is not a number; a warning
+// also when some lie past the volume's box [0,1]^3 (they are moved onto it).
+bool CheckTextureCoordinates(vtkDataArray* tcoords, std::string& warning)
+{
+  bool outside = false;
+  for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double v = tcoords->GetComponent(i, c);
+      if (!std::isfinite(v))
+      {
+        warning = "Raystage: the proxy geometry's TextureCoordinates are not all finite (point " +
+          std::to_string(i) + "); using the box of the volume.";
+        return false;
+      }
+      outside = outside || v < -1e-6 || v > 1.0 + 1e-6;
+    }
+  }
+  if (outside)
+  {
+    warning = "Raystage: the proxy geometry's TextureCoordinates reach past the volume's box "
+              "[0,1]^3; those points are moved onto the box.";
+  }
+  return true;
+}
 } // namespace
 
 vtkRaystageProxySource::vtkRaystageProxySource() = default;
@@ -104,7 +131,11 @@ vtkPolyData* vtkRaystageProxySource::Usable(vtkPolyData* proxy, std::string& war
       std::to_string(proxy->GetNumberOfPoints()) + " points, " +
       std::to_string(proxy->GetNumberOfCells()) + " other cells); nothing is drawn.";
   }
-  return tcoords && tcoords->GetNumberOfComponents() == 3 ? proxy : nullptr;
+  if (!tcoords || tcoords->GetNumberOfComponents() != 3)
+  {
+    return nullptr;
+  }
+  return CheckTextureCoordinates(tcoords, warning) ? proxy : nullptr;
 }
 
 const std::vector<float>& vtkRaystageProxySource::Triangles(vtkImageData* image,
