@@ -1,3 +1,17 @@
+# The panel's Qt part (pqRaystagePanelInterface: hides, for Raystage, the shared
+# display properties it does not read) where ParaView was built with Qt.
+set(raystage_ui_interfaces)
+set(raystage_ui_sources)
+if (PARAVIEW_USE_QT)
+  find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
+  set(raystage_ui_interfaces pqRaystagePanelInterface)
+  set(raystage_ui_sources
+    qt/pqRaystagePanelInterface.cxx
+    qt/pqRaystagePanelInterface.h
+    qt/pqRaystageHiddenPropertyDecorator.cxx
+    qt/pqRaystageHiddenPropertyDecorator.h)
+endif ()
+
 paraview_add_plugin(Raystage
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
@@ -14,4 +28,9 @@ paraview_add_plugin(Raystage
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/Rendering/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/ParaView/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/Reference/vtk.module"
+  UI_INTERFACES ${raystage_ui_interfaces}
+  SOURCES ${raystage_ui_sources}
   XML_DOCUMENTATION OFF)
+if (PARAVIEW_USE_QT)
+  target_include_directories(Raystage PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/qt")
+endif ()

@@ -103,6 +103,10 @@
                                    property="Tight" value="1" />
         </Hints>
       </ProxyProperty>
+      <Hints>
+        <!-- Its own display must not hide the volume it bounds: an outline. -->
+        <RepresentationType view="RenderView" type="Outline" />
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

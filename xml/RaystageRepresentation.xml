@@ -1,4 +1,30 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="internal_filters">
+    <!-- What the ProxyGeometry property's panel offers: ParaView's pipeline
+         connection, restricted to polydata (a RaystageProxyGeometry output), so
+         the image itself and other data sets are not listed. -->
+    <SourceProxy name="RaystageProxyGeometryConnection"
+                 class="vtkPassThrough"
+                 label="Pipeline Connection"
+                 base_proxygroup="internal_filters"
+                 base_proxyname="PipelineConnection">
+      <InputProperty command="SetInputConnection"
+                     name="Input"
+                     panel_widget="input_selector"
+                     null_on_empty="1"
+                     panel_visibility="default"
+                     override="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A polydata output from the pipeline: the proxy geometry.</Documentation>
+      </InputProperty>
+    </SourceProxy>
+  </ProxyGroup>
   <ProxyGroup name="representations">
     <!-- The tag makes the client-side proxy a vtkSMRaystageVolumeRepresentationProxy,
          which keeps UseTransfer2D / ClassificationMode and IsosurfaceValues /
@@ -22,7 +48,7 @@
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
         <ProxyListDomain name="proxy_list">
-          <Proxy group="internal_filters" name="PipelineConnection" />
+          <Proxy group="internal_filters" name="RaystageProxyGeometryConnection" />
         </ProxyListDomain>
         <Documentation>
           Optional proxy geometry: the output of a RaystageProxyGeometry filter.
@@ -324,6 +350,15 @@
         <ExposedProperties>
           <PropertyGroup label="Raystage">
             <Property name="ProxyGeometry" />
+            <!-- Read by Raystage as by Volume, whose group ParaView shows for
+                 Volume only: this sub-proxy's copies, written back to the
+                 display's properties by vtkSMRaystageVolumeRepresentationProxy. -->
+            <Property name="ScalarOpacityUnitDistance"
+                      exposed_name="RaystageScalarOpacityUnitDistance"
+                      label="Scalar Opacity Unit Distance" />
+            <Property name="UseCropping"
+                      exposed_name="RaystageUseCropping"
+                      label="Use Cropping" />
             <Property name="SamplingRate" />
             <Property name="EarlyRayTermination" />
             <Property name="Jittering" />
@@ -348,7 +383,28 @@
                                        property="Representation" value="Raystage" />
             </Hints>
           </PropertyGroup>
+          <PropertyGroup label="Raystage Cropping" panel_widget="InteractiveBox">
+            <Property function="Position" name="CroppingOrigin"
+                      exposed_name="RaystageCroppingOrigin" />
+            <Property function="Scale" name="CroppingScale"
+                      exposed_name="RaystageCroppingScale" />
+            <Property function="Input" name="DummyInput"
+                      exposed_name="RaystageDummyInput" />
+            <Hints>
+              <PropertyWidgetDecorator type="CompositeDecorator">
+                <Expression type="and">
+                  <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                           property="Representation" value="Raystage" />
+                  <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                           property="RaystageUseCropping" value="1" />
+                </Expression>
+              </PropertyWidgetDecorator>
+            </Hints>
+          </PropertyGroup>
         </ExposedProperties>
+        <LinkProperties>
+          <Property name="DummyInput" with_property="Input" />
+        </LinkProperties>
       </SubProxy>
     </Extension>
   </ProxyGroup>

@@ -8,7 +8,8 @@ set(python_tests
   TestRaystageShaderOverrides
   TestRaystageSpeedFeatures
   TestRaystageResize
-  TestRaystageCropping)
+  TestRaystageCropping
+  TestRaystagePanel)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)

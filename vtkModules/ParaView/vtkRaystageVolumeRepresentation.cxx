@@ -8,6 +8,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
 #include "vtkPolyData.h"
 #include "vtkScalarsToColors.h"
@@ -92,6 +93,56 @@ void vtkRaystageVolumeRepresentation::UpdateMapperParameters()
         : vtkRaystageMapper::COMPONENT);
     mapper->SetVectorComponent(ctf->GetVectorComponent());
   }
+  this->ReportIgnoredSettings();
+}
+
+void vtkRaystageVolumeRepresentation::ReportOnce(
+  const std::string& key, bool set, const char* message)
+{
+  if (!set)
+  {
+    this->Reported.erase(key);
+  }
+  else if (this->Reported.insert(key).second)
+  {
+    vtkWarningMacro(<< message);
+  }
+}
+
+void vtkRaystageVolumeRepresentation::ReportIgnoredSettings()
+{
+  // The superclass hides the volume when no array is selected.
+  this->ReportOnce("ColorArray", !this->Actor->GetVisibility(),
+    "Raystage draws nothing without a colour array (Solid Color): colour the display "
+    "by a point array.");
+  this->ReportOnce("BlendMode",
+    this->VolumeMapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND,
+    "BlendMode is ignored by Raystage: use CompositingMode.");
+  this->ReportOnce("Shade", this->Property->GetShade() != 0,
+    "Shade is ignored by Raystage: use ShadingMode.");
+  this->ReportOnce("VolumeAnisotropy", this->Property->GetScatteringAnisotropy() != 0.0,
+    "VolumeAnisotropy is ignored by Raystage.");
+  this->ReportOnce("UseSeparateOpacityArray", this->UseSeparateOpacityArray,
+    "UseSeparateOpacityArray is not supported by Raystage: the opacity comes from the "
+    "colour array.");
+  this->ReportOnce("ColorArray2", this->UseTransfer2D && !this->UseGradientForTransfer2D,
+    "Raystage's 2D transfer function reads the gradient magnitude: a second array "
+    "(UseGradientForTransfer2D off) is ignored.");
+  this->ReportOnce("GlobalIllumination",
+    this->GlobalIlluminationReach != 0.0f || this->VolumetricScatteringBlending != 0.0f,
+    "GlobalIlluminationReach and VolumetricScatteringBlending are ignored by Raystage.");
+}
+
+void vtkRaystageVolumeRepresentation::SetGlobalIlluminationReach(float reach)
+{
+  this->Superclass::SetGlobalIlluminationReach(reach);
+  this->GlobalIlluminationReach = reach;
+}
+
+void vtkRaystageVolumeRepresentation::SetVolumetricScatteringBlending(float blending)
+{
+  this->Superclass::SetVolumetricScatteringBlending(blending);
+  this->VolumetricScatteringBlending = blending;
 }
 
 void vtkRaystageVolumeRepresentation::SetSamplingRate(double rate)

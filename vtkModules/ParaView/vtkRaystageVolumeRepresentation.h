@@ -14,6 +14,15 @@
  * an optional proxy geometry (a RaystageProxyGeometry output from the pipeline
  * browser).
  *
+ * Settings of the volume representation that Raystage does not read are
+ * reported once each, with a warning naming what to use instead, when a
+ * render finds them set (BlendMode, Shade, VolumeAnisotropy, the separate
+ * opacity array, a second array for the 2D transfer function, global
+ * illumination); the warning comes again only after the setting was cleared
+ * and set anew. A display without a colour array (Solid Color) draws nothing
+ * and says so once. Cropping (UseCropping, CroppingOrigin, CroppingScale),
+ * the unit distance, the lighting coefficients and IsosurfaceValues are read.
+ *
  * The proxy geometry goes to the mapper through the view's data delivery, as
  * the image does: each process hands the view its proxy as an extra piece
  * (ProxyGeometryPiece, beside the superclass's image and outline pieces) and
@@ -34,6 +43,7 @@
 #include "vtkImageVolumeRepresentation.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <set>    // for std::set
 #include <string> // for std::string
 
 class vtkPolyData;
@@ -72,6 +82,15 @@ public:
   void SetClassificationShader(const char* text);
   void SetShadingShader(const char* text);
   void SetCompositingShader(const char* text);
+  ///@}
+
+  ///@{
+  /**
+   * The volume representation's global-illumination settings, which only its
+   * smart mapper reads: kept to be reported when set (see the class comment).
+   */
+  void SetGlobalIlluminationReach(float reach);
+  void SetVolumetricScatteringBlending(float blending);
   ///@}
 
   ///@{
@@ -127,6 +146,21 @@ protected:
   vtkSmartPointer<vtkPolyData> ProxyPiece;
 
   std::string FrameStatisticsText; // what GetFrameStatistics returns
+
+  /**
+   * Warns once about each shared setting that is set but not read, and about
+   * a missing colour array; called at every render.
+   */
+  void ReportIgnoredSettings();
+  /**
+   * Warns with `message` the first time `set` is true for `key`; forgets the
+   * key when `set` is false, so that setting it again warns again.
+   */
+  void ReportOnce(const std::string& key, bool set, const char* message);
+
+  std::set<std::string> Reported;       // keys of the settings warned about
+  float GlobalIlluminationReach = 0;    // not read by Raystage
+  float VolumetricScatteringBlending = 0; // not read by Raystage
 
 private:
   vtkRaystageVolumeRepresentation(const vtkRaystageVolumeRepresentation&) = delete;

@@ -1,10 +1,15 @@
 #include "vtkSMRaystageVolumeRepresentationProxy.h"
 
+#include "vtkCommand.h"
+#include "vtkDataObject.h"
 #include "vtkObjectFactory.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRaystageModules.h"
+#include "vtkSMArrayListDomain.h"
+#include "vtkSMPVRepresentationProxy.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
+#include "vtkSMSessionProxyManager.h"
 
 #include <cstring>
 #include <vector>
@@ -40,6 +45,22 @@ bool Is(const char* name, const char* what)
   return name && std::strcmp(name, what) == 0;
 }
 
+// The volume representation's properties that Raystage reads and whose
+// ParaView group is shown for Volume only: the Raystage group shows this
+// sub-proxy's copies, which are written back to the display's.
+bool IsTiedToVolume(const char* name)
+{
+  for (const char* tied :
+    { "ScalarOpacityUnitDistance", "UseCropping", "CroppingOrigin", "CroppingScale" })
+  {
+    if (Is(name, tied))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // Restores a flag on every way out of a scope.
 class FlagScope
 {
@@ -62,7 +83,110 @@ vtkStandardNewMacro(vtkSMRaystageVolumeRepresentationProxy);
 
 vtkSMRaystageVolumeRepresentationProxy::vtkSMRaystageVolumeRepresentationProxy() = default;
 
-vtkSMRaystageVolumeRepresentationProxy::~vtkSMRaystageVolumeRepresentationProxy() = default;
+vtkSMRaystageVolumeRepresentationProxy::~vtkSMRaystageVolumeRepresentationProxy()
+{
+  if (this->ObservedView)
+  {
+    this->ObservedView->RemoveObserver(this->ViewObserver);
+  }
+  if (this->ObservedParent)
+  {
+    this->ObservedParent->RemoveObserver(this->ParentObserver);
+  }
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::CreateVTKObjects()
+{
+  this->Superclass::CreateVTKObjects();
+  vtkSMProxy* parent = this->GetParentProxy();
+  if (parent && !this->ObservedParent)
+  {
+    this->ObservedParent = parent;
+    this->ParentObserver = parent->AddObserver(vtkCommand::PropertyModifiedEvent, this,
+      &vtkSMRaystageVolumeRepresentationProxy::ParentPropertyModified);
+  }
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::ViewUpdated(vtkSMProxy* view)
+{
+  this->Superclass::ViewUpdated(view);
+  if (view == this->ObservedView)
+  {
+    return;
+  }
+  if (this->ObservedView)
+  {
+    this->ObservedView->RemoveObserver(this->ViewObserver);
+  }
+  this->ObservedView = view;
+  // vtkSMViewProxy fires EndEvent after each still and interactive render.
+  this->ViewObserver = view
+    ? view->AddObserver(vtkCommand::EndEvent, this,
+        &vtkSMRaystageVolumeRepresentationProxy::RefreshRenderInformation)
+    : 0;
+}
+
+bool vtkSMRaystageVolumeRepresentationProxy::IsShown()
+{
+  vtkSMProxy* parent = this->GetParentProxy();
+  if (!parent || !parent->GetProperty("Representation") || !parent->GetProperty("Visibility"))
+  {
+    return false;
+  }
+  const char* type = vtkSMPropertyHelper(parent, "Representation").GetAsString();
+  return Is(type, "Raystage") && vtkSMPropertyHelper(parent, "Visibility").GetAsInt() != 0;
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::RefreshRenderInformation()
+{
+  if (!this->ObjectsCreated || !this->IsShown())
+  {
+    return;
+  }
+  // One pull each: in client/server the values come from the server's mapper.
+  this->UpdatePropertyInformation(this->GetProperty("FrameStatistics"));
+  this->UpdatePropertyInformation(this->GetProperty("FragmentShaderSource"));
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::ParentPropertyModified(
+  vtkObject*, unsigned long, void* name)
+{
+  if (!Is(static_cast<const char*>(name), "Representation") || this->Synchronizing ||
+    !this->IsShown() || this->GetSessionProxyManager()->GetInLoadXMLState())
+  {
+    return;
+  }
+  if (!vtkSMPVRepresentationProxy::GetUsingScalarColoring(this->GetParentProxy()))
+  {
+    FlagScope scope(this->Synchronizing);
+    this->ColorByFirstArray();
+  }
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::ColorByFirstArray()
+{
+  auto* parent = vtkSMPVRepresentationProxy::SafeDownCast(this->GetParentProxy());
+  vtkSMProperty* colorArray = parent ? parent->GetProperty("ColorArrayName") : nullptr;
+  auto* arrays = colorArray ? colorArray->FindDomain<vtkSMArrayListDomain>() : nullptr;
+  if (!arrays || arrays->GetNumberOfStrings() == 0)
+  {
+    return; // nothing to colour by: the server's representation reports it
+  }
+  unsigned int index = 0;
+  for (unsigned int i = 0; i < arrays->GetNumberOfStrings(); ++i)
+  {
+    if (arrays->GetFieldAssociation(i) == vtkDataObject::POINT)
+    {
+      index = i;
+      break;
+    }
+  }
+  if (parent->SetScalarColoring(arrays->GetString(index), arrays->GetFieldAssociation(index)))
+  {
+    // As if the user had picked the array: the colour map spans its range.
+    parent->RescaleTransferFunctionToDataRange(true);
+  }
+}
 
 void vtkSMRaystageVolumeRepresentationProxy::SetPropertyModifiedFlag(const char* name, int flag)
 {
@@ -97,6 +221,22 @@ void vtkSMRaystageVolumeRepresentationProxy::SetPropertyModifiedFlag(const char*
   {
     // Shared from the volume representation: show the same values.
     CopyIfDifferent(this->GetProperty(name), this->GetProperty("RaystageIsosurfaceValues"));
+  }
+  else if (IsTiedToVolume(name))
+  {
+    this->TiedPropertyChanged(name);
+  }
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::TiedPropertyChanged(const char* name)
+{
+  // A change shared from the volume representation arrives equal (no-op); an
+  // edit of the Raystage group's copy differs and goes to the display's.
+  vtkSMProxy* parent = this->GetParentProxy();
+  if (CopyIfDifferent(this->GetProperty(name), parent->GetProperty(name)))
+  {
+    parent->UpdateProperty(name);
+    this->UpdateProperty(name);
   }
 }
 

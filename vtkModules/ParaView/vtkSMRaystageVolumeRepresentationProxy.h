@@ -19,14 +19,31 @@
  *   together with the rest of ParaView's "Volume Rendering" group): a change
  *   of either is copied to the other, and the mapper reads IsosurfaceValues.
  *
+ * - `ScalarOpacityUnitDistance`, `UseCropping`, `CroppingOrigin` and
+ *   `CroppingScale` are read by Raystage as by Volume; ParaView shows them in
+ *   groups visible for Volume only, so the Raystage group exposes this
+ *   sub-proxy's own copies (`RaystageScalarOpacityUnitDistance`, ...). An edit
+ *   of a copy is written back to the volume representation's property.
+ *
  * Changes are pushed to the server at once, so the values agree in scripts,
  * the GUI and state files alike.
+ *
+ * Two more duties, for the panel and scripts:
+ *
+ * - After each render of a view that shows this representation as Raystage,
+ *   the information properties (`FrameStatistics`, `FragmentShaderSource`) are
+ *   pulled from the representation that rendered (the server's in
+ *   client/server), so they always describe the last frame.
+ * - Switching a display that is coloured by Solid Color to Raystage colours it
+ *   by its first point array (as ParaView does for Volume), since Raystage
+ *   needs scalars; without any array the server's representation says so.
  */
 #ifndef vtkSMRaystageVolumeRepresentationProxy_h
 #define vtkSMRaystageVolumeRepresentationProxy_h
 
 #include "RaystageParaViewModule.h" // for export macro
 #include "vtkSMRepresentationProxy.h"
+#include "vtkWeakPointer.h" // for vtkWeakPointer
 
 class RAYSTAGEPARAVIEW_EXPORT vtkSMRaystageVolumeRepresentationProxy
   : public vtkSMRepresentationProxy
@@ -35,6 +52,16 @@ public:
   static vtkSMRaystageVolumeRepresentationProxy* New();
   vtkTypeMacro(vtkSMRaystageVolumeRepresentationProxy, vtkSMRepresentationProxy);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Also starts listening to the view's renders (see RefreshRenderInformation).
+  void ViewUpdated(vtkSMProxy* view) override;
+
+  /**
+   * Pulls FrameStatistics and FragmentShaderSource from the rendering
+   * representation when this is the display's active, visible
+   * representation. Called after each render of the view.
+   */
+  void RefreshRenderInformation();
 
 protected:
   vtkSMRaystageVolumeRepresentationProxy();
@@ -49,8 +76,23 @@ protected:
   void UseTransfer2DChanged();
   /// Copies the isosurface values from one property to another if they differ.
   static bool CopyIfDifferent(vtkSMProperty* from, vtkSMProperty* to);
+  /// A copy the Raystage group shows changed: write it to the display's property.
+  void TiedPropertyChanged(const char* name);
+
+  /// Also starts listening to the display's Representation.
+  void CreateVTKObjects() override;
+  /// The display's Representation became Raystage while it is coloured by Solid Color.
+  void ParentPropertyModified(vtkObject* caller, unsigned long event, void* name);
+  /// Colours the display by its first point array (any array if none), as stock Volume does.
+  void ColorByFirstArray();
+  /// Whether the display shows this sub-proxy (Representation Raystage, visible).
+  bool IsShown();
 
   bool Synchronizing = false;
+  vtkWeakPointer<vtkSMProxy> ObservedView;
+  unsigned long ViewObserver = 0;
+  vtkWeakPointer<vtkSMProxy> ObservedParent;
+  unsigned long ParentObserver = 0;
 
 private:
   vtkSMRaystageVolumeRepresentationProxy(const vtkSMRaystageVolumeRepresentationProxy&) = delete;
