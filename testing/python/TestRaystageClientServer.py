@@ -7,7 +7,10 @@ RaystageProxyGeometry clip (an oblique plane, so the pieces of the two ranks
 are cut differently) as the display's ProxyGeometry, and compares with the same
 scene rendered by a one-process builtin session (a child pvpython run with
 --reference): the clipped images must agree within RMSE 1/255, and the clipped
-image must differ clearly from the unclipped one. The server is always
+image must differ clearly from the unclipped one. FrameStatistics and
+FragmentShaderSource must come from the server's mapper after each render,
+without an explicit UpdatePropertyInformation (rays counted, a program). The
+server is always
 stopped at the end, also on failure. (pvserver 5.11 has no option to listen on
 the loopback interface only; it lives as long as this test.)
 """
@@ -54,10 +57,22 @@ def render_scene(prefix):
     proxy.UseClipPlane = 1
     proxy.ClipPlane.Origin = [4, 0, 6]
     proxy.ClipPlane.Normal = [-0.6, -0.3, -0.75]
+    display.CollectStatistics = 1
     whole = rt.screenshot(view, prefix + "-whole.png", SIZE)
+    first = render_information(display)
     display.ProxyGeometry = proxy
     clipped = rt.screenshot(view, prefix + "-clipped.png", SIZE)
-    return whole, clipped
+    return whole, clipped, (first, render_information(display))
+
+
+def render_information(display):
+    """RaysCast and the length of FragmentShaderSource as the client sees them
+    after a render (no UpdatePropertyInformation: the display refreshes them)."""
+    rays = 0
+    for line in display.GetPropertyValue("FrameStatistics").splitlines():
+        if line.startswith("RaysCast="):
+            rays = int(float(line.split("=")[1]))
+    return rays, len(display.GetPropertyValue("FragmentShaderSource"))
 
 
 def free_port():
@@ -133,7 +148,7 @@ def reference_images(args, options, temp):
     command = [args.pvpython, "--force-offscreen-rendering", os.path.abspath(__file__),
                "--reference", "--plugin", options.plugin, "--temp", temp]
     subprocess.run(command, check=True, timeout=120, env=child_environment())
-    return rt.read_png(prefix + "-whole.png"), rt.read_png(prefix + "-clipped.png")
+    return rt.read_png(prefix + "-whole.png"), rt.read_png(prefix + "-clipped.png"), None
 
 
 def remote_images(args, options, temp):
@@ -163,8 +178,8 @@ def main():
         rt.load_raystage(options, globals())
         render_scene("%s/ClientServer-builtin" % temp)
         return
-    builtin_whole, builtin_clipped = reference_images(args, options, temp)
-    whole, clipped = remote_images(args, options, temp)
+    builtin_whole, builtin_clipped, _ = reference_images(args, options, temp)
+    whole, clipped, information = remote_images(args, options, temp)
     errors = {
         "unclipped vs builtin": rt.rmse(whole, builtin_whole),
         "clipped vs builtin": rt.rmse(clipped, builtin_clipped),
@@ -178,6 +193,13 @@ def main():
                 for n, v in errors.items() if v > TOLERANCE]
     if clip_difference < MIN_CLIP_DIFFERENCE:
         failures.append("the clip does not show: RMSE %.2f/255" % clip_difference)
+    for when, (rays, source) in zip(("unclipped", "clipped"), information):
+        print("after the %s render (pvserver): RaysCast=%d, FragmentShaderSource %d characters"
+              % (when, rays, source))
+        if rays <= 0 or source < 1000:
+            failures.append("the %s render's statistics/source did not reach the client" % when)
+    if information[0][0] == information[1][0]:
+        failures.append("FrameStatistics did not refresh after the second render")
     if failures:
         raise RuntimeError("; ".join(failures))
     print("PASSED")

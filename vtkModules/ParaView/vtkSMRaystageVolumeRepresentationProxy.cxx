@@ -5,6 +5,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRaystageModules.h"
+#include "vtkPVSession.h"
 #include "vtkSMArrayListDomain.h"
 #include "vtkSMPVRepresentationProxy.h"
 #include "vtkSMProperty.h"
@@ -143,9 +144,18 @@ void vtkSMRaystageVolumeRepresentationProxy::RefreshRenderInformation()
   {
     return;
   }
-  // One pull each: in client/server the values come from the server's mapper.
+  // The session pulls from the client whenever the proxy's location includes
+  // it, but in client/server the client's representation never renders: pull
+  // from the server that rendered (its root rank), which is the same object in
+  // a builtin session.
+  const vtkTypeUInt32 location = this->Location;
+  if ((location & vtkPVSession::CLIENT) && (location & ~vtkPVSession::CLIENT))
+  {
+    this->Location = location & ~vtkPVSession::CLIENT;
+  }
   this->UpdatePropertyInformation(this->GetProperty("FrameStatistics"));
   this->UpdatePropertyInformation(this->GetProperty("FragmentShaderSource"));
+  this->Location = location;
 }
 
 void vtkSMRaystageVolumeRepresentationProxy::ParentPropertyModified(
