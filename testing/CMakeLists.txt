@@ -2,6 +2,7 @@
 add_subdirectory(common)
 add_subdirectory(cxx)
 add_subdirectory(python)
+add_subdirectory(gui)
 
 # raystage-bench: a smoke test, not a benchmark (one tiny run, then the files and
 # the JSON keys are checked).
