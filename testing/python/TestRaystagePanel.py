@@ -1,7 +1,8 @@
 """pvpython: the Raystage display panel's properties do what the panel says.
 
 - Scalar Opacity Unit Distance in the Raystage group (RaystageScalarOpacityUnitDistance)
-  is the display's ScalarOpacityUnitDistance both ways, and changes the image.
+  is the display's ScalarOpacityUnitDistance both ways, and changes the image; so
+  are Use Cropping and its box (RaystageUseCropping, ...), which crop.
 - FrameStatistics and FragmentShaderSource describe the last render without an
   explicit UpdatePropertyInformation (refreshed after each render).
 - The ProxyGeometry input offers polydata only: its pipeline connection rejects the
@@ -45,6 +46,21 @@ def unit_distance(view, display):
     check(abs(display.RaystageScalarOpacityUnitDistance - 2.5) < 1e-12,
           "ScalarOpacityUnitDistance 2.5 -> RaystageScalarOpacityUnitDistance %g"
           % display.RaystageScalarOpacityUnitDistance)
+
+
+def cropping(view, display):
+    whole = rt.screenshot(view, args.temp + "/Panel-uncropped.png", SIZE)
+    display.RaystageUseCropping = 1
+    display.RaystageCroppingOrigin = [-31, -31, -31]
+    display.RaystageCroppingScale = [0.5, 1, 1]
+    cropped = rt.screenshot(view, args.temp + "/Panel-cropped.png", SIZE)
+    print("Raystage group's cropping: UseCropping=%d CroppingScale=%s, image change %.2f/255"
+          % (display.UseCropping, list(display.CroppingScale), rt.rmse(whole, cropped)))
+    check(display.UseCropping == 1 and list(display.CroppingScale) == [0.5, 1, 1],
+          "the Raystage group's cropping is the display's")
+    check(rt.rmse(whole, cropped) > 5.0, "the Raystage group's cropping crops")
+    display.RaystageUseCropping = 0
+    check(display.UseCropping == 0, "turning the Raystage group's cropping off turns it off")
 
 
 def statistics_value(display, key):
@@ -153,6 +169,7 @@ wavelet, display = rt.show_raystage_wavelet(view, OPACITY)
 rt.set_camera(view, [90, 60, 120])
 ResetCamera(view)
 unit_distance(view, display)
+cropping(view, display)
 information_refresh(view, display)
 proxy = proxy_input_domain(wavelet, display)
 proxy_filter_display(view, proxy)

@@ -296,7 +296,9 @@ bool vtkSMRaystageVolumeRepresentationProxy::CopyIfDifferent(vtkSMProperty* from
   {
     return false;
   }
-  vtkSMPropertyHelper(to).Set(source.data(), static_cast<unsigned int>(source.size()));
+  // Both are the same kind of vector property (one XML definition, or two
+  // double lists): Copy keeps the type (the helper cannot set ints from doubles).
+  to->Copy(from);
   return true;
 }
 
