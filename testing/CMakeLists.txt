@@ -4,6 +4,8 @@ add_subdirectory(cxx)
 add_subdirectory(python)
 # The hostile-input suite (raystage-stress, run_stress.py).
 add_subdirectory(stress)
+# The ParaView GUI driven through its panel (recorded Qt events).
+add_subdirectory(gui)
 
 # raystage-bench: a smoke test, not a benchmark (one tiny run, then the files and
 # the JSON keys are checked).
