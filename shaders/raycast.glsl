@@ -105,8 +105,12 @@ uniform float in_sampleCountScale;    // samples shown white by the sample-count
 // laid over it, so pieces take exactly the samples the whole would.
 uniform vec3 in_latticeMin;
 uniform vec3 in_latticeMax;
-// 1 where that face of the image (low x, y, z / high x, y, z) is shared with
-// another piece rather than being the whole dataset's boundary.
+// The piece's own box in texture space: [0,1]^3 unless the image carries ghost
+// layers of its neighbours (read by gradients, never ray cast).
+uniform vec3 in_ownedMin;
+uniform vec3 in_ownedMax;
+// 1 where that face of the owned box (low x, y, z / high x, y, z) is shared
+// with another piece rather than being the whole dataset's boundary.
 uniform vec3 in_internalFacesLow;
 uniform vec3 in_internalFacesHigh;
 
@@ -140,28 +144,30 @@ float rs_sampleVolume(vec3 t)
 bool rs_onInternalFace(vec3 t)
 {
   const float eps = 1e-4;
-  bvec3 low = lessThan(t, vec3(eps));
-  bvec3 high = greaterThan(t, vec3(1.0 - eps));
+  bvec3 low = lessThan(t, in_ownedMin + eps);
+  bvec3 high = greaterThan(t, in_ownedMax - eps);
   return any(bvec3(low.x && in_internalFacesLow.x > 0.5, low.y && in_internalFacesLow.y > 0.5,
            low.z && in_internalFacesLow.z > 0.5)) ||
     any(bvec3(high.x && in_internalFacesHigh.x > 0.5, high.y && in_internalFacesHigh.y > 0.5,
       high.z && in_internalFacesHigh.z > 0.5));
 }
 
-// Cuts the segment entry -> exit to the image's box [0,1]^3: a proxy geometry
-// whose texture coordinates reach past the volume adds no samples there. False
-// when nothing of it is inside (or it is not finite).
-bool rs_clipToImage(inout vec3 entry, inout vec3 exit)
+// Cuts the segment entry -> exit to the piece's own box (the image's box
+// [0,1]^3 without ghost layers): a proxy geometry whose texture coordinates
+// reach past the volume adds no samples there, and a piece casts rays only
+// through what it owns. False when nothing of it is inside (or not finite).
+bool rs_clipToOwnedBox(inout vec3 entry, inout vec3 exit)
 {
   vec3 span = exit - entry;
   vec3 safeSpan = mix(span, vec3(1e-20), lessThan(abs(span), vec3(1e-20)));
-  vec3 s0 = (vec3(0.0) - entry) / safeSpan;
-  vec3 s1 = (vec3(1.0) - entry) / safeSpan;
+  vec3 s0 = (in_ownedMin - entry) / safeSpan;
+  vec3 s1 = (in_ownedMax - entry) / safeSpan;
   vec3 sNear = min(s0, s1), sFar = max(s0, s1);
   // Axes the segment does not move along keep it only if it lies within the box.
   bvec3 still = lessThan(abs(span), vec3(1e-20));
-  bvec3 within = bvec3(entry.x >= -1e-6 && entry.x <= 1.0 + 1e-6,
-    entry.y >= -1e-6 && entry.y <= 1.0 + 1e-6, entry.z >= -1e-6 && entry.z <= 1.0 + 1e-6);
+  bvec3 above = greaterThanEqual(entry, in_ownedMin - 1e-6);
+  bvec3 below = lessThanEqual(entry, in_ownedMax + 1e-6);
+  bvec3 within = bvec3(above.x && below.x, above.y && below.y, above.z && below.z);
   sNear = mix(sNear, vec3(-1e30), still);
   sFar = mix(sFar, vec3(1e30), still);
   float sIn = max(0.0, max(sNear.x, max(sNear.y, sNear.z)));
@@ -247,7 +253,7 @@ void main()
   {
     discard; // no proxy here, or opaque geometry hides the volume
   }
-  if (!rs_clipToImage(ray.entry, ray.exit))
+  if (!rs_clipToOwnedBox(ray.entry, ray.exit))
   {
     discard; // the proxy reaches past the volume here, or gave no number
   }
@@ -273,9 +279,11 @@ void main()
   ray.lastStep = min(numSteps - 1, int(floor((1.0 - sIn) * stepsPerS - offset)));
   vec3 spanWorld = in_textureToWorldLinear * span;
   ray.viewDirWorld = length(spanWorld) > 0.0 ? normalize(spanWorld) : vec3(0.0, 0.0, -1.0);
-  vec4 color = rs_output(ray);
+  fragOutput0 = rs_output(ray);
   // A module (a user's override) that computed no number: show it in magenta
   // rather than let NaN or Inf into the framebuffer and everything blended after it.
-  bool finite = !any(isnan(color)) && !any(isinf(color));
-  fragOutput0 = finite ? color : vec4(1.0, 0.0, 1.0, 1.0);
+  if (any(isnan(fragOutput0)) || any(isinf(fragOutput0)))
+  {
+    fragOutput0 = vec4(1.0, 0.0, 1.0, 1.0);
+  }
 }

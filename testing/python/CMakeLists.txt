@@ -43,6 +43,21 @@ if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
     TIMEOUT 300)
 endif ()
 
+# Every compositing mode on 1, 2 and 3 ranks (pvbatch under mpiexec): equal images.
+if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
+  add_test(NAME python.TestRaystageMPIModes
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageMPIModes.py"
+      --plugin "$<TARGET_FILE:Raystage>"
+      --temp "${temporary}/mpi-modes"
+      --pvbatch "${PVBATCH_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}")
+  set_tests_properties(python.TestRaystageMPIModes PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+    PASS_REGULAR_EXPRESSION "PASSED"
+    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
+    TIMEOUT 900)
+endif ()
+
 # Client/server: a pvpython client against `mpiexec -np 2 pvserver`, which the
 # test starts and stops itself on a free localhost port, compared with a builtin
 # session. (Separate pvdataserver/pvrenderserver are not tested: ParaView 5.11

@@ -1,11 +1,13 @@
 #include "vtkRaystageVolumeRepresentation.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "vtkRaystageMapper.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkInformation.h"
+#include "vtkImageData.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
@@ -13,6 +15,7 @@
 #include "vtkPVRenderView.h"
 #include "vtkPolyData.h"
 #include "vtkScalarsToColors.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolumeProperty.h"
 
 vtkStandardNewMacro(vtkRaystageVolumeRepresentation);
@@ -65,7 +68,53 @@ int vtkRaystageVolumeRepresentation::RequestData(
   {
     this->ProxyPiece->ShallowCopy(proxy);
   }
-  return this->Superclass::RequestData(request, inputVector, outputVector);
+  vtkImageData* input = inputVector[0]->GetNumberOfInformationObjects() > 0
+    ? vtkImageData::GetData(inputVector[0], 0)
+    : nullptr;
+  if (!this->Superclass::RequestData(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  this->KeepGhostLayers(input);
+  return 1;
+}
+
+void vtkRaystageVolumeRepresentation::KeepGhostLayers(vtkImageData* input)
+{
+  // The superclass crops ghost cells away; it keeps the piece's own extent.
+  auto* owned = vtkImageData::SafeDownCast(this->Cache);
+  if (!owned)
+  {
+    return;
+  }
+  owned->GetExtent(this->OwnedExtent);
+  if (input && input->HasAnyGhostCells() && RanksOfThisProcess() > 1)
+  {
+    // Raystage reads the ghost layers (gradients and interpolation across the
+    // shared faces) and casts rays only through the owned extent; the data
+    // bounds the view orders the pieces by stay the owned ones.
+    vtkNew<vtkImageData> withGhosts;
+    withGhosts->ShallowCopy(input);
+    this->Cache = withGhosts.GetPointer();
+    this->DataSize = withGhosts->GetActualMemorySize();
+  }
+}
+
+int vtkRaystageVolumeRepresentation::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  if (RanksOfThisProcess() > 1 && inputVector[0]->GetNumberOfInformationObjects() > 0)
+  {
+    // One layer of the neighbouring pieces, for gradients at the shared faces.
+    vtkInformation* in = inputVector[0]->GetInformationObject(0);
+    const auto key = vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS();
+    in->Set(key, std::max(in->Has(key) ? in->Get(key) : 0, 1));
+  }
+  return 1;
 }
 
 int vtkRaystageVolumeRepresentation::ProcessViewRequest(
@@ -102,6 +151,7 @@ void vtkRaystageVolumeRepresentation::UpdateMapperParameters()
   // Pieces on several ranks: one sample lattice over the whole extent, and
   // the ranks' images combined where "over" is not exact.
   this->GetRaystageMapper()->SetWholeExtent(this->WholeExtent);
+  this->GetRaystageMapper()->SetOwnedExtent(this->OwnedExtent);
   this->GetRaystageMapper()->SetController(
     RanksOfThisProcess() > 1 ? vtkMultiProcessController::GetGlobalController() : nullptr);
   // The base class forwards the vector mode only to ParaView's own mappers.

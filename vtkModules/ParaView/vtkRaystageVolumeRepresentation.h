@@ -46,6 +46,7 @@
 #include <set>    // for std::set
 #include <string> // for std::string
 
+class vtkImageData;
 class vtkPolyData;
 class vtkRaystageMapper;
 
@@ -135,6 +136,13 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// On several ranks, one ghost level more than asked for (gradients at shared faces).
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  /// Delivers the piece with its ghost layers, noting its own extent for the mapper.
+  void KeepGhostLayers(vtkImageData* input);
+
+  int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 }; // the piece without ghost layers
   void UpdateMapperParameters() override;
 
   /**

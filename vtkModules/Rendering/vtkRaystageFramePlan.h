@@ -37,7 +37,10 @@ struct vtkRaystageFramePlan
   /// The whole dataset's box in this image's texture space ([0,1]^3 for a whole image).
   double LatticeMin[3] = { 0, 0, 0 };
   double LatticeMax[3] = { 1, 1, 1 };
-  /// 1 where the image's low / high face on an axis is shared with another piece.
+  /// The piece's own box (no ghost layers) in texture space: where rays are cast.
+  double OwnedMin[3] = { 0, 0, 0 };
+  double OwnedMax[3] = { 1, 1, 1 };
+  /// 1 where the owned box's low / high face on an axis is shared with another piece.
   double InternalFacesLow[3] = { 0, 0, 0 };
   double InternalFacesHigh[3] = { 0, 0, 0 };
   int Size[2] = { 0, 0 };   ///< the renderer's tiled viewport

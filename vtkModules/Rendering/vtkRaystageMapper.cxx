@@ -245,6 +245,18 @@ double* vtkRaystageMapper::GetBounds()
       std::to_string(s[0]) + ", " + std::to_string(s[1]) + ", " + std::to_string(s[2]) +
       "); nothing is drawn.");
   }
+  else if (this->PieceCompositor->IsDistributed())
+  {
+    // IceT reads each rank's image only inside its bounds' projection, rounded
+    // inwards: a voxel of margin keeps the silhouette's pixels.
+    vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+    const double* spacing = image ? image->GetSpacing() : nullptr;
+    for (int i = 0; i < 6 && spacing; ++i)
+    {
+      this->PaddedBounds[i] = bounds[i] + (i % 2 ? 1 : -1) * std::abs(spacing[i / 2]);
+    }
+    return spacing ? this->PaddedBounds : bounds;
+  }
   return bounds;
 }
 
@@ -502,24 +514,37 @@ void vtkRaystageMapper::ComputeFrameGeometry(vtkRenderer* ren, vtkImageData* ima
   ren->GetTiledSizeAndOrigin(&plan.Size[0], &plan.Size[1], &plan.Origin[0], &plan.Origin[1]);
 }
 
+namespace
+{
+// Whether extent `inner` is set (not empty) and lies within `outer`.
+bool Contains(const int* outer, const int* inner)
+{
+  bool inside = true;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    inside = inside && inner[2 * axis] <= inner[2 * axis + 1] &&
+      outer[2 * axis] <= inner[2 * axis] && inner[2 * axis + 1] <= outer[2 * axis + 1];
+  }
+  return inside;
+}
+}
+
 void vtkRaystageMapper::ComputeLattice(vtkImageData* image, vtkRaystageFramePlan& plan) const
 {
   const int* extent = image->GetExtent();
-  const int* whole = this->WholeExtent;
-  bool inside = true; // an unset or unrelated whole extent: the image is the whole
+  // Unset or unrelated extents: the image is the whole, and all its own.
+  const int* owned = Contains(extent, this->OwnedExtent) ? this->OwnedExtent : extent;
+  const int* whole = Contains(this->WholeExtent, owned) ? this->WholeExtent : owned;
   for (int axis = 0; axis < 3; ++axis)
-  {
-    inside = inside && whole[2 * axis] <= extent[2 * axis] &&
-      extent[2 * axis + 1] <= whole[2 * axis + 1];
-  }
-  for (int axis = 0; axis < 3 && inside; ++axis)
   {
     const double first = extent[2 * axis];
     const double count = std::max(extent[2 * axis + 1] - extent[2 * axis], 1);
     plan.LatticeMin[axis] = (whole[2 * axis] - first) / count;
     plan.LatticeMax[axis] = (whole[2 * axis + 1] - first) / count;
-    plan.InternalFacesLow[axis] = extent[2 * axis] > whole[2 * axis] ? 1.0 : 0.0;
-    plan.InternalFacesHigh[axis] = extent[2 * axis + 1] < whole[2 * axis + 1] ? 1.0 : 0.0;
+    plan.OwnedMin[axis] = (owned[2 * axis] - first) / count;
+    plan.OwnedMax[axis] = (owned[2 * axis + 1] - first) / count;
+    plan.InternalFacesLow[axis] = owned[2 * axis] > whole[2 * axis] ? 1.0 : 0.0;
+    plan.InternalFacesHigh[axis] = owned[2 * axis + 1] < whole[2 * axis + 1] ? 1.0 : 0.0;
   }
 }
 
@@ -825,6 +850,8 @@ void vtkRaystageMapper::SetRayTraversalUniforms(vtkShaderProgram* program,
   inputs.UnitDistance = plan.UnitDistance;
   inputs.LatticeMin = plan.LatticeMin;
   inputs.LatticeMax = plan.LatticeMax;
+  inputs.OwnedMin = plan.OwnedMin;
+  inputs.OwnedMax = plan.OwnedMax;
   inputs.InternalFacesLow = plan.InternalFacesLow;
   inputs.InternalFacesHigh = plan.InternalFacesHigh;
   vtkRaystageModuleUniforms::SetSkeleton(program, inputs);
@@ -935,6 +962,9 @@ void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "WholeExtent: " << this->WholeExtent[0] << " " << this->WholeExtent[1] << " "
      << this->WholeExtent[2] << " " << this->WholeExtent[3] << " " << this->WholeExtent[4] << " "
      << this->WholeExtent[5] << "\n";
+  os << indent << "OwnedExtent: " << this->OwnedExtent[0] << " " << this->OwnedExtent[1] << " "
+     << this->OwnedExtent[2] << " " << this->OwnedExtent[3] << " " << this->OwnedExtent[4] << " "
+     << this->OwnedExtent[5] << "\n";
   os << indent << "EntryExitProvider: "
      << (this->EntryExitProvider ? this->EntryExitProvider->GetClassName() : "(automatic)") << "\n";
   os << indent << "Programs cached: " << this->GetNumberOfCachedPrograms() << " of at most "

@@ -299,6 +299,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The part of the input image that is this piece's own, in its index space;
+   * the rest are ghost layers of neighbouring pieces, read by gradients and
+   * interpolation but not ray cast. Unset (the default, an empty extent): the
+   * whole input.
+   */
+  vtkSetVector6Macro(OwnedExtent, int);
+  vtkGetVector6Macro(OwnedExtent, int);
+  ///@}
+
+  ///@{
   /// The proxy geometry (input port 1): a vtkRaystageProxyGeometry output.
   void SetProxyGeometryConnection(vtkAlgorithmOutput* output);
   void SetProxyGeometryData(vtkPolyData* proxy);
@@ -474,6 +485,8 @@ protected:
   std::unique_ptr<vtkRaystageStatisticsPass> StatisticsPass;
   std::unique_ptr<vtkRaystagePieceCompositor> PieceCompositor;
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  double PaddedBounds[6] = { 0, -1, 0, -1, 0, -1 }; // GetBounds on several ranks
   std::unique_ptr<vtkOpenGLRenderTimer> EntryExitTimer;
   std::unique_ptr<vtkOpenGLRenderTimer> RayTraversalTimer;
 

@@ -109,6 +109,8 @@ void vtkRaystageModuleUniforms::SetSkeleton(vtkShaderProgram* program, const Ske
   program->SetUniformMatrix3x3("in_gradientToWorld", gradientToWorld);
   SetVector3(program, "in_latticeMin", inputs.LatticeMin, 0.0);
   SetVector3(program, "in_latticeMax", inputs.LatticeMax, 1.0);
+  SetVector3(program, "in_ownedMin", inputs.OwnedMin, 0.0);
+  SetVector3(program, "in_ownedMax", inputs.OwnedMax, 1.0);
   SetVector3(program, "in_internalFacesLow", inputs.InternalFacesLow, 0.0);
   SetVector3(program, "in_internalFacesHigh", inputs.InternalFacesHigh, 0.0);
 }

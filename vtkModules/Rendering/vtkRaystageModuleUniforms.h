@@ -32,6 +32,8 @@ struct SkeletonInputs
   double UnitDistance = 1.0;
   const double* LatticeMin = nullptr; ///< the whole dataset's box, texture space
   const double* LatticeMax = nullptr;
+  const double* OwnedMin = nullptr; ///< the piece's own box (no ghost layers), texture space
+  const double* OwnedMax = nullptr;
   const double* InternalFacesLow = nullptr; ///< 1 for faces shared with another piece
   const double* InternalFacesHigh = nullptr;
 };
@@ -39,7 +41,7 @@ struct SkeletonInputs
 /**
  * shaders/raycast.glsl's uniforms: in_viewportSize, in_textureToWorldLinear,
  * in_samplingRate, in_sampleCountScale, in_maxSteps, in_unitDistance,
- * in_gradientToWorld, in_latticeMin, in_latticeMax, in_internalFacesLow,
+ * in_gradientToWorld, in_latticeMin, in_latticeMax, in_ownedMin, in_ownedMax, in_internalFacesLow,
  * in_internalFacesHigh.
  */
 void SetSkeleton(vtkShaderProgram* program, const SkeletonInputs& inputs);
