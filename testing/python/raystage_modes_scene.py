@@ -23,6 +23,9 @@ def main():
     rt.load_raystage(args, globals())
     ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
     view = rt.make_view((256, 256))
+    # FXAA smooths each rank's image before compositing but the serial image
+    # after: silhouettes differ by ParaView's doing, not the mapper's.
+    view.UseFXAA = 0
     wavelet = Wavelet(WholeExtent=[-30, 33, -27, 31, -29, 32])
     display = Show(wavelet, view)
     display.SetRepresentationType("Raystage")

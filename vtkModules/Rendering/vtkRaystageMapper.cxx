@@ -245,18 +245,6 @@ double* vtkRaystageMapper::GetBounds()
       std::to_string(s[0]) + ", " + std::to_string(s[1]) + ", " + std::to_string(s[2]) +
       "); nothing is drawn.");
   }
-  else if (this->PieceCompositor->IsDistributed())
-  {
-    // IceT reads each rank's image only inside its bounds' projection, rounded
-    // inwards: a voxel of margin keeps the silhouette's pixels.
-    vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
-    const double* spacing = image ? image->GetSpacing() : nullptr;
-    for (int i = 0; i < 6 && spacing; ++i)
-    {
-      this->PaddedBounds[i] = bounds[i] + (i % 2 ? 1 : -1) * std::abs(spacing[i / 2]);
-    }
-    return spacing ? this->PaddedBounds : bounds;
-  }
   return bounds;
 }
 

@@ -486,7 +486,6 @@ protected:
   std::unique_ptr<vtkRaystagePieceCompositor> PieceCompositor;
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 };
-  double PaddedBounds[6] = { 0, -1, 0, -1, 0, -1 }; // GetBounds on several ranks
   std::unique_ptr<vtkOpenGLRenderTimer> EntryExitTimer;
   std::unique_ptr<vtkOpenGLRenderTimer> RayTraversalTimer;
 
