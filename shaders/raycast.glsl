@@ -41,7 +41,10 @@
 //           for per-sample classification, the pre-integrated segment otherwise.
 //                    vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray);
 //           the same for the rest of the ray, from its last sample t to the exit
-//           point: vec4(0.0) where each sample stands for a whole step.
+//           point: vec4(0.0) where each sample stands for a whole step. DVR
+//           calls it also when the ray ended early (rs_endedEarly), so a
+//           module whose steps end at their samples can add the half step
+//           after the last one that a per-sample step would have covered.
 //       may read     rs_gradient (when one is compiled in), rs_stepOpacity.
 //
 //   //RAYSTAGE::Shading         shaders/shading/*.glsl
@@ -101,6 +104,10 @@ uniform float in_sampleCountScale;    // samples shown white by the sample-count
 // True for the first sample after a skip: modules that pair a sample with the
 // one before it (pre-integration) treat it as the first of the ray.
 bool rs_resumed = false;
+
+// True when rs_classifyTail is called for a ray that compositing ended early
+// (opacity reached in_earlyRayTermination) rather than at its exit point.
+bool rs_endedEarly = false;
 
 struct rs_Ray
 {

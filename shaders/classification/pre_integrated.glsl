@@ -1,9 +1,21 @@
 // Classification: pre-integrated 1D transfer function (Engel et al. 2001). The
 // table in_preIntegration holds, for each (front, back) pair of table
 // coordinates, the premultiplied RGBA of a segment of world length
-// in_preIntegrationStep along which the value varies linearly: the same
-// emission-absorption model as transfer_function_1d, integrated exactly between
-// samples, so thin features of the transfer function are not missed.
+// in_preIntegrationStep (half the nominal ray step) along which the value varies
+// linearly: the same emission-absorption model as transfer_function_1d,
+// integrated exactly along the segment, so thin features of the transfer
+// function between samples are not missed.
+//
+// The segment model. A straight line from one sample to the next is the
+// trapezoid rule in the value: its error on a smooth transfer function is twice
+// the midpoint rule's that transfer_function_1d amounts to, with the opposite
+// sign. So each step is split at its middle, whose value is the quadratic
+// through the two samples and the one before them (clamped to the two samples'
+// range: no overshoot, and empty-space skipping stays exact), and the two
+// halves are looked up. Error: a quarter of the straight line's, about half the
+// midpoint rule's, with no extra volume sample. The partial segments at the two
+// ends of the ray, and the step after the first sample or a skip (no regular
+// sample before it), stay straight.
 // Single samples (rs_classify) read the plain 1D table.
 uniform sampler2D in_transferFunction1D;
 uniform sampler2D in_preIntegration;
@@ -11,6 +23,9 @@ uniform vec2 in_valueToTable;
 uniform float in_tableSize;
 uniform float in_preIntegrationSize;
 uniform float in_preIntegrationStep;
+
+// The sample before `previous` at the regular spacing; < 0 when there is none.
+float rs_preIntegratedOlder = -1.0;
 
 float rs_tableCoordinate(float value)
 {
@@ -23,19 +38,47 @@ vec4 rs_classify(float value, vec3 t)
   return texture(in_transferFunction1D, vec2((u * (in_tableSize - 1.0) + 0.5) / in_tableSize, 0.5));
 }
 
-// The segment from value `front` to `back` over `steps` ray steps.
-vec4 rs_preIntegratedSegment(float front, float back, float steps, rs_Ray ray)
+// Premultiplied RGBA of a straight segment from value `front` to `back` of
+// world length `len`. The table is made for in_preIntegrationStep; the optical
+// depth of a straight segment is proportional to its length (exact), its mean
+// colour is kept.
+vec4 rs_preIntegratedPiece(float front, float back, float len)
 {
   vec2 uv = vec2(rs_tableCoordinate(front), rs_tableCoordinate(back));
   vec4 segment = texture(in_preIntegration,
     (uv * (in_preIntegrationSize - 1.0) + 0.5) / in_preIntegrationSize);
-  // The segment's length differs from the table's: rescale the opacity
-  // (exact for a constant segment) and keep the segment's mean colour.
   float alpha = clamp(segment.a, 0.0, 1.0);
-  float length = steps * ray.stepWorld;
-  float stepAlpha = 1.0 - pow(1.0 - min(alpha, 0.9999999), length / in_preIntegrationStep);
-  vec3 color = alpha > 1e-6 ? segment.rgb / alpha : vec3(0.0);
-  return vec4(color, stepAlpha);
+  if (alpha <= 1e-7)
+  {
+    return vec4(0.0);
+  }
+  float stepAlpha = 1.0 - pow(1.0 - min(alpha, 0.9999999), len / in_preIntegrationStep);
+  return vec4(segment.rgb * (stepAlpha / alpha), stepAlpha);
+}
+
+// Colour (not premultiplied) and opacity of a segment from `front` through
+// `middle` (at its half-way point) to `back`, of world length `len`.
+vec4 rs_preIntegratedSegment(float front, float middle, float back, float len)
+{
+  vec4 near = rs_preIntegratedPiece(front, middle, 0.5 * len);
+  vec4 far = rs_preIntegratedPiece(middle, back, 0.5 * len);
+  vec4 sum = near + (1.0 - near.a) * far;
+  return sum.a > 0.0 ? vec4(sum.rgb / sum.a, sum.a) : vec4(0.0);
+}
+
+// The middle of the step from `previous` to `value`: the quadratic through
+// older, previous and value (equally spaced), clamped to [previous, value].
+float rs_preIntegratedMiddle(float older, float previous, float value)
+{
+  float straight = 0.5 * (previous + value);
+  if (older < 0.0)
+  {
+    return straight;
+  }
+  float d0 = previous - older, d1 = value - previous;
+  float corner = d0 * d1 > 0.0 ? abs(abs(d1) - abs(d0)) / (abs(d1) + abs(d0)) : 0.0;
+  float k = mix(1.0 / 6.0, 1.0 / 3.0, corner);
+  return straight - k * (d1 - d0);
 }
 
 // The fraction of a step between two points of the ray.
@@ -46,16 +89,31 @@ float rs_stepsBetween(vec3 a, vec3 b, rs_Ray ray)
 
 vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
 {
+  float older = rs_preIntegratedOlder;
+  // After this step, `previous` is the regular sample before the next one's,
+  // unless this step started at the entry point or after a skip.
+  rs_preIntegratedOlder = (previous < 0.0 || rs_resumed) ? -1.0 : previous;
   if (previous < 0.0)
   {
     // The first segment runs from the entry point to the first sample.
-    return rs_preIntegratedSegment(
-      rs_sampleVolume(ray.entry), value, rs_stepsBetween(ray.entry, t, ray), ray);
+    float entry = rs_sampleVolume(ray.entry);
+    float len = rs_stepsBetween(ray.entry, t, ray) * ray.stepWorld;
+    return rs_preIntegratedSegment(entry, 0.5 * (entry + value), value, len);
   }
-  return rs_preIntegratedSegment(previous, value, 1.0, ray);
+  float middle = rs_preIntegratedMiddle(rs_resumed ? -1.0 : older, previous, value);
+  return rs_preIntegratedSegment(previous, middle, value, ray.stepWorld);
 }
 
 vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)
 {
-  return rs_preIntegratedSegment(last, rs_sampleVolume(ray.exit), rs_stepsBetween(t, ray.exit, ray), ray);
+  if (rs_endedEarly)
+  {
+    // The ray stopped at this sample: cover the half step after it as
+    // transfer_function_1d's last sample does (constant), not the rest of the ray.
+    vec4 piece = rs_preIntegratedPiece(last, last, 0.5 * ray.stepWorld);
+    return piece.a > 0.0 ? vec4(piece.rgb / piece.a, piece.a) : vec4(0.0);
+  }
+  float exitValue = rs_sampleVolume(ray.exit);
+  float len = rs_stepsBetween(t, ray.exit, ray) * ray.stepWorld;
+  return rs_preIntegratedSegment(last, 0.5 * (last + exitValue), exitValue, len);
 }

@@ -36,8 +36,9 @@ bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
 
 vec4 rs_compositeEnd(vec4 acc, rs_Ray ray)
 {
-  if (rs_previousValue >= 0.0 && acc.a < in_earlyRayTermination)
+  if (rs_previousValue >= 0.0)
   {
+    rs_endedEarly = acc.a >= in_earlyRayTermination;
     vec4 c = rs_classifyTail(rs_previousValue, rs_previousPosition, ray);
     if (c.a > 0.0)
     {

@@ -339,8 +339,9 @@ bool vtkRaystagePreIntegrationTable::Update(vtkOpenGLRenderWindow* window,
     tf.Entries[i] =
       glm::vec4(entries[4 * i], entries[4 * i + 1], entries[4 * i + 2], entries[4 * i + 3]);
   }
+  // pre_integrated.glsl looks up each step as two halves (see there).
   const std::vector<glm::vec4> integrated =
-    raystage::ComputePreIntegrationTable(tf, Size, step, unitDistance);
+    raystage::ComputePreIntegrationTable(tf, Size, step / PiecesPerStep, unitDistance);
   this->ResetTexture(window);
   this->Texture->Create2DFromRaw(Size, Size, 4, VTK_FLOAT,
                                  const_cast<glm::vec4*>(integrated.data()));
@@ -355,7 +356,7 @@ void vtkRaystagePreIntegrationTable::Bind(vtkShaderProgram* program)
 {
   this->BindTexture(program, "in_preIntegration");
   program->SetUniformf("in_preIntegrationSize", static_cast<float>(Size));
-  program->SetUniformf("in_preIntegrationStep", static_cast<float>(this->Step));
+  program->SetUniformf("in_preIntegrationStep", static_cast<float>(this->Step / PiecesPerStep));
 }
 
 void vtkRaystagePreIntegrationTable::Release(vtkWindow* window)

@@ -163,6 +163,8 @@ class vtkRaystagePreIntegrationTable : public vtkRaystageResource
 {
 public:
   static constexpr int Size = 256;
+  /// Straight pieces per ray step (pre_integrated.glsl): the table is made for step / this.
+  static constexpr int PiecesPerStep = 2;
 
   /**
    * The step the table is made for: the world size of a voxel (the geometric
