@@ -6,16 +6,23 @@
 // integrated exactly along the segment, so thin features of the transfer
 // function between samples are not missed.
 //
-// The segment model. A straight line from one sample to the next is the
-// trapezoid rule in the value: its error on a smooth transfer function is twice
-// the midpoint rule's that transfer_function_1d amounts to, with the opposite
-// sign. So each step is split at its middle, whose value is the quadratic
-// through the two samples and the one before them (clamped to the two samples'
-// range: no overshoot, and empty-space skipping stays exact), and the two
-// halves are looked up. Error: a quarter of the straight line's, about half the
-// midpoint rule's, with no extra volume sample. The partial segments at the two
-// ends of the ray, and the step after the first sample or a skip (no regular
-// sample before it), stay straight.
+// The segment model. A straight value ramp from one sample to the next has,
+// on a smooth transfer function, about twice the error of transfer_function_1d's
+// per-sample steps (both O(h^2), same sign): between samples the value is
+// curved, and at the edges of trilinear data kinked. So each step is split at
+// its middle and the two halves are looked up (no extra volume sample). The
+// middle is the straight one minus k times the second difference of the step's
+// two samples and the one before them: k = 1/6 makes the two straight halves
+// hold the area of the quadratic through the three samples (the leading error
+// cancels for smooth values; 1/8, the quadratic's own middle, leaves a quarter
+// of it); where the three samples rise or fall steadily with one much larger
+// step (a kink of the trilinear field: an edge starting or ending), k grows
+// towards 1/3, the expected middle of a ramp that starts or ends at a uniformly
+// placed point of the step. The partial segments at both ends of the ray, and
+// the step after the first sample or a skip (no regular sample before it), are
+// split at their straight middle. The middle may leave the two samples' range
+// (by k times the second difference); skipping empty blocks left the images
+// unchanged in TestRaystagePreIntegrationAccuracy and TestRaystageEmptySpaceSkipping.
 // Single samples (rs_classify) read the plain 1D table.
 uniform sampler2D in_transferFunction1D;
 uniform sampler2D in_preIntegration;
@@ -66,8 +73,8 @@ vec4 rs_preIntegratedSegment(float front, float middle, float back, float len)
   return sum.a > 0.0 ? vec4(sum.rgb / sum.a, sum.a) : vec4(0.0);
 }
 
-// The middle of the step from `previous` to `value`: the quadratic through
-// older, previous and value (equally spaced), clamped to [previous, value].
+// The middle of the step from `previous` to `value` (older: the sample before
+// previous, equally spaced; < 0 when there is none). See the top of the file.
 float rs_preIntegratedMiddle(float older, float previous, float value)
 {
   float straight = 0.5 * (previous + value);

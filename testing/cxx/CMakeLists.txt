@@ -37,6 +37,8 @@ list(APPEND plain_tests
   TestRaystageStability
   TestRaystageConvergence
   TestRaystageRealDataAccuracy)
+# Issue 9: pre-integration at least as accurate as TF1D at every bench rate.
+list(APPEND plain_tests TestRaystagePreIntegrationAccuracy)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -71,10 +73,11 @@ set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_COD
 
 # The math core alone: no VTK, no GL.
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
-  TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx)
+  TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx TestPreIntegration.cxx)
 target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
 add_test(NAME core.TestConvexProxy COMMAND RaystageCoreTests TestConvexProxy)
 add_test(NAME core.TestBlockGrid COMMAND RaystageCoreTests TestBlockGrid)
+add_test(NAME core.TestPreIntegration COMMAND RaystageCoreTests TestPreIntegration)
 foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
     TestImageMetrics)
   add_test(NAME core.${test} COMMAND RaystageCoreTests ${test})

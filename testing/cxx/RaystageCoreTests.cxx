@@ -8,6 +8,7 @@ int TestReferenceConvergence(int argc, char* argv[]);
 int TestExrRoundTrip(int argc, char* argv[]);
 int TestImageMetrics(int argc, char* argv[]);
 int TestBlockGrid(int argc, char* argv[]);
+int TestPreIntegration(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
 {
@@ -20,7 +21,7 @@ int main(int argc, char* argv[])
     { "TestReferenceAnalytic", TestReferenceAnalytic },
     { "TestReferenceConvergence", TestReferenceConvergence },
     { "TestExrRoundTrip", TestExrRoundTrip }, { "TestImageMetrics", TestImageMetrics },
-    { "TestBlockGrid", TestBlockGrid } };
+    { "TestBlockGrid", TestBlockGrid }, { "TestPreIntegration", TestPreIntegration } };
   for (const Entry& test : tests)
   {
     if (argc > 1 && std::strcmp(argv[1], test.Name) == 0)
