@@ -3,8 +3,9 @@ renders testing/python/raystage_modes_scene.py in one process, then under
 `mpiexec -np 2` and `-np 3` (uneven pieces of one Wavelet); each image must be
 within 1/255 RMSE of the serial one. Covers the pieces' shared sample lattice,
 the shared data range, the ranks' own combination of MIP/MinIP/Average/Additive,
-first-hit colours in whole-dataset coordinates, ISO crossings at shared faces
-and gradients read from ghost layers."""
+first-hit colours in whole-dataset coordinates, ISO crossings at shared faces,
+MIDA's pieces continuing one another's rays in order, and gradients read from
+ghost layers."""
 import argparse
 import os
 import subprocess
@@ -14,11 +15,6 @@ import raystage_testing as rt
 from raystage_modes_scene import CASES
 
 TOLERANCE = 1.0
-# MIDA weights what lies in front of a sample by how far the sample exceeds the
-# maximum so far: a piece's result depends on the pieces in front of it, which
-# neither "over" nor one reduction can express. Its pieces composite "over",
-# measured 1.11/255 (2 ranks) and 0.99/255 (3 ranks); this bound guards that.
-TOLERANCES = {"MIDA": 1.5}
 
 
 def render(args, ranks):
@@ -56,12 +52,11 @@ def main():
         serial = rt.read_png("%s/%s-1.png" % (args.temp, name))
         errors = [rt.rmse(serial, rt.read_png("%s/%s-%d.png" % (args.temp, name, ranks)))
                   for ranks in (2, 3)]
-        if name not in TOLERANCES:
-            worst = max([worst] + errors)
+        worst = max([worst] + errors)
         print("%-18s serial vs 2 ranks %.2f/255, vs 3 ranks %.2f/255" % (name, errors[0], errors[1]))
-        if max(errors) > TOLERANCES.get(name, TOLERANCE):
+        if max(errors) > TOLERANCE:
             failed.append(name)
-    print("worst %.2f/255 (tolerance %.1f; MIDA %.1f)" % (worst, TOLERANCE, TOLERANCES["MIDA"]))
+    print("worst %.2f/255 (tolerance %.1f)" % (worst, TOLERANCE))
     if failed:
         raise RuntimeError("on several ranks these differ from the serial image: " +
                            ", ".join(failed))

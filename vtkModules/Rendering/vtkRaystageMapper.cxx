@@ -53,6 +53,8 @@ constexpr int StatisticsOutput = -1;
 // The modules of the two passes that combine pieces on several ranks.
 const char* const PartialOutput = "Partial";
 const char* const ResolveOutput = "Resolve";
+const char* const PieceOrderOutput = "PieceOrder";
+const char* const ResumedCompositing = "MIDAResumed";
 const char* const ResolveEntryExit = "Everywhere";
 
 std::string TextOrEmpty(const char* text)
@@ -393,13 +395,37 @@ bool vtkRaystageMapper::CombinesPieces() const
     this->GetPieceCombine() != vtkRaystagePieceCombine::Over;
 }
 
+std::function<void()> vtkRaystageMapper::RoundDrawer(vtkOpenGLRenderWindow* window,
+  vtkRenderer* ren, vtkVolume* vol, const vtkRaystageFramePlan& plan)
+{
+  // One round of an ordered combination: the frame's modules, the accumulator
+  // as output, continuing from the pieces in front.
+  vtkRaystageShaderConfiguration partial = plan.Config;
+  partial.Set(Slot::Output, vtkRaystageModules::FindByName(Slot::Output, PartialOutput));
+  partial.Set(
+    Slot::Compositing, vtkRaystageModules::FindByName(Slot::Compositing, ResumedCompositing));
+  vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, partial, false);
+  if (!program)
+  {
+    return nullptr;
+  }
+  return [this, window, ren, vol, program, partial, &plan] {
+    window->GetShaderCache()->ReadyShaderProgram(program);
+    this->PieceCompositor->BindIncoming(program);
+    this->DrawRayTraversal(window, ren, vol, program, partial, plan);
+    this->PieceCompositor->UnbindIncoming();
+  };
+}
+
 void vtkRaystageMapper::CompositePieces(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
                                         vtkVolume* vol, const vtkRaystageFramePlan& plan,
                                         bool hasPartial)
 {
   std::string error;
-  const bool draws =
-    this->PieceCompositor->Combine(window, this->GetPieceCombine(), hasPartial, error);
+  const bool draws = this->GetPieceCombine() == vtkRaystagePieceCombine::Ordered
+    ? this->PieceCompositor->CombineOrdered(window, hasPartial,
+        hasPartial ? this->RoundDrawer(window, ren, vol, plan) : nullptr, error)
+    : this->PieceCompositor->Combine(window, this->GetPieceCombine(), hasPartial, error);
   if (!error.empty())
   {
     this->ReportError(error);
@@ -744,9 +770,12 @@ void vtkRaystageMapper::DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* re
 void vtkRaystageMapper::DrawPartial(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
                                     vtkVolume* vol, const vtkRaystageFramePlan& plan)
 {
-  // The frame's modules with the accumulator as output, combined in CompositePieces.
+  // The frame's modules with the accumulator as output, combined in
+  // CompositePieces (for an ordered combination, first the pieces' order).
   vtkRaystageShaderConfiguration partial = plan.Config;
-  partial.Set(Slot::Output, vtkRaystageModules::FindByName(Slot::Output, PartialOutput));
+  const bool ordered = this->GetPieceCombine() == vtkRaystagePieceCombine::Ordered;
+  partial.Set(Slot::Output,
+    vtkRaystageModules::FindByName(Slot::Output, ordered ? PieceOrderOutput : PartialOutput));
   vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, partial, false);
   if (program)
   {

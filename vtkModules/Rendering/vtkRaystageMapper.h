@@ -47,7 +47,8 @@
 #include "vtkSmartPointer.h"         // for vtkSmartPointer
 #include "vtkVolumeMapper.h"
 
-#include <memory> // for std::unique_ptr
+#include <functional> // for std::function
+#include <memory>     // for std::unique_ptr
 #include <string> // for std::string
 
 class vtkAlgorithmOutput;
@@ -403,6 +404,9 @@ protected:
   void CompositePieces(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
                        const vtkRaystageFramePlan& plan, bool hasPartial);
   bool CombinesPieces() const;
+  /// One round of an ordered combination (MIDA), or nullptr when it cannot be built.
+  std::function<void()> RoundDrawer(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+                                    vtkVolume* vol, const vtkRaystageFramePlan& plan);
 
   // Resources.
   bool UpdateModuleResources(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkVolume* vol,

@@ -67,7 +67,8 @@ enum class vtkRaystagePieceCombine
   MaximumValue, ///< acc.x is a value; the ranks' maximum
   MinimumValue, ///< acc.x is a value; the ranks' minimum
   ValueSum,     ///< acc.x is a sum of values over acc.y samples; both summed
-  Sum           ///< all four components summed (no values in them)
+  Sum,          ///< all four components summed (no values in them)
+  Ordered       ///< each piece continues the accumulator of the pieces in front (MIDA)
 };
 
 class vtkShaderProgram;

@@ -177,18 +177,31 @@ bool vtkRaystagePieceCompositor::Combine(vtkOpenGLRenderWindow* window,
   {
     this->Values.assign(4 * pixels, Neutral(rule));
   }
-  // Each pixel is drawn by one rank: the lowest that has a ray there. IceT
-  // reads a rank's image only inside its piece's projected bounds, so the
-  // rank that draws a pixel must be one whose piece covers it.
-  const int rank = this->Controller->GetLocalProcessId();
-  std::vector<int> mine(pixels), owner(pixels);
+  std::vector<char> hasRay(pixels);
   for (size_t p = 0; p < pixels; ++p)
   {
-    mine[p] = HasRay(rule, &this->Values[4 * p]) ? rank : INT_MAX;
+    hasRay[p] = HasRay(rule, &this->Values[4 * p]);
   }
   std::vector<float> combined(4 * pixels);
   this->Controller->AllReduce(
     this->Values.data(), combined.data(), static_cast<vtkIdType>(4 * pixels), Operation(rule));
+  return this->KeepOwnedPixels(window, rule, size, hasRay, combined);
+}
+
+bool vtkRaystagePieceCompositor::KeepOwnedPixels(vtkOpenGLRenderWindow* window,
+  vtkRaystagePieceCombine rule, const int size[2], const std::vector<char>& hasRay,
+  std::vector<float>& combined)
+{
+  // Each pixel is drawn by one rank: the lowest that has a ray there. IceT
+  // reads a rank's image only inside its piece's projected bounds, so the
+  // rank that draws a pixel must be one whose piece covers it.
+  const int rank = this->Controller->GetLocalProcessId();
+  const size_t pixels = hasRay.size();
+  std::vector<int> mine(pixels), owner(pixels);
+  for (size_t p = 0; p < pixels; ++p)
+  {
+    mine[p] = hasRay[p] ? rank : INT_MAX;
+  }
   this->Controller->AllReduce(
     mine.data(), owner.data(), static_cast<vtkIdType>(pixels), vtkCommunicator::MIN_OP);
   bool owns = false;
@@ -210,6 +223,123 @@ bool vtkRaystagePieceCompositor::Combine(vtkOpenGLRenderWindow* window,
   return this->CombinedTexture->Create2DFromRaw(size[0], size[1], 4, VTK_FLOAT, combined.data());
 }
 
+std::vector<int> vtkRaystagePieceCompositor::RankPlaces(
+  const std::vector<float>& gathered, size_t pixels) const
+{
+  // gathered: per rank, per pixel (first lattice step, maximum, has ray, 0).
+  const int ranks = this->Controller->GetNumberOfProcesses();
+  std::vector<int> places(static_cast<size_t>(ranks) * pixels, -1);
+  for (size_t p = 0; p < pixels; ++p)
+  {
+    for (int r = 0; r < ranks; ++r)
+    {
+      const float* mine = &gathered[(r * pixels + p) * 4];
+      if (mine[2] < 0.5f)
+      {
+        continue;
+      }
+      int place = 0; // pieces before this one along the ray (ties: the lower rank first)
+      for (int q = 0; q < ranks; ++q)
+      {
+        const float* other = &gathered[(q * pixels + p) * 4];
+        place += other[2] > 0.5f && (other[0] < mine[0] || (other[0] == mine[0] && q < r));
+      }
+      places[r * pixels + p] = place;
+    }
+  }
+  return places;
+}
+
+void vtkRaystagePieceCompositor::UploadIncoming(vtkOpenGLRenderWindow* window, const int size[2],
+  const std::vector<float>& accumulator, const std::vector<float>& maximum)
+{
+  for (vtkTextureObject* texture : { this->IncomingAccumulator.Get(), this->IncomingMaximum.Get() })
+  {
+    texture->SetContext(window);
+    texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  }
+  // Create2DFromRaw only reads its data.
+  this->IncomingAccumulator->Create2DFromRaw(
+    size[0], size[1], 4, VTK_FLOAT, const_cast<float*>(accumulator.data()));
+  this->IncomingMaximum->Create2DFromRaw(
+    size[0], size[1], 1, VTK_FLOAT, const_cast<float*>(maximum.data()));
+}
+
+bool vtkRaystagePieceCompositor::CombineOrdered(vtkOpenGLRenderWindow* window, bool hasPartial,
+  const std::function<void()>& drawRound, std::string& error)
+{
+  int size[2];
+  if (!this->AgreeOnSize(hasPartial, size, error))
+  {
+    return false;
+  }
+  const size_t pixels = static_cast<size_t>(size[0]) * size[1];
+  const int ranks = this->Controller->GetNumberOfProcesses();
+  const int rank = this->Controller->GetLocalProcessId();
+  if (!hasPartial)
+  {
+    this->Values.assign(4 * pixels, 0.0f);
+  }
+  std::vector<float> gathered(static_cast<size_t>(ranks) * 4 * pixels);
+  this->Controller->AllGather(
+    this->Values.data(), gathered.data(), static_cast<vtkIdType>(4 * pixels));
+  const std::vector<int> places = this->RankPlaces(gathered, pixels);
+  std::vector<float> state(4 * pixels, 0.0f), maximum(pixels, 0.0f);
+  for (int round = 0; round < ranks; ++round)
+  {
+    // This rank continues the pixels where its piece is next along the ray.
+    std::vector<float> incomingMaximum(pixels, -1.0f);
+    for (size_t p = 0; p < pixels; ++p)
+    {
+      if (places[rank * pixels + p] == round)
+      {
+        incomingMaximum[p] = maximum[p];
+      }
+    }
+    this->Values.assign(4 * pixels, 0.0f);
+    if (hasPartial && drawRound && window)
+    {
+      this->UploadIncoming(window, size, state, incomingMaximum);
+      this->DrawPartial(window, size, vtkRaystagePieceCombine::Ordered, drawRound);
+    }
+    std::vector<float> sum(4 * pixels);
+    this->Controller->AllReduce(
+      this->Values.data(), sum.data(), static_cast<vtkIdType>(4 * pixels), vtkCommunicator::SUM_OP);
+    for (size_t p = 0; p < pixels; ++p)
+    {
+      for (int r = 0; r < ranks; ++r)
+      {
+        if (places[r * pixels + p] == round)
+        {
+          std::copy_n(&sum[4 * p], 4, &state[4 * p]);
+          maximum[p] = std::max(maximum[p], gathered[(r * pixels + p) * 4 + 1]);
+        }
+      }
+    }
+  }
+  std::vector<char> hasRay(pixels);
+  for (size_t p = 0; p < pixels; ++p)
+  {
+    hasRay[p] = places[rank * pixels + p] >= 0;
+  }
+  return this->KeepOwnedPixels(window, vtkRaystagePieceCombine::Ordered, size, hasRay, state);
+}
+
+void vtkRaystagePieceCompositor::BindIncoming(vtkShaderProgram* program)
+{
+  this->IncomingAccumulator->Activate();
+  this->IncomingMaximum->Activate();
+  program->SetUniformi("in_incomingAccumulator", this->IncomingAccumulator->GetTextureUnit());
+  program->SetUniformi("in_incomingMaximum", this->IncomingMaximum->GetTextureUnit());
+}
+
+void vtkRaystagePieceCompositor::UnbindIncoming()
+{
+  this->IncomingAccumulator->Deactivate();
+  this->IncomingMaximum->Deactivate();
+}
+
 void vtkRaystagePieceCompositor::BindCombined(vtkShaderProgram* program)
 {
   this->CombinedTexture->Activate();
@@ -225,5 +355,7 @@ void vtkRaystagePieceCompositor::Release(vtkWindow* window)
 {
   this->Target->ReleaseGraphicsResources(window);
   this->CombinedTexture->ReleaseGraphicsResources(window);
+  this->IncomingAccumulator->ReleaseGraphicsResources(window);
+  this->IncomingMaximum->ReleaseGraphicsResources(window);
   this->Framebuffer->ReleaseGraphicsResources(window);
 }

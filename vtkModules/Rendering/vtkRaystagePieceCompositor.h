@@ -10,7 +10,8 @@
  * one reduction (maximum, minimum or sum), and each pixel's combined
  * accumulator is finished (shaders/output/resolve.glsl) by exactly one rank,
  * the lowest with a ray there, while the others draw nothing there; so "over"
- * leaves the result unchanged.
+ * leaves the result unchanged. MIDA (rule Ordered) cannot be reduced: its
+ * pieces continue one another's rays in order (CombineOrdered).
  * All ranks also share one data range, so the values they compare are
  * normalised alike.
  *
@@ -74,6 +75,21 @@ public:
   bool Combine(vtkOpenGLRenderWindow* window, vtkRaystagePieceCombine rule, bool hasPartial,
     std::string& error);
 
+  /**
+   * Collective, for rule Ordered: this frame's partial holds the piece-order
+   * pass (shaders/output/piece_order.glsl). The ranks order their pieces per
+   * pixel along the ray; in as many rounds as there are ranks, each rank runs
+   * `drawRound` (nullptr for a rank without data) for the pixels where its
+   * piece is next, continuing the accumulator of the pieces in front (bound
+   * by BindIncoming); the rounds' results are summed. Then as Combine.
+   */
+  bool CombineOrdered(vtkOpenGLRenderWindow* window, bool hasPartial,
+    const std::function<void()>& drawRound, std::string& error);
+
+  /// in_incomingAccumulator, in_incomingMaximum (the current round).
+  void BindIncoming(vtkShaderProgram* program);
+  void UnbindIncoming();
+
   /// in_combined.
   void BindCombined(vtkShaderProgram* program);
   void UnbindCombined();
@@ -90,12 +106,21 @@ public:
 private:
   /// Collective: the viewport all ranks with a partial share; false if none has or they differ.
   bool AgreeOnSize(bool hasPartial, int size[2], std::string& error);
+  /// Collective: neutral where another rank is the lowest with a ray; uploads; whether this rank draws.
+  bool KeepOwnedPixels(vtkOpenGLRenderWindow* window, vtkRaystagePieceCombine rule,
+    const int size[2], const std::vector<char>& hasRay, std::vector<float>& combined);
+  /// Each rank's place along each pixel's ray (-1: no ray), from the gathered piece-order passes.
+  std::vector<int> RankPlaces(const std::vector<float>& gathered, size_t pixels) const;
+  void UploadIncoming(vtkOpenGLRenderWindow* window, const int size[2],
+    const std::vector<float>& accumulator, const std::vector<float>& maximum);
   void AllocateTarget(vtkOpenGLRenderWindow* window, const int size[2]);
 
   vtkSmartPointer<vtkMultiProcessController> Controller;
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   vtkNew<vtkTextureObject> Target;
   vtkNew<vtkTextureObject> CombinedTexture;
+  vtkNew<vtkTextureObject> IncomingAccumulator;
+  vtkNew<vtkTextureObject> IncomingMaximum;
   std::vector<float> Values; // this frame's partial, then the combination
   int Size[2] = { 0, 0 };
 };
