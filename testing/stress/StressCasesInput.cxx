@@ -156,6 +156,11 @@ STRESS_SLOW_CASE(dims, 256_cubed)
     scalars->SetTuple1(i, (std::abs(x - 128) + std::abs(y - 128) + std::abs(z - 128)) % 256);
   }
   Scene scene = MakeScene(image, 0, 255);
+  // Opacity per tenth of the volume, as the smaller cases have it (their unit
+  // distance 0.1 spans a tenth of [-1,1]): at 0.1 of this spacing-1 volume
+  // every sample would be opaque and the image a thresholded first hit, where
+  // the two mappers' sample phases alone differ by 12.8/255.
+  scene.Property->SetScalarOpacityUnitDistance(25.6);
   Check check;
   check.CompareStock = true;
   return Judge(scene, Expect::Image, check);
