@@ -10,6 +10,7 @@ set(plain_tests
   TestRaystageMatchesStock
   TestRaystageInputTypes
   TestRaystageShaderReplacement
+  TestRaystageShaderDirectory
   TestRaystageModules
   TestRaystageShaderOverrides
   TestRaystageProgramCache

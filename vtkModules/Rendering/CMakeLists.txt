@@ -40,6 +40,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageProxySource
     vtkRaystageResources
     vtkRaystageShaderComposer
+    vtkRaystageShaderFolder
     vtkRaystageStatisticsPass
   PRIVATE_HEADERS
     vtkRaystageFramePlan.h

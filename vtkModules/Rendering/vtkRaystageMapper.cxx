@@ -301,6 +301,7 @@ vtkPolyData* vtkRaystageMapper::GetUsableProxy()
 
 void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
+  vtkRaystageModules::RefreshShaderDirectory(); // edited live module files compile now
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   vtkImageData* image = window && vol && vol->GetProperty() ? this->GetInputImage() : nullptr;
   vtkDataArray* scalars = image ? this->SelectScalars(image) : nullptr;

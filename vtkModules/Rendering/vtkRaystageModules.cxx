@@ -2,6 +2,7 @@
 #include "vtkRaystageModules.h"
 
 #include "vtkRaystageModuleUniforms.h"
+#include "vtkRaystageShaderFolder.h"
 #include "vtkRaystageShaderLibrary.h"
 
 #include <deque>
@@ -209,8 +210,32 @@ const char* vtkRaystageModules::GetSource(const std::string& file)
 {
   const Registry& registry = TheRegistry();
   auto found = registry.Sources.find(file);
-  return found != registry.Sources.end() ? found->second.c_str()
-                                         : vtkRaystageShaderLibrary::GetSource(file.c_str());
+  if (found != registry.Sources.end())
+  {
+    return found->second.c_str();
+  }
+  const char* live = vtkRaystageShaderFolder::Instance().Find(file);
+  return live ? live : vtkRaystageShaderLibrary::GetSource(file.c_str());
+}
+
+void vtkRaystageModules::SetShaderDirectory(const std::string& folder)
+{
+  vtkRaystageShaderFolder::Instance().SetPath(folder);
+}
+
+std::string vtkRaystageModules::GetShaderDirectory()
+{
+  return vtkRaystageShaderFolder::Instance().GetPath();
+}
+
+unsigned long vtkRaystageModules::RefreshShaderDirectory()
+{
+  return vtkRaystageShaderFolder::Instance().Refresh();
+}
+
+unsigned long vtkRaystageModules::GetShaderDirectoryVersion()
+{
+  return vtkRaystageShaderFolder::Instance().GetVersion();
 }
 
 const char* vtkRaystageModules::SlotName(vtkRaystageSlot slot)

@@ -124,8 +124,28 @@ public:
    */
   static bool Register(const vtkRaystageModule& module, const std::string& glsl, std::string* why);
 
-  /// The GLSL of a file (a registered module's text or an embedded shaders/ file), or nullptr.
+  /**
+   * The GLSL of a file: a registered module's text, else the file of the live
+   * shader folder (SetShaderDirectory), else the embedded shaders/ file; or nullptr.
+   */
   static const char* GetSource(const std::string& file);
+
+  ///@{
+  /**
+   * Live module files (vtkRaystageShaderFolder): a folder laid out as
+   * shaders/ ("compositing/dvr.glsl", "raycast.glsl"); its files replace the
+   * embedded ones, and an edit is compiled at the next render (with the usual
+   * slot/line errors and the last good program kept). "" (the default unless
+   * RAYSTAGE_SHADER_DIR is set at start-up): the embedded files only. One
+   * folder for the process.
+   */
+  static void SetShaderDirectory(const std::string& folder);
+  static std::string GetShaderDirectory();
+  /// Looks for edited files (the mapper calls it once per frame); returns the version.
+  static unsigned long RefreshShaderDirectory();
+  /// Changes whenever a file of the folder was added, changed or removed.
+  static unsigned long GetShaderDirectoryVersion();
+  ///@}
 
   /// The slot's name as used in messages and property names ("Compositing").
   static const char* SlotName(vtkRaystageSlot slot);

@@ -1,6 +1,8 @@
 // VTK-HeaderTest-Exclude: vtkRaystageProgramCache.cxx
 #include "vtkRaystageProgramCache.h"
 
+#include "vtkRaystageModules.h"
+
 #include "vtkRaystageShaderComposer.h"
 
 #include "vtkObjectFactory.h"
@@ -77,7 +79,8 @@ vtkShaderProgram* vtkRaystageProgramCache::Get(vtkOpenGLRenderWindow* window,
   // Compose only for a configuration (or user replacement) not seen before.
   const std::string key = config.Key() + "#" +
     std::to_string(reinterpret_cast<uintptr_t>(shaderProperty)) + "#" +
-    std::to_string(shaderProperty ? shaderProperty->GetMTime() : 0);
+    std::to_string(shaderProperty ? shaderProperty->GetMTime() : 0) + "#" +
+    std::to_string(vtkRaystageModules::GetShaderDirectoryVersion()); // live module files
   const Entry* entry = this->FindByKey(key);
   if (!entry)
   {

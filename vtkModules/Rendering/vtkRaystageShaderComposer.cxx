@@ -1,5 +1,8 @@
 #include "vtkRaystageShaderComposer.h"
 
+#include "vtkRaystageModules.h"
+#include "vtkRaystageShaderFolder.h"
+
 #include "vtkOpenGLShaderProperty.h"
 #include "vtkShaderProgram.h"
 
@@ -10,6 +13,15 @@
 
 namespace
 {
+// Where the text of a module file came from, for messages: the live shader
+// folder's file when it has one, else the embedded shaders/ file.
+std::string ModuleFileName(const std::string& file)
+{
+  const bool live = vtkRaystageShaderFolder::Instance().Find(file) != nullptr;
+  return (live ? vtkRaystageShaderFolder::Instance().GetPath() + "/" : std::string("shaders/")) +
+    file + ".glsl";
+}
+
 // The GLSL version the skeleton is written for. The composer writes the
 // #version line itself (instead of leaving //VTK::System::Dec to VTK's shader
 // cache) so the text it returns is exactly the text the driver compiles, and
@@ -60,7 +72,7 @@ void ExpandIncludes(std::string& text, int textSource, std::set<std::string>& in
       if (names)
       {
         const int partSource = static_cast<int>(names->size());
-        names->push_back("shaders/" + key + ".glsl (included)");
+        names->push_back(ModuleFileName(key) + " (included)");
         expansion = LineDirective(1, partSource) + expansion +
           LineDirective(CountLines(text, at) + 1, textSource);
       }
@@ -91,7 +103,7 @@ bool SlotText(vtkRaystageSlot slot, const vtkRaystageShaderConfiguration& config
     return false;
   }
   text = source;
-  result.SourceNames[number] = "shaders/" + module->File + ".glsl";
+  result.SourceNames[number] = ModuleFileName(module->File);
   return true;
 }
 
@@ -199,7 +211,7 @@ vtkRaystageComposedShader vtkRaystageShaderComposer::ComposeRayTraversal(
 {
   vtkRaystageComposedShader result;
   result.SourceNames.assign(vtkRaystageSlotCount, std::string());
-  result.SourceNames[0] = "shaders/raycast.glsl";
+  result.SourceNames[0] = ModuleFileName("raycast");
   std::string source = vtkRaystageModules::GetSource("raycast");
   vtkShaderProgram::Substitute(source, "//VTK::System::Dec\n", VersionLine, false);
   vtkShaderProgram::Substitute(source, "//VTK::Output::Dec\n", "out vec4 fragOutput0;\n", false);
