@@ -5,14 +5,15 @@ within 1/255 RMSE of the serial one. Covers the pieces' shared sample lattice,
 the shared data range, the ranks' own combination of MIP/MinIP/Average/Additive,
 first-hit colours in whole-dataset coordinates, ISO crossings at shared faces,
 MIDA's pieces continuing one another's rays in order, and gradients read from
-ghost layers."""
+ghost layers; and a volume only rank 0 reads (no rank may wait for the
+others, which never render it)."""
 import argparse
 import os
 import subprocess
 import sys
 
 import raystage_testing as rt
-from raystage_modes_scene import CASES
+from raystage_modes_scene import CASES, READER_CASES
 
 TOLERANCE = 1.0
 
@@ -29,7 +30,7 @@ def render(args, ranks):
     env = {k: v for k, v in os.environ.items()
            if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PMI_"))}
     env["PYTHONPATH"] = here
-    result = subprocess.run(command, env=env, timeout=400, stdout=subprocess.PIPE,
+    result = subprocess.run(command, env=env, timeout=240, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, universal_newlines=True)
     print(result.stdout[-2000:])
     if result.returncode != 0:
@@ -48,7 +49,7 @@ def main():
         render(args, ranks)
     worst = 0.0
     failed = []
-    for name, _, _, _ in CASES:
+    for name in [case[0] for case in CASES] + [case[0] for case in READER_CASES]:
         serial = rt.read_png("%s/%s-1.png" % (args.temp, name))
         errors = [rt.rmse(serial, rt.read_png("%s/%s-%d.png" % (args.temp, name, ranks)))
                   for ranks in (2, 3)]

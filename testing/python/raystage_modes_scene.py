@@ -1,11 +1,13 @@
 """The scene of python.TestRaystageMPIModes: a Wavelet of uneven extent (64 x 59
 x 62 points, so ranks get pieces of different sizes) rendered with the Raystage
 representation in every compositing mode, and DVR lit (Lambert, reading
-gradients across the pieces' shared faces) and pre-integrated. Run by pvbatch,
+gradients across the pieces' shared faces) and pre-integrated; then the same
+volume from a file only rank 0 reads (the other ranks have nothing to render). Run by pvbatch,
 serially or under mpiexec; writes <out>/<case>-<ranks>.png."""
 import sys
 
-from paraview.simple import ColorBy, GetOpacityTransferFunction, Show, Wavelet
+from paraview.simple import (ColorBy, GetOpacityTransferFunction, Hide, LegacyVTKReader, SaveData,
+                             Show, Wavelet)
 from paraview import servermanager
 
 import raystage_testing as rt
@@ -15,6 +17,8 @@ COMPOSITING = ["DVR", "MIP", "MinIP", "Average", "Additive", "ISO", "FirstHitPoi
 # (name, compositing, classification, shading)
 CASES = [(name, mode, 1, 0) for mode, name in enumerate(COMPOSITING)] + [
     ("DVR-Lambert", 0, 1, 1), ("DVR-PreIntegrated", 0, 3, 0)]
+# (name, compositing) of the volume read by rank 0 alone
+READER_CASES = [("SerialReader-DVR", 0), ("SerialReader-MIP", 1), ("SerialReader-MIDA", 8)]
 
 
 def main():
@@ -39,7 +43,25 @@ def main():
         display.ClassificationMode = classification
         display.ShadingMode = shading
         rt.screenshot(view, "%s/%s-%d.png" % (out, name, ranks), (256, 256))
-    print("ranks %d: %d images" % (ranks, len(CASES)))
+    render_serial_reader(view, wavelet, display, out, ranks)
+    print("ranks %d: %d images" % (ranks, len(CASES) + len(READER_CASES)))
+
+
+def render_serial_reader(view, wavelet, display, out, ranks):
+    """The same volume from a legacy .vtk file, which only rank 0 reads: the
+    other ranks have no data and never render it, so nothing may wait for them."""
+    path = "%s/raystage-modes-wavelet.vtk" % out
+    if ranks == 1:
+        SaveData(path, proxy=wavelet)
+    Hide(wavelet, view)
+    reader = LegacyVTKReader(FileNames=[path])
+    shown = Show(reader, view)
+    shown.SetRepresentationType("Raystage")
+    ColorBy(shown, ("POINTS", "RTData"))
+    shown.RaystageIsosurfaceValues = [120, 180, 230]
+    for name, compositing in READER_CASES:
+        shown.CompositingMode = compositing
+        rt.screenshot(view, "%s/%s-%d.png" % (out, name, ranks), (256, 256))
 
 
 if __name__ == "__main__":

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <vector>
 
 #include "vtkRaystageMapper.h"
 
@@ -10,6 +11,7 @@
 #include "vtkImageData.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
+#include "vtkProcessGroup.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
@@ -76,7 +78,47 @@ int vtkRaystageVolumeRepresentation::RequestData(
     return 0;
   }
   this->KeepGhostLayers(input);
+  this->FindRanksWithData();
   return 1;
+}
+
+void vtkRaystageVolumeRepresentation::FindRanksWithData()
+{
+  // Every rank updates its pipeline together with the others, but only the
+  // ranks with data render the volume: the mapper's collectives must involve
+  // just those (a serial reader leaves the others empty).
+  this->RanksWithData = nullptr;
+  vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+  const int ranks = global ? global->GetNumberOfProcesses() : 1;
+  if (ranks < 2)
+  {
+    return;
+  }
+  auto* image = vtkImageData::SafeDownCast(this->Cache);
+  const int mine = image && image->GetNumberOfPoints() > 0 ? 1 : 0;
+  std::vector<int> all(ranks);
+  global->AllGather(&mine, all.data(), 1);
+  vtkNew<vtkProcessGroup> group;
+  group->Initialize(global);
+  group->RemoveAllProcessIds();
+  for (int rank = 0; rank < ranks; ++rank)
+  {
+    if (all[rank])
+    {
+      group->AddProcessId(rank);
+    }
+  }
+  const int withData = group->GetNumberOfProcessIds();
+  if (withData == ranks)
+  {
+    this->RanksWithData = global;
+  }
+  else if (withData > 1)
+  {
+    // Collective on all ranks; those without data get nullptr.
+    this->RanksWithData.TakeReference(global->CreateSubController(group));
+  }
+  // One rank with data: its piece is the whole and nothing is combined.
 }
 
 void vtkRaystageVolumeRepresentation::KeepGhostLayers(vtkImageData* input)
@@ -152,8 +194,7 @@ void vtkRaystageVolumeRepresentation::UpdateMapperParameters()
   // the ranks' images combined where "over" is not exact.
   this->GetRaystageMapper()->SetWholeExtent(this->WholeExtent);
   this->GetRaystageMapper()->SetOwnedExtent(this->OwnedExtent);
-  this->GetRaystageMapper()->SetController(
-    RanksOfThisProcess() > 1 ? vtkMultiProcessController::GetGlobalController() : nullptr);
+  this->GetRaystageMapper()->SetController(this->RanksWithData);
   // The base class forwards the vector mode only to ParaView's own mappers.
   vtkColorTransferFunction* ctf =
     this->Property ? this->Property->GetRGBTransferFunction(0) : nullptr;

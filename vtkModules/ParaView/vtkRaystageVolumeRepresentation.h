@@ -47,6 +47,7 @@
 #include <string> // for std::string
 
 class vtkImageData;
+class vtkMultiProcessController;
 class vtkPolyData;
 class vtkRaystageMapper;
 
@@ -142,7 +143,12 @@ protected:
   /// Delivers the piece with its ghost layers, noting its own extent for the mapper.
   void KeepGhostLayers(vtkImageData* input);
 
+  /// The ranks whose pieces are not empty (collective, at each data update).
+  void FindRanksWithData();
+
   int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 }; // the piece without ghost layers
+  /// The ranks with data when there are two or more of them (the mapper's controller), else nullptr.
+  vtkSmartPointer<vtkMultiProcessController> RanksWithData;
   void UpdateMapperParameters() override;
 
   /**
