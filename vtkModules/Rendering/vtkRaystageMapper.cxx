@@ -62,6 +62,21 @@ std::string TextOrEmpty(const char* text)
   return text ? text : "";
 }
 
+// Runs `draw` in the frame's viewport, its premultiplied colour composited
+// over the scene ("over"), and restores the state it changed.
+void DrawOverScene(
+  vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan, const std::function<void()>& draw)
+{
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(state);
+  vtkOpenGLState::ScopedglViewport savedViewport(state);
+  state->vtkglViewport(plan.Origin[0], plan.Origin[1], plan.Size[0], plan.Size[1]);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  draw();
+}
+
 } // namespace
 
 vtkRaystageMapper::vtkRaystageMapper()
@@ -288,7 +303,7 @@ vtkPolyData* vtkRaystageMapper::GetUsableProxy()
     ? vtkPolyData::SafeDownCast(this->GetInputDataObject(1, 0))
     : nullptr;
   std::string warning;
-  vtkPolyData* proxy = vtkRaystageProxySource::Usable(connected, warning);
+  vtkPolyData* proxy = this->ProxySource->Usable(connected, warning);
   if (!warning.empty())
   {
     this->ReportError(warning);
@@ -443,17 +458,12 @@ void vtkRaystageMapper::CompositePieces(vtkOpenGLRenderWindow* window, vtkRender
   {
     return;
   }
-  vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(state);
-  vtkOpenGLState::ScopedglViewport savedViewport(state);
-  state->vtkglViewport(plan.Origin[0], plan.Origin[1], plan.Size[0], plan.Size[1]);
-  state->vtkglEnable(GL_BLEND);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  window->GetShaderCache()->ReadyShaderProgram(program);
-  this->PieceCompositor->BindCombined(program);
-  this->DrawRayTraversal(window, ren, vol, program, resolve, plan);
-  this->PieceCompositor->UnbindCombined();
+  DrawOverScene(window, plan, [&] {
+    window->GetShaderCache()->ReadyShaderProgram(program);
+    this->PieceCompositor->BindCombined(program);
+    this->DrawRayTraversal(window, ren, vol, program, resolve, plan);
+    this->PieceCompositor->UnbindCombined();
+  });
 }
 
 bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* window,
@@ -751,17 +761,11 @@ void vtkRaystageMapper::DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* re
   {
     return;
   }
-  vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(state);
-  vtkOpenGLState::ScopedglViewport savedViewport(state);
-  state->vtkglViewport(plan.Origin[0], plan.Origin[1], plan.Size[0], plan.Size[1]);
-  state->vtkglEnable(GL_BLEND);
-  // The program writes premultiplied colour: composite it over the scene.
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  this->RayTraversalTimer->ReusableStart();
-  this->DrawRayTraversal(window, ren, vol, program, plan.Config, plan);
-  this->RayTraversalTimer->ReusableStop();
+  DrawOverScene(window, plan, [&] {
+    this->RayTraversalTimer->ReusableStart();
+    this->DrawRayTraversal(window, ren, vol, program, plan.Config, plan);
+    this->RayTraversalTimer->ReusableStop();
+  });
   if (this->CollectStatistics)
   {
     this->RunStatisticsPass(window, ren, vol, plan);

@@ -3,12 +3,9 @@
 
 #include "vtkCommunicator.h"
 #include "vtkMultiProcessController.h"
-#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -20,6 +17,18 @@ namespace
 // A rank's viewport and whether it has a partial, reduced with one maximum:
 // {w, h, -w, -h, has} gives the largest and smallest size and whether any has.
 constexpr int HeaderLength = 5;
+
+// One float texel per pixel, read unfiltered by texelFetch.
+bool UploadTexels(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, const int size[2],
+  int components, const std::vector<float>& texels)
+{
+  texture->SetContext(window);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  // Create2DFromRaw only reads its data.
+  return texture->Create2DFromRaw(
+    size[0], size[1], components, VTK_FLOAT, const_cast<float*>(texels.data()));
+}
 }
 
 vtkRaystagePieceCompositor::vtkRaystagePieceCompositor() = default;
@@ -83,48 +92,12 @@ bool vtkRaystagePieceCompositor::ShareRange(const double* local, double shared[2
   return all[0] > -DBL_MAX && all[1] > -DBL_MAX;
 }
 
-void vtkRaystagePieceCompositor::AllocateTarget(vtkOpenGLRenderWindow* window, const int size[2])
-{
-  if (this->Target->GetHandle() && static_cast<int>(this->Target->GetWidth()) == size[0] &&
-    static_cast<int>(this->Target->GetHeight()) == size[1])
-  {
-    return;
-  }
-  this->Target->ReleaseGraphicsResources(window);
-  this->Target->SetContext(window);
-  this->Target->SetMinificationFilter(vtkTextureObject::Nearest);
-  this->Target->SetMagnificationFilter(vtkTextureObject::Nearest);
-  this->Target->Allocate2D(size[0], size[1], 4, VTK_FLOAT);
-}
-
 void vtkRaystagePieceCompositor::DrawPartial(vtkOpenGLRenderWindow* window, const int size[2],
   vtkRaystagePieceCombine rule, const std::function<void()>& draw)
 {
-  this->AllocateTarget(window, size);
-  vtkOpenGLState* state = window->GetState();
-  state->PushFramebufferBindings();
-  this->Framebuffer->SetContext(window);
-  this->Framebuffer->Bind();
-  this->Framebuffer->RemoveColorAttachments(1);
-  this->Framebuffer->AddColorAttachment(0, this->Target);
-  this->Framebuffer->ActivateDrawBuffers(1);
-  this->Framebuffer->ActivateReadBuffer(0);
-  {
-    vtkOpenGLState::ScopedglViewport savedViewport(state);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
-    vtkOpenGLState::ScopedglClearColor savedClear(state);
-    state->vtkglViewport(0, 0, size[0], size[1]);
-    state->vtkglDisable(GL_BLEND);
-    const float neutral = Neutral(rule);
-    state->vtkglClearColor(neutral, neutral, neutral, neutral);
-    state->vtkglClear(GL_COLOR_BUFFER_BIT);
-    draw();
-  }
+  this->Target.Draw(window, size, Neutral(rule), draw, this->Values);
   this->Size[0] = size[0];
   this->Size[1] = size[1];
-  this->Values.resize(4 * static_cast<size_t>(size[0]) * size[1]);
-  glReadPixels(0, 0, size[0], size[1], GL_RGBA, GL_FLOAT, this->Values.data());
-  state->PopFramebufferBindings();
 }
 
 bool vtkRaystagePieceCompositor::HasRay(vtkRaystagePieceCombine rule, const float* acc)
@@ -217,10 +190,7 @@ bool vtkRaystagePieceCompositor::KeepOwnedPixels(vtkOpenGLRenderWindow* window,
   {
     return false;
   }
-  this->CombinedTexture->SetContext(window);
-  this->CombinedTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-  this->CombinedTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  return this->CombinedTexture->Create2DFromRaw(size[0], size[1], 4, VTK_FLOAT, combined.data());
+  return UploadTexels(this->CombinedTexture, window, size, 4, combined);
 }
 
 std::vector<int> vtkRaystagePieceCompositor::RankPlaces(
@@ -253,17 +223,8 @@ std::vector<int> vtkRaystagePieceCompositor::RankPlaces(
 void vtkRaystagePieceCompositor::UploadIncoming(vtkOpenGLRenderWindow* window, const int size[2],
   const std::vector<float>& accumulator, const std::vector<float>& maximum)
 {
-  for (vtkTextureObject* texture : { this->IncomingAccumulator.Get(), this->IncomingMaximum.Get() })
-  {
-    texture->SetContext(window);
-    texture->SetMinificationFilter(vtkTextureObject::Nearest);
-    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  }
-  // Create2DFromRaw only reads its data.
-  this->IncomingAccumulator->Create2DFromRaw(
-    size[0], size[1], 4, VTK_FLOAT, const_cast<float*>(accumulator.data()));
-  this->IncomingMaximum->Create2DFromRaw(
-    size[0], size[1], 1, VTK_FLOAT, const_cast<float*>(maximum.data()));
+  UploadTexels(this->IncomingAccumulator, window, size, 4, accumulator);
+  UploadTexels(this->IncomingMaximum, window, size, 1, maximum);
 }
 
 bool vtkRaystagePieceCompositor::CombineOrdered(vtkOpenGLRenderWindow* window, bool hasPartial,
@@ -353,9 +314,8 @@ void vtkRaystagePieceCompositor::UnbindCombined()
 
 void vtkRaystagePieceCompositor::Release(vtkWindow* window)
 {
-  this->Target->ReleaseGraphicsResources(window);
+  this->Target.Release(window);
   this->CombinedTexture->ReleaseGraphicsResources(window);
   this->IncomingAccumulator->ReleaseGraphicsResources(window);
   this->IncomingMaximum->ReleaseGraphicsResources(window);
-  this->Framebuffer->ReleaseGraphicsResources(window);
 }

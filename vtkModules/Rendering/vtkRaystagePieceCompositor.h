@@ -24,6 +24,7 @@
 #define vtkRaystagePieceCompositor_h
 
 #include "vtkNew.h"
+#include "vtkRaystageFloatTarget.h"
 #include "vtkRaystageModules.h" // for vtkRaystagePieceCombine
 #include "vtkSmartPointer.h"
 
@@ -32,7 +33,6 @@
 #include <vector>
 
 class vtkMultiProcessController;
-class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkTextureObject;
@@ -113,11 +113,8 @@ private:
   std::vector<int> RankPlaces(const std::vector<float>& gathered, size_t pixels) const;
   void UploadIncoming(vtkOpenGLRenderWindow* window, const int size[2],
     const std::vector<float>& accumulator, const std::vector<float>& maximum);
-  void AllocateTarget(vtkOpenGLRenderWindow* window, const int size[2]);
-
   vtkSmartPointer<vtkMultiProcessController> Controller;
-  vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
-  vtkNew<vtkTextureObject> Target;
+  vtkRaystageFloatTarget Target;
   vtkNew<vtkTextureObject> CombinedTexture;
   vtkNew<vtkTextureObject> IncomingAccumulator;
   vtkNew<vtkTextureObject> IncomingMaximum;

@@ -135,7 +135,18 @@ vtkPolyData* vtkRaystageProxySource::Usable(vtkPolyData* proxy, std::string& war
   {
     return nullptr;
   }
-  return CheckTextureCoordinates(tcoords, warning) ? proxy : nullptr;
+  if (tcoords != this->CheckedCoordinates || tcoords->GetMTime() != this->CheckedTime)
+  {
+    this->CheckedWarning.clear();
+    this->CheckedFinite = CheckTextureCoordinates(tcoords, this->CheckedWarning);
+    this->CheckedCoordinates = tcoords;
+    this->CheckedTime = tcoords->GetMTime();
+  }
+  if (!this->CheckedWarning.empty())
+  {
+    warning = this->CheckedWarning;
+  }
+  return this->CheckedFinite ? proxy : nullptr;
 }
 
 const std::vector<float>& vtkRaystageProxySource::Triangles(vtkImageData* image,

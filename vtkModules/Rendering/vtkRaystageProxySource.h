@@ -17,6 +17,7 @@
 
 class vtkImageData;
 class vtkPolyData;
+class vtkDataArray;
 class vtkRaystageProxyGeometry;
 
 class vtkRaystageProxySource
@@ -27,8 +28,12 @@ public:
   vtkRaystageProxySource(const vtkRaystageProxySource&) = delete;
   void operator=(const vtkRaystageProxySource&) = delete;
 
-  /// `proxy` if it has 3-component texture coordinates, else nullptr (and, if it has points, why).
-  static vtkPolyData* Usable(vtkPolyData* proxy, std::string& warning);
+  /**
+   * `proxy` if it has 3-component, finite texture coordinates, else nullptr
+   * (and, if it has points, why). The coordinates are checked again only when
+   * they changed.
+   */
+  vtkPolyData* Usable(vtkPolyData* proxy, std::string& warning);
 
   /**
    * The triangles to draw: of `connected` (a usable proxy) or else of the
@@ -51,6 +56,11 @@ private:
   std::vector<float> CachedTriangles;
   vtkPolyData* TrianglesSource = nullptr; // identity only: what CachedTriangles were made of
   vtkMTimeType TrianglesTime = 0;
+  // The last texture coordinates checked (identity and time) and the verdict.
+  vtkDataArray* CheckedCoordinates = nullptr;
+  vtkMTimeType CheckedTime = 0;
+  bool CheckedFinite = false;
+  std::string CheckedWarning;
 };
 
 #endif

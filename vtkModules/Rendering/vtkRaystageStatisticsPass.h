@@ -9,14 +9,12 @@
 #ifndef vtkRaystageStatisticsPass_h
 #define vtkRaystageStatisticsPass_h
 
-#include "vtkNew.h"
+#include "vtkRaystageFloatTarget.h"
 #include "vtkType.h"
 
 #include <functional>
 
-class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
-class vtkTextureObject;
 class vtkWindow;
 
 class vtkRaystageStatisticsPass
@@ -35,10 +33,7 @@ public:
   void Release(vtkWindow* window);
 
 private:
-  void AllocateTarget(vtkOpenGLRenderWindow* window, const int size[2]);
-
-  vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
-  vtkNew<vtkTextureObject> Target;
+  vtkRaystageFloatTarget Target;
 };
 
 #endif
