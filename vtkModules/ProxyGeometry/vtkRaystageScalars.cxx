@@ -17,15 +17,17 @@
 
 namespace
 {
-// Fills out[i] with one value of tuple i: a component or the magnitude.
+// Fills out[i - first] with one value of tuple i in [first, first + count):
+// a component or the magnitude.
 struct ReadWorker
 {
   template <typename ArrayT, typename T>
-  void operator()(ArrayT* array, bool magnitude, int component, T* out) const
+  void operator()(ArrayT* array, bool magnitude, int component, vtkIdType first,
+    vtkIdType count, T* out) const
   {
-    const auto tuples = vtk::DataArrayTupleRange(array);
+    const auto tuples = vtk::DataArrayTupleRange(array, first, first + count);
     const int components = array->GetNumberOfComponents();
-    vtkSMPTools::For(0, tuples.size(), [&](vtkIdType begin, vtkIdType end) {
+    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
         const auto tuple = tuples[i];
@@ -46,6 +48,26 @@ struct ReadWorker
   }
 };
 
+// Tuples [first, first + count) of `scalars` as T into out (as ReadValues).
+template <typename T>
+void ReadTuples(vtkDataArray* scalars, int vectorMode, int vectorComponent, vtkIdType first,
+  vtkIdType count, T* out)
+{
+  const bool magnitude = vtkRaystageScalars::ReadsMagnitude(scalars, vectorMode);
+  const int component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, vectorComponent);
+  if (!magnitude && (component < 0 || component >= scalars->GetNumberOfComponents()))
+  {
+    std::fill(out, out + count, T(0)); // CheckArray() refuses this case
+    return;
+  }
+  ReadWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(
+        scalars, worker, magnitude, component, first, count, out))
+  {
+    worker(scalars, magnitude, component, first, count, out); // any other array, through doubles
+  }
+}
+
 template <typename T>
 std::vector<T> ReadValues(vtkDataArray* scalars, int vectorMode, int vectorComponent)
 {
@@ -54,17 +76,7 @@ std::vector<T> ReadValues(vtkDataArray* scalars, int vectorMode, int vectorCompo
     return {};
   }
   std::vector<T> values(scalars->GetNumberOfTuples());
-  const bool magnitude = vtkRaystageScalars::ReadsMagnitude(scalars, vectorMode);
-  const int component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, vectorComponent);
-  if (!magnitude && (component < 0 || component >= scalars->GetNumberOfComponents()))
-  {
-    return std::vector<T>(values.size(), T(0)); // CheckArray() refuses this case
-  }
-  ReadWorker worker;
-  if (!vtkArrayDispatch::Dispatch::Execute(scalars, worker, magnitude, component, values.data()))
-  {
-    worker(scalars, magnitude, component, values.data()); // any other array, through doubles
-  }
+  ReadTuples(scalars, vectorMode, vectorComponent, 0, scalars->GetNumberOfTuples(), values.data());
   return values;
 }
 
@@ -116,6 +128,36 @@ void ComputeFiniteRange(const std::vector<T>& values, double range[2])
   {
     range[0] = range[1] = 0.0;
   }
+}
+
+// The finite range of the values (as T) read a chunk at a time: [max, lowest]
+// when none is finite.
+template <typename T>
+std::array<double, 2> ChunkedFiniteRange(vtkDataArray* scalars, int vectorMode, int component)
+{
+  constexpr vtkIdType Chunk = 1 << 20;
+  const vtkIdType tuples = scalars->GetNumberOfTuples();
+  std::vector<T> chunk;
+  std::array<double, 2> range{ { std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::lowest() } };
+  for (vtkIdType first = 0; first < tuples; first += Chunk)
+  {
+    chunk.resize(std::min(Chunk, tuples - first));
+    ReadTuples(
+      scalars, vectorMode, component, first, static_cast<vtkIdType>(chunk.size()), chunk.data());
+    FiniteRangeFunctor<T> functor(chunk);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(chunk.size()), functor);
+    range[0] = std::min(range[0], functor.Range[0]);
+    range[1] = std::max(range[1], functor.Range[1]);
+  }
+  return range;
+}
+
+std::array<double, 2> ReadFiniteRange(vtkDataArray* scalars, int vectorMode, int component)
+{
+  return vtkRaystageScalars::NeedsDoublePrecision(scalars)
+    ? ChunkedFiniteRange<double>(scalars, vectorMode, component)
+    : ChunkedFiniteRange<float>(scalars, vectorMode, component);
 }
 } // namespace
 
@@ -242,8 +284,12 @@ void vtkRaystageScalars::Normalise(std::vector<float>& values, const double rang
 
 bool vtkRaystageScalars::HasFiniteValue(vtkDataArray* scalars, int vectorMode, int vectorComponent)
 {
-  const std::vector<double> values = Read(scalars, vectorMode, vectorComponent);
-  return std::any_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+  if (!scalars || scalars->GetNumberOfTuples() == 0)
+  {
+    return false;
+  }
+  const std::array<double, 2> found = ReadFiniteRange(scalars, vectorMode, vectorComponent);
+  return found[0] <= found[1];
 }
 
 bool vtkRaystageScalars::NeedsDoublePrecision(vtkDataArray* scalars)
@@ -256,34 +302,80 @@ bool vtkRaystageScalars::NeedsDoublePrecision(vtkDataArray* scalars)
     type == VTK_UNSIGNED_LONG_LONG || type == VTK_ID_TYPE;
 }
 
-std::vector<float> vtkRaystageScalars::ReadNormalised(vtkDataArray* scalars, int vectorMode,
-  int vectorComponent, double range[2], bool rangeGiven)
+void vtkRaystageScalars::FindFiniteRange(
+  vtkDataArray* scalars, int vectorMode, int vectorComponent, double range[2])
 {
-  if (!NeedsDoublePrecision(scalars))
+  range[0] = range[1] = 0.0;
+  if (!scalars || scalars->GetNumberOfTuples() == 0)
   {
-    std::vector<float> values = ReadFloat(scalars, vectorMode, vectorComponent);
-    if (!rangeGiven)
+    return;
+  }
+  if (ReadsMagnitude(scalars, vectorMode))
+  {
+    const std::array<double, 2> found = ReadFiniteRange(scalars, vectorMode, vectorComponent);
+    if (found[0] <= found[1])
     {
-      FiniteRange(values, range);
+      range[0] = found[0];
+      range[1] = found[1];
     }
-    Normalise(values, range);
-    return values;
+    return;
   }
-  // Range and normalisation in double; only the values in [0,1] become float.
-  const std::vector<double> wide = Read(scalars, vectorMode, vectorComponent);
-  if (!rangeGiven)
+  const int component = ReadComponent(scalars, vectorMode, vectorComponent);
+  if (component < 0 || component >= scalars->GetNumberOfComponents())
   {
-    FiniteRange(wide, range);
+    return;
   }
+  // One component: its values are exact in float unless NeedsDoublePrecision,
+  // so the array's cached finite range is the range of what is uploaded.
+  scalars->GetFiniteRange(range, component);
+  if (!(range[0] <= range[1]))
+  {
+    range[0] = range[1] = 0.0;
+  }
+}
+
+void vtkRaystageScalars::ReadNormalisedTuples(vtkDataArray* scalars, int vectorMode,
+  int vectorComponent, const double range[2], vtkIdType first, vtkIdType count, float* out)
+{
   const double lo = range[0];
   const double scale = range[1] > lo ? 1.0 / (range[1] - lo) : 0.0;
-  std::vector<float> values(wide.size());
-  vtkSMPTools::For(0, static_cast<vtkIdType>(wide.size()), [&](vtkIdType begin, vtkIdType end) {
+  if (!NeedsDoublePrecision(scalars))
+  {
+    ReadTuples(scalars, vectorMode, vectorComponent, first, count, out);
+    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const float v = out[i];
+        out[i] = std::isfinite(v) ? static_cast<float>((v - lo) * scale) : 0.0f;
+      }
+    });
+    return;
+  }
+  // Range and normalisation in double; only the values in [0,1] become float.
+  std::vector<double> wide(count);
+  ReadTuples(scalars, vectorMode, vectorComponent, first, count, wide.data());
+  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
       const double v = (wide[i] - lo) * scale;
-      values[i] = std::isfinite(wide[i]) && std::isfinite(v) ? static_cast<float>(v) : 0.0f;
+      out[i] = std::isfinite(wide[i]) && std::isfinite(v) ? static_cast<float>(v) : 0.0f;
     }
   });
+}
+
+std::vector<float> vtkRaystageScalars::ReadNormalised(vtkDataArray* scalars, int vectorMode,
+  int vectorComponent, double range[2], bool rangeGiven)
+{
+  if (!scalars)
+  {
+    return {};
+  }
+  if (!rangeGiven)
+  {
+    FindFiniteRange(scalars, vectorMode, vectorComponent, range);
+  }
+  std::vector<float> values(scalars->GetNumberOfTuples());
+  ReadNormalisedTuples(scalars, vectorMode, vectorComponent, range, 0,
+    static_cast<vtkIdType>(values.size()), values.data());
   return values;
 }

@@ -31,6 +31,8 @@
 // Plain C++ API (no vtkObject): hidden from VTK's wrapping tools.
 #ifndef __VTK_WRAP__
 
+#include "vtkType.h" // for vtkIdType
+
 #include <string>
 #include <vector>
 
@@ -99,6 +101,21 @@ public:
    */
   static std::vector<float> ReadNormalised(vtkDataArray* scalars, int vectorMode,
     int vectorComponent, double range[2], bool rangeGiven = false);
+
+  /**
+   * The finite range of the values ReadNormalised() reads, without a copy of
+   * the array: its cached finite range for one component, the magnitudes read a
+   * chunk at a time otherwise. (0, 0) when there is no finite value.
+   */
+  static void FindFiniteRange(
+    vtkDataArray* scalars, int vectorMode, int vectorComponent, double range[2]);
+
+  /**
+   * Tuples [first, first + count) normalised over `range` into `out`, bit for
+   * bit as ReadNormalised() gives them: a slab of the volume at a time.
+   */
+  static void ReadNormalisedTuples(vtkDataArray* scalars, int vectorMode, int vectorComponent,
+    const double range[2], vtkIdType first, vtkIdType count, float* out);
 
   /// Whether any value read (as Read()) is finite: false for all-NaN/Inf scalars.
   static bool HasFiniteValue(vtkDataArray* scalars, int vectorMode, int vectorComponent);
