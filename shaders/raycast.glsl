@@ -95,7 +95,9 @@
 in vec2 texCoord; // from shaders/quad_vertex.glsl: [0,1] across the viewport
 
 uniform vec2 in_viewportSize;
-uniform sampler3D in_volume;          // scalars normalised to [0,1] over the data range
+uniform sampler3D in_volume;          // the scalars in their own precision (R8, R16, R32F)
+uniform float in_volumeScale;         // texel * scale + shift: normalised to [0,1] over the data range
+uniform float in_volumeShift;
 uniform vec3 in_volumeDimensions;     // points per axis
 uniform float in_samplingRate;        // samples per voxel along the ray
 uniform mat3 in_textureToWorldLinear; // texture-space direction -> world-space vector
@@ -143,7 +145,9 @@ float rs_sampleVolume(vec3 t)
 {
   rs_countTextureSample();
   // Texture coordinate 0 and 1 are the first and last point centres.
-  return texture(in_volume, (t * (in_volumeDimensions - 1.0) + 0.5) / in_volumeDimensions).r;
+  float texel =
+    texture(in_volume, (t * (in_volumeDimensions - 1.0) + 0.5) / in_volumeDimensions).r;
+  return texel * in_volumeScale + in_volumeShift;
 }
 
 // True where texture position t lies on a face shared with another piece: a

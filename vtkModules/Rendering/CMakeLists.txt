@@ -43,6 +43,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageShaderComposer
     vtkRaystageShaderFolder
     vtkRaystageStatisticsPass
+    vtkRaystageVolumeUpload
   PRIVATE_HEADERS
     vtkRaystageFramePlan.h
     vtkRaystageMatrixUtilities.h

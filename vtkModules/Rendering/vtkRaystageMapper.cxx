@@ -347,7 +347,11 @@ bool vtkRaystageMapper::DrawPiece(vtkOpenGLRenderWindow* window, vtkRenderer* re
   }
   if (uploaded)
   {
-    this->EmptySpace->SetVolume(this->Resources->Volume.TakeValues(),
+    // The block grid reads its values from the scalars (no copy kept).
+    double range[2] = { this->Resources->Volume.GetDataRange()[0],
+                        this->Resources->Volume.GetDataRange()[1] };
+    this->EmptySpace->SetVolume(vtkRaystageScalars::ReadNormalised(scalars, this->VectorMode,
+                                  this->VectorComponent, range, true),
                                 this->Resources->Volume.GetDimensions());
   }
   this->Resources->Table1D.Update(window, vol->GetProperty());
@@ -916,6 +920,9 @@ void vtkRaystageMapper::RecordStatistics(const vtkRaystageFramePlan& plan)
     this->BoxEntryExit->GetNumberOfRedraws() +
     (this->EntryExitProvider ? this->EntryExitProvider->GetNumberOfRedraws() : 0);
   stats.VolumeUploads = this->Resources->Volume.GetNumberOfUploads();
+  stats.ResidentTextureBytes = this->Resources->Volume.GetTextureBytes();
+  stats.Bricks = this->Resources->Volume.IsReady() ? 1 : 0;
+  stats.ResidentBricks = stats.Bricks;
   stats.TransferFunctionUploads = this->Resources->Table1D.GetNumberOfUploads();
   stats.OccupancyUpdates = this->EmptySpace->GetNumberOfClassifications();
 }

@@ -96,6 +96,9 @@ struct vtkRaystageFrameStatistics
   bool EntryExitRedrawn = false;         ///< this frame redrew the entry/exit textures
   bool EmptySpaceSkipped = false;        ///< this frame skipped empty blocks
   double EmptyBlockFraction = 0;         ///< blocks empty under the current classification
+  vtkIdType ResidentTextureBytes = 0;    ///< bytes of volume texture held (this rank's piece)
+  int Bricks = 0;                        ///< bricks the volume is cut into (1: one texture)
+  int ResidentBricks = 0;                ///< of those, held as texture
   int EntryExitRenders = 0;              ///< totals since construction
   int VolumeUploads = 0;
   int TransferFunctionUploads = 0;

@@ -104,27 +104,15 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     this->UploadedScalars = nullptr;
     return false;
   }
-  // Pieces on several ranks normalise over the range they share.
-  this->SharedRange = sharedRange != nullptr;
-  if (sharedRange)
+  if (!this->FindRange(scalars, vectorMode, component, sharedRange, error))
   {
-    this->DataRange[0] = sharedRange[0];
-    this->DataRange[1] = sharedRange[1];
-  }
-  this->Values = vtkRaystageScalars::ReadNormalised(
-    scalars, vectorMode, component, this->DataRange, this->SharedRange);
-  if (this->DataRange[0] == this->DataRange[1] &&
-    !vtkRaystageScalars::HasFiniteValue(scalars, vectorMode, component))
-  {
-    error = std::string("Raystage: the scalars '") +
-      (scalars->GetName() ? scalars->GetName() : "(unnamed)") +
-      "' hold no finite value (all NaN or Inf); nothing is drawn.";
     this->UploadedScalars = nullptr;
     return false;
   }
+  this->Format =
+    vtkRaystageVolumeUpload::ChooseFormat(scalars, vectorMode, component, this->DataRange);
   this->ResetTexture(window);
-  if (!this->Texture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2],
-                                      1, VTK_FLOAT, this->Values.data()))
+  if (!vtkRaystageVolumeUpload::Allocate(this->Texture, this->Format, this->Dimensions))
   {
     error = "Raystage: could not create the 3D texture (" + std::to_string(this->Dimensions[0]) +
       " x " + std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) +
@@ -132,6 +120,9 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     this->UploadedScalars = nullptr;
     return false;
   }
+  const int origin[3] = { 0, 0, 0 };
+  vtkRaystageVolumeUpload::UploadRegion(this->Texture, scalars, vectorMode, component,
+    this->DataRange, this->Format, this->Dimensions, origin, this->Dimensions, origin);
   ++this->Version;
   this->UploadTime = dataTime;
   this->UploadedScalars = scalars;
@@ -140,9 +131,43 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   return true;
 }
 
+bool vtkRaystageVolumeTexture::FindRange(vtkDataArray* scalars, int vectorMode, int component,
+  const double* sharedRange, std::string& error)
+{
+  // Pieces on several ranks normalise over the range they share.
+  this->SharedRange = sharedRange != nullptr;
+  if (sharedRange)
+  {
+    this->DataRange[0] = sharedRange[0];
+    this->DataRange[1] = sharedRange[1];
+  }
+  else
+  {
+    vtkRaystageScalars::FindFiniteRange(scalars, vectorMode, component, this->DataRange);
+  }
+  if (this->DataRange[0] == this->DataRange[1] &&
+    !vtkRaystageScalars::HasFiniteValue(scalars, vectorMode, component))
+  {
+    error = std::string("Raystage: the scalars '") +
+      (scalars->GetName() ? scalars->GetName() : "(unnamed)") +
+      "' hold no finite value (all NaN or Inf); nothing is drawn.";
+    return false;
+  }
+  return true;
+}
+
+vtkIdType vtkRaystageVolumeTexture::GetTextureBytes() const
+{
+  return this->IsReady() ? static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1] *
+      this->Dimensions[2] * this->Format.BytesPerVoxel
+                         : 0;
+}
+
 void vtkRaystageVolumeTexture::Bind(vtkShaderProgram* program)
 {
   this->BindTexture(program, "in_volume");
+  program->SetUniformf("in_volumeScale", static_cast<float>(this->Format.Scale));
+  program->SetUniformf("in_volumeShift", static_cast<float>(this->Format.Shift));
   const float dims[3] = { static_cast<float>(this->Dimensions[0]),
                           static_cast<float>(this->Dimensions[1]),
                           static_cast<float>(this->Dimensions[2]) };

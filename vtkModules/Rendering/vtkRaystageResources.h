@@ -13,6 +13,7 @@
 #define vtkRaystageResources_h
 
 #include "vtkNew.h"
+#include "vtkRaystageVolumeUpload.h" // for vtkRaystageVolumeFormat
 #include "vtkTextureObject.h"
 #include "vtkType.h"
 
@@ -57,7 +58,11 @@ protected:
   vtkNew<vtkTextureObject> Texture;
 };
 
-/// The scalars as a 3D texture, normalised to [0,1] over their finite range.
+/**
+ * The scalars as a 3D texture in their own precision (vtkRaystageVolumeUpload):
+ * the shader's value, texel * in_volumeScale + in_volumeShift, is the scalar
+ * normalised to [0,1] over the finite data range.
+ */
 class vtkRaystageVolumeTexture : public vtkRaystageResource
 {
 public:
@@ -73,10 +78,11 @@ public:
 
   const double* GetDataRange() const { return this->DataRange; }
   const int* GetDimensions() const { return this->Dimensions; }
-  /// The normalised values of the last upload, handed over once (to the block grid).
-  std::vector<float> TakeValues() { return std::move(this->Values); }
+  const vtkRaystageVolumeFormat& GetFormat() const { return this->Format; }
+  /// Bytes the texture holds (0 before an upload).
+  vtkIdType GetTextureBytes() const;
 
-  /// in_volume, in_volumeDimensions.
+  /// in_volume, in_volumeDimensions, in_volumeScale, in_volumeShift.
   void Bind(vtkShaderProgram* program);
   void Release(vtkWindow* window) override;
 
@@ -88,7 +94,11 @@ private:
   double DataRange[2] = { 0, 1 };
   bool SharedRange = false; // DataRange was given, not found
   int Dimensions[3] = { 0, 0, 0 };
-  std::vector<float> Values;
+  vtkRaystageVolumeFormat Format;
+
+  // The range to normalise over (found or shared); false when there is no finite value.
+  bool FindRange(vtkDataArray* scalars, int vectorMode, int component, const double* sharedRange,
+    std::string& error);
 };
 
 /// The 1D colour and opacity transfer function as an RGBA table.

@@ -1,0 +1,170 @@
+// VTK-HeaderTest-Exclude: vtkRaystageVolumeUpload.cxx
+#include "vtkRaystageVolumeUpload.h"
+
+#include "vtkRaystageScalars.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkSMPTools.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace
+{
+// Slab buffers stay below this many bytes (at least one xy-layer).
+constexpr size_t SlabBytes = size_t(32) << 20;
+
+// out[i] = value of tuple first + i (one component) minus the type's minimum.
+struct ShiftWorker
+{
+  template <typename ArrayT, typename T>
+  void operator()(ArrayT* array, int component, vtkIdType first, vtkIdType count,
+    double typeMinimum, T* out) const
+  {
+    const auto tuples = vtk::DataArrayTupleRange(array, first, first + count);
+    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        out[i] = static_cast<T>(static_cast<double>(tuples[i][component]) - typeMinimum);
+      }
+    });
+  }
+};
+
+template <typename T>
+void ReadShifted(vtkDataArray* scalars, int component, vtkIdType first, vtkIdType count,
+  double typeMinimum, T* out)
+{
+  ShiftWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(
+        scalars, worker, component, first, count, typeMinimum, out))
+  {
+    worker(scalars, component, first, count, typeMinimum, out);
+  }
+}
+
+unsigned int InternalFormat(int texelType)
+{
+  return texelType == VTK_UNSIGNED_CHAR ? GL_R8
+                                        : (texelType == VTK_UNSIGNED_SHORT ? GL_R16 : GL_R32F);
+}
+
+unsigned int TexelDataType(int texelType)
+{
+  return texelType == VTK_UNSIGNED_CHAR
+    ? GL_UNSIGNED_BYTE
+    : (texelType == VTK_UNSIGNED_SHORT ? GL_UNSIGNED_SHORT : GL_FLOAT);
+}
+
+// Whether the array's own memory is already the texels (one unsigned 8/16-bit component).
+bool IsTexelMemory(vtkDataArray* scalars, const vtkRaystageVolumeFormat& format)
+{
+  return !format.Normalised && format.TypeMinimum == 0.0 &&
+    scalars->GetNumberOfComponents() == 1 && scalars->GetDataType() == format.TexelType &&
+    scalars->HasStandardMemoryLayout();
+}
+
+// Fills `slab` with the texels of tuples [first, first + count).
+void ReadTexels(vtkDataArray* scalars, int vectorMode, int vectorComponent, const double range[2],
+  const vtkRaystageVolumeFormat& format, vtkIdType first, vtkIdType count, void* slab)
+{
+  const int component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, vectorComponent);
+  if (format.Normalised)
+  {
+    vtkRaystageScalars::ReadNormalisedTuples(scalars, vectorMode, vectorComponent, range, first,
+      count, static_cast<float*>(slab));
+  }
+  else if (format.TexelType == VTK_UNSIGNED_CHAR)
+  {
+    ReadShifted(scalars, component, first, count, format.TypeMinimum,
+      static_cast<unsigned char*>(slab));
+  }
+  else
+  {
+    ReadShifted(scalars, component, first, count, format.TypeMinimum,
+      static_cast<unsigned short*>(slab));
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkRaystageVolumeFormat vtkRaystageVolumeUpload::ChooseFormat(
+  vtkDataArray* scalars, int vectorMode, int vectorComponent, const double range[2])
+{
+  vtkRaystageVolumeFormat format;
+  const int type = scalars ? scalars->GetDataType() : VTK_FLOAT;
+  const bool small = type == VTK_CHAR || type == VTK_SIGNED_CHAR || type == VTK_UNSIGNED_CHAR ||
+    type == VTK_SHORT || type == VTK_UNSIGNED_SHORT;
+  if (!small || vtkRaystageScalars::ReadsMagnitude(scalars, vectorMode))
+  {
+    return format; // R32F, normalised on the CPU
+  }
+  const bool eightBit = scalars->GetDataTypeSize() == 1;
+  format.TexelType = eightBit ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT;
+  format.BytesPerVoxel = eightBit ? 1 : 2;
+  format.Normalised = false;
+  format.TypeMinimum = (type == VTK_UNSIGNED_CHAR || type == VTK_UNSIGNED_SHORT)
+    ? 0.0
+    : scalars->GetDataTypeMin();
+  // texel t = (v - TypeMinimum) / maxCode; normalised n = (v - range[0]) / width.
+  const double maxCode = eightBit ? 255.0 : 65535.0;
+  const double width = range[1] - range[0];
+  format.Scale = width > 0 ? maxCode / width : 0.0;
+  format.Shift = width > 0 ? (format.TypeMinimum - range[0]) / width : 0.0;
+  return format;
+}
+
+bool vtkRaystageVolumeUpload::Allocate(
+  vtkTextureObject* texture, const vtkRaystageVolumeFormat& format, const int size[3])
+{
+  texture->SetInternalFormat(InternalFormat(format.TexelType));
+  texture->SetFormat(GL_RED);
+  texture->SetDataType(TexelDataType(format.TexelType));
+  return texture->Allocate3D(size[0], size[1], size[2], 1, format.TexelType);
+}
+
+void vtkRaystageVolumeUpload::UploadRegion(vtkTextureObject* texture, vtkDataArray* scalars,
+  int vectorMode, int vectorComponent, const double range[2],
+  const vtkRaystageVolumeFormat& format, const int dims[3], const int first[3],
+  const int size[3], const int offset[3])
+{
+  const vtkIdType layer = static_cast<vtkIdType>(dims[0]) * dims[1];
+  const bool direct = IsTexelMemory(scalars, format);
+  const int depth = direct
+    ? size[2]
+    : static_cast<int>(std::max<size_t>(1, SlabBytes / (layer * format.BytesPerVoxel)));
+  std::vector<unsigned char> slab(direct ? 0 : layer * format.BytesPerVoxel * std::min(depth, size[2]));
+  texture->Activate(); // a unit of its own: binding on the active unit would replace another's
+  // Other uploads rely on the context's unpacking state (VTK sets alignment 1): restore it.
+  GLint alignment = 1;
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, dims[0]);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, dims[1]);
+  for (int z = 0; z < size[2]; z += depth)
+  {
+    const int count = std::min(depth, size[2] - z);
+    const vtkIdType firstTuple = layer * (first[2] + z);
+    const unsigned char* bytes = direct
+      ? static_cast<const unsigned char*>(scalars->GetVoidPointer(0)) +
+        firstTuple * format.BytesPerVoxel
+      : slab.data();
+    if (!direct)
+    {
+      ReadTexels(
+        scalars, vectorMode, vectorComponent, range, format, firstTuple, layer * count, slab.data());
+    }
+    const size_t corner =
+      (static_cast<size_t>(first[1]) * dims[0] + first[0]) * format.BytesPerVoxel;
+    glTexSubImage3D(GL_TEXTURE_3D, 0, offset[0], offset[1], offset[2] + z, size[0], size[1],
+      count, GL_RED, TexelDataType(format.TexelType), bytes + corner);
+  }
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+  texture->Deactivate();
+}

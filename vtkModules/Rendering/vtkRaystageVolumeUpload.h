@@ -1,0 +1,66 @@
+/**
+ * @class   vtkRaystageVolumeUpload
+ * @brief   The scalars into a 3D texture in their own precision, a slab at a time.
+ *
+ * How vtkRaystageMapper's volume texture holds values (ChooseFormat) and how
+ * they get there (UploadRegion), with no full-size copy on the CPU:
+ *
+ * - 8- and 16-bit integers, one component read, become normalised R8 / R16
+ *   texels (signed ones shifted by the type's minimum), as many bytes per
+ *   voxel as the input. Single-component arrays go to OpenGL straight from
+ *   their memory; components of vectors through a slab buffer.
+ * - Everything else (float, double, 32/64-bit integers, magnitudes) becomes
+ *   R32F, normalised to [0,1] over the data range in double precision where
+ *   the type needs it (vtkRaystageScalars::ReadNormalisedTuples), a slab of
+ *   whole xy-layers at a time.
+ *
+ * The shader's value is texel * Scale + Shift: (v - range[0]) / (range[1] -
+ * range[0]) for both (shaders/raycast.glsl, rs_sampleVolume). Regions let a
+ * brick of the volume go to its own place in a larger texture.
+ */
+#ifndef vtkRaystageVolumeUpload_h
+#define vtkRaystageVolumeUpload_h
+
+#include "vtkType.h"
+
+class vtkDataArray;
+class vtkTextureObject;
+
+/// A volume texture's texel type and its map to normalised values.
+struct vtkRaystageVolumeFormat
+{
+  int TexelType = VTK_FLOAT;  ///< VTK_UNSIGNED_CHAR (R8), VTK_UNSIGNED_SHORT (R16) or VTK_FLOAT (R32F)
+  int BytesPerVoxel = 4;
+  double Scale = 1.0;         ///< normalised value = texel * Scale + Shift
+  double Shift = 0.0;
+  double TypeMinimum = 0.0;   ///< subtracted from 8/16-bit values before they become texels
+  bool Normalised = true;     ///< R32F texels already normalised (Scale 1, Shift 0)
+};
+
+class vtkRaystageVolumeUpload
+{
+public:
+  /**
+   * The texel format for reading `scalars` (vector mode, component as
+   * vtkRaystageScalars) normalised over `range`.
+   */
+  static vtkRaystageVolumeFormat ChooseFormat(
+    vtkDataArray* scalars, int vectorMode, int vectorComponent, const double range[2]);
+
+  /// Allocates `texture` (context set) as `size` texels of the format; false on failure.
+  static bool Allocate(vtkTextureObject* texture, const vtkRaystageVolumeFormat& format,
+    const int size[3]);
+
+  /**
+   * Writes the points first .. first + size - 1 of the volume (dimensions
+   * `dims`, x fastest) into the allocated `texture` at texel `offset`.
+   */
+  static void UploadRegion(vtkTextureObject* texture, vtkDataArray* scalars, int vectorMode,
+    int vectorComponent, const double range[2], const vtkRaystageVolumeFormat& format,
+    const int dims[3], const int first[3], const int size[3], const int offset[3]);
+
+  vtkRaystageVolumeUpload() = delete;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRaystageVolumeUpload.h
