@@ -9,6 +9,7 @@ set(regression_tests
 set(plain_tests
   TestRaystageMatchesStock
   TestRaystageInputTypes
+  TestRaystageNativeTextures
   TestRaystageShaderReplacement
   TestRaystageShaderDirectory
   TestRaystageModules
