@@ -8,14 +8,20 @@ namespace raystage_bench
 {
 const char* const Usage =
   "usage: raystage-bench [--data FILE...] [--datasets NAME,...] [--out DIR] [--size W H] "
-  "[--quick]\n"
+  "[--quick] [--sizes] [--tf FILE]\n"
   "  --data FILE...     volumes readable by VTK (.vti, .vtk structured points, .mhd/.mha)\n"
   "  --datasets LIST    generated volumes, comma separated: ml41 ml64 ml128 ml256 sparse128\n"
   "                     sparse256 wavelet128 wavelet256 (default: ml41,ml256,sparse256,\n"
   "                     wavelet256; with --quick: ml41,ml128,sparse128,wavelet128)\n"
   "  --out DIR          output folder (default bench-output)\n"
   "  --size W H         image size (default 512 512)\n"
-  "  --quick            rates 0.5 1 2 4, smaller volumes, 5 timed frames: a few minutes\n";
+  "  --quick            rates 0.5 1 2 4, smaller volumes, 5 timed frames: a few minutes\n"
+  "  --sizes            also the size rows (dataset group \"sizes\": sparse512u8,\n"
+  "                     sparse1024u8, ml1024u16, long2100u8; sparse64u8 is a small one):\n"
+  "                     memory, texture bytes, time to first image, ms/frame and RMSE of\n"
+  "                     Raystage and the stock mapper, each in a fresh child process\n"
+  "  --tf FILE          a ParaView preset JSON (colour map and opacity) for every dataset\n"
+  "                     instead of the bench's transfer functions\n";
 
 namespace
 {
@@ -34,41 +40,71 @@ void AppendList(const char* text, std::vector<std::string>& names)
 }
 } // namespace
 
+namespace
+{
+// An option that takes values (argv[i] is `arg`; i moves past its values). False when `arg`
+// is not one or its values are missing.
+bool ParseValueOption(const std::string& arg, int argc, char* argv[], int& i, Options& options)
+{
+  if (arg == "--data")
+  {
+    while (i + 1 < argc && std::strncmp(argv[i + 1], "--", 2) != 0)
+    {
+      options.DataFiles.emplace_back(argv[++i]);
+    }
+    return !options.DataFiles.empty();
+  }
+  const int values = arg == "--size" ? 2 : arg == "--size-row" ? 3 : 1;
+  if (i + values >= argc)
+  {
+    return false;
+  }
+  if (arg == "--datasets")
+  {
+    AppendList(argv[++i], options.Datasets);
+  }
+  else if (arg == "--out")
+  {
+    options.Out = argv[++i];
+  }
+  else if (arg == "--tf")
+  {
+    options.TransferFunctionFile = argv[++i];
+  }
+  else if (arg == "--size")
+  {
+    options.Width = std::atoi(argv[++i]);
+    options.Height = std::atoi(argv[++i]);
+    options.SizeGiven = true;
+  }
+  else if (arg == "--size-row")
+  {
+    options.ChildDataset = argv[++i];
+    options.ChildMapper = argv[++i];
+    options.ChildImage = argv[++i];
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+} // namespace
+
 bool ParseOptions(int argc, char* argv[], Options& options)
 {
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if (arg == "--data")
-    {
-      while (i + 1 < argc && std::strncmp(argv[i + 1], "--", 2) != 0)
-      {
-        options.DataFiles.emplace_back(argv[++i]);
-      }
-      if (options.DataFiles.empty())
-      {
-        return false;
-      }
-    }
-    else if (arg == "--datasets" && i + 1 < argc)
-    {
-      AppendList(argv[++i], options.Datasets);
-    }
-    else if (arg == "--out" && i + 1 < argc)
-    {
-      options.Out = argv[++i];
-    }
-    else if (arg == "--size" && i + 2 < argc)
-    {
-      options.Width = std::atoi(argv[++i]);
-      options.Height = std::atoi(argv[++i]);
-      options.SizeGiven = true;
-    }
-    else if (arg == "--quick")
+    if (arg == "--quick")
     {
       options.Quick = true;
     }
-    else
+    else if (arg == "--sizes")
+    {
+      options.Sizes = true;
+    }
+    else if (!ParseValueOption(arg, argc, argv, i, options))
     {
       return false;
     }
@@ -85,7 +121,7 @@ std::vector<double> SamplingRates(const Options& options)
 
 std::vector<std::string> GeneratedDatasetNames(const Options& options)
 {
-  if (!options.Datasets.empty() || !options.DataFiles.empty())
+  if (!options.Datasets.empty() || !options.DataFiles.empty() || options.Sizes)
   {
     return options.Datasets;
   }

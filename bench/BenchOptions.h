@@ -19,6 +19,13 @@ struct Options
   int Height = 512;
   bool SizeGiven = false;
   bool Quick = false;
+  bool Sizes = false;               // --sizes: the size rows of the "sizes" group
+  std::string TransferFunctionFile; // --tf: a ParaView preset JSON for every dataset
+  // The hidden --size-row DATASET MAPPER IMAGE: this process is the child that measures one
+  // size row (BenchSizes.h) and writes its float image to IMAGE.
+  std::string ChildDataset;
+  std::string ChildMapper;
+  std::string ChildImage;
 };
 
 /// The usage text (printed on bad arguments).
@@ -30,7 +37,10 @@ bool ParseOptions(int argc, char* argv[], Options& options);
 /// The sampling rates swept (samples per voxel): 0.25 to 8, or 0.5 to 4 with --quick.
 std::vector<double> SamplingRates(const Options& options);
 
-/// The generated datasets to run: --datasets, else the default set (none with only --data).
+/**
+ * The generated datasets named: --datasets (the group name "sizes" included
+ * as it is), else the default set (none with --data or --sizes alone).
+ */
 std::vector<std::string> GeneratedDatasetNames(const Options& options);
 } // namespace raystage_bench
 

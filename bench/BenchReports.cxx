@@ -86,6 +86,61 @@ const char* const MarkdownIntro =
   "of them that fall in 8^3 blocks that can be visible (1: nothing sampled in empty "
   "space).\n\n";
 
+const char* const SizesIntro =
+  "## sizes\n\n"
+  "Big generated volumes, Raystage and the stock vtkOpenGLGPUVolumeRayCastMapper at 1 sample "
+  "per voxel (no jittering, rays ended at opacity 1 - 1/255), each (dataset, mapper) in a "
+  "fresh child process. *Host growth*: VmRSS after the first image minus VmRSS before the "
+  "mapper was created (the dataset and the OpenGL context already exist). *Peak*: the "
+  "child's VmHWM at its end, the generated dataset included. *Texture*: the volume's 3D "
+  "texture bytes; *est.* = the input type's bytes per voxel x voxels (the stock mapper); "
+  "*TODO est.* = 4 bytes per voxel, Raystage's 32-bit float upload, until "
+  "vtkRaystageFrameStatistics reports resident texture bytes. *First image*: from creating the "
+  "mapper to the end of the first Render() with glFinish (upload, block grid, shader "
+  "compile); for the reference row, its CPU render time. *ms/frame*: median of the timed "
+  "frames after the first (count in *frames*). *RMSE* (1/255) of the float image against "
+  "*RMSE vs*: the CPU reference (4 samples per voxel, no automatic convergence) where the "
+  "volume has at most 512^3 voxels; above that a reference takes minutes and 8 bytes per "
+  "voxel, so Raystage is compared with the stock mapper (*vtk-gpu*). *error*: the mapper "
+  "reported an error and drew nothing (the message is given).\n\n";
+
+std::string SizeCell(double value, const char* format)
+{
+  return value >= 0 ? Format(format, value) : std::string("-");
+}
+
+void WriteSizesTable(std::ostream& out, const std::vector<SizeRow>& sizes)
+{
+  out << SizesIntro;
+  out << "| dataset | voxels | type | mapper | host growth MiB | peak MiB | texture MiB | first "
+         "image s | ms/frame | frames | RMSE (1/255) | RMSE vs | status |\n";
+  out << "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
+  for (const SizeRow& r : sizes)
+  {
+    const std::string texture = SizeCell(r.TextureBytes / 1048576.0, "%.2f") +
+      (r.TextureNote.empty() || r.TextureBytes < 0 ? "" : " (" + r.TextureNote + ")");
+    out << "| " << r.Dataset << " | " << r.Voxels << " | " << r.Type << " | " << r.Mapper << " | "
+        << SizeCell(r.GrowthMiB, "%.1f") << " | " << SizeCell(r.PeakMiB, "%.1f") << " | "
+        << texture << " | " << SizeCell(r.FirstImageSeconds, "%.2f") << " | "
+        << SizeCell(r.MsPerFrame, "%.1f") << " | "
+        << (r.Frames > 0 ? std::to_string(r.Frames) : std::string("-")) << " | "
+        << SizeCell(255.0 * r.RMSE, "%.3f") << " | "
+        << (r.RMSEAgainst.empty() ? "-" : r.RMSEAgainst) << " | " << r.Status
+        << (r.Message.empty() ? "" : ": " + r.Message) << " |\n";
+  }
+  out << "\nTransfer functions:\n\n";
+  std::string last;
+  for (const SizeRow& r : sizes)
+  {
+    if (r.Dataset != last && !r.TransferFunction.empty())
+    {
+      out << "- " << r.Dataset << ": " << r.TransferFunction << "\n";
+      last = r.Dataset;
+    }
+  }
+  out << "\n";
+}
+
 // A dataset's heading, its description and its table of rows.
 void WriteDatasetTable(std::ostream& out, const DatasetSummary& s, const std::vector<Row>& rows)
 {
@@ -249,17 +304,46 @@ bool WriteCsv(const std::string& path, const std::vector<Row>& rows)
 }
 
 bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
-  const std::vector<DatasetSummary>& summaries, const Options& options, double seconds)
+  const std::vector<DatasetSummary>& summaries, const std::vector<SizeRow>& sizes,
+  const Options& options, double seconds)
 {
   std::ofstream out(path);
   out << "# raystage-bench results\n\n";
   out << options.Width << "x" << options.Height << " pixels"
       << (options.Quick ? ", --quick" : "") << "; total " << Format("%.0f", seconds)
-      << MarkdownIntro;
+      << (summaries.empty() ? " s.\n\n" : MarkdownIntro);
+  if (!options.TransferFunctionFile.empty())
+  {
+    out << "Transfer function of every dataset: `--tf " << options.TransferFunctionFile
+        << "` (a ParaView preset; each dataset says how it was mapped to its data).\n\n";
+  }
   for (const DatasetSummary& s : summaries)
   {
     WriteDatasetTable(out, s, rows);
     WriteRatioTable(out, s.Data.Name, rows);
+  }
+  if (!sizes.empty())
+  {
+    WriteSizesTable(out, sizes);
+  }
+  return static_cast<bool>(out);
+}
+
+bool WriteSizesCsv(const std::string& path, const std::vector<SizeRow>& sizes)
+{
+  std::ofstream out(path);
+  out << "dataset,voxels,type,mapper,status,host_growth_mib,peak_mib,texture_mib,texture_note,"
+         "first_image_s,ms_per_frame,frames,rmse,rmse_against,message\n";
+  for (const SizeRow& r : sizes)
+  {
+    std::string message = r.Message;
+    std::replace(message.begin(), message.end(), '"', '\'');
+    out << r.Dataset << "," << r.Voxels << "," << r.Type << "," << r.Mapper << "," << r.Status
+        << "," << JsonNumber(r.GrowthMiB) << "," << JsonNumber(r.PeakMiB) << ","
+        << JsonNumber(r.TextureBytes >= 0 ? r.TextureBytes / 1048576.0 : -1.0) << ","
+        << r.TextureNote << "," << JsonNumber(r.FirstImageSeconds) << ","
+        << JsonNumber(r.MsPerFrame) << "," << r.Frames << "," << JsonNumber(r.RMSE) << ","
+        << r.RMSEAgainst << ",\"" << message << "\"\n";
   }
   return static_cast<bool>(out);
 }

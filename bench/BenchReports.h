@@ -9,6 +9,7 @@
 
 #include "BenchOptions.h"
 #include "BenchRun.h"
+#include "BenchSizes.h"
 
 #include <string>
 #include <vector>
@@ -19,9 +20,13 @@ bool WriteJson(const std::string& path, const std::vector<Row>& rows);
 
 bool WriteCsv(const std::string& path, const std::vector<Row>& rows);
 
-/// `seconds`: the bench's whole run time.
+/// `seconds`: the bench's whole run time. The sizes table follows the sweeps' when there are size rows.
 bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
-  const std::vector<DatasetSummary>& summaries, const Options& options, double seconds);
+  const std::vector<DatasetSummary>& summaries, const std::vector<SizeRow>& sizes,
+  const Options& options, double seconds);
+
+/// The size rows (BenchSizes.h) as CSV, one line per (dataset, mapper).
+bool WriteSizesCsv(const std::string& path, const std::vector<SizeRow>& sizes);
 
 /// One chart per dataset, one line per series (renderer and configuration), a mark per rate.
 bool WritePlot(const std::string& path, const std::vector<Row>& rows,

@@ -5,7 +5,8 @@ set(bench_modules
   VTK::RenderingContextOpenGL2 VTK::ChartsCore VTK::ViewsContext2D VTK::ImagingCore
   VTK::IOXML VTK::IOLegacy VTK::IOImage)
 add_executable(raystage-bench
-  raystage-bench.cxx BenchDatasets.cxx BenchOptions.cxx BenchReports.cxx BenchRun.cxx)
+  raystage-bench.cxx BenchDatasets.cxx BenchOptions.cxx BenchReports.cxx BenchRun.cxx
+  BenchSizes.cxx BenchSizeRow.cxx)
 target_link_libraries(raystage-bench PRIVATE
   RaystageToolkit Raystage::Rendering Raystage::ProxyGeometry Raystage::Reference
   VTK::CommonSystem VTK::vtksys ${bench_modules})

@@ -15,18 +15,29 @@
 // (log-log RMSE against ms/frame, one chart per dataset) and per dataset
 // reference-<name>.exr / .png.
 //
+// --sizes (or size datasets in --datasets, the group "sizes") adds the size
+// rows: big generated volumes, per mapper host memory, texture bytes, time to
+// first image, ms/frame and RMSE, each measured in a child process of this
+// executable (BenchSizes.h); sizes.csv and a "sizes" table in results.md.
+// --tf FILE: a ParaView preset JSON as every dataset's transfer function.
+//
 //   raystage-bench [--data FILE...] [--datasets NAME,...] [--out DIR] [--size W H] [--quick]
+//                  [--sizes] [--tf FILE]
 //
 // BenchOptions: the command line; BenchDatasets: the volumes; BenchRun: one
-// dataset's reference and sweep; BenchReports: the output files.
+// dataset's reference and sweep; BenchSizes: the size rows; BenchReports: the output files.
 #include "BenchDatasets.h"
 #include "BenchOptions.h"
 #include "BenchReports.h"
 #include "BenchRun.h"
+#include "BenchSizes.h"
+
+#include "RaystagePreset.h"
 
 #include "vtkTimerLog.h"
 #include "vtksys/SystemTools.hxx"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -40,8 +51,48 @@ struct Results
 {
   std::vector<Row> Rows;
   std::vector<DatasetSummary> Summaries;
+  std::vector<SizeRow> Sizes;
   int Failures = 0;
 };
+
+// The size datasets named (the group "sizes" expanded, --sizes adding it), in order, once each.
+std::vector<std::string> SizeDatasetNames(const Options& options)
+{
+  std::vector<std::string> named = GeneratedDatasetNames(options);
+  if (options.Sizes)
+  {
+    named.push_back("sizes");
+  }
+  std::vector<std::string> names;
+  SizeDatasetInfo info;
+  for (const std::string& name : named)
+  {
+    const std::vector<std::string> group =
+      name == "sizes" ? SizeGroupNames() : std::vector<std::string>{ name };
+    for (const std::string& n : group)
+    {
+      if (FindSizeDataset(n, info) && std::find(names.begin(), names.end(), n) == names.end())
+      {
+        names.push_back(n);
+      }
+    }
+  }
+  return names;
+}
+
+// A file's dataset with --tf applied; false (and a message) if unusable.
+bool ReadBenchDataset(const std::string& file, const Options& options, Dataset& d)
+{
+  std::string error;
+  if (!ReadDataset(file, d, error) ||
+    (!options.TransferFunctionFile.empty() &&
+      !ApplyPresetFile(options.TransferFunctionFile, d, error)))
+  {
+    std::fprintf(stderr, "raystage-bench: %s: %s\n", file.c_str(), error.c_str());
+    return false;
+  }
+  return true;
+}
 
 void Run(const Dataset& d, const Options& options, const std::vector<double>& rates,
   Results& results)
@@ -60,14 +111,20 @@ void Run(const Dataset& d, const Options& options, const std::vector<double>& ra
 // The generated datasets, then the files; false on an unknown dataset name.
 bool RunAll(const Options& options, const std::vector<double>& rates, Results& results)
 {
+  SizeDatasetInfo info;
   for (const std::string& name : GeneratedDatasetNames(options))
   {
+    if (name == "sizes" || FindSizeDataset(name, info))
+    {
+      continue; // the size rows, after the sweeps
+    }
     Dataset d;
     std::printf("[%s] generating ...\n", name.c_str());
     std::fflush(stdout);
-    if (!MakeGeneratedDataset(name, d))
+    std::string error;
+    if (!MakeBenchDataset(name, options.TransferFunctionFile, d, error))
     {
-      std::fprintf(stderr, "raystage-bench: unknown dataset %s\n%s", name.c_str(), Usage);
+      std::fprintf(stderr, "raystage-bench: %s\n%s", error.c_str(), Usage);
       return false;
     }
     Run(d, options, rates, results);
@@ -75,14 +132,17 @@ bool RunAll(const Options& options, const std::vector<double>& rates, Results& r
   for (const std::string& file : options.DataFiles)
   {
     Dataset d;
-    std::string error;
-    if (!ReadDataset(file, d, error))
+    if (!ReadBenchDataset(file, options, d))
     {
-      std::fprintf(stderr, "raystage-bench: %s: %s\n", file.c_str(), error.c_str());
       ++results.Failures;
       continue;
     }
     Run(d, options, rates, results);
+  }
+  const std::vector<std::string> sizes = SizeDatasetNames(options);
+  if (!sizes.empty() && !BenchSizes(sizes, options, results.Sizes))
+  {
+    ++results.Failures;
   }
   return true;
 }
@@ -93,10 +153,15 @@ bool WriteReports(const Options& options, const Results& results, double seconds
   const std::string& out = options.Out;
   bool written = WriteJson(out + "/results.json", results.Rows);
   written = WriteCsv(out + "/results.csv", results.Rows) && written;
-  written =
-    WriteMarkdown(out + "/results.md", results.Rows, results.Summaries, options, seconds) &&
+  written = WriteMarkdown(out + "/results.md", results.Rows, results.Summaries, results.Sizes,
+              options, seconds) &&
     written;
-  if (!WritePlot(out + "/error_vs_time.png", results.Rows, results.Summaries))
+  if (!results.Sizes.empty())
+  {
+    written = WriteSizesCsv(out + "/sizes.csv", results.Sizes) && written;
+  }
+  if (!results.Summaries.empty() &&
+    !WritePlot(out + "/error_vs_time.png", results.Rows, results.Summaries))
   {
     std::printf("could not write the plot\n");
     written = false;
@@ -111,6 +176,18 @@ int main(int argc, char* argv[])
   if (!ParseOptions(argc, argv, options))
   {
     std::fprintf(stderr, "%s", Usage);
+    return 2;
+  }
+  if (!options.ChildDataset.empty())
+  {
+    return RunSizeRowChild(options);
+  }
+  std::string error;
+  raystage_toolkit::ParaViewPreset preset;
+  if (!options.TransferFunctionFile.empty() &&
+    !raystage_toolkit::ReadParaViewPreset(options.TransferFunctionFile, preset, error))
+  {
+    std::fprintf(stderr, "raystage-bench: --tf: %s\n", error.c_str());
     return 2;
   }
   const double start = vtkTimerLog::GetUniversalTime();
@@ -135,8 +212,9 @@ int main(int argc, char* argv[])
   }
   const double seconds = vtkTimerLog::GetUniversalTime() - start;
   const bool written = WriteReports(options, results, seconds);
-  std::printf("raystage-bench: %zu rows, %.0f s; wrote %s/results.{json,csv,md}, "
-              "error_vs_time.png, reference-*.{exr,png}\n",
-    results.Rows.size(), seconds, options.Out.c_str());
+  std::printf("raystage-bench: %zu rows, %zu size rows, %.0f s; wrote %s/results.{json,csv,md}%s%s\n",
+    results.Rows.size(), results.Sizes.size(), seconds, options.Out.c_str(),
+    results.Summaries.empty() ? "" : ", error_vs_time.png, reference-*.{exr,png}",
+    results.Sizes.empty() ? "" : ", sizes.csv, size-*.exr");
   return results.Failures == 0 && written ? 0 : 1;
 }

@@ -15,6 +15,12 @@ if (Python3_Interpreter_FOUND AND TARGET raystage-bench)
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/bench/check_bench_output.py"
             "$<TARGET_FILE:raystage-bench>" "${CMAKE_BINARY_DIR}/Testing/Temporary/bench-smoke")
   set_tests_properties(bench.Smoke PROPERTIES TIMEOUT 120)
+  # The size rows (child processes) of a small size dataset with a ParaView preset (--tf).
+  add_test(NAME bench.SizesPreset
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/bench/check_bench_sizes.py"
+            "$<TARGET_FILE:raystage-bench>" "${PROJECT_SOURCE_DIR}/testing/data/bench-preset.json"
+            "${CMAKE_BINARY_DIR}/Testing/Temporary/bench-sizes")
+  set_tests_properties(bench.SizesPreset PROPERTIES TIMEOUT 120)
 endif ()
 
 # Small functions: no function body over 60 lines where the product code lives.

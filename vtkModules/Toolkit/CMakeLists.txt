@@ -5,6 +5,7 @@
 add_library(RaystageToolkit STATIC
   RaystageCapture.cxx
   RaystageFloatFramebuffer.cxx
+  RaystagePreset.cxx
   RaystageProperties.cxx
   RaystageScene.cxx
   RaystageVolumes.cxx)
@@ -16,6 +17,6 @@ target_link_libraries(RaystageToolkit
   PUBLIC RaystageCore Raystage::Rendering VTK::CommonCore VTK::CommonDataModel
          VTK::RenderingCore VTK::RenderingVolume VTK::vtksys
   PRIVATE VTK::CommonExecutionModel VTK::CommonSystem VTK::ImagingCore VTK::IOImage VTK::IOXML
-          VTK::IOLegacy VTK::RenderingVolumeOpenGL2
+          VTK::IOLegacy VTK::RenderingVolumeOpenGL2 VTK::jsoncpp
           # RaystageFloatFramebuffer: vtkFramebufferPass and glGetTexImage.
           VTK::RenderingOpenGL2 VTK::glew VTK::opengl)

@@ -58,18 +58,19 @@ vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi, double uni
   return MakeProperty(color, opacity, unitDistance);
 }
 
-vtkSmartPointer<vtkVolumeProperty> MakeSparseProperty(int n)
+vtkSmartPointer<vtkVolumeProperty> MakeSparseProperty(int n, double valueScale)
 {
+  const double s = valueScale;
   vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 0.2, 0.3, 0.9);
-  color->AddRGBPoint(0.45, 0.3, 0.7, 1.0);
-  color->AddRGBPoint(0.7, 1.0, 0.7, 0.2);
-  color->AddRGBPoint(1.0, 1.0, 0.25, 0.1);
+  color->AddRGBPoint(0.0 * s, 0.2, 0.3, 0.9);
+  color->AddRGBPoint(0.45 * s, 0.3, 0.7, 1.0);
+  color->AddRGBPoint(0.7 * s, 1.0, 0.7, 0.2);
+  color->AddRGBPoint(1.0 * s, 1.0, 0.25, 0.1);
   vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(0.1, 0.0);
-  opacity->AddPoint(0.45, 0.12);
-  opacity->AddPoint(1.0, 0.7);
+  opacity->AddPoint(0.0 * s, 0.0);
+  opacity->AddPoint(0.1 * s, 0.0);
+  opacity->AddPoint(0.45 * s, 0.12);
+  opacity->AddPoint(1.0 * s, 0.7);
   return MakeProperty(color, opacity, 2.0 * (n / 256.0));
 }
 

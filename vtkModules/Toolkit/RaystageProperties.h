@@ -30,9 +30,10 @@ vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi, double uni
 /**
  * The transfer function of MakeSparseVolume(n): opacity 0 below 0.1, 0.12 at
  * the shell's peak (0.45), 0.7 at 1; blue shell, orange blobs; unit distance
- * 2 voxels (2 n / 256).
+ * 2 voxels (2 n / 256). valueScale: the volume's values were scaled by it
+ * (MakeSparseBox's), so are the function's points.
  */
-vtkSmartPointer<vtkVolumeProperty> MakeSparseProperty(int n);
+vtkSmartPointer<vtkVolumeProperty> MakeSparseProperty(int n, double valueScale = 1.0);
 
 /**
  * ParaView's defaults for a new volume: "Cool to Warm" colours and a linear

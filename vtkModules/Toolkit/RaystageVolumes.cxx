@@ -57,6 +57,38 @@ double SparseValue(int n, int i, int j, int k)
   return v;
 }
 
+// The sparse volume's value at point (i, j, k) of a box of `dims` points (MakeSparseBox).
+double SparseBoxValue(const int dims[3], int i, int j, int k)
+{
+  const int shortest = std::min(dims[0], std::min(dims[1], dims[2]));
+  const double s = shortest / 256.0;
+  const double p[3] = { static_cast<double>(i), static_cast<double>(j), static_cast<double>(k) };
+  double v = 0.0;
+  for (const Blob& b : SparseBlobs)
+  {
+    const double dx = p[0] - b.X * (dims[0] - 1), dy = p[1] - b.Y * (dims[1] - 1),
+                 dz = p[2] - b.Z * (dims[2] - 1);
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double sigma = b.Sigma * s;
+    if (r2 < 25.0 * sigma * sigma)
+    {
+      v = std::max(v, b.Peak * std::exp(-0.5 * r2 / (sigma * sigma)));
+    }
+  }
+  double r2 = 0.0; // squared radius in units of the ellipsoid's semi-axes
+  for (int a = 0; a < 3; ++a)
+  {
+    const double d = (p[a] - 0.5 * (dims[a] - 1)) / (0.36 * dims[a]);
+    r2 += d * d;
+  }
+  const double shell = (std::sqrt(r2) - 1.0) * 0.36 * shortest / (1.5 * s);
+  if (std::abs(shell) < 5.0)
+  {
+    v = std::max(v, 0.45 * std::exp(-0.5 * shell * shell));
+  }
+  return v;
+}
+
 // The reader for a volume file's (lower-case) extension, or nullptr.
 vtkSmartPointer<vtkAlgorithm> MakeVolumeReader(const std::string& path, const std::string& ext)
 {
@@ -110,22 +142,30 @@ std::string CheckVolume(vtkImageData* image)
 vtkSmartPointer<vtkImageData> MakeGrid(int n, double spacing, double origin, const char* name,
   const std::function<double(int, int, int)>& f, int scalarType)
 {
+  const int dims[3] = { n, n, n };
+  return MakeGrid(dims, spacing, origin, name, f, scalarType);
+}
+
+vtkSmartPointer<vtkImageData> MakeGrid(const int dims[3], double spacing, double origin,
+  const char* name, const std::function<double(int, int, int)>& f, int scalarType)
+{
   auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
+  image->SetDimensions(dims[0], dims[1], dims[2]);
   image->SetSpacing(spacing, spacing, spacing);
   image->SetOrigin(origin, origin, origin);
   image->AllocateScalars(scalarType, 1);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   scalars->SetName(name);
+  const int nx = dims[0], ny = dims[1];
   // Each thread writes its own slabs of the allocated array.
-  vtkSMPTools::For(0, n, [&](int k0, int k1) {
+  vtkSMPTools::For(0, dims[2], [&](int k0, int k1) {
     for (int k = k0; k < k1; ++k)
     {
-      for (int j = 0; j < n; ++j)
+      for (int j = 0; j < ny; ++j)
       {
-        for (int i = 0; i < n; ++i)
+        for (int i = 0; i < nx; ++i)
         {
-          scalars->SetComponent((static_cast<vtkIdType>(k) * n + j) * n + i, 0, f(i, j, k));
+          scalars->SetComponent((static_cast<vtkIdType>(k) * ny + j) * nx + i, 0, f(i, j, k));
         }
       }
     }
@@ -161,6 +201,19 @@ vtkSmartPointer<vtkImageData> MakeSparseVolume(int n)
 {
   return MakeGrid(
     n, 1.0, 0.0, "Sparse", [n](int i, int j, int k) { return SparseValue(n, i, j, k); });
+}
+
+vtkSmartPointer<vtkImageData> MakeSparseBox(const int dims[3], int scalarType, double valueScale)
+{
+  const int box[3] = { dims[0], dims[1], dims[2] };
+  const bool integral = scalarType != VTK_FLOAT && scalarType != VTK_DOUBLE;
+  return MakeGrid(
+    dims, 1.0, 0.0, "Sparse",
+    [box, integral, valueScale](int i, int j, int k) {
+      const double v = valueScale * SparseBoxValue(box, i, j, k);
+      return integral ? std::round(v) : v;
+    },
+    scalarType);
 }
 
 vtkSmartPointer<vtkImageData> MakeWaveletVolume(int n)

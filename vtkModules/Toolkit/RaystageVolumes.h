@@ -24,6 +24,10 @@ namespace raystage_toolkit
 vtkSmartPointer<vtkImageData> MakeGrid(int n, double spacing, double origin, const char* name,
   const std::function<double(int, int, int)>& f, int scalarType = VTK_FLOAT);
 
+/// As MakeGrid on a dims[0] x dims[1] x dims[2] grid.
+vtkSmartPointer<vtkImageData> MakeGrid(const int dims[3], double spacing, double origin,
+  const char* name, const std::function<double(int, int, int)>& f, int scalarType = VTK_FLOAT);
+
 /**
  * Marschner-Lobb (fM = 6, alpha = 0.25) sampled at n^3 points on [-1,1]^3,
  * value * valueScale + valueShift (rounded for integral scalar types).
@@ -41,6 +45,17 @@ vtkSmartPointer<vtkImageData> MakeAnalyticVolume(
  * MakeSparseProperty most 8^3 blocks are empty.
  */
 vtkSmartPointer<vtkImageData> MakeSparseVolume(int n);
+
+/**
+ * The sparse volume on any dims[0] x dims[1] x dims[2] grid (spacing 1,
+ * origin 0): the blobs at the same fractions of each axis, sized by the
+ * shortest axis / 256, the shell an ellipsoid at 0.36 of each axis, as thick
+ * as the n^3 shell of the shortest axis. Values in [0, 1] times valueScale
+ * (rounded for integral scalar types: 255 for unsigned char fills its range).
+ * For the big volumes of the bench (filled in parallel, no temporary copy).
+ */
+vtkSmartPointer<vtkImageData> MakeSparseBox(
+  const int dims[3], int scalarType = VTK_FLOAT, double valueScale = 1.0);
 
 /// ParaView's Wavelet source (vtkRTAnalyticSource, default parameters) at n^3 points: dense.
 vtkSmartPointer<vtkImageData> MakeWaveletVolume(int n);
