@@ -20,6 +20,7 @@
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSMPTools.h"
 #include "vtkStringOutputWindow.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
@@ -165,7 +166,6 @@ void MeasureMapper(Child& child)
   child.Window->WaitForCompletion();
   child.Row.FirstImageSeconds = vtkTimerLog::GetUniversalTime() - start;
   child.Row.GrowthMiB = RssMiB() - before;
-  SetTextureBytes(child, mapper);
   std::string error = FirstError(child);
   if (error.empty())
   {
@@ -183,6 +183,7 @@ void MeasureMapper(Child& child)
     child.Row.Message = "not drawn: " + error;
     return;
   }
+  SetTextureBytes(child, mapper); // drawn: the texture is resident
   if (WriteImage(child, image))
   {
     child.Row.Status = "ok";
@@ -227,7 +228,13 @@ bool SetUpChild(Child& child)
 {
   const double start = vtkTimerLog::GetUniversalTime();
   std::string error;
-  if (!MakeBenchDataset(child.Row.Dataset, child.Opts.TransferFunctionFile, child.Data, error))
+  // Both cores for making the data only; the mappers then run on VTK's default backend.
+  const std::string backend = vtkSMPTools::GetBackend();
+  vtkSMPTools::SetBackend("STDThread");
+  const bool made =
+    MakeBenchDataset(child.Row.Dataset, child.Opts.TransferFunctionFile, child.Data, error);
+  vtkSMPTools::SetBackend(backend.c_str());
+  if (!made)
   {
     child.Row.Status = "error";
     child.Row.Message = error;

@@ -50,23 +50,51 @@ std::vector<std::string> ChildCommand(
   return command;
 }
 
-// Prints the complete lines of `pending` but result lines, which go into `row`.
-void ForwardLines(std::string& pending, SizeRow& row, bool& parsed)
+// What a child has printed so far.
+struct ChildOutput
+{
+  std::string Out, Err; // incomplete last lines
+  bool Parsed = false;  // a result line was read
+  std::string LastError; // the last error or assertion line of its stderr
+};
+
+// Prints the complete lines of `pending` (stdout to stdout, stderr to stderr) but result lines,
+// which go into `row`; keeps the last error line.
+void ForwardLines(std::string& pending, bool isErr, SizeRow& row, ChildOutput& output)
 {
   std::size_t end;
   while ((end = pending.find('\n')) != std::string::npos)
   {
     const std::string line = pending.substr(0, end);
     pending.erase(0, end + 1);
-    if (ParseSizeRowLine(line, row))
+    if (!isErr && ParseSizeRowLine(line, row))
     {
-      parsed = true;
+      output.Parsed = true;
+      continue;
     }
-    else
+    std::fprintf(isErr ? stderr : stdout, "  %s\n", line.c_str());
+    std::fflush(isErr ? stderr : stdout);
+    if (isErr &&
+      (line.find("ERR|") != std::string::npos || line.find("ERROR") != std::string::npos ||
+        line.find("Assertion") != std::string::npos))
     {
-      std::printf("  %s\n", line.c_str());
-      std::fflush(stdout);
+      output.LastError = line.substr(0, 300);
     }
+  }
+}
+
+// Reads the child's pipes until it ends.
+void ReadChild(vtksysProcess* process, SizeRow& row, ChildOutput& output)
+{
+  char* data = nullptr;
+  int length = 0;
+  int pipe;
+  while ((pipe = vtksysProcess_WaitForData(process, &data, &length, nullptr)) != 0)
+  {
+    const bool isErr = pipe == vtksysProcess_Pipe_STDERR;
+    std::string& pending = isErr ? output.Err : output.Out;
+    pending.append(data, length);
+    ForwardLines(pending, isErr, row, output);
   }
 }
 
@@ -76,7 +104,7 @@ std::string NoResultReason(vtksysProcess* process)
   switch (vtksysProcess_GetState(process))
   {
     case vtksysProcess_State_Exception:
-      return std::string("crashed: ") + vtksysProcess_GetExceptionString(process);
+      return vtksysProcess_GetExceptionString(process);
     case vtksysProcess_State_Expired:
       return "timeout after " + Number(ChildTimeoutSeconds) + " s";
     case vtksysProcess_State_Error:
@@ -105,22 +133,15 @@ SizeRow RunChild(const SizeDatasetInfo& info, const std::string& mapper, const O
   vtksysProcess* process = vtksysProcess_New();
   vtksysProcess_SetCommand(process, argv.data());
   vtksysProcess_SetTimeout(process, ChildTimeoutSeconds);
-  vtksysProcess_SetPipeShared(process, vtksysProcess_Pipe_STDERR, 1);
   vtksysProcess_Execute(process);
-  std::string pending;
-  bool parsed = false;
-  char* data = nullptr;
-  int length = 0;
-  while (vtksysProcess_WaitForData(process, &data, &length, nullptr) == vtksysProcess_Pipe_STDOUT)
-  {
-    pending.append(data, length);
-    ForwardLines(pending, row, parsed);
-  }
+  ChildOutput output;
+  ReadChild(process, row, output);
   vtksysProcess_WaitForExit(process, nullptr);
-  if (!parsed)
+  if (!output.Parsed)
   {
-    row.Status = "no result";
-    row.Message = NoResultReason(process);
+    row.Status = "crashed";
+    row.Message = NoResultReason(process) +
+      (output.LastError.empty() ? "" : " (last error: " + output.LastError + ")");
   }
   vtksysProcess_Delete(process);
   row.Voxels = static_cast<long long>(info.Dimensions[0]) * info.Dimensions[1] * info.Dimensions[2];
@@ -277,7 +298,8 @@ bool BenchSizes(
       std::printf("[%s] %s in a child process ...\n", name.c_str(), mapper);
       std::fflush(stdout);
       dataset.push_back(RunChild(info, mapper, options));
-      ok = dataset.back().Status != "no result" && ok;
+      // The stock mapper crashing (it asserts on an axis past the texture limit) is its result.
+      ok = (dataset.back().Status != "crashed" || dataset.back().Mapper == "vtk-gpu") && ok;
     }
     CompareDataset(dataset);
     for (const SizeRow& r : dataset)

@@ -29,7 +29,7 @@ struct SizeRow
   std::string Type; // the scalar type's name
   long long Voxels = 0;
   std::string Mapper;               // "reference", "raystage", "vtk-gpu"
-  std::string Status = "no result"; // "ok", "error" (not drawn), "crashed", "timeout", ...
+  std::string Status = "no result"; // "ok", "error" (reported one, not drawn), "crashed"
   std::string Message;              // the first error, or why there is no result
   double GrowthMiB = -1;            // VmRSS after the first image - before the mapper existed
   double PeakMiB = -1;              // VmHWM of the child at its end (the dataset included)
@@ -47,8 +47,9 @@ struct SizeRow
 /**
  * The size rows of the named size datasets (FindSizeDataset), three child
  * processes each (the reference only where it is affordable: at most
- * ReferenceVoxelLimit voxels), appended to `rows`. False when a child could
- * not be started or gave no result.
+ * ReferenceVoxelLimit voxels), appended to `rows`. False when a child for
+ * Raystage or the reference gave no result (crashed, timed out, could not
+ * run); the stock mapper's crash is reported as its row's result.
  */
 bool BenchSizes(
   const std::vector<std::string>& names, const Options& options, std::vector<SizeRow>& rows);

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace raystage_toolkit
 {
@@ -57,36 +58,43 @@ double SparseValue(int n, int i, int j, int k)
   return v;
 }
 
-// The sparse volume's value at point (i, j, k) of a box of `dims` points (MakeSparseBox).
-double SparseBoxValue(const int dims[3], int i, int j, int k)
+// Row (j, k) of the sparse box of `dims` points (MakeSparseBox) into row[0 .. dims[0]): blobs
+// out of the row's reach are skipped, so that the 1024^3 volumes are made in seconds.
+void SparseBoxRow(const int dims[3], int j, int k, std::vector<double>& row)
 {
+  row.assign(dims[0], 0.0);
   const int shortest = std::min(dims[0], std::min(dims[1], dims[2]));
   const double s = shortest / 256.0;
-  const double p[3] = { static_cast<double>(i), static_cast<double>(j), static_cast<double>(k) };
-  double v = 0.0;
   for (const Blob& b : SparseBlobs)
   {
-    const double dx = p[0] - b.X * (dims[0] - 1), dy = p[1] - b.Y * (dims[1] - 1),
-                 dz = p[2] - b.Z * (dims[2] - 1);
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const double sigma = b.Sigma * s;
-    if (r2 < 25.0 * sigma * sigma)
+    const double dy = j - b.Y * (dims[1] - 1), dz = k - b.Z * (dims[2] - 1);
+    const double sigma = b.Sigma * s, reach2 = 25.0 * sigma * sigma - dy * dy - dz * dz;
+    if (reach2 <= 0.0)
     {
-      v = std::max(v, b.Peak * std::exp(-0.5 * r2 / (sigma * sigma)));
+      continue;
+    }
+    const double cx = b.X * (dims[0] - 1), reach = std::sqrt(reach2);
+    const int i0 = std::max(0, static_cast<int>(std::ceil(cx - reach)));
+    const int i1 = std::min(dims[0] - 1, static_cast<int>(std::floor(cx + reach)));
+    for (int i = i0; i <= i1; ++i)
+    {
+      const double r2 = (i - cx) * (i - cx) + dy * dy + dz * dz;
+      row[i] = std::max(row[i], b.Peak * std::exp(-0.5 * r2 / (sigma * sigma)));
     }
   }
-  double r2 = 0.0; // squared radius in units of the ellipsoid's semi-axes
-  for (int a = 0; a < 3; ++a)
+  // The shell: an ellipsoid at 0.36 of each axis, as thick as the shortest axis's n^3 shell.
+  const double ey = (j - 0.5 * (dims[1] - 1)) / (0.36 * dims[1]);
+  const double ez = (k - 0.5 * (dims[2] - 1)) / (0.36 * dims[2]);
+  for (int i = 0; i < dims[0]; ++i)
   {
-    const double d = (p[a] - 0.5 * (dims[a] - 1)) / (0.36 * dims[a]);
-    r2 += d * d;
+    const double ex = (i - 0.5 * (dims[0] - 1)) / (0.36 * dims[0]);
+    const double r = std::sqrt(ex * ex + ey * ey + ez * ez);
+    const double shell = (r - 1.0) * 0.36 * shortest / (1.5 * s);
+    if (std::abs(shell) < 5.0)
+    {
+      row[i] = std::max(row[i], 0.45 * std::exp(-0.5 * shell * shell));
+    }
   }
-  const double shell = (std::sqrt(r2) - 1.0) * 0.36 * shortest / (1.5 * s);
-  if (std::abs(shell) < 5.0)
-  {
-    v = std::max(v, 0.45 * std::exp(-0.5 * shell * shell));
-  }
-  return v;
 }
 
 // The reader for a volume file's (lower-case) extension, or nullptr.
@@ -205,15 +213,30 @@ vtkSmartPointer<vtkImageData> MakeSparseVolume(int n)
 
 vtkSmartPointer<vtkImageData> MakeSparseBox(const int dims[3], int scalarType, double valueScale)
 {
-  const int box[3] = { dims[0], dims[1], dims[2] };
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(dims[0], dims[1], dims[2]);
+  image->AllocateScalars(scalarType, 1);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  scalars->SetName("Sparse");
   const bool integral = scalarType != VTK_FLOAT && scalarType != VTK_DOUBLE;
-  return MakeGrid(
-    dims, 1.0, 0.0, "Sparse",
-    [box, integral, valueScale](int i, int j, int k) {
-      const double v = valueScale * SparseBoxValue(box, i, j, k);
-      return integral ? std::round(v) : v;
-    },
-    scalarType);
+  const int box[3] = { dims[0], dims[1], dims[2] };
+  vtkSMPTools::For(0, dims[2], [&](int k0, int k1) {
+    std::vector<double> row;
+    for (int k = k0; k < k1; ++k)
+    {
+      for (int j = 0; j < box[1]; ++j)
+      {
+        SparseBoxRow(box, j, k, row);
+        const vtkIdType start = (static_cast<vtkIdType>(k) * box[1] + j) * box[0];
+        for (int i = 0; i < box[0]; ++i)
+        {
+          const double v = valueScale * row[i];
+          scalars->SetComponent(start + i, 0, integral ? std::round(v) : v);
+        }
+      }
+    }
+  });
+  return image;
 }
 
 vtkSmartPointer<vtkImageData> MakeWaveletVolume(int n)
