@@ -8,6 +8,7 @@
 #include "RaystageScene.h"
 
 #include "ExrImageIO.h"
+#include "ImageMetrics.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRaystageReferenceRenderer.h"
 #include "vtkRaystageReferenceUtilities.h"
@@ -146,6 +147,11 @@ bool WriteImage(Child& child, const raystage::FloatImage& image)
   }
   else if (raystage::WriteExr(child.Opts.ChildImage, image, &error))
   {
+    // Beside it, for looking at: the image over black as 8-bit PNG.
+    const std::string& exr = child.Opts.ChildImage;
+    toolkit::WritePNG(vtkRaystageReferenceUtilities::ToImageDataRGB8(
+                        raystage::ToRGB8(image), image.Width, image.Height),
+      exr.substr(0, exr.size() - 4) + ".png");
     return true;
   }
   child.Row.Status = "error";
