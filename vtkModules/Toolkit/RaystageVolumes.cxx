@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace raystage_toolkit
 {
@@ -55,6 +56,45 @@ double SparseValue(int n, int i, int j, int k)
     v = std::max(v, 0.45 * std::exp(-0.5 * shell * shell));
   }
   return v;
+}
+
+// Row (j, k) of the sparse box of `dims` points (MakeSparseBox) into row[0 .. dims[0]): blobs
+// out of the row's reach are skipped, so that the 1024^3 volumes are made in seconds.
+void SparseBoxRow(const int dims[3], int j, int k, std::vector<double>& row)
+{
+  row.assign(dims[0], 0.0);
+  const int shortest = std::min(dims[0], std::min(dims[1], dims[2]));
+  const double s = shortest / 256.0;
+  for (const Blob& b : SparseBlobs)
+  {
+    const double dy = j - b.Y * (dims[1] - 1), dz = k - b.Z * (dims[2] - 1);
+    const double sigma = b.Sigma * s, reach2 = 25.0 * sigma * sigma - dy * dy - dz * dz;
+    if (reach2 <= 0.0)
+    {
+      continue;
+    }
+    const double cx = b.X * (dims[0] - 1), reach = std::sqrt(reach2);
+    const int i0 = std::max(0, static_cast<int>(std::ceil(cx - reach)));
+    const int i1 = std::min(dims[0] - 1, static_cast<int>(std::floor(cx + reach)));
+    for (int i = i0; i <= i1; ++i)
+    {
+      const double r2 = (i - cx) * (i - cx) + dy * dy + dz * dz;
+      row[i] = std::max(row[i], b.Peak * std::exp(-0.5 * r2 / (sigma * sigma)));
+    }
+  }
+  // The shell: an ellipsoid at 0.36 of each axis, as thick as the shortest axis's n^3 shell.
+  const double ey = (j - 0.5 * (dims[1] - 1)) / (0.36 * dims[1]);
+  const double ez = (k - 0.5 * (dims[2] - 1)) / (0.36 * dims[2]);
+  for (int i = 0; i < dims[0]; ++i)
+  {
+    const double ex = (i - 0.5 * (dims[0] - 1)) / (0.36 * dims[0]);
+    const double r = std::sqrt(ex * ex + ey * ey + ez * ez);
+    const double shell = (r - 1.0) * 0.36 * shortest / (1.5 * s);
+    if (std::abs(shell) < 5.0)
+    {
+      row[i] = std::max(row[i], 0.45 * std::exp(-0.5 * shell * shell));
+    }
+  }
 }
 
 // The reader for a volume file's (lower-case) extension, or nullptr.
@@ -110,22 +150,30 @@ std::string CheckVolume(vtkImageData* image)
 vtkSmartPointer<vtkImageData> MakeGrid(int n, double spacing, double origin, const char* name,
   const std::function<double(int, int, int)>& f, int scalarType)
 {
+  const int dims[3] = { n, n, n };
+  return MakeGrid(dims, spacing, origin, name, f, scalarType);
+}
+
+vtkSmartPointer<vtkImageData> MakeGrid(const int dims[3], double spacing, double origin,
+  const char* name, const std::function<double(int, int, int)>& f, int scalarType)
+{
   auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
+  image->SetDimensions(dims[0], dims[1], dims[2]);
   image->SetSpacing(spacing, spacing, spacing);
   image->SetOrigin(origin, origin, origin);
   image->AllocateScalars(scalarType, 1);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   scalars->SetName(name);
+  const int nx = dims[0], ny = dims[1];
   // Each thread writes its own slabs of the allocated array.
-  vtkSMPTools::For(0, n, [&](int k0, int k1) {
+  vtkSMPTools::For(0, dims[2], [&](int k0, int k1) {
     for (int k = k0; k < k1; ++k)
     {
-      for (int j = 0; j < n; ++j)
+      for (int j = 0; j < ny; ++j)
       {
-        for (int i = 0; i < n; ++i)
+        for (int i = 0; i < nx; ++i)
         {
-          scalars->SetComponent((static_cast<vtkIdType>(k) * n + j) * n + i, 0, f(i, j, k));
+          scalars->SetComponent((static_cast<vtkIdType>(k) * ny + j) * nx + i, 0, f(i, j, k));
         }
       }
     }
@@ -161,6 +209,34 @@ vtkSmartPointer<vtkImageData> MakeSparseVolume(int n)
 {
   return MakeGrid(
     n, 1.0, 0.0, "Sparse", [n](int i, int j, int k) { return SparseValue(n, i, j, k); });
+}
+
+vtkSmartPointer<vtkImageData> MakeSparseBox(const int dims[3], int scalarType, double valueScale)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(dims[0], dims[1], dims[2]);
+  image->AllocateScalars(scalarType, 1);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  scalars->SetName("Sparse");
+  const bool integral = scalarType != VTK_FLOAT && scalarType != VTK_DOUBLE;
+  const int box[3] = { dims[0], dims[1], dims[2] };
+  vtkSMPTools::For(0, dims[2], [&](int k0, int k1) {
+    std::vector<double> row;
+    for (int k = k0; k < k1; ++k)
+    {
+      for (int j = 0; j < box[1]; ++j)
+      {
+        SparseBoxRow(box, j, k, row);
+        const vtkIdType start = (static_cast<vtkIdType>(k) * box[1] + j) * box[0];
+        for (int i = 0; i < box[0]; ++i)
+        {
+          const double v = valueScale * row[i];
+          scalars->SetComponent(start + i, 0, integral ? std::round(v) : v);
+        }
+      }
+    }
+  });
+  return image;
 }
 
 vtkSmartPointer<vtkImageData> MakeWaveletVolume(int n)
