@@ -117,12 +117,12 @@ void SetTextureBytes(Child& child, vtkVolumeMapper* mapper)
 {
   vtkDataArray* scalars = child.Data.Image->GetPointData()->GetScalars();
   const double voxels = static_cast<double>(scalars->GetNumberOfTuples());
-  if (vtkRaystageMapper::SafeDownCast(mapper))
+  if (auto* raystage = vtkRaystageMapper::SafeDownCast(mapper))
   {
-    // TODO: vtkRaystageFrameStatistics::ResidentTextureBytes once the mapper reports it;
-    // until then its upload as it is today: one 32-bit float per voxel.
-    child.Row.TextureBytes = 4.0 * voxels;
-    child.Row.TextureNote = "TODO est.";
+    // What the mapper holds (bricks left out when empty are not counted).
+    child.Row.TextureBytes =
+      static_cast<double>(raystage->GetLastFrameStatistics().ResidentTextureBytes);
+    child.Row.TextureNote = "";
     return;
   }
   child.Row.TextureBytes = scalars->GetDataTypeSize() * voxels;
