@@ -9,6 +9,7 @@ int TestExrRoundTrip(int argc, char* argv[]);
 int TestImageMetrics(int argc, char* argv[]);
 int TestBlockGrid(int argc, char* argv[]);
 int TestPreIntegration(int argc, char* argv[]);
+int TestBrickLayout(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
 {
@@ -21,7 +22,8 @@ int main(int argc, char* argv[])
     { "TestReferenceAnalytic", TestReferenceAnalytic },
     { "TestReferenceConvergence", TestReferenceConvergence },
     { "TestExrRoundTrip", TestExrRoundTrip }, { "TestImageMetrics", TestImageMetrics },
-    { "TestBlockGrid", TestBlockGrid }, { "TestPreIntegration", TestPreIntegration } };
+    { "TestBlockGrid", TestBlockGrid }, { "TestPreIntegration", TestPreIntegration },
+    { "TestBrickLayout", TestBrickLayout } };
   for (const Entry& test : tests)
   {
     if (argc > 1 && std::strcmp(argv[1], test.Name) == 0)

@@ -3,6 +3,7 @@ add_library(RaystageCore STATIC
   AnalyticVolumes.cxx
   BlockClassification.cxx
   BlockMinMaxGrid.cxx
+  BrickLayout.cxx
   ConvexProxy.cxx
   ExrImageIO.cxx
   ImageMetrics.cxx
