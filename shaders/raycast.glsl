@@ -139,12 +139,12 @@ struct rs_Ray
 
 //RAYSTAGE::Statistics
 
-float rs_sampleVolume(vec3 t)
-{
-  rs_countTextureSample();
-  // Texture coordinate 0 and 1 are the first and last point centres.
-  return texture(in_volume, (t * (in_volumeDimensions - 1.0) + 0.5) / in_volumeDimensions).r;
-}
+// float rs_sampleVolume(vec3 t): the value at texture position t, where 0 and 1
+// are the first and last point centres. One texture (volume/single) or, for a
+// volume cut into bricks (past GL_MAX_3D_TEXTURE_SIZE or the memory budget),
+// an atlas and a page table (volume/bricked: the composer puts that file here
+// when vtkRaystageShaderConfiguration::Bricked is set).
+//RAYSTAGE::Include(volume/single)
 
 // True where texture position t lies on a face shared with another piece: a
 // ray that enters or leaves there continues in that piece.

@@ -144,6 +144,44 @@ void RestoreSkeletonLines(std::string& source)
   }
 }
 
+// The skeleton's own parts (the volume sampler): each include line becomes the
+// part as a source string of its own, and the skeleton's numbering resumes
+// after it (RestoreSkeletonLines). A bricked volume gets volume/bricked in
+// place of volume/single.
+void ExpandSkeletonIncludes(std::string& source, bool bricked, std::set<std::string>& included,
+  vtkRaystageComposedShader& result)
+{
+  if (bricked)
+  {
+    vtkShaderProgram::Substitute(
+      source, "//RAYSTAGE::Include(volume/single)", "//RAYSTAGE::Include(volume/bricked)", false);
+  }
+  static const std::string tag = "\n//RAYSTAGE::Include(";
+  size_t at;
+  while ((at = source.find(tag)) != std::string::npos)
+  {
+    const size_t start = at + 1;
+    const size_t close = source.find(')', start);
+    const size_t lineEnd = source.find('\n', start);
+    if (close == std::string::npos || lineEnd == std::string::npos)
+    {
+      break;
+    }
+    const std::string key = source.substr(start + tag.size() - 1, close - start - tag.size() + 1);
+    std::string expansion;
+    if (included.insert(key).second)
+    {
+      const char* part = vtkRaystageModules::GetSource(key);
+      const int partSource = static_cast<int>(result.SourceNames.size());
+      result.SourceNames.push_back(ModuleFileName(key) + " (included)");
+      expansion = LineDirective(1, partSource) +
+        (part ? std::string(part) : "#error no shader part " + key + "\n") +
+        "//RAYSTAGE::ResumeSkeleton\n";
+    }
+    source.replace(start, lineEnd + 1 - start, expansion);
+  }
+}
+
 // The slots in the order their tags appear in the skeleton: a part included by
 // two modules lands in the first of them, before both use it.
 std::vector<vtkRaystageSlot> SlotsInTextOrder(const std::string& skeleton)
@@ -187,7 +225,7 @@ std::string vtkRaystageShaderConfiguration::Key() const
   {
     key += std::to_string(text.size()) + ":" + text + "|";
   }
-  return key;
+  return key + (this->Bricked ? "bricked" : "single");
 }
 
 std::string vtkRaystageShaderComposer::ComposeFile(const char* key)
@@ -216,6 +254,7 @@ vtkRaystageComposedShader vtkRaystageShaderComposer::ComposeRayTraversal(
   vtkShaderProgram::Substitute(source, "//VTK::System::Dec\n", VersionLine, false);
   vtkShaderProgram::Substitute(source, "//VTK::Output::Dec\n", "out vec4 fragOutput0;\n", false);
   std::set<std::string> included;
+  ExpandSkeletonIncludes(source, config.Bricked, included, result);
   for (vtkRaystageSlot slot : SlotsInTextOrder(source))
   {
     if (!FillSlot(source, slot, config, included, result))

@@ -29,6 +29,11 @@ struct vtkRaystageShaderConfiguration
   std::array<const vtkRaystageModule*, vtkRaystageSlotCount> Modules{};
   /// The user's GLSL for a slot, in place of its module's file; empty: the file.
   std::array<std::string, vtkRaystageSlotCount> Overrides;
+  /**
+   * The volume is cut into bricks (an atlas and a page table): rs_sampleVolume
+   * is shaders/volume/bricked.glsl instead of shaders/volume/single.glsl.
+   */
+  bool Bricked = false;
 
   const vtkRaystageModule* Get(vtkRaystageSlot slot) const
   {
@@ -44,7 +49,7 @@ struct vtkRaystageShaderConfiguration
   }
   /// The union of what the chosen modules need (vtkRaystageNeeds bits).
   unsigned Needs() const;
-  /// One string naming the whole configuration, overrides included.
+  /// One string naming the whole configuration, overrides and the volume sampler included.
   std::string Key() const;
 };
 
