@@ -40,6 +40,8 @@ list(APPEND plain_tests
   TestRaystageRealDataAccuracy)
 # Issue 9: pre-integration at least as accurate as TF1D at every bench rate.
 list(APPEND plain_tests TestRaystagePreIntegrationAccuracy)
+# Issue 11: bricking past the texture limit and the memory budget.
+list(APPEND plain_tests TestRaystageBricking)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)

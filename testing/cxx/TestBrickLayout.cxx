@@ -2,9 +2,8 @@
 // texture limit and the budget, seamless sampling through a CPU atlas (the rule of
 // shaders/volume/bricked.glsl against plain trilinear interpolation of the whole volume),
 // residency that covers every gradient tap of a visible sample, incremental atlas updates,
-// the page table and the constants of non-resident bricks.
+// and the page table.
 #include "BlockClassification.h"
-#include "BlockMinMaxGrid.h"
 #include "BrickLayout.h"
 
 #include <algorithm>
@@ -301,26 +300,6 @@ int TestAtlasUpdates()
   return failures;
 }
 
-int TestConstants()
-{
-  const glm::ivec3 dims(40, 40, 40);
-  std::vector<float> volume = RandomVolume(dims, 5);
-  const BlockMinMaxGrid grid = BlockMinMaxGrid::Build(volume.data(), dims);
-  BrickLayoutOptions options;
-  options.MaximumBrickSize = 16;
-  const BrickLayout layout = BrickLayout::Choose(dims, options);
-  const std::vector<float> constants =
-    ComputeBrickConstants(layout, grid.GetLayout(), grid.GetValueRanges());
-  bool inRange = true;
-  for (size_t b = 0; b < constants.size(); ++b)
-  {
-    const glm::ivec3 first = layout.FirstPoint(layout.BrickOfIndex(b));
-    const ValueRange range = grid.GetValueRange(grid.GetLayout().BlockOfVoxelPosition(glm::dvec3(first)));
-    inRange = inRange && constants[b] == range.Min;
-  }
-  return Report(inRange && constants.size() == 27,
-    "a non-resident brick's constant is the minimum of its first block");
-}
 } // namespace
 
 int TestBrickLayout(int, char*[])
@@ -329,7 +308,6 @@ int TestBrickLayout(int, char*[])
   failures += TestSeamless();
   failures += TestResidency();
   failures += TestAtlasUpdates();
-  failures += TestConstants();
   std::printf("%s\n", failures ? "FAILED" : "all ok");
   return failures ? 1 : 0;
 }

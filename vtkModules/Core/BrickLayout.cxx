@@ -107,23 +107,6 @@ std::vector<uint8_t> ComputeResidentBricks(
   return resident;
 }
 
-std::vector<float> ComputeBrickConstants(
-  const BrickLayout& layout, const BlockLayout& blocks, const std::vector<ValueRange>& ranges)
-{
-  std::vector<float> constants(layout.GetNumberOfBricks(), 0.f);
-  if (ranges.size() != blocks.GetNumberOfBlocks() || blocks.PointDims != layout.GetPointDims())
-  {
-    throw std::invalid_argument("ComputeBrickConstants: the block ranges are for another volume");
-  }
-  for (size_t i = 0; i < constants.size(); ++i)
-  {
-    const glm::ivec3 first = layout.FirstPoint(layout.BrickOfIndex(i));
-    const float value = ranges[blocks.Index(blocks.BlockOfVoxelPosition(glm::dvec3(first)))].Min;
-    constants[i] = std::isfinite(value) ? std::max(value, 0.f) : 0.f;
-  }
-  return constants;
-}
-
 //------------------------------------------------------------------------------
 glm::ivec3 BrickAtlas::PackSlots(
   size_t count, const glm::ivec3& maxSlots, const glm::ivec3& texels)

@@ -13,7 +13,7 @@
  *
  * The resident bricks are packed into a 3D atlas of slots of (S+1)^3 texels (each axis of
  * the atlas within the texture limit). A page table, one entry per brick, gives each
- * resident brick its atlas offset and each other brick a constant value from its own range.
+ * resident brick its atlas offset and each other brick a constant value from its own range (the caller's: e.g. its first point).
  */
 #ifndef RaystageBrickLayout_h
 #define RaystageBrickLayout_h
@@ -119,14 +119,6 @@ constexpr int BrickResidencyDilation = 2;
  */
 std::vector<uint8_t> ComputeResidentBricks(const BrickLayout& layout,
   const BlockOccupancy& occupancy, int dilation = BrickResidencyDilation);
-
-/**
- * @brief The value a non-resident brick returns: the minimum of the block that holds the
- * brick's first cell, so a value of the brick's own range (opacity 0 wherever the brick's
- * blocks are invisible). `ranges` are a BlockMinMaxGrid's value ranges for `blocks`.
- */
-std::vector<float> ComputeBrickConstants(
-  const BrickLayout& layout, const BlockLayout& blocks, const std::vector<ValueRange>& ranges);
 
 /// What BrickAtlas::Update changed.
 struct AtlasChange

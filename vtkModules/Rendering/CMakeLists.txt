@@ -32,6 +32,7 @@ vtk_module_add_module(Raystage::Rendering
   NOWRAP_CLASSES
     vtkRaystageModules
   PRIVATE_CLASSES
+    vtkRaystageBrickedVolume
     vtkRaystageEmptySpace
     vtkRaystageFloatTarget
     vtkRaystageModuleChoice

@@ -84,14 +84,13 @@ bool vtkRaystageEmptySpace::Classify(vtkOpenGLRenderWindow* window, vtkRaystageB
   {
     return true;
   }
-  const raystage::BlockOccupancy occupancy =
-    this->ClassifyBlocks(rule, table, valueToTable, preIntegrationSize);
-  if (!this->UploadDistances(window, occupancy))
+  this->Occupancy = this->ClassifyBlocks(rule, table, valueToTable, preIntegrationSize);
+  if (!this->UploadDistances(window, this->Occupancy))
   {
     return false;
   }
-  this->TightPlanes = vtkRaystageVisibleBlocks::ComputeTightPlanes(occupancy);
-  this->EmptyFraction = occupancy.GetEmptyFraction();
+  this->TightPlanes = vtkRaystageVisibleBlocks::ComputeTightPlanes(this->Occupancy);
+  this->EmptyFraction = this->Occupancy.GetEmptyFraction();
   ++this->Classifications;
   this->Key = key;
   return true;

@@ -71,6 +71,9 @@ public:
     const std::vector<float>& table, unsigned long tableTime, const double valueToTable[2],
     int preIntegrationSize);
 
+  /// The blocks that can be visible by the last classification (bricks' residency).
+  const raystage::BlockOccupancy& GetOccupancy() const { return this->Occupancy; }
+
   /// Blocks found empty by the last classification (0 to 1).
   double GetEmptyFraction() const { return this->EmptyFraction; }
 
@@ -105,6 +108,7 @@ private:
   std::string Key; // what the texture was classified for
   int GridDimensions[3] = { 0, 0, 0 };
   std::vector<double> TightPlanes;
+  raystage::BlockOccupancy Occupancy;
   double EmptyFraction = 0.0;
   int Classifications = 0;
 };

@@ -339,6 +339,7 @@ bool vtkRaystageMapper::DrawPiece(vtkOpenGLRenderWindow* window, vtkRenderer* re
 {
   bool uploaded = false;
   std::string error;
+  this->Resources->Volume.SetBricking(this->TextureBudgetBytes(window), this->MaximumBrickSize);
   if (!this->Resources->Volume.Update(window, image, scalars, this->VectorMode,
                                       this->VectorComponent, sharedRange, uploaded, error))
   {
@@ -499,6 +500,11 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   {
     this->ClassifyBlocks(window, plan);
   }
+  if (!this->UpdateResidency(window, plan))
+  {
+    return false;
+  }
+  plan.Config.Bricked = this->Resources->Volume.IsBricked();
   // Nothing to skip: do not pay for looking.
   plan.Skipping = plan.Classified && this->EmptySpace->GetEmptyFraction() > 0.0;
   plan.Config.Set(Slot::Skipping, vtkRaystageModules::Find(Slot::Skipping, plan.Skipping ? 1 : 0));
@@ -723,6 +729,52 @@ void vtkRaystageMapper::ClassifyBlocks(vtkOpenGLRenderWindow* window,
                              valueToTable, vtkRaystagePreIntegrationTable::Size);
 }
 
+bool vtkRaystageMapper::UpdateResidency(
+  vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan)
+{
+  // Bricks far from visible blocks are left out only where no sample is taken in
+  // an invisible block (empty ones are skipped) and nothing reads further than a
+  // gradient tap from a visible sample. Pre-integration also reads the volume at
+  // the ray's entry and exit points (its first and last segments), which may lie
+  // in any brick: there every brick stays, as for the modules that read
+  // invisible samples (plan.Classified is false for those).
+  const vtkRaystageModule* classification = plan.Config.Get(Slot::Classification);
+  const bool culls = plan.Classified && this->EmptySpace->GetEmptyFraction() > 0.0 &&
+    classification->BlockRule != vtkRaystageBlockRule::PreIntegrated;
+  std::string error;
+  if (!this->Resources->Volume.UpdateResidency(
+        window, culls ? &this->EmptySpace->GetOccupancy() : nullptr, error))
+  {
+    this->ReportError(error);
+    return false;
+  }
+  return true;
+}
+
+double vtkRaystageMapper::TextureBudgetBytes(vtkOpenGLRenderWindow* window) const
+{
+  constexpr double MiB = 1024.0 * 1024.0;
+  if (this->MaximumTextureMemory > 0)
+  {
+    return this->MaximumTextureMemory * MiB;
+  }
+  // Dedicated video memory in KiB, where the driver says (NVIDIA, AMD); half of it.
+  GLint kib[4] = { 0, 0, 0, 0 };
+  (void)window;
+  if (glewIsSupported("GL_NVX_gpu_memory_info"))
+  {
+    glGetIntegerv(0x9047, kib); // GL_GPU_MEMORY_INFO_DEDICATED_VIDMEM_NVX
+  }
+  else if (glewIsSupported("GL_ATI_meminfo"))
+  {
+    glGetIntegerv(0x87FC, kib); // GL_TEXTURE_FREE_MEMORY_ATI: total free, largest block...
+  }
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  return kib[0] > 0 ? 0.5 * kib[0] * 1024.0 : 512.0 * MiB;
+}
+
 void vtkRaystageMapper::UpdateProxyTriangles(vtkImageData* image, const vtkRaystageFramePlan& plan)
 {
   // Rebuilt only when the geometry changed; equal triangles change nothing.
@@ -918,6 +970,9 @@ void vtkRaystageMapper::RecordStatistics(const vtkRaystageFramePlan& plan)
   stats.VolumeUploads = this->Resources->Volume.GetNumberOfUploads();
   stats.TransferFunctionUploads = this->Resources->Table1D.GetNumberOfUploads();
   stats.OccupancyUpdates = this->EmptySpace->GetNumberOfClassifications();
+  stats.ResidentTextureBytes = this->Resources->Volume.GetResidentTextureBytes();
+  stats.ResidentBricks = this->Resources->Volume.GetNumberOfResidentBricks();
+  stats.Bricks = this->Resources->Volume.GetNumberOfBricks();
 }
 
 void vtkRaystageMapper::ReadTimers()
@@ -977,6 +1032,9 @@ void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
        << (entry.second && *entry.second ? "(override)" : "(built in)") << "\n";
   }
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "MaximumTextureMemory: " << this->MaximumTextureMemory << " MiB"
+     << (this->MaximumTextureMemory ? "" : " (automatic)") << "\n";
+  os << indent << "MaximumBrickSize: " << this->MaximumBrickSize << "\n";
   os << indent << "InteractiveSamplingRate: " << this->InteractiveSamplingRate << "\n";
   os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
   os << indent << "CollectStatistics: " << this->CollectStatistics << "\n";

@@ -100,6 +100,9 @@ struct vtkRaystageFrameStatistics
   int VolumeUploads = 0;
   int TransferFunctionUploads = 0;
   int OccupancyUpdates = 0;
+  double ResidentTextureBytes = 0;       ///< volume texture bytes in use (atlas + page table)
+  int ResidentBricks = 0;                ///< bricks of the volume in the texture
+  int Bricks = 0;                        ///< bricks of the volume (1: one texture)
 };
 
 class RAYSTAGERENDERING_EXPORT vtkRaystageMapper : public vtkVolumeMapper
@@ -221,6 +224,29 @@ public:
   vtkSetMacro(CollectStatistics, bool);
   vtkGetMacro(CollectStatistics, bool);
   vtkBooleanMacro(CollectStatistics, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The memory the volume may take as one 3D texture, in MiB (0, the default:
+   * automatic). Past it, or past GL_MAX_3D_TEXTURE_SIZE on an axis, the volume
+   * is cut into bricks (raystage::BrickLayout) in an atlas with a page table,
+   * and only the bricks near blocks visible under the current classification
+   * are resident where the frame skips empty space (every brick otherwise:
+   * MIP, MinIP, Average, ISO, MIDA, pre-integration and overrides read
+   * invisible samples). Automatic: half of the dedicated video memory where the
+   * driver tells it (GL_NVX_gpu_memory_info, GL_ATI_meminfo), else 512 MiB
+   * (Mesa, Intel and llvmpipe tell nothing; a volume under that stays one
+   * texture, the fastest to sample).
+   */
+  vtkSetClampMacro(MaximumTextureMemory, int, 0, 1 << 22);
+  vtkGetMacro(MaximumTextureMemory, int);
+  ///@}
+
+  ///@{
+  /// Cells per brick and axis to use at most, and bricking forced (tests); 0 (the default): none.
+  vtkSetClampMacro(MaximumBrickSize, int, 0, 4096);
+  vtkGetMacro(MaximumBrickSize, int);
   ///@}
 
   /// The last frame's statistics.
@@ -412,6 +438,10 @@ protected:
   bool UpdateModuleResources(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkVolume* vol,
                              const vtkRaystageFramePlan& plan);
   void ClassifyBlocks(vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan);
+  /// The bricks the frame reads made resident (bricked volumes); false if they cannot be.
+  bool UpdateResidency(vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan);
+  /// MaximumTextureMemory in bytes, or the automatic budget.
+  double TextureBudgetBytes(vtkOpenGLRenderWindow* window) const;
   void UpdateProxyTriangles(vtkImageData* image, const vtkRaystageFramePlan& plan);
 
   // Drawing.
@@ -450,6 +480,8 @@ protected:
   /// False, after saying why, when the image's geometry makes no volume (zero spacing...).
   bool HasUsableGeometry(vtkMatrix4x4* textureToWorld);
 
+  int MaximumTextureMemory = 0;
+  int MaximumBrickSize = 0;
   bool EmptySpaceSkipping = true;
   double InteractiveSamplingRate = 1.0;
   double InteractiveUpdateRate = 1.0;

@@ -1,6 +1,7 @@
 // VTK-HeaderTest-Exclude: vtkRaystageResources.cxx
 #include "vtkRaystageResources.h"
 
+#include "vtkRaystageBrickedVolume.h"
 #include "vtkRaystageMatrixUtilities.h"
 #include "vtkRaystageModuleUniforms.h"
 #include "vtkRaystageModules.h"
@@ -60,22 +61,88 @@ void vtkRaystageResource::ResetTexture(vtkOpenGLRenderWindow* window)
   texture->SetWrapR(vtkTextureObject::ClampToEdge);
 }
 
-namespace
+//------------------------------------------------------------------------------
+vtkRaystageVolumeTexture::vtkRaystageVolumeTexture()
+  : Bricks(new vtkRaystageBrickedVolume)
 {
-// Why a volume of these dimensions cannot be one 3D texture here, or "".
-std::string TextureLimitError(vtkOpenGLRenderWindow* window, const int d[3])
-{
-  const int limit = vtkTextureObject::GetMaximumTextureSize3D(window);
-  if (limit <= 0 || std::max(d[0], std::max(d[1], d[2])) <= limit)
-  {
-    return {};
-  }
-  return "Raystage: the volume is " + std::to_string(d[0]) + " x " + std::to_string(d[1]) + " x " +
-    std::to_string(d[2]) + " points, but this OpenGL's 3D textures hold at most " +
-    std::to_string(limit) +
-    " per axis (GL_MAX_3D_TEXTURE_SIZE); resample or extract a subset (no bricking yet).";
 }
-} // namespace
+
+vtkRaystageVolumeTexture::~vtkRaystageVolumeTexture() = default;
+
+void vtkRaystageVolumeTexture::SetBricking(double budgetBytes, int maximumBrickSize)
+{
+  this->BudgetBytes = budgetBytes;
+  this->MaximumBrickSize = maximumBrickSize;
+}
+
+bool vtkRaystageVolumeTexture::IsBricked() const
+{
+  return !this->Bricks->GetLayout().IsSingleBrick();
+}
+
+bool vtkRaystageVolumeTexture::LayOutBricks(
+  vtkOpenGLRenderWindow* window, vtkDataArray* scalars, int vectorMode, int component)
+{
+  raystage::BrickLayoutOptions options;
+  const int limit = vtkTextureObject::GetMaximumTextureSize3D(window);
+  options.TextureLimit = limit > 1 ? limit : 2048;
+  options.BudgetBytes = this->BudgetBytes;
+  options.BytesPerVoxel = 4; // R32F
+  options.MaximumBrickSize = this->MaximumBrickSize;
+  const glm::ivec3 dims(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2]);
+  this->Bricks->SetVolume(
+    raystage::BrickLayout::Choose(dims, options), scalars, vectorMode, component, this->DataRange);
+  this->UploadedBudgetBytes = this->BudgetBytes;
+  this->UploadedMaximumBrickSize = this->MaximumBrickSize;
+  if (!this->IsBricked())
+  {
+    return false;
+  }
+  // The atlas is made by the first UpdateResidency, when the frame knows what is visible.
+  this->Texture->ReleaseGraphicsResources(window);
+  return true;
+}
+
+bool vtkRaystageVolumeTexture::UpdateResidency(
+  vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy* occupancy, std::string& error)
+{
+  if (!this->IsBricked())
+  {
+    return true;
+  }
+  const raystage::BrickLayout& layout = this->Bricks->GetLayout();
+  std::vector<uint8_t> resident(layout.GetNumberOfBricks(), 1);
+  if (occupancy && occupancy->Layout.PointDims == layout.GetPointDims())
+  {
+    resident = raystage::ComputeResidentBricks(layout, *occupancy);
+  }
+  return this->Bricks->UpdateResidency(window, this->Texture, resident, error);
+}
+
+double vtkRaystageVolumeTexture::GetResidentTextureBytes() const
+{
+  if (this->IsBricked())
+  {
+    return this->Bricks->GetResidentBytes();
+  }
+  return this->IsReady() ? 4.0 * this->Dimensions[0] * this->Dimensions[1] * this->Dimensions[2]
+                         : 0.0;
+}
+
+int vtkRaystageVolumeTexture::GetNumberOfResidentBricks() const
+{
+  return this->IsBricked() ? this->Bricks->GetNumberOfResidentBricks() : (this->IsReady() ? 1 : 0);
+}
+
+int vtkRaystageVolumeTexture::GetNumberOfBricks() const
+{
+  return this->IsBricked() ? this->Bricks->GetNumberOfBricks() : 1;
+}
+
+int vtkRaystageVolumeTexture::GetNumberOfBrickUploads() const
+{
+  return this->Bricks->GetNumberOfBrickUploads();
+}
 
 //------------------------------------------------------------------------------
 bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageData* image,
@@ -88,7 +155,10 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     ? vtkRaystageScalars::MAGNITUDE
     : vtkRaystageScalars::COMPONENT;
   component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, component);
-  changed = !this->IsReady() || dataTime > this->UploadTime || scalars != this->UploadedScalars ||
+  const bool ready = this->IsBricked() ? this->UploadedScalars != nullptr : this->IsReady();
+  changed = !ready || dataTime > this->UploadTime || scalars != this->UploadedScalars ||
+    this->BudgetBytes != this->UploadedBudgetBytes ||
+    this->MaximumBrickSize != this->UploadedMaximumBrickSize ||
     mode != this->UploadedMode || component != this->UploadedComponent ||
     (sharedRange != nullptr) != this->SharedRange ||
     (sharedRange &&
@@ -98,12 +168,6 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     return true;
   }
   image->GetDimensions(this->Dimensions);
-  error = TextureLimitError(window, this->Dimensions);
-  if (!error.empty())
-  {
-    this->UploadedScalars = nullptr;
-    return false;
-  }
   // Pieces on several ranks normalise over the range they share.
   this->SharedRange = sharedRange != nullptr;
   if (sharedRange)
@@ -122,9 +186,9 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     this->UploadedScalars = nullptr;
     return false;
   }
-  this->ResetTexture(window);
-  if (!this->Texture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2],
-                                      1, VTK_FLOAT, this->Values.data()))
+  // Bricked, the bricks are uploaded by UpdateResidency; else the one texture now.
+  const bool bricked = this->LayOutBricks(window, scalars, vectorMode, component);
+  if (!bricked && !this->CreateSingleTexture(window))
   {
     error = "Raystage: could not create the 3D texture (" + std::to_string(this->Dimensions[0]) +
       " x " + std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) +
@@ -140,18 +204,39 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   return true;
 }
 
+bool vtkRaystageVolumeTexture::CreateSingleTexture(vtkOpenGLRenderWindow* window)
+{
+  this->ResetTexture(window);
+  return this->Texture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1],
+    this->Dimensions[2], 1, VTK_FLOAT, this->Values.data());
+}
+
 void vtkRaystageVolumeTexture::Bind(vtkShaderProgram* program)
 {
   this->BindTexture(program, "in_volume");
+  if (this->IsBricked())
+  {
+    this->Bricks->Bind(program);
+  }
   const float dims[3] = { static_cast<float>(this->Dimensions[0]),
                           static_cast<float>(this->Dimensions[1]),
                           static_cast<float>(this->Dimensions[2]) };
   program->SetUniform3f("in_volumeDimensions", dims);
 }
 
+void vtkRaystageVolumeTexture::UnbindVolume()
+{
+  this->Unbind();
+  if (this->IsBricked())
+  {
+    this->Bricks->Unbind();
+  }
+}
+
 void vtkRaystageVolumeTexture::Release(vtkWindow* window)
 {
   this->vtkRaystageResource::Release(window);
+  this->Bricks->Release(window);
   this->UploadedScalars = nullptr;
 }
 
@@ -570,7 +655,7 @@ void vtkRaystageResourceSet::Bind(vtkShaderProgram* program, unsigned needs,
 
 void vtkRaystageResourceSet::Unbind(unsigned needs)
 {
-  this->Volume.Unbind();
+  this->Volume.UnbindVolume();
   this->Table1D.Unbind();
   if (needs & RS_NEEDS_TRANSFER_FUNCTION_2D)
   {

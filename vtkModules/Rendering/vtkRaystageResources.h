@@ -14,6 +14,8 @@
 
 #include "vtkNew.h"
 #include "vtkTextureObject.h"
+
+#include <memory>
 #include "vtkType.h"
 
 #include <string>
@@ -24,6 +26,7 @@ class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkOpenGLRenderWindow;
+class vtkRaystageBrickedVolume;
 class vtkShaderProgram;
 class vtkVolumeProperty;
 class vtkWindow;
@@ -57,10 +60,47 @@ protected:
   vtkNew<vtkTextureObject> Texture;
 };
 
-/// The scalars as a 3D texture, normalised to [0,1] over their finite range.
+namespace raystage
+{
+struct BlockOccupancy;
+}
+
+/**
+ * The scalars as a 3D texture, normalised to [0,1] over their finite range:
+ * one texture, or, when raystage::BrickLayout cuts the volume into bricks (an
+ * axis past GL_MAX_3D_TEXTURE_SIZE, over the byte budget, or a forced brick
+ * size), an atlas of the resident bricks with a page table
+ * (vtkRaystageBrickedVolume; the program then samples with volume/bricked).
+ */
 class vtkRaystageVolumeTexture : public vtkRaystageResource
 {
 public:
+  vtkRaystageVolumeTexture();
+  ~vtkRaystageVolumeTexture() override;
+
+  /**
+   * Bricking settings for the next Update: the bytes the volume may take as
+   * one texture (0: no budget) and the cells per brick to use at most (0:
+   * automatic; forces bricking). A change makes the next Update lay out anew.
+   */
+  void SetBricking(double budgetBytes, int maximumBrickSize);
+  /// More than one brick: the program must sample with volume/bricked, after UpdateResidency.
+  bool IsBricked() const;
+  /**
+   * Bricked volumes: makes resident the bricks with a visible block of
+   * `occupancy` within two points (raystage::ComputeResidentBricks), or every
+   * brick for nullptr, and uploads what is new. True at once for one texture.
+   */
+  bool UpdateResidency(
+    vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy* occupancy, std::string& error);
+  ///@{
+  /// Texture bytes in use, bricks resident and bricks (1 and 1 for one texture).
+  double GetResidentTextureBytes() const;
+  int GetNumberOfResidentBricks() const;
+  int GetNumberOfBricks() const;
+  int GetNumberOfBrickUploads() const;
+  ///@}
+
   /**
    * Uploads `scalars` (one component or, by mode/component, of a vector) if
    * they, their values, the mode or the shared range changed since the last
@@ -76,11 +116,22 @@ public:
   /// The normalised values of the last upload, handed over once (to the block grid).
   std::vector<float> TakeValues() { return std::move(this->Values); }
 
-  /// in_volume, in_volumeDimensions.
+  /// in_volume, in_volumeDimensions (and the page table's uniforms when bricked).
   void Bind(vtkShaderProgram* program);
+  void UnbindVolume();
   void Release(vtkWindow* window) override;
 
 private:
+  /// Lays out the bricks; false when the volume is one texture (uploaded by Update itself).
+  bool LayOutBricks(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, int vectorMode,
+    int component);
+  bool CreateSingleTexture(vtkOpenGLRenderWindow* window);
+
+  std::unique_ptr<vtkRaystageBrickedVolume> Bricks;
+  double BudgetBytes = 0;
+  int MaximumBrickSize = 0;
+  double UploadedBudgetBytes = -1;
+  int UploadedMaximumBrickSize = -1;
   vtkMTimeType UploadTime = 0;
   vtkDataArray* UploadedScalars = nullptr; // identity only
   int UploadedMode = -2;

@@ -1,0 +1,236 @@
+// Bricking (issue 11) through the mapper: forced bricks of 32 cells on a sparse 128^3
+// volume against the one texture, every compositing mode, central and Sobel gradients and
+// pre-integration, empty-space skipping on (RMSE <= 0.5/255 each); residency (a
+// transfer-function edit that makes more blocks visible uploads their bricks, and the image
+// still matches the one texture); and an axis past GL_MAX_3D_TEXTURE_SIZE (2100 x 64 x 64)
+// against the same function sampled at 1050 x 64 x 64, which fits one texture. Prints the
+// RMSE per mode, the resident texture bytes, and ms/frame bricked and not.
+#include "RaystageTestUtilities.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace
+{
+using M = vtkRaystageMapper;
+
+// Three Gaussian blobs on [-1,1]^3, exactly zero below 1%: most 8^3 blocks are empty.
+double Blobs(const double x[3])
+{
+  const double centres[3][4] = { { -0.5, -0.4, 0.2, 0.18 }, { 0.45, 0.3, -0.3, 0.22 },
+    { 0.1, 0.55, 0.6, 0.12 } };
+  double v = 0.0;
+  for (const auto& c : centres)
+  {
+    const double d2 =
+      std::pow(x[0] - c[0], 2) + std::pow(x[1] - c[1], 2) + std::pow(x[2] - c[2], 2);
+    v += std::exp(-d2 / (2 * c[3] * c[3]));
+  }
+  return std::max(std::min(v, 1.0) - 0.01, 0.0) / 0.99;
+}
+
+void UseTransferFunction(vtkVolumeProperty* property, double opaqueFrom)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.2, 0.3, 0.9);
+  color->AddRGBPoint(0.5, 0.3, 0.9, 0.4);
+  color->AddRGBPoint(1.0, 1.0, 0.3, 0.1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(opaqueFrom, 0.0);
+  opacity->AddPoint(std::min(opaqueFrom + 0.3, 0.95), 0.3);
+  opacity->AddPoint(1.0, 0.8);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(0.05);
+}
+
+struct Mode
+{
+  const char* Name;
+  int Classification;
+  int Compositing;
+  int Shading;
+  int Gradient;
+};
+
+const Mode Modes[] = {
+  { "DVR", M::TRANSFER_FUNCTION_1D, M::DVR, M::SHADING_NONE, M::CENTRAL_DIFFERENCE },
+  { "DVR Phong central", M::TRANSFER_FUNCTION_1D, M::DVR, M::PHONG, M::CENTRAL_DIFFERENCE },
+  { "DVR Phong Sobel", M::TRANSFER_FUNCTION_1D, M::DVR, M::PHONG, M::SOBEL },
+  { "DVR pre-integrated", M::PRE_INTEGRATED, M::DVR, M::SHADING_NONE, M::CENTRAL_DIFFERENCE },
+  { "MIP", M::TRANSFER_FUNCTION_1D, M::MIP, M::SHADING_NONE, M::CENTRAL_DIFFERENCE },
+  { "MinIP", M::TRANSFER_FUNCTION_1D, M::MINIP, M::SHADING_NONE, M::CENTRAL_DIFFERENCE },
+  { "Average", M::TRANSFER_FUNCTION_1D, M::AVERAGE, M::SHADING_NONE, M::CENTRAL_DIFFERENCE },
+  { "Additive", M::TRANSFER_FUNCTION_1D, M::ADDITIVE, M::SHADING_NONE, M::CENTRAL_DIFFERENCE },
+  { "ISO", M::TRANSFER_FUNCTION_1D, M::ISO, M::PHONG, M::CENTRAL_DIFFERENCE },
+  { "MIDA", M::TRANSFER_FUNCTION_1D, M::MIDA, M::PHONG, M::CENTRAL_DIFFERENCE },
+  { "First-hit point", M::TRANSFER_FUNCTION_1D, M::FIRST_HIT_POINT, M::SHADING_NONE,
+    M::CENTRAL_DIFFERENCE },
+  { "First-hit normal", M::TRANSFER_FUNCTION_1D, M::FIRST_HIT_NORMAL, M::SHADING_NONE,
+    M::SOBEL },
+};
+
+void SetMode(vtkRaystageMapper* mapper, const Mode& m)
+{
+  mapper->SetClassificationMode(m.Classification);
+  mapper->SetCompositingMode(m.Compositing);
+  mapper->SetShadingMode(m.Shading);
+  mapper->SetGradientMode(m.Gradient);
+}
+
+// Every mode, one texture and then bricks of 32 cells.
+int CompareModes(vtkRenderWindow* window, vtkRaystageMapper* mapper)
+{
+  double background[3];
+  window->GetRenderers()->GetFirstRenderer()->GetBackground(background);
+  std::vector<vtkSmartPointer<vtkImageData>> single;
+  mapper->SetMaximumBrickSize(0);
+  for (const Mode& m : Modes)
+  {
+    SetMode(mapper, m);
+    single.push_back(raystage_test::Capture(window));
+  }
+  mapper->SetMaximumBrickSize(32);
+  int failures = 0;
+  std::printf("%-20s %8s %9s %8s %14s\n", "mode", "RMSE/255", "content", "bricks", "resident MiB");
+  for (size_t i = 0; i < single.size(); ++i)
+  {
+    SetMode(mapper, Modes[i]);
+    auto bricked = raystage_test::Capture(window);
+    const vtkRaystageFrameStatistics& stats = mapper->GetLastFrameStatistics();
+    const double rmse = raystage_test::RMSE255(bricked, single[i]);
+    const double content = raystage_test::MeanDifferenceFrom(bricked, background);
+    std::printf("%-20s %8.4f %9.2f %3d/%-4d %14.2f\n", Modes[i].Name, rmse, content,
+      stats.ResidentBricks, stats.Bricks, stats.ResidentTextureBytes / (1024.0 * 1024.0));
+    if (!(rmse <= 0.5) || content < 0.5 || stats.Bricks != 64)
+    {
+      std::printf("FAILED: %s\n", Modes[i].Name);
+      ++failures;
+    }
+  }
+  return failures;
+}
+
+// A transfer function that shows only the blobs' cores, then one that shows more of them.
+int CheckResidency(vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkVolume* volume)
+{
+  SetMode(mapper, Modes[1]);
+  UseTransferFunction(volume->GetProperty(), 0.75);
+  mapper->SetMaximumBrickSize(32);
+  window->Render();
+  const vtkRaystageFrameStatistics cores = mapper->GetLastFrameStatistics();
+  UseTransferFunction(volume->GetProperty(), 0.02);
+  auto bricked = raystage_test::Capture(window);
+  const vtkRaystageFrameStatistics wide = mapper->GetLastFrameStatistics();
+  mapper->SetMaximumBrickSize(0);
+  auto single = raystage_test::Capture(window);
+  const double total = 64 * 33.0 * 33 * 33 * 4 + 64 * 16;
+  const double rmse = raystage_test::RMSE255(bricked, single);
+  std::printf("residency: cores %d/%d bricks, %.2f of %.2f MiB; after the edit %d/%d bricks, "
+              "%.2f MiB; one texture %.2f MiB; RMSE after the edit %.4f/255\n",
+    cores.ResidentBricks, cores.Bricks, cores.ResidentTextureBytes / 1048576.0, total / 1048576.0,
+    wide.ResidentBricks, wide.Bricks, wide.ResidentTextureBytes / 1048576.0,
+    mapper->GetLastFrameStatistics().ResidentTextureBytes / 1048576.0, rmse);
+  const bool ok = cores.ResidentBricks < wide.ResidentBricks && cores.ResidentBricks > 0 &&
+    cores.ResidentTextureBytes < 0.5 * total && rmse <= 0.5;
+  std::printf("%s: residency follows the transfer function\n", ok ? "ok" : "FAILED");
+  UseTransferFunction(volume->GetProperty(), 0.2);
+  return ok ? 0 : 1;
+}
+
+int CompareSpeed(vtkRenderWindow* window, vtkRaystageMapper* mapper)
+{
+  SetMode(mapper, Modes[0]);
+  mapper->SetMaximumBrickSize(0);
+  const double single = raystage_test::MillisecondsPerFrame(window, 5);
+  mapper->SetMaximumBrickSize(32);
+  const double bricked = raystage_test::MillisecondsPerFrame(window, 5);
+  std::printf("128^3 DVR: %.1f ms/frame one texture, %.1f ms/frame bricks of 32 (%.2fx)\n", single,
+    bricked, bricked / single);
+  return 0;
+}
+
+// f on [-1,1]^3 sampled at nx x 64 x 64 points.
+vtkSmartPointer<vtkImageData> SampleLong(int nx)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(nx, 64, 64);
+  image->SetOrigin(-1, -1, -1);
+  image->SetSpacing(2.0 / (nx - 1), 2.0 / 63, 2.0 / 63);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("f");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(nx) * 64 * 64);
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    const int x = static_cast<int>(i % nx), y = static_cast<int>((i / nx) % 64),
+              z = static_cast<int>(i / (static_cast<vtkIdType>(nx) * 64));
+    const double p[3] = { -1 + 2.0 * x / (nx - 1), -1 + 2.0 * y / 63, -1 + 2.0 * z / 63 };
+    values->SetValue(i, static_cast<float>(Blobs(p)));
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+int CheckOverLimit()
+{
+  vtkNew<vtkRaystageMapper> lengthy, halved;
+  auto image = SampleLong(2100);
+  auto window = raystage_test::RenderVolumeScene(lengthy, image, 160, 30, 20);
+  vtkVolume* volume = raystage_test::SceneVolume(window);
+  UseTransferFunction(volume->GetProperty(), 0.2);
+  const int limit = vtkTextureObject::GetMaximumTextureSize3D(
+    vtkOpenGLRenderWindow::SafeDownCast(window));
+  auto bricked = raystage_test::Capture(window);
+  const vtkRaystageFrameStatistics stats = lengthy->GetLastFrameStatistics();
+  halved->SetInputData(SampleLong(1050));
+  volume->SetMapper(halved);
+  auto reference = raystage_test::Capture(window);
+  double background[3];
+  window->GetRenderers()->GetFirstRenderer()->GetBackground(background);
+  const double rmse = raystage_test::RMSE255(bricked, reference);
+  const double content = raystage_test::MeanDifferenceFrom(bricked, background);
+  std::printf("over the limit: GL_MAX_3D_TEXTURE_SIZE %d; 2100 x 64 x 64 in %d bricks (%.2f MiB "
+              "resident, the float volume %.2f MiB); vs 1050 x 64 x 64 in one texture: RMSE "
+              "%.3f/255 (allowed 2), content %.2f\n",
+    limit, stats.Bricks, stats.ResidentTextureBytes / 1048576.0, 2100.0 * 64 * 64 * 4 / 1048576.0,
+    rmse, content);
+  const bool ok = limit < 2100 ? stats.Bricks > 1 : true;
+  return ok && rmse <= 2.0 && content > 0.5 ? 0 : 1;
+}
+} // namespace
+
+int TestRaystageBricking(int, char*[])
+{
+  vtkNew<vtkRaystageMapper> mapper;
+  auto image = raystage_test::MakeAnalyticVolume(128, Blobs);
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 160, 30, 20);
+  vtkVolume* volume = raystage_test::SceneVolume(window);
+  UseTransferFunction(volume->GetProperty(), 0.2);
+  volume->GetProperty()->SetAmbient(0.2);
+  volume->GetProperty()->SetDiffuse(0.8);
+  volume->GetProperty()->SetSpecular(0.3);
+  volume->GetProperty()->GetIsoSurfaceValues()->SetValue(0, 0.5);
+  int failures = CompareModes(window, mapper);
+  failures += CheckResidency(window, mapper, volume);
+  failures += CompareSpeed(window, mapper);
+  failures += CheckOverLimit();
+  std::printf("%s\n", failures ? "FAILED" : "PASSED");
+  return failures ? 1 : 0;
+}
