@@ -15,6 +15,8 @@
 #include "vtkNew.h"
 #include "vtkRaystageVolumeUpload.h" // for vtkRaystageVolumeFormat
 #include "vtkTextureObject.h"
+
+#include <memory>
 #include "vtkType.h"
 
 #include <string>
@@ -25,6 +27,7 @@ class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkOpenGLRenderWindow;
+class vtkRaystageBrickedVolume;
 class vtkShaderProgram;
 class vtkVolumeProperty;
 class vtkWindow;
@@ -58,14 +61,48 @@ protected:
   vtkNew<vtkTextureObject> Texture;
 };
 
+namespace raystage
+{
+struct BlockOccupancy;
+}
+
 /**
  * The scalars as a 3D texture in their own precision (vtkRaystageVolumeUpload):
  * the shader's value, texel * in_volumeScale + in_volumeShift, is the scalar
- * normalised to [0,1] over the finite data range.
+ * normalised to [0,1] over the finite data range. One texture, or, when raystage::BrickLayout cuts the volume into bricks (an
+ * axis past GL_MAX_3D_TEXTURE_SIZE, over the byte budget, or a forced brick
+ * size), an atlas of the resident bricks with a page table
+ * (vtkRaystageBrickedVolume; the program then samples with volume/bricked).
  */
 class vtkRaystageVolumeTexture : public vtkRaystageResource
 {
 public:
+  vtkRaystageVolumeTexture();
+  ~vtkRaystageVolumeTexture() override;
+
+  /**
+   * Bricking settings for the next Update: the bytes the volume may take as
+   * one texture (0: no budget) and the cells per brick to use at most (0:
+   * automatic; forces bricking). A change makes the next Update lay out anew.
+   */
+  void SetBricking(double budgetBytes, int maximumBrickSize);
+  /// More than one brick: the program must sample with volume/bricked, after UpdateResidency.
+  bool IsBricked() const;
+  /**
+   * Bricked volumes: makes resident the bricks with a visible block of
+   * `occupancy` within two points (raystage::ComputeResidentBricks), or every
+   * brick for nullptr, and uploads what is new. True at once for one texture.
+   */
+  bool UpdateResidency(
+    vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy* occupancy, std::string& error);
+  ///@{
+  /// Texture bytes in use, bricks resident and bricks (1 and 1 for one texture).
+  double GetResidentTextureBytes() const;
+  int GetNumberOfResidentBricks() const;
+  int GetNumberOfBricks() const;
+  int GetNumberOfBrickUploads() const;
+  ///@}
+
   /**
    * Uploads `scalars` (one component or, by mode/component, of a vector) if
    * they, their values, the mode or the shared range changed since the last
@@ -79,14 +116,27 @@ public:
   const double* GetDataRange() const { return this->DataRange; }
   const int* GetDimensions() const { return this->Dimensions; }
   const vtkRaystageVolumeFormat& GetFormat() const { return this->Format; }
-  /// Bytes the texture holds (0 before an upload).
-  vtkIdType GetTextureBytes() const;
 
-  /// in_volume, in_volumeDimensions, in_volumeScale, in_volumeShift.
+  /// in_volume, in_volumeDimensions, in_volumeScale/Shift (and the page table's when bricked).
   void Bind(vtkShaderProgram* program);
+  void UnbindVolume();
   void Release(vtkWindow* window) override;
 
 private:
+  /// Lays out the bricks; false when the volume is one texture (uploaded by Update itself).
+  bool LayOutBricks(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, int vectorMode,
+    int component);
+  bool CreateSingleTexture(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, int vectorMode,
+    int component);
+  // The range to normalise over (found or shared); false when there is no finite value.
+  bool FindRange(vtkDataArray* scalars, int vectorMode, int component, const double* sharedRange,
+    std::string& error);
+
+  std::unique_ptr<vtkRaystageBrickedVolume> Bricks;
+  double BudgetBytes = 0;
+  int MaximumBrickSize = 0;
+  double UploadedBudgetBytes = -1;
+  int UploadedMaximumBrickSize = -1;
   vtkMTimeType UploadTime = 0;
   vtkDataArray* UploadedScalars = nullptr; // identity only
   int UploadedMode = -2;
@@ -95,10 +145,6 @@ private:
   bool SharedRange = false; // DataRange was given, not found
   int Dimensions[3] = { 0, 0, 0 };
   vtkRaystageVolumeFormat Format;
-
-  // The range to normalise over (found or shared); false when there is no finite value.
-  bool FindRange(vtkDataArray* scalars, int vectorMode, int component, const double* sharedRange,
-    std::string& error);
 };
 
 /// The 1D colour and opacity transfer function as an RGBA table.

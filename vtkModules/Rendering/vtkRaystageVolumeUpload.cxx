@@ -68,9 +68,11 @@ bool IsTexelMemory(vtkDataArray* scalars, const vtkRaystageVolumeFormat& format)
     scalars->HasStandardMemoryLayout();
 }
 
-// Fills `slab` with the texels of tuples [first, first + count).
-void ReadTexels(vtkDataArray* scalars, int vectorMode, int vectorComponent, const double range[2],
-  const vtkRaystageVolumeFormat& format, vtkIdType first, vtkIdType count, void* slab)
+} // namespace
+
+void vtkRaystageVolumeUpload::ReadTexels(vtkDataArray* scalars, int vectorMode,
+  int vectorComponent, const double range[2], const vtkRaystageVolumeFormat& format,
+  vtkIdType first, vtkIdType count, void* slab)
 {
   const int component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, vectorComponent);
   if (format.Normalised)
@@ -89,7 +91,11 @@ void ReadTexels(vtkDataArray* scalars, int vectorMode, int vectorComponent, cons
       static_cast<unsigned short*>(slab));
   }
 }
-} // namespace
+
+unsigned int vtkRaystageVolumeUpload::GetPixelType(const vtkRaystageVolumeFormat& format)
+{
+  return TexelDataType(format.TexelType);
+}
 
 //------------------------------------------------------------------------------
 vtkRaystageVolumeFormat vtkRaystageVolumeUpload::ChooseFormat(

@@ -59,6 +59,17 @@ public:
     int vectorComponent, const double range[2], const vtkRaystageVolumeFormat& format,
     const int dims[3], const int first[3], const int size[3], const int offset[3]);
 
+  /**
+   * The texels of tuples [first, first + count) into `out` (count texels of
+   * the format's size): a row of a brick.
+   */
+  static void ReadTexels(vtkDataArray* scalars, int vectorMode, int vectorComponent,
+    const double range[2], const vtkRaystageVolumeFormat& format, vtkIdType first,
+    vtkIdType count, void* out);
+
+  /// The OpenGL pixel type of the format's texels (GL_UNSIGNED_BYTE, ...).
+  static unsigned int GetPixelType(const vtkRaystageVolumeFormat& format);
+
   vtkRaystageVolumeUpload() = delete;
 };
 
