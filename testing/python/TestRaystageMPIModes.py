@@ -1,7 +1,9 @@
 """Every compositing mode on several ranks equals the serial image: pvbatch
 renders testing/python/raystage_modes_scene.py in one process, then under
-`mpiexec -np 2` and `-np 3` (uneven pieces of one Wavelet); each image must be
-within 1/255 RMSE of the serial one. Covers the pieces' shared sample lattice,
+`mpiexec -np 2`, `-np 3` and `-np 4` (uneven pieces of one Wavelet); each image
+must be within 0.5/255 RMSE of the serial one, and each rank must hold about
+its share of the volume texture (the largest rank at most 1.25 x the serial
+bytes / ranks: ghost layers and uneven pieces). Covers the pieces' shared sample lattice,
 the shared data range, the ranks' own combination of MIP/MinIP/Average/Additive,
 first-hit colours in whole-dataset coordinates, ISO crossings at shared faces,
 MIDA's pieces continuing one another's rays in order, and gradients read from
@@ -15,7 +17,9 @@ import sys
 import raystage_testing as rt
 from raystage_modes_scene import CASES, READER_CASES
 
-TOLERANCE = 1.0
+TOLERANCE = 0.5
+RANKS = (2, 3, 4)
+SHARE_SLACK = 1.25
 
 
 def render(args, ranks):
@@ -35,6 +39,24 @@ def render(args, ranks):
     print(result.stdout[-2000:])
     if result.returncode != 0:
         raise RuntimeError("pvbatch on %d ranks failed (%d)" % (ranks, result.returncode))
+    for line in result.stdout.splitlines():
+        if line.startswith("TEXTURE "):
+            fields = dict(item.split("=") for item in line.split()[1:])
+            return int(fields["all"]), int(fields["largest"])
+    raise RuntimeError("pvbatch on %d ranks printed no texture bytes" % ranks)
+
+
+def check_texture_shares(textures):
+    """Each rank uploads only its piece: the largest rank's bytes near 1/N of the serial."""
+    serial = textures[1][0]
+    failed = []
+    for ranks in RANKS:
+        total, largest = textures[ranks]
+        print("texture bytes: serial %d; %d ranks: all %d, largest rank %d (%.2f of serial/N)" % (
+            serial, ranks, total, largest, largest * ranks / float(max(serial, 1))))
+        if serial <= 0 or largest > SHARE_SLACK * serial / ranks:
+            failed.append("texture share on %d ranks" % ranks)
+    return failed
 
 
 def main():
@@ -45,16 +67,16 @@ def main():
     parser.add_argument("--mpiexec", required=True)
     args, _ = parser.parse_known_args()
     os.makedirs(args.temp, exist_ok=True)
-    for ranks in (1, 2, 3):
-        render(args, ranks)
+    textures = {ranks: render(args, ranks) for ranks in (1,) + RANKS}
+    failed = check_texture_shares(textures)
     worst = 0.0
-    failed = []
     for name in [case[0] for case in CASES] + [case[0] for case in READER_CASES]:
         serial = rt.read_png("%s/%s-1.png" % (args.temp, name))
         errors = [rt.rmse(serial, rt.read_png("%s/%s-%d.png" % (args.temp, name, ranks)))
-                  for ranks in (2, 3)]
+                  for ranks in RANKS]
         worst = max([worst] + errors)
-        print("%-18s serial vs 2 ranks %.2f/255, vs 3 ranks %.2f/255" % (name, errors[0], errors[1]))
+        print("%-18s serial vs %s ranks: %s /255" % (
+            name, "/".join(str(r) for r in RANKS), " ".join("%.2f" % e for e in errors)))
         if max(errors) > TOLERANCE:
             failed.append(name)
     print("worst %.2f/255 (tolerance %.1f)" % (worst, TOLERANCE))

@@ -43,8 +43,20 @@ def main():
         display.ClassificationMode = classification
         display.ShadingMode = shading
         rt.screenshot(view, "%s/%s-%d.png" % (out, name, ranks), (256, 256))
+    print_texture_bytes(display, ranks)
     render_serial_reader(view, wavelet, display, out, ranks)
     print("ranks %d: %d images" % (ranks, len(CASES) + len(READER_CASES)))
+
+
+def print_texture_bytes(display, ranks):
+    """The volume texture bytes of the last render over all ranks and on the
+    largest rank (the mapper's frame statistics), for the test to check that
+    each rank holds about its share."""
+    display.UpdatePropertyInformation()
+    stats = dict(line.split("=", 1) for line in
+                 display.GetPropertyValue("FrameStatistics").splitlines() if "=" in line)
+    print("TEXTURE ranks=%d all=%s largest=%s" % (ranks, stats.get("TextureBytesAllRanks", "-1"),
+                                                  stats.get("TextureBytesLargestRank", "-1")))
 
 
 def render_serial_reader(view, wavelet, display, out, ranks):

@@ -98,7 +98,13 @@ STRESS_CASE(dims, 32x32x1_2d) { return Dims(32, 32, 1, Expect::Error, "3D"); }
 STRESS_CASE(dims, 1x1x4096_line) { return Dims(1, 1, 4096, Expect::Error); }
 STRESS_CASE(dims, 4096x2x2_past_texture_limit)
 {
-  return Dims(4096, 2, 2, Expect::ImageOrError);
+  // Past GL_MAX_3D_TEXTURE_SIZE (2048 on llvmpipe): bricked. Spaced to a cube as
+  // 2x2x2000 below, since a 4096:1 stick is thinner than a pixel in any view.
+  auto image = MakeBlob(4096, 2, 2);
+  image->SetSpacing(1, 2048, 2048);
+  Scene scene = MakeScene(image);
+  scene.Property->SetScalarOpacityUnitDistance(200);
+  return Judge(scene, Expect::Image, Check());
 }
 STRESS_CASE(dims, 2x2x2_smallest) { return Dims(2, 2, 2, Expect::Image); }
 STRESS_CASE(dims, 2x2x2000_square_box)

@@ -352,7 +352,11 @@ const char* vtkRaystageVolumeRepresentation::GetFrameStatistics()
        << "\nEmptyBlockFraction=" << s.EmptyBlockFraction
        << "\nEntryExitRenders=" << s.EntryExitRenders << "\nVolumeUploads=" << s.VolumeUploads
        << "\nTransferFunctionUploads=" << s.TransferFunctionUploads
-       << "\nOccupancyUpdates=" << s.OccupancyUpdates << "\n";
+       << "\nOccupancyUpdates=" << s.OccupancyUpdates
+       << "\nResidentTextureBytes=" << s.ResidentTextureBytes << "\nBricks=" << s.Bricks
+       << "\nResidentBricks=" << s.ResidentBricks
+       << "\nTextureBytesAllRanks=" << s.TextureBytesAllRanks
+       << "\nTextureBytesLargestRank=" << s.TextureBytesLargestRank << "\n";
   this->FrameStatisticsText = text.str();
   return this->FrameStatisticsText.c_str();
 }

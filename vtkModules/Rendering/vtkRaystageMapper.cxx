@@ -331,6 +331,11 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->CompositePieces(window, ren, vol, plan, drawn);
   }
   this->RecordStatistics(plan);
+  // Every rank's texture bytes (collective as the data range above).
+  const auto mine =
+    static_cast<vtkIdType>(drawn ? this->Resources->Volume.GetResidentTextureBytes() : 0);
+  this->PieceCompositor->ShareBytes(
+    mine, this->Statistics.TextureBytesAllRanks, this->Statistics.TextureBytesLargestRank);
 }
 
 bool vtkRaystageMapper::DrawPiece(vtkOpenGLRenderWindow* window, vtkRenderer* ren,

@@ -99,6 +99,8 @@ struct vtkRaystageFrameStatistics
   vtkIdType ResidentTextureBytes = 0;    ///< volume texture bytes held (atlas + page table when bricked; this rank's piece)
   int Bricks = 0;                        ///< bricks the volume is cut into (1: one texture)
   int ResidentBricks = 0;                ///< of those, held as texture
+  vtkIdType TextureBytesAllRanks = 0;    ///< ResidentTextureBytes summed over the ranks
+  vtkIdType TextureBytesLargestRank = 0; ///< the largest rank's ResidentTextureBytes
   int EntryExitRenders = 0;              ///< totals since construction
   int VolumeUploads = 0;
   int TransferFunctionUploads = 0;

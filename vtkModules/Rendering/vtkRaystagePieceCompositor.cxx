@@ -92,6 +92,16 @@ bool vtkRaystagePieceCompositor::ShareRange(const double* local, double shared[2
   return all[0] > -DBL_MAX && all[1] > -DBL_MAX;
 }
 
+void vtkRaystagePieceCompositor::ShareBytes(vtkIdType local, vtkIdType& sum, vtkIdType& largest)
+{
+  sum = largest = local;
+  if (this->IsDistributed())
+  {
+    this->Controller->AllReduce(&local, &sum, 1, vtkCommunicator::SUM_OP);
+    this->Controller->AllReduce(&local, &largest, 1, vtkCommunicator::MAX_OP);
+  }
+}
+
 void vtkRaystagePieceCompositor::DrawPartial(vtkOpenGLRenderWindow* window, const int size[2],
   vtkRaystagePieceCombine rule, const std::function<void()>& draw)
 {

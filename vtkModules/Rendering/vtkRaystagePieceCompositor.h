@@ -58,6 +58,9 @@ public:
    */
   bool ShareRange(const double* local, double shared[2]);
 
+  /// Collective: the sum and the largest of the ranks' `local` byte counts.
+  void ShareBytes(vtkIdType local, vtkIdType& sum, vtkIdType& largest);
+
   /**
    * Runs `draw` (a program with the partial output) into a float target of
    * `size` cleared to the combination's neutral value, and reads it back.
