@@ -3,8 +3,9 @@
 // pre-integration, empty-space skipping on (RMSE <= 0.5/255 each); residency (a
 // transfer-function edit that makes more blocks visible uploads their bricks, and the image
 // still matches the one texture); and an axis past GL_MAX_3D_TEXTURE_SIZE (2100 x 64 x 64)
-// against the same function sampled at 1050 x 64 x 64, which fits one texture (a loose bound:
-// the sample lattices differ), and 1050 x 64 x 64 bricked against its one texture (exact). Prints the
+// against the same function sampled at 1050 x 64 x 64, which fits one texture (within 1/255),
+// and 1050 x 64 x 64 bricked against its one texture (exact); the blobs as unsigned char
+// bricked (R8 atlas) against their one R8 texture. Prints the
 // RMSE per mode, the resident texture bytes, and ms/frame bricked and not.
 #include "RaystageTestUtilities.h"
 
@@ -46,17 +47,18 @@ double Blobs(const double x[3])
   return std::max(std::min(v, 1.0) - 0.01, 0.0) / 0.99;
 }
 
-void UseTransferFunction(vtkVolumeProperty* property, double opaqueFrom)
+// The functions over [0, top]: top 1 for the float blobs, 255 for their uint8 copy.
+void UseTransferFunction(vtkVolumeProperty* property, double opaqueFrom, double top = 1.0)
 {
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(0.0, 0.2, 0.3, 0.9);
-  color->AddRGBPoint(0.5, 0.3, 0.9, 0.4);
-  color->AddRGBPoint(1.0, 1.0, 0.3, 0.1);
+  color->AddRGBPoint(0.5 * top, 0.3, 0.9, 0.4);
+  color->AddRGBPoint(top, 1.0, 0.3, 0.1);
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(opaqueFrom, 0.0);
-  opacity->AddPoint(std::min(opaqueFrom + 0.3, 0.95), 0.3);
-  opacity->AddPoint(1.0, 0.8);
+  opacity->AddPoint(opaqueFrom * top, 0.0);
+  opacity->AddPoint(std::min(opaqueFrom + 0.3, 0.95) * top, 0.3);
+  opacity->AddPoint(top, 0.8);
   property->SetColor(color);
   property->SetScalarOpacity(opacity);
   property->SetScalarOpacityUnitDistance(0.05);
@@ -215,13 +217,54 @@ int CheckOverLimit()
   const double content = raystage_test::MeanDifferenceFrom(bricked, background);
   std::printf("over the limit: GL_MAX_3D_TEXTURE_SIZE %d; 2100 x 64 x 64 in %d bricks (%.2f MiB "
               "resident, the float volume %.2f MiB); vs 1050 x 64 x 64 in one texture: RMSE "
-              "%.3f/255 (allowed 16: the lattices differ, 2x the samples along x), content %.2f\n",
+              "%.3f/255 (allowed 1: the same function at half the points along x), content %.2f\n",
     limit, stats.Bricks, stats.ResidentTextureBytes / 1048576.0, 2100.0 * 64 * 64 * 4 / 1048576.0,
     rmse, content);
   const bool ok = limit < 2100 ? stats.Bricks > 1 : true;
-  return ok && exact <= 0.5 && rmse <= 16.0 && content > 0.5 ? 0 : 1;
+  return ok && exact <= 0.5 && rmse <= 1.0 && content > 0.5 ? 0 : 1;
 }
 } // namespace
+
+// The blobs as unsigned char: bricks hold R8 texels as the one texture does.
+int CompareNative(vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkImageData* image,
+  vtkVolume* volume)
+{
+  auto bytes = vtkSmartPointer<vtkImageData>::New();
+  bytes->CopyStructure(image);
+  bytes->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  vtkDataArray* from = image->GetPointData()->GetScalars();
+  vtkDataArray* to = bytes->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < from->GetNumberOfTuples(); ++i)
+  {
+    to->SetComponent(i, 0, std::round(255.0 * from->GetComponent(i, 0)));
+  }
+  mapper->SetInputData(bytes);
+  UseTransferFunction(volume->GetProperty(), 0.2, 255.0);
+  int failures = 0;
+  for (const Mode& m : { Modes[1], Modes[4] })
+  {
+    SetMode(mapper, m);
+    mapper->SetMaximumBrickSize(0);
+    auto single = raystage_test::Capture(window);
+    const vtkIdType singleBytes = mapper->GetLastFrameStatistics().ResidentTextureBytes;
+    mapper->SetMaximumBrickSize(32);
+    const double rmse = raystage_test::RMSE255(raystage_test::Capture(window), single);
+    const vtkRaystageFrameStatistics& stats = mapper->GetLastFrameStatistics();
+    std::printf("uint8 %-14s bricked vs one texture %.4f/255; one texture %lld bytes, bricks "
+                "%d/%d resident %.2f MiB\n",
+      m.Name, rmse, static_cast<long long>(singleBytes), stats.ResidentBricks, stats.Bricks,
+      stats.ResidentTextureBytes / 1048576.0);
+    if (!(rmse <= 0.5) || singleBytes != 128 * 128 * 128)
+    {
+      std::printf("FAILED: uint8 %s\n", m.Name);
+      ++failures;
+    }
+  }
+  mapper->SetMaximumBrickSize(0);
+  mapper->SetInputData(image);
+  UseTransferFunction(volume->GetProperty(), 0.2);
+  return failures;
+}
 
 int TestRaystageBricking(int, char*[])
 {
@@ -235,6 +278,7 @@ int TestRaystageBricking(int, char*[])
   volume->GetProperty()->SetSpecular(0.3);
   volume->GetProperty()->GetIsoSurfaceValues()->SetValue(0, 0.5);
   int failures = CompareModes(window, mapper);
+  failures += CompareNative(window, mapper, image, volume);
   failures += CheckResidency(window, mapper, volume);
   failures += CompareSpeed(window, mapper);
   failures += CheckOverLimit();
