@@ -7,11 +7,13 @@
 #include "TightProxy.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -235,6 +237,140 @@ int CheckRangesAgainstBruteForce(
     what, layout.GetNumberOfBlocks(), blockSize, dims.x, dims.y, dims.z, worstValue, worstGradient,
     slackLow);
   return Report(ok, what);
+}
+
+/// One block's ranges in the grid's own float arithmetic (min and max are exact in any
+/// order, so this is the reference bit for bit): values over the block and its apron, the
+/// gradient box and largest squared length of the clamped central differences.
+void ExactBlockRanges(const Volume& volume, const BlockLayout& layout, const glm::ivec3& block,
+  const glm::mat3& transform, ValueRange& value, ValueRange& gradient)
+{
+  auto at = [&volume](int x, int y, int z) { return static_cast<float>(volume.At(x, y, z)); };
+  const glm::ivec3 lo = glm::max(layout.FirstPoint(block) - 1, 0);
+  const glm::ivec3 hi = glm::min(layout.LastPoint(block) + 1, layout.PointDims - 1);
+  const float inf = std::numeric_limits<float>::infinity();
+  value = { inf, -inf };
+  glm::vec3 gmin(inf), gmax(-inf);
+  float length2 = 0.0f;
+  for (int z = lo.z; z <= hi.z; ++z)
+    for (int y = lo.y; y <= hi.y; ++y)
+      for (int x = lo.x; x <= hi.x; ++x)
+      {
+        value = { std::min(value.Min, at(x, y, z)), std::max(value.Max, at(x, y, z)) };
+        const glm::vec3 g = transform *
+          glm::vec3(at(x + 1, y, z) - at(x - 1, y, z), at(x, y + 1, z) - at(x, y - 1, z),
+            at(x, y, z + 1) - at(x, y, z - 1));
+        gmin = glm::min(gmin, g);
+        gmax = glm::max(gmax, g);
+        length2 = std::max(length2, glm::dot(g, g));
+      }
+  gradient = { glm::length(glm::clamp(glm::vec3(0.0f), gmin, gmax)), std::sqrt(length2) };
+}
+
+bool SameRanges(const std::vector<ValueRange>& a, const std::vector<ValueRange>& b)
+{
+  return a.size() == b.size() &&
+    std::equal(a.begin(), a.end(), b.begin(), [](const ValueRange& p, const ValueRange& q) {
+      return p.Min == q.Min && p.Max == q.Max; // bit for bit (no NaN in ranges)
+    });
+}
+
+/// The grid built from a slab source (several slab depths and thread counts) against the
+/// one built from the whole vector and the exact reference, bit for bit; every slab asked
+/// for lies in the volume and holds at most SlabBlocks * B + 5 layers.
+int CheckSlabSource(const glm::ivec3& dims, int blockSize, const glm::mat3& transform)
+{
+  std::mt19937 rng(11);
+  const Volume volume = RandomVolume(dims, rng);
+  BlockGridOptions options;
+  options.BlockSize = blockSize;
+  options.GradientTransform = transform;
+  const BlockLayout layout(dims, blockSize);
+  std::vector<ValueRange> exactValues(layout.GetNumberOfBlocks());
+  std::vector<ValueRange> exactGradients(layout.GetNumberOfBlocks());
+  for (size_t i = 0; i < layout.GetNumberOfBlocks(); ++i)
+  {
+    ExactBlockRanges(
+      volume, layout, layout.BlockOfIndex(i), transform, exactValues[i], exactGradients[i]);
+  }
+  const size_t slice = static_cast<size_t>(dims.x) * dims.y;
+  bool ok = true;
+  for (int gradient = 0; gradient < 2; ++gradient)
+  {
+    options.GradientMagnitude = gradient != 0;
+    options.SlabBlocks = 2;
+    const BlockMinMaxGrid whole = BlockMinMaxGrid::Build(volume.Values.data(), dims, options);
+    for (int slabBlocks : { 1, 2, 3, 7, 1000 })
+    {
+      for (int threads : { 1, 2, 3 })
+      {
+        options.SlabBlocks = slabBlocks;
+        options.Threads = threads;
+        std::atomic<bool> inside{ true };
+        const int most = slabBlocks * blockSize + 5;
+        const BlockMinMaxGrid slabs = BlockMinMaxGrid::Build(
+          [&](int zFirst, int zCount, float* out) {
+            inside = inside && zFirst >= 0 && zCount >= 1 && zFirst + zCount <= dims.z &&
+              zCount <= most;
+            std::copy_n(volume.Values.data() + zFirst * slice, zCount * slice, out);
+          },
+          dims, options);
+        ok = ok && inside && SameRanges(slabs.GetValueRanges(), whole.GetValueRanges()) &&
+          SameRanges(slabs.GetValueRanges(), exactValues) &&
+          slabs.HasGradientMagnitude() == options.GradientMagnitude &&
+          SameRanges(slabs.GetGradientMagnitudeRanges(), whole.GetGradientMagnitudeRanges()) &&
+          (!options.GradientMagnitude ||
+            SameRanges(slabs.GetGradientMagnitudeRanges(), exactGradients));
+      }
+    }
+  }
+  std::printf("slab source, %dx%dx%d, B = %d: slab depths 1, 2, 3, 7, all; 1-3 threads\n", dims.x,
+    dims.y, dims.z, blockSize);
+  return Report(ok, "slab-built grid equals the vector-built one and the exact reference");
+}
+
+/// What a slab source throws reaches the caller; bad settings are refused.
+int CheckSlabSourceErrors()
+{
+  const glm::ivec3 dims(20, 20, 40);
+  BlockGridOptions options;
+  options.Threads = 2;
+  bool thrown = false;
+  try
+  {
+    BlockMinMaxGrid::Build(
+      [](int zFirst, int, float*) {
+        if (zFirst > 10)
+        {
+          throw std::runtime_error("read failed");
+        }
+      },
+      dims, options);
+  }
+  catch (const std::runtime_error&)
+  {
+    thrown = true;
+  }
+  bool refused = false;
+  try
+  {
+    options.SlabBlocks = 0;
+    BlockMinMaxGrid::Build([](int, int, float*) {}, dims, options);
+  }
+  catch (const std::invalid_argument&)
+  {
+    refused = true;
+  }
+  bool empty = false;
+  try
+  {
+    BlockMinMaxGrid::Build(BlockMinMaxGrid::SlabSource(), dims, BlockGridOptions{});
+  }
+  catch (const std::invalid_argument&)
+  {
+    empty = true;
+  }
+  return Report(thrown && refused && empty, "slab source errors (thrown, SlabBlocks 0, empty)");
 }
 
 int CheckLayout()
@@ -693,6 +829,18 @@ int PrintTimings256()
   start = Clock::now();
   const BlockMinMaxGrid withGradient = BlockMinMaxGrid::Build(volume.Values.data(), dims, options);
   const double buildGradientMs = MillisecondsSince(start);
+  // The same from a slab source that copies slabs (as the VTK side reads its array).
+  const size_t slice = static_cast<size_t>(dims.x) * dims.y;
+  const BlockMinMaxGrid::SlabSource source = [&volume, slice](int zFirst, int zCount, float* out) {
+    std::copy_n(volume.Values.data() + zFirst * slice, zCount * slice, out);
+  };
+  start = Clock::now();
+  BlockMinMaxGrid::Build(source, dims, options);
+  const double slabGradientMs = MillisecondsSince(start);
+  options.GradientMagnitude = false;
+  start = Clock::now();
+  BlockMinMaxGrid::Build(source, dims, options);
+  const double slabMs = MillisecondsSince(start);
 
   std::vector<float> ramp(256, 0.0f);
   for (int k = 77; k < 256; ++k) // u >= 0.3
@@ -749,6 +897,8 @@ int PrintTimings256()
     std::thread::hardware_concurrency());
   std::printf("  build values %.1f ms (1 thread %.1f ms), with gradient magnitude %.1f ms\n", buildMs,
     buildSerialMs, buildGradientMs);
+  std::printf("  from a slab source (copies): values %.1f ms, with gradient magnitude %.1f ms\n",
+    slabMs, slabGradientMs);
   std::printf("  classify 1D %.3f ms (%.1f%% empty), 2D %.3f ms (%.1f%% empty), "
               "pre-integrated %.3f ms (%.1f%% empty)\n",
     classify1DMs, 100 * occupancy.GetEmptyFraction(), classify2DMs,
@@ -771,6 +921,11 @@ int TestBlockGrid(int, char*[])
   failures += CheckRangesAgainstBruteForce({ 5, 3, 1 }, 2, central, "min-max, flat volume, B = 2");
   failures += CheckRangesAgainstBruteForce({ 18, 17, 30 }, 5, skewed, "min-max, B = 5");
   failures += CheckSpans();
+  failures += CheckSlabSource({ 37, 20, 29 }, 8, skewed);
+  failures += CheckSlabSource({ 33, 41, 65 }, 8, central); // 64 cells along z: 8 block layers
+  failures += CheckSlabSource({ 18, 17, 30 }, 5, skewed);
+  failures += CheckSlabSource({ 5, 3, 1 }, 2, central);
+  failures += CheckSlabSourceErrors();
 
   const Volume sparse = BlobVolume(SparseDims, SparseBlobs);
   BlockGridOptions options;

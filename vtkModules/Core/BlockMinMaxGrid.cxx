@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -124,24 +127,47 @@ struct ApronWindow
   bool Contains(int point) const { return point >= this->First && point <= this->Last; }
 };
 
+/// Points [First, First + Count) along z that the blocks [bzFirst, bzLast] (and, for the
+/// gradient, their central differences) read.
+struct SlabPoints
+{
+  int First;
+  int Count;
+
+  SlabPoints(const BlockLayout& layout, int bzFirst, int bzLast, bool gradient)
+  {
+    const int extra = gradient ? 1 : 0;
+    const int last = layout.PointDims.z - 1;
+    this->First = std::max(0, ApronWindow(layout, 2, bzFirst).First - extra);
+    this->Count = std::min(last, ApronWindow(layout, 2, bzLast).Last + extra) - this->First + 1;
+  }
+};
+
 /**
- * Scans one z-slab of blocks row by row: each row of points is loaded (values, gradients)
+ * Scans one z-layer of blocks row by row: each row of points is loaded (values, gradients)
  * once, reduced over the x windows of the blocks, then merged into the blocks whose y window
- * holds the row. Each point is read once per slab whose z window holds it (about
- * (B + 3) / B times in all), instead of once per block window in all three axes.
+ * holds the row. Each point is read once per block layer whose z window holds it (about
+ * (B + 3) / B times in all), instead of once per block window in all three axes. The points
+ * come from a slab (SetPoints) that holds every z the layer reads.
  */
 class SlabScanner
 {
 public:
-  SlabScanner(const float* values, const BlockLayout& layout, const BlockGridOptions& options)
-    : Values(values)
-    , Layout(layout)
+  SlabScanner(const BlockLayout& layout, const BlockGridOptions& options)
+    : Layout(layout)
     , Options(options)
     , RowValues(layout.PointDims.x)
     , RowGradients(options.GradientMagnitude ? layout.PointDims.x : 0)
     , RowStats(layout.BlockDims.x)
     , Blocks(static_cast<size_t>(layout.BlockDims.x) * layout.BlockDims.y)
   {
+  }
+
+  /// The points of z = firstZ, firstZ + 1, ... (x fastest) from `first` on.
+  void SetPoints(const float* first, int firstZ)
+  {
+    this->Points = first;
+    this->PointsZ = firstZ;
   }
 
   /// The statistics of the blocks (0..nbx-1, 0..nby-1, bz), x fastest.
@@ -169,7 +195,7 @@ private:
     const glm::ivec3& dims = this->Layout.PointDims;
     y = std::clamp(y, 0, dims.y - 1);
     z = std::clamp(z, 0, dims.z - 1);
-    return this->Values + (static_cast<size_t>(z) * dims.y + y) * dims.x;
+    return this->Points + (static_cast<size_t>(z - this->PointsZ) * dims.y + y) * dims.x;
   }
 
   void LoadRow(int y, int z)
@@ -261,7 +287,8 @@ private:
     }
   }
 
-  const float* Values;
+  const float* Points = nullptr;
+  int PointsZ = 0;
   const BlockLayout& Layout;
   const BlockGridOptions& Options;
   std::vector<float> RowValues;
@@ -269,12 +296,10 @@ private:
   std::vector<PointStats> RowStats;
   std::vector<PointStats> Blocks;
 };
-} // namespace
 
-BlockMinMaxGrid BlockMinMaxGrid::Build(
-  const float* values, const glm::ivec3& dims, const BlockGridOptions& options)
+void CheckArguments(bool haveValues, const glm::ivec3& dims, const BlockGridOptions& options)
 {
-  if (values == nullptr || dims.x < 1 || dims.y < 1 || dims.z < 1)
+  if (!haveValues || dims.x < 1 || dims.y < 1 || dims.z < 1)
   {
     throw std::invalid_argument("BlockMinMaxGrid::Build: no values or empty dimensions");
   }
@@ -282,6 +307,77 @@ BlockMinMaxGrid BlockMinMaxGrid::Build(
   {
     throw std::invalid_argument("BlockMinMaxGrid::Build: BlockSize must be at least 2");
   }
+  if (options.SlabBlocks < 1)
+  {
+    throw std::invalid_argument("BlockMinMaxGrid::Build: SlabBlocks must be at least 1");
+  }
+}
+
+/// Runs work() on `threads` threads (this one among them) and rethrows the first exception.
+void RunWorkers(int threads, const std::function<void()>& work, std::atomic<bool>& stop)
+{
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  auto guarded = [&]() {
+    try
+    {
+      work();
+    }
+    catch (...)
+    {
+      stop = true;
+      const std::lock_guard<std::mutex> lock(failureMutex);
+      if (!failure)
+      {
+        failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int i = 1; i < threads; ++i)
+  {
+    workers.emplace_back(guarded);
+  }
+  guarded();
+  for (std::thread& worker : workers)
+  {
+    worker.join();
+  }
+  if (failure)
+  {
+    std::rethrow_exception(failure);
+  }
+}
+} // namespace
+
+BlockMinMaxGrid BlockMinMaxGrid::Build(
+  const float* values, const glm::ivec3& dims, const BlockGridOptions& options)
+{
+  CheckArguments(values != nullptr, dims, options);
+  const size_t layer = static_cast<size_t>(dims.x) * dims.y;
+  // The whole volume is at hand: a slab is a pointer into it.
+  return BuildFromSlabs(
+    [values, layer](int zFirst, int, std::vector<float>&) { return values + zFirst * layer; },
+    dims, options);
+}
+
+BlockMinMaxGrid BlockMinMaxGrid::Build(
+  const SlabSource& source, const glm::ivec3& dims, const BlockGridOptions& options)
+{
+  CheckArguments(static_cast<bool>(source), dims, options);
+  const size_t layer = static_cast<size_t>(dims.x) * dims.y;
+  return BuildFromSlabs(
+    [&source, layer](int zFirst, int zCount, std::vector<float>& buffer) {
+      buffer.resize(layer * zCount);
+      source(zFirst, zCount, buffer.data());
+      return static_cast<const float*>(buffer.data());
+    },
+    dims, options);
+}
+
+BlockMinMaxGrid BlockMinMaxGrid::BuildFromSlabs(
+  const SlabLoader& load, const glm::ivec3& dims, const BlockGridOptions& options)
+{
   BlockMinMaxGrid grid;
   grid.Layout = BlockLayout(dims, options.BlockSize);
   const BlockLayout& layout = grid.Layout;
@@ -290,40 +386,41 @@ BlockMinMaxGrid BlockMinMaxGrid::Build(
   {
     grid.GradientRanges.resize(layout.GetNumberOfBlocks());
   }
-
-  // Work is handed out one z-slab of blocks at a time; slabs write disjoint parts of the
-  // output, so no locking is needed.
-  std::atomic<int> nextSlab{ 0 };
-  auto work = [&]() {
-    SlabScanner scanner(values, layout, options);
-    for (int bz = nextSlab++; bz < layout.BlockDims.z; bz = nextSlab++)
+  auto store = [&grid, &options](int bz, const std::vector<PointStats>& stats) {
+    const size_t offset = grid.Layout.Index(glm::ivec3(0, 0, bz));
+    for (size_t i = 0; i < stats.size(); ++i)
     {
-      const std::vector<PointStats>& slab = scanner.Scan(bz);
-      const size_t offset = layout.Index(glm::ivec3(0, 0, bz));
-      for (size_t i = 0; i < slab.size(); ++i)
+      grid.ValueRanges[offset + i] = { stats[i].ValueMin, stats[i].ValueMax };
+      if (options.GradientMagnitude)
       {
-        grid.ValueRanges[offset + i] = { slab[i].ValueMin, slab[i].ValueMax };
-        if (options.GradientMagnitude)
-        {
-          grid.GradientRanges[offset + i] = slab[i].GradientMagnitudeRange();
-        }
+        grid.GradientRanges[offset + i] = stats[i].GradientMagnitudeRange();
       }
     }
   };
 
-  int threads = options.Threads > 0 ? options.Threads
-                                    : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, layout.BlockDims.z);
-  std::vector<std::thread> workers;
-  for (int i = 1; i < threads; ++i)
-  {
-    workers.emplace_back(work);
-  }
-  work();
-  for (std::thread& worker : workers)
-  {
-    worker.join();
-  }
+  // Work is handed out one slab of block layers at a time; slabs write disjoint parts of
+  // the output, so no locking is needed.
+  const int slabs = (layout.BlockDims.z + options.SlabBlocks - 1) / options.SlabBlocks;
+  std::atomic<int> nextSlab{ 0 };
+  std::atomic<bool> stop{ false };
+  auto work = [&]() {
+    SlabScanner scanner(layout, options);
+    std::vector<float> buffer;
+    for (int slab = nextSlab++; slab < slabs && !stop; slab = nextSlab++)
+    {
+      const int bzFirst = slab * options.SlabBlocks;
+      const int bzLast = std::min(bzFirst + options.SlabBlocks, layout.BlockDims.z) - 1;
+      const SlabPoints points(layout, bzFirst, bzLast, options.GradientMagnitude);
+      scanner.SetPoints(load(points.First, points.Count, buffer), points.First);
+      for (int bz = bzFirst; bz <= bzLast; ++bz)
+      {
+        store(bz, scanner.Scan(bz));
+      }
+    }
+  };
+  const int threads = options.Threads > 0 ? options.Threads
+                                          : static_cast<int>(std::thread::hardware_concurrency());
+  RunWorkers(std::clamp(threads, 1, slabs), work, stop);
   return grid;
 }
 

@@ -20,6 +20,7 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace raystage
@@ -89,6 +90,12 @@ struct BlockGridOptions
   glm::mat3 GradientTransform{ 0.5f };
   /// Worker threads (over z-slabs of blocks); 0 = std::thread::hardware_concurrency().
   int Threads = 0;
+  /**
+   * Layers of blocks (along z) a worker scans per slab. Build from a SlabSource holds one
+   * slab of points per worker: (SlabBlocks * BlockSize + 3) layers of dims.x * dims.y
+   * floats, 2 more with GradientMagnitude; the apron layers are read twice.
+   */
+  int SlabBlocks = 2;
   /// NaN and +-Inf voxels count as this value (0 = the lowest normalised value).
   float NonFiniteValue = 0.0f;
 };
@@ -105,11 +112,29 @@ public:
   BlockMinMaxGrid() = default;
 
   /**
+   * Fills `out` with the values of the points whose z is in [zFirst, zFirst + zCount),
+   * x fastest (dims.x * dims.y * zCount floats): a slab of the volume Build(const float*)
+   * would read. Build calls it from its worker threads, several at once (for different
+   * slabs), so it must be safe to call concurrently. An exception it throws stops the
+   * build and is rethrown by Build.
+   */
+  using SlabSource = std::function<void(int zFirst, int zCount, float* out)>;
+
+  /**
    * @brief Scans the volume (float, x fastest, dims.x * dims.y * dims.z values).
    * @throws std::invalid_argument for non-positive dims, a null pointer or BlockSize < 2.
    */
   static BlockMinMaxGrid Build(
     const float* values, const glm::ivec3& dims, const BlockGridOptions& options = {});
+
+  /**
+   * @brief The same grid, bit for bit, with the values read a slab at a time from `source`
+   * (no copy of the whole volume: each worker holds one slab, see SlabBlocks).
+   * @throws std::invalid_argument as Build(const float*) (an empty source counts as null),
+   * and for SlabBlocks < 1; what `source` throws.
+   */
+  static BlockMinMaxGrid Build(
+    const SlabSource& source, const glm::ivec3& dims, const BlockGridOptions& options = {});
 
   const BlockLayout& GetLayout() const { return this->Layout; }
   const std::vector<ValueRange>& GetValueRanges() const { return this->ValueRanges; }
@@ -136,6 +161,13 @@ public:
   }
 
 private:
+  /// Points [zFirst, zFirst + zCount) as a pointer to the first of them (x fastest), using
+  /// `buffer` (the calling worker's own) when they must be copied.
+  using SlabLoader =
+    std::function<const float*(int zFirst, int zCount, std::vector<float>& buffer)>;
+  static BlockMinMaxGrid BuildFromSlabs(
+    const SlabLoader& load, const glm::ivec3& dims, const BlockGridOptions& options);
+
   BlockLayout Layout;
   std::vector<ValueRange> ValueRanges;
   std::vector<ValueRange> GradientRanges;
