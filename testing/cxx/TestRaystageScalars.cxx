@@ -1,8 +1,9 @@
 // vtkRaystageScalars and vtkRaystageVisibleBlocks without OpenGL: reading
 // uint8/int16/float/double scalars (a component or the magnitude) bit for bit as
 // vtkRaystageMapper always read them, the finite range and normalisation with
-// NaN/Inf, the error messages of bad input, and RaystageProxyGeometry's Tight
-// giving exactly the planes of the shared visible-blocks path.
+// NaN/Inf, the error messages of bad input, RaystageProxyGeometry's Tight
+// giving exactly the planes of the shared visible-blocks path, and its block
+// grids read from slabs of the array equal to those of the normalised copy.
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRaystageScalars.h"
 #include "vtkRaystageVisibleBlocks.h"
@@ -21,6 +22,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -225,6 +227,91 @@ int TestErrors()
   return failures;
 }
 
+bool SameRanges(const raystage::BlockMinMaxGrid* grid, const raystage::BlockMinMaxGrid& reference)
+{
+  auto same = [](const std::vector<raystage::ValueRange>& a,
+                const std::vector<raystage::ValueRange>& b) {
+    return a.size() == b.size() &&
+      std::equal(a.begin(), a.end(), b.begin(),
+        [](const raystage::ValueRange& p, const raystage::ValueRange& q) {
+          return p.Min == q.Min && p.Max == q.Max;
+        });
+  };
+  return grid && same(grid->GetValueRanges(), reference.GetValueRanges()) &&
+    same(grid->GetGradientMagnitudeRanges(), reference.GetGradientMagnitudeRanges());
+}
+
+// The grids of the normalised copy (the way before), as vtkRaystageVisibleBlocks builds them.
+raystage::BlockMinMaxGrid GridOfCopy(vtkDataArray* array, int mode, int component,
+  const double range[2], const int dims[3], const double* differenceToGradient)
+{
+  double given[2] = { range[0], range[1] };
+  const std::vector<float> values = vtkRaystageScalars::ReadNormalised(array, mode, component, given, true);
+  raystage::BlockGridOptions options;
+  options.BlockSize = vtkRaystageVisibleBlocks::BlockSize;
+  options.GradientMagnitude = differenceToGradient != nullptr;
+  for (int r = 0; options.GradientMagnitude && r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      options.GradientTransform[c][r] = static_cast<float>(differenceToGradient[3 * r + c]);
+    }
+  }
+  return raystage::BlockMinMaxGrid::Build(values.data(), glm::ivec3(dims[0], dims[1], dims[2]), options);
+}
+
+// vtkRaystageVisibleBlocks reads the array a slab at a time: its value and gradient grids
+// equal those of the whole normalised copy bit for bit; the gradient grid follows the array's
+// modifications; bad input is refused.
+int CheckGridsFromArray(vtkDataArray* array, const char* type)
+{
+  const int dims[3] = { 23, 19, 37 }; // not multiples of the block size
+  const double transform[9] = { 11.0, 0.5, 0.0, -1.0, 9.0, 0.25, 0.0, 2.0, 18.0 };
+  const std::vector<float> opacity(4, 1.0f);
+  const double identity[2] = { 1.0, 0.0 };
+  int failures = 0;
+  for (int mode : { vtkRaystageScalars::MAGNITUDE, vtkRaystageScalars::COMPONENT })
+  {
+    double range[2];
+    vtkRaystageScalars::FindFiniteRange(array, mode, 1, range);
+    vtkRaystageVisibleBlocks blocks;
+    bool ok = blocks.SetVolume(array, mode, 1, range, dims) &&
+      SameRanges(blocks.GetGrid(), GridOfCopy(array, mode, 1, range, dims, nullptr)) &&
+      !blocks.GetGradientGrid();
+    blocks.ClassifyBy2D(opacity, 2, 2, identity, identity, transform);
+    ok = ok && SameRanges(blocks.GetGradientGrid(), GridOfCopy(array, mode, 1, range, dims, transform));
+    // New values in place: the gradient grid is rebuilt from them at the next use.
+    array->SetComponent(dims[0] * dims[1] * 20 + 7, 1, array->GetComponent(0, 1) * 0.5);
+    array->SetComponent(dims[0] * 3 + 5, 0, array->GetComponent(9, 0));
+    array->Modified();
+    blocks.ClassifyBy2D(opacity, 2, 2, identity, identity, transform);
+    ok = ok && SameRanges(blocks.GetGradientGrid(), GridOfCopy(array, mode, 1, range, dims, transform));
+    failures += Check(ok, std::string(type) + (mode == vtkRaystageScalars::MAGNITUDE ? " magnitude" : " component 1") +
+        ": block grids from slabs of the array equal those of the normalised copy");
+  }
+  vtkRaystageVisibleBlocks blocks;
+  const double range[2] = { 0.0, 1.0 };
+  const int wrong[3] = { 23, 19, 36 };
+  failures += Check(!blocks.SetVolume(nullptr, -1, 0, range, dims) &&
+      !blocks.SetVolume(array, vtkRaystageScalars::MAGNITUDE, 0, range, wrong) && !blocks.HasVolume(),
+    std::string(type) + ": no array or other dimensions refused");
+  return failures;
+}
+
+int TestGridsFromArray()
+{
+  const vtkIdType n = 23 * 19 * 37;
+  int failures = 0;
+  failures += CheckGridsFromArray(MakeArray<vtkUnsignedCharArray>(n, 0, 255), "uint8");
+  failures += CheckGridsFromArray(MakeArray<vtkShortArray>(n, -32000, 32000), "int16");
+  auto floats = MakeArray<vtkFloatArray>(n, -1e6, 3e5);
+  floats->SetComponent(100, 1, std::numeric_limits<float>::quiet_NaN());
+  floats->SetComponent(2000, 1, -std::numeric_limits<float>::infinity());
+  failures += CheckGridsFromArray(floats, "float with NaN/Inf");
+  failures += CheckGridsFromArray(MakeArray<vtkDoubleArray>(n, 1e8, 1e8 + 1e-3), "double, offset 1e8");
+  return failures;
+}
+
 // A 40^3 volume, 2 components: a ball in the magnitude, component 0 constant,
 // NaN and Inf voxels in a corner (invisible as the mapper's lowest value).
 vtkSmartPointer<vtkImageData> MakeBallVolume()
@@ -266,13 +353,13 @@ int TestTightPlanes()
   // The shared path, as the filter's Tight documents it.
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   double range[2];
-  std::vector<float> values =
-    vtkRaystageScalars::ReadNormalised(scalars, vtkRaystageScalars::MAGNITUDE, 0, range);
+  vtkRaystageScalars::FindFiniteRange(scalars, vtkRaystageScalars::MAGNITUDE, 0, range);
   std::vector<float> table(vtkRaystageProxyGeometry::TightTableSize);
   opacity->GetTable(range[0], range[1], vtkRaystageProxyGeometry::TightTableSize, table.data());
   const double identity[2] = { 1.0, 0.0 };
-  const std::vector<double> planes = vtkRaystageVisibleBlocks::ComputeTightPlanes(std::move(values),
-    image->GetDimensions(), vtkRaystageVisibleBlocks::TRANSFER_FUNCTION_1D, table, identity);
+  const std::vector<double> planes =
+    vtkRaystageVisibleBlocks::ComputeTightPlanes(scalars, vtkRaystageScalars::MAGNITUDE, 0, range,
+      image->GetDimensions(), vtkRaystageVisibleBlocks::TRANSFER_FUNCTION_1D, table, identity);
 
   vtkNew<vtkRaystageProxyGeometry> tight;
   tight->SetInputData(image);
@@ -325,6 +412,7 @@ int TestRaystageScalars(int, char*[])
   failures += TestNonFinite();
   failures += TestErrors();
   failures += TestTightPlanes();
+  failures += TestGridsFromArray();
   std::printf("%s\n", failures == 0 ? "PASSED" : "FAILED");
   return failures == 0 ? 0 : 1;
 }

@@ -294,9 +294,9 @@ std::vector<double> vtkRaystageProxyGeometry::ComputeTightPlanes(
     vtkWarningMacro(<< "Tight is ignored: " << error);
     return {};
   }
+  // The blocks are read straight from the array, a slab at a time (no copy).
   double range[2];
-  std::vector<float> values =
-    vtkRaystageScalars::ReadNormalised(scalars, this->VectorMode, this->VectorComponent, range);
+  vtkRaystageScalars::FindFiniteRange(scalars, this->VectorMode, this->VectorComponent, range);
   // The table spans the finite range of the scalars: normalised value = table coordinate.
   const double hi = range[1] > range[0] ? range[1] : range[0] + 1.0;
   std::vector<float> opacities(TightTableSize);
@@ -304,8 +304,9 @@ std::vector<double> vtkRaystageProxyGeometry::ComputeTightPlanes(
   const double identity[2] = { 1.0, 0.0 };
   int dims[3];
   input->GetDimensions(dims);
-  return vtkRaystageVisibleBlocks::ComputeTightPlanes(std::move(values), dims,
-    vtkRaystageVisibleBlocks::TRANSFER_FUNCTION_1D, opacities, identity);
+  return vtkRaystageVisibleBlocks::ComputeTightPlanes(scalars, this->VectorMode,
+    this->VectorComponent, range, dims, vtkRaystageVisibleBlocks::TRANSFER_FUNCTION_1D, opacities,
+    identity);
 }
 
 bool vtkRaystageProxyGeometry::HasTexturePlanes(vtkDoubleArray* planes) const

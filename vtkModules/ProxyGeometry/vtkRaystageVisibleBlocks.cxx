@@ -2,8 +2,11 @@
 
 #include "BlockMinMaxGrid.h"
 #include "TightProxy.h"
+#include "vtkDataArray.h"
+#include "vtkRaystageScalars.h"
 
 #include <algorithm>
+#include <exception>
 
 namespace
 {
@@ -30,25 +33,59 @@ glm::ivec3 ToGlm(const int dimensions[3])
 vtkRaystageVisibleBlocks::vtkRaystageVisibleBlocks() = default;
 vtkRaystageVisibleBlocks::~vtkRaystageVisibleBlocks() = default;
 
-bool vtkRaystageVisibleBlocks::SetVolume(std::vector<float> values, const int dimensions[3])
+bool vtkRaystageVisibleBlocks::SetVolume(vtkDataArray* scalars, int vectorMode,
+  int vectorComponent, const double range[2], const int dimensions[3])
 {
   this->Grid.reset();
   this->GradientGrid.reset();
-  this->Values.clear();
+  this->Scalars = nullptr;
   std::fill(this->Dimensions, this->Dimensions + 3, 0);
-  if (dimensions[0] < 1 || dimensions[1] < 1 || dimensions[2] < 1 ||
-    values.size() !=
-      static_cast<size_t>(dimensions[0]) * static_cast<size_t>(dimensions[1]) * dimensions[2])
+  if (!scalars || dimensions[0] < 1 || dimensions[1] < 1 || dimensions[2] < 1 ||
+    scalars->GetNumberOfTuples() !=
+      static_cast<vtkIdType>(dimensions[0]) * static_cast<vtkIdType>(dimensions[1]) * dimensions[2])
   {
     return false;
   }
+  this->Scalars = scalars;
+  this->VectorMode = vectorMode;
+  this->VectorComponent = vectorComponent;
+  std::copy(range, range + 2, this->Range);
+  std::copy(dimensions, dimensions + 3, this->Dimensions);
   raystage::BlockGridOptions options;
   options.BlockSize = BlockSize;
-  this->Values = std::move(values);
-  std::copy(dimensions, dimensions + 3, this->Dimensions);
-  this->Grid.reset(new raystage::BlockMinMaxGrid(
-    raystage::BlockMinMaxGrid::Build(this->Values.data(), ToGlm(dimensions), options)));
+  this->Grid = this->BuildGrid(options);
+  if (!this->Grid)
+  {
+    this->Scalars = nullptr;
+    std::fill(this->Dimensions, this->Dimensions + 3, 0);
+    return false;
+  }
   return true;
+}
+
+std::unique_ptr<raystage::BlockMinMaxGrid> vtkRaystageVisibleBlocks::BuildGrid(
+  const raystage::BlockGridOptions& options) const
+{
+  vtkDataArray* scalars = this->Scalars;
+  const vtkIdType slice = static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1];
+  if (!scalars || scalars->GetNumberOfTuples() != slice * this->Dimensions[2])
+  {
+    return nullptr;
+  }
+  // Called from the core's worker threads, a slab each: the read only reads the array.
+  const raystage::BlockMinMaxGrid::SlabSource source = [&](int zFirst, int zCount, float* out) {
+    vtkRaystageScalars::ReadNormalisedTuples(scalars, this->VectorMode, this->VectorComponent,
+      this->Range, zFirst * slice, zCount * slice, out);
+  };
+  try
+  {
+    return std::unique_ptr<raystage::BlockMinMaxGrid>(new raystage::BlockMinMaxGrid(
+      raystage::BlockMinMaxGrid::Build(source, ToGlm(this->Dimensions), options)));
+  }
+  catch (const std::exception&) // out of memory for a slab
+  {
+    return nullptr;
+  }
 }
 
 raystage::BlockOccupancy vtkRaystageVisibleBlocks::AllVisible() const
@@ -91,7 +128,7 @@ raystage::BlockOccupancy vtkRaystageVisibleBlocks::ClassifyBy2D(const std::vecto
     return this->AllVisible();
   }
   const std::vector<double> transform(differenceToGradient, differenceToGradient + 9);
-  if (!this->GradientGrid || this->GradientGridTransform != transform)
+  if (!this->GradientGridIsCurrent(transform))
   {
     // Gradient-magnitude ranges in the shader's units, once per volume and transform.
     raystage::BlockGridOptions options;
@@ -104,15 +141,25 @@ raystage::BlockOccupancy vtkRaystageVisibleBlocks::ClassifyBy2D(const std::vecto
         options.GradientTransform[c][r] = static_cast<float>(transform[3 * r + c]);
       }
     }
-    this->GradientGrid.reset(new raystage::BlockMinMaxGrid(
-      raystage::BlockMinMaxGrid::Build(this->Values.data(), ToGlm(this->Dimensions), options)));
+    this->GradientGrid = this->BuildGrid(options);
     this->GradientGridTransform = transform;
+    this->GradientGridTime = this->Scalars ? this->Scalars->GetMTime() : 0;
+  }
+  if (!this->GradientGrid)
+  {
+    return this->AllVisible(); // the array no longer matches the volume
   }
   const raystage::OpacityTable2D table(opacity, width, height,
     raystage::TableMapping{ valueTo2D[0], valueTo2D[1] },
     raystage::TableMapping{ gradientTo2D[0], gradientTo2D[1] },
     raystage::TableSampling::TexelCentres);
   return raystage::ClassifyBlocks(*this->GradientGrid, table);
+}
+
+bool vtkRaystageVisibleBlocks::GradientGridIsCurrent(const std::vector<double>& transform) const
+{
+  return this->GradientGrid && this->GradientGridTransform == transform && this->Scalars &&
+    this->Scalars->GetMTime() == this->GradientGridTime;
 }
 
 std::vector<double> vtkRaystageVisibleBlocks::ComputeTightPlanes(
@@ -131,12 +178,13 @@ std::vector<double> vtkRaystageVisibleBlocks::ComputeTightPlanes(
   return planes;
 }
 
-std::vector<double> vtkRaystageVisibleBlocks::ComputeTightPlanes(std::vector<float> values,
-  const int dimensions[3], ClassificationKind kind, const std::vector<float>& opacities,
-  const double valueToTable[2], int preIntegrationSize)
+std::vector<double> vtkRaystageVisibleBlocks::ComputeTightPlanes(vtkDataArray* scalars,
+  int vectorMode, int vectorComponent, const double range[2], const int dimensions[3],
+  ClassificationKind kind, const std::vector<float>& opacities, const double valueToTable[2],
+  int preIntegrationSize)
 {
   vtkRaystageVisibleBlocks blocks;
-  if (!blocks.SetVolume(std::move(values), dimensions))
+  if (!blocks.SetVolume(scalars, vectorMode, vectorComponent, range, dimensions))
   {
     return {};
   }

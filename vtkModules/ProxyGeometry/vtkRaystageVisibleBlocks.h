@@ -6,13 +6,17 @@
  * (through vtkRaystageEmptySpace, which uploads the distance texture) and by
  * vtkRaystageProxyGeometry's Tight option, so both classify blocks the same way.
  *
- * SetVolume() takes the values normalised to [0,1] (vtkRaystageScalars::
- * ReadNormalised()) and builds RaystageCore's BlockMinMaxGrid once; Classify()
+ * SetVolume() takes the scalar array with the range it is normalised over
+ * (as vtkRaystageScalars::ReadNormalised() normalises it) and builds RaystageCore's
+ * BlockMinMaxGrid once, reading the array a slab at a time (no copy of the
+ * volume; threaded by the core over slabs); Classify()
  * is cheap to redo when the transfer function changes and gives a
  * raystage::BlockOccupancy; ComputeTightPlanes() turns it into the planes of the
  * 26-DOP around the visible blocks (RaystageCore's TightProxy), texture space.
  * ClassifyBy2D() does the same for a 2D transfer function over (value, gradient
- * magnitude), with the gradient-magnitude grid built on first use.
+ * magnitude), with the gradient-magnitude grid built on first use from the
+ * same array (a reference to it is kept, not its values; rebuilt when the
+ * array was modified since).
  */
 #ifndef vtkRaystageVisibleBlocks_h
 #define vtkRaystageVisibleBlocks_h
@@ -23,13 +27,18 @@
 #ifndef __VTK_WRAP__
 
 #include "BlockClassification.h" // RaystageCore: raystage::BlockOccupancy
+#include "vtkSmartPointer.h"      // for the array kept
+#include "vtkType.h"              // for vtkMTimeType
 
 #include <memory>
 #include <vector>
 
+class vtkDataArray;
+
 namespace raystage
 {
 class BlockMinMaxGrid;
+struct BlockGridOptions;
 }
 
 class RAYSTAGEPROXYGEOMETRY_EXPORT vtkRaystageVisibleBlocks
@@ -52,12 +61,18 @@ public:
   };
 
   /**
-   * The volume: values normalised to [0,1] (NaN/Inf count as 0), x fastest,
-   * dimensions[0] * dimensions[1] * dimensions[2] of them. Builds the block
-   * grid; the values are kept for the gradient-magnitude grid of ClassifyBy2D().
-   * False (and no volume) for bad dimensions or a wrong number of values.
+   * The volume: one value per tuple of `scalars` (a component or the magnitude,
+   * as vtkRaystageScalars reads them with vectorMode and vectorComponent),
+   * normalised over `range` bit for bit as vtkRaystageScalars::ReadNormalised()
+   * (NaN/Inf count as 0), points x fastest over `dimensions`. Builds the block
+   * grid from slabs of the array (vtkRaystageScalars::ReadNormalisedTuples());
+   * keeps a reference to the array (not a copy) for the gradient-magnitude grid
+   * of ClassifyBy2D(). Call it again when the values change. False (and no
+   * volume) for no array, bad dimensions or a number of tuples that does not
+   * match them.
    */
-  bool SetVolume(std::vector<float> values, const int dimensions[3]);
+  bool SetVolume(vtkDataArray* scalars, int vectorMode, int vectorComponent,
+    const double range[2], const int dimensions[3]);
   bool HasVolume() const { return this->Grid != nullptr; }
 
   /**
@@ -75,10 +90,19 @@ public:
    * fastest, texel centres, transfer_function_2d.glsl) looked up at
    * (value * valueTo2D[0] + valueTo2D[1], |g| * gradientTo2D[0] + gradientTo2D[1])
    * where g = differenceToGradient (row-major 3x3) applied to the central
-   * differences v[i+1] - v[i-1] of the normalised values.
+   * differences v[i+1] - v[i-1] of the normalised values. The gradient grid is
+   * built on first use, and again for another transform or when the array was
+   * modified since (every block visible if it no longer matches the dimensions).
    */
   raystage::BlockOccupancy ClassifyBy2D(const std::vector<float>& opacity, int width, int height,
     const double valueTo2D[2], const double gradientTo2D[2], const double differenceToGradient[9]);
+
+  ///@{
+  /// The value grid and the gradient-magnitude grid (null before SetVolume() and
+  /// before the first ClassifyBy2D()): for tests and statistics.
+  const raystage::BlockMinMaxGrid* GetGrid() const { return this->Grid.get(); }
+  const raystage::BlockMinMaxGrid* GetGradientGrid() const { return this->GradientGrid.get(); }
+  ///@}
 
   /// Every block of the volume visible (for classifications the grid does not model).
   raystage::BlockOccupancy AllVisible() const;
@@ -94,17 +118,28 @@ public:
    * The whole path for one 1D opacity table: SetVolume(), Classify(), ComputeTightPlanes().
    * Empty for a bad volume.
    */
-  static std::vector<double> ComputeTightPlanes(std::vector<float> values, const int dimensions[3],
-    ClassificationKind kind, const std::vector<float>& opacities, const double valueToTable[2],
-    int preIntegrationSize = 0);
+  static std::vector<double> ComputeTightPlanes(vtkDataArray* scalars, int vectorMode,
+    int vectorComponent, const double range[2], const int dimensions[3], ClassificationKind kind,
+    const std::vector<float>& opacities, const double valueToTable[2], int preIntegrationSize = 0);
 
 private:
+  // A grid of the array's current values, read a slab at a time; null on failure.
+  std::unique_ptr<raystage::BlockMinMaxGrid> BuildGrid(
+    const raystage::BlockGridOptions& options) const;
+  bool GradientGridIsCurrent(const std::vector<double>& transform) const;
+
   std::unique_ptr<raystage::BlockMinMaxGrid> Grid;
-  std::vector<float> Values;
+  // The volume's array (a reference, not a copy) and how its values are read.
+  vtkSmartPointer<vtkDataArray> Scalars;
+  int VectorMode = -1;
+  int VectorComponent = 0;
+  double Range[2] = { 0, 1 };
   int Dimensions[3] = { 0, 0, 0 };
-  // The grid with gradient-magnitude ranges for ClassifyBy2D and its transform.
+  // The grid with gradient-magnitude ranges for ClassifyBy2D, its transform and
+  // the array's modification time it was built at.
   std::unique_ptr<raystage::BlockMinMaxGrid> GradientGrid;
   std::vector<double> GradientGridTransform;
+  vtkMTimeType GradientGridTime = 0;
 };
 
 #endif // __VTK_WRAP__

@@ -9,9 +9,10 @@
 vtkRaystageEmptySpace::vtkRaystageEmptySpace() = default;
 vtkRaystageEmptySpace::~vtkRaystageEmptySpace() = default;
 
-void vtkRaystageEmptySpace::SetVolume(std::vector<float> values, const int dimensions[3])
+void vtkRaystageEmptySpace::SetVolume(vtkDataArray* scalars, int vectorMode, int vectorComponent,
+  const double range[2], const int dimensions[3])
 {
-  this->Blocks.SetVolume(std::move(values), dimensions);
+  this->Blocks.SetVolume(scalars, vectorMode, vectorComponent, range, dimensions);
   this->Key.clear();
 }
 

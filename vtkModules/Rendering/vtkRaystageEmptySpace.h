@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+class vtkDataArray;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkWindow;
@@ -37,11 +38,14 @@ public:
   static constexpr int BlockSize = vtkRaystageVisibleBlocks::BlockSize;
 
   /**
-   * Builds the block grid of a volume normalised to [0,1] (once per upload).
-   * The values are kept for the gradient-magnitude ranges a 2D transfer
-   * function needs (built on its first use).
+   * Builds the block grid of the uploaded volume (once per upload) straight
+   * from its array, normalised over `range` as the texture's values
+   * (vtkRaystageVisibleBlocks::SetVolume()). A reference to the array, not a
+   * copy, is kept for the gradient-magnitude ranges a 2D transfer function
+   * needs (built on its first use).
    */
-  void SetVolume(std::vector<float> values, const int dimensions[3]);
+  void SetVolume(vtkDataArray* scalars, int vectorMode, int vectorComponent, const double range[2],
+    const int dimensions[3]);
 
   /**
    * The 2D transfer function's opacity (width x height, value fastest, read at

@@ -347,7 +347,8 @@ bool vtkRaystageMapper::DrawPiece(vtkOpenGLRenderWindow* window, vtkRenderer* re
   }
   if (uploaded)
   {
-    this->EmptySpace->SetVolume(this->Resources->Volume.TakeValues(),
+    this->EmptySpace->SetVolume(scalars, this->VectorMode, this->VectorComponent,
+                                this->Resources->Volume.GetDataRange(),
                                 this->Resources->Volume.GetDimensions());
   }
   this->Resources->Table1D.Update(window, vol->GetProperty());
