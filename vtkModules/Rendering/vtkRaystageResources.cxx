@@ -111,7 +111,8 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     this->DataRange[0] = sharedRange[0];
     this->DataRange[1] = sharedRange[1];
   }
-  this->Values = vtkRaystageScalars::ReadNormalised(
+  // Only for the upload: the block grid reads the array itself (no copy is kept).
+  std::vector<float> values = vtkRaystageScalars::ReadNormalised(
     scalars, vectorMode, component, this->DataRange, this->SharedRange);
   if (this->DataRange[0] == this->DataRange[1] &&
     !vtkRaystageScalars::HasFiniteValue(scalars, vectorMode, component))
@@ -124,7 +125,7 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   }
   this->ResetTexture(window);
   if (!this->Texture->Create3DFromRaw(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2],
-                                      1, VTK_FLOAT, this->Values.data()))
+                                      1, VTK_FLOAT, values.data()))
   {
     error = "Raystage: could not create the 3D texture (" + std::to_string(this->Dimensions[0]) +
       " x " + std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) +

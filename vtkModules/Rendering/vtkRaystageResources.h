@@ -73,8 +73,6 @@ public:
 
   const double* GetDataRange() const { return this->DataRange; }
   const int* GetDimensions() const { return this->Dimensions; }
-  /// The normalised values of the last upload, handed over once (to the block grid).
-  std::vector<float> TakeValues() { return std::move(this->Values); }
 
   /// in_volume, in_volumeDimensions.
   void Bind(vtkShaderProgram* program);
@@ -88,7 +86,6 @@ private:
   double DataRange[2] = { 0, 1 };
   bool SharedRange = false; // DataRange was given, not found
   int Dimensions[3] = { 0, 0, 0 };
-  std::vector<float> Values;
 };
 
 /// The 1D colour and opacity transfer function as an RGBA table.
