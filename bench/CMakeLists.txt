@@ -12,3 +12,10 @@ target_link_libraries(raystage-bench PRIVATE
 vtk_module_autoinit(TARGETS raystage-bench MODULES ${bench_modules} Raystage::Rendering)
 
 # Its smoke test (bench.Smoke) is added in testing/CMakeLists.txt, after enable_testing().
+
+# raystage-first-render: host memory and time of the first render of a large volume,
+# and the time of its block grids (issue 11's figures).
+add_executable(raystage-first-render raystage-first-render.cxx)
+target_link_libraries(raystage-first-render PRIVATE
+  RaystageToolkit Raystage::Rendering Raystage::ProxyGeometry ${bench_modules})
+vtk_module_autoinit(TARGETS raystage-first-render MODULES ${bench_modules} Raystage::Rendering)
