@@ -114,10 +114,8 @@ int TestRaystageBadProperties(int, char*[])
     Expect(errors.Count == 1 && Says(errors, "vtkStringArray"), "string array: " + errors.Last);
   }
 
-  auto longAxis = vtkSmartPointer<vtkImageData>::New();
-  longAxis->SetDimensions(2100, 2, 2);
-  longAxis->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  CheckGeometry("an axis of 2100 points", longAxis, "GL_MAX_3D_TEXTURE_SIZE");
+  // An axis past GL_MAX_3D_TEXTURE_SIZE is no longer an error: it is bricked
+  // (cxx.TestRaystageBricking renders one).
   std::printf("%s\n", failures ? "FAILED" : "PASSED");
   return failures ? 1 : 0;
 }
