@@ -353,11 +353,9 @@ bool vtkRaystageMapper::DrawPiece(vtkOpenGLRenderWindow* window, vtkRenderer* re
   }
   if (uploaded)
   {
-    // The block grid reads its values from the scalars (no copy kept).
-    double range[2] = { this->Resources->Volume.GetDataRange()[0],
-                        this->Resources->Volume.GetDataRange()[1] };
-    this->EmptySpace->SetVolume(vtkRaystageScalars::ReadNormalised(scalars, this->VectorMode,
-                                  this->VectorComponent, range, true),
+    // The block grid reads its values from the scalars, a slab at a time (no copy).
+    this->EmptySpace->SetVolume(scalars, this->VectorMode, this->VectorComponent,
+                                this->Resources->Volume.GetDataRange(),
                                 this->Resources->Volume.GetDimensions());
   }
   this->Resources->Table1D.Update(window, vol->GetProperty());
