@@ -326,8 +326,18 @@ void vtkRaystageScalars::FindFiniteRange(
     return;
   }
   // One component: its values are exact in float unless NeedsDoublePrecision,
-  // so the array's cached finite range is the range of what is uploaded.
-  scalars->GetFiniteRange(range, component);
+  // so the array's cached range is the range of what is uploaded. Integers are
+  // all finite: their range is the one ParaView has already computed (for the
+  // colour map), where the finite range would be a second pass.
+  const int type = scalars->GetDataType();
+  if (type == VTK_FLOAT || type == VTK_DOUBLE)
+  {
+    scalars->GetFiniteRange(range, component);
+  }
+  else
+  {
+    scalars->GetRange(range, component);
+  }
   if (!(range[0] <= range[1]))
   {
     range[0] = range[1] = 0.0;
