@@ -89,7 +89,7 @@ bool vtkRaystageBrickedVolume::UpdateResidency(vtkOpenGLRenderWindow* window,
   std::vector<unsigned char> layer;
   for (size_t index : change.Uploads)
   {
-    this->UploadBrick(index, layer);
+    this->UploadBrick(atlas, index, layer);
   }
   glPixelStorei(GL_UNPACK_ALIGNMENT, alignment); // other uploads rely on the context's
   atlas->Deactivate();
@@ -108,7 +108,8 @@ bool vtkRaystageBrickedVolume::AllocateAtlas(
   return vtkRaystageVolumeUpload::Allocate(atlas, this->Format, size);
 }
 
-void vtkRaystageBrickedVolume::UploadBrick(size_t index, std::vector<unsigned char>& layer)
+void vtkRaystageBrickedVolume::UploadBrick(
+  vtkTextureObject* atlas, size_t index, std::vector<unsigned char>& layer)
 {
   const raystage::BrickLayout& layout = this->Layout;
   const glm::ivec3 brick = layout.BrickOfIndex(index);
@@ -116,6 +117,17 @@ void vtkRaystageBrickedVolume::UploadBrick(size_t index, std::vector<unsigned ch
   const glm::ivec3 slot = layout.GetSlotTexels();
   const glm::ivec3 offset = this->Atlas.SlotOffset(this->Atlas.GetSlots()[index]);
   const glm::ivec3 dims = layout.GetPointDims();
+  if (vtkRaystageVolumeUpload::ReadsInPlace(this->Scalars, this->Format))
+  {
+    // 8/16-bit texels straight from the array, one call per brick. A partial
+    // brick's slot texels past its last point are not written: a sample at the
+    // last point lies on a texel centre, so they get rounding-size weights, and
+    // they hold finite integers (no NaN can come from them).
+    const glm::ivec3 size = last - first + 1;
+    vtkRaystageVolumeUpload::UploadRegion(atlas, this->Scalars, this->VectorMode,
+      this->Component, this->Range, this->Format, &dims.x, &first.x, &size.x, &offset.x);
+    return;
+  }
   const int points = last.x - first.x + 1;
   const size_t texel = static_cast<size_t>(this->Format.BytesPerVoxel);
   layer.resize(static_cast<size_t>(slot.x) * slot.y * texel);

@@ -71,7 +71,7 @@ public:
 
 private:
   bool AllocateAtlas(vtkOpenGLRenderWindow* window, vtkTextureObject* atlas);
-  void UploadBrick(size_t index, std::vector<unsigned char>& layer);
+  void UploadBrick(vtkTextureObject* atlas, size_t index, std::vector<unsigned char>& layer);
   void UploadPageTable(vtkOpenGLRenderWindow* window);
 
   raystage::BrickLayout Layout;

@@ -92,6 +92,12 @@ void vtkRaystageVolumeUpload::ReadTexels(vtkDataArray* scalars, int vectorMode,
   }
 }
 
+bool vtkRaystageVolumeUpload::ReadsInPlace(
+  vtkDataArray* scalars, const vtkRaystageVolumeFormat& format)
+{
+  return IsTexelMemory(scalars, format);
+}
+
 unsigned int vtkRaystageVolumeUpload::GetPixelType(const vtkRaystageVolumeFormat& format)
 {
   return TexelDataType(format.TexelType);

@@ -67,6 +67,9 @@ public:
     const double range[2], const vtkRaystageVolumeFormat& format, vtkIdType first,
     vtkIdType count, void* out);
 
+  /// Whether UploadRegion sends the array's own memory (no conversion, no copy).
+  static bool ReadsInPlace(vtkDataArray* scalars, const vtkRaystageVolumeFormat& format);
+
   /// The OpenGL pixel type of the format's texels (GL_UNSIGNED_BYTE, ...).
   static unsigned int GetPixelType(const vtkRaystageVolumeFormat& format);
 
