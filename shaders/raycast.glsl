@@ -91,6 +91,10 @@
 // Each module is preceded by a #line directive: compile errors name the module
 // by source-string number (its number in vtkRaystageSlot, 1 RayStart ...
 // 9 EntryExit; included parts get numbers after those) and count lines from its start.
+//
+// The //RAYSTAGE::Trace* lines are comments in every program but the ray trace
+// variant (vtkRaystageShaderConfiguration::Trace, shaders/output/trace.glsl),
+// where they become calls recording one pixel's ray sample by sample.
 
 in vec2 texCoord; // from shaders/quad_vertex.glsl: [0,1] across the viewport
 
@@ -220,6 +224,7 @@ float rs_stepOpacity(float a, rs_Ray ray)
 
 // The ray's accumulator after its last sample, before rs_compositeEnd: what
 // pieces of a dataset on several ranks combine (vtkRaystagePieceCompositor).
+//RAYSTAGE::TraceDec
 vec4 rs_accumulate(rs_Ray ray)
 {
   vec4 acc;
@@ -232,13 +237,18 @@ vec4 rs_accumulate(rs_Ray ray)
     int skip = rs_emptySteps(t, ray);
     if (skip > 0)
     {
+      //RAYSTAGE::TraceSkip
       i += skip - 1;
       rs_resumed = true;
       continue;
     }
     rs_countSample(t);
-    if (!rs_compositeSample(acc, rs_sampleVolume(t), t, ray))
+    float value = rs_sampleVolume(t);
+    bool goesOn = rs_compositeSample(acc, value, t, ray);
+    //RAYSTAGE::TraceSample
+    if (!goesOn)
     {
+      //RAYSTAGE::TraceStop
       break;
     }
     rs_resumed = false;
@@ -248,7 +258,9 @@ vec4 rs_accumulate(rs_Ray ray)
 
 vec4 rs_march(rs_Ray ray)
 {
-  return rs_compositeEnd(rs_accumulate(ray), ray);
+  vec4 result = rs_compositeEnd(rs_accumulate(ray), ray);
+  //RAYSTAGE::TraceEnd
+  return result;
 }
 
 //RAYSTAGE::Output
@@ -288,6 +300,7 @@ void main()
   ray.lastStep = min(numSteps - 1, int(floor((1.0 - sIn) * stepsPerS - offset)));
   vec3 spanWorld = in_textureToWorldLinear * span;
   ray.viewDirWorld = length(spanWorld) > 0.0 ? normalize(spanWorld) : vec3(0.0, 0.0, -1.0);
+  //RAYSTAGE::TraceRay
   fragOutput0 = rs_output(ray);
   // A module (a user's override) that computed no number: show it in magenta
   // rather than let NaN or Inf into the framebuffer and everything blended after it.

@@ -43,6 +43,8 @@ list(APPEND plain_tests
 list(APPEND plain_tests TestRaystagePreIntegrationAccuracy)
 # Issue 11: bricking past the texture limit and the memory budget.
 list(APPEND plain_tests TestRaystageBricking)
+# Issue 12: the GPU ray trace of one pixel against the pixel and the reference.
+list(APPEND plain_tests TestRaystageRayTrace)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -78,12 +80,13 @@ set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_COD
 # The math core alone: no VTK, no GL.
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
   TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx TestPreIntegration.cxx
-  TestBrickLayout.cxx)
+  TestBrickLayout.cxx TestReferenceRayTrace.cxx)
 target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
 add_test(NAME core.TestConvexProxy COMMAND RaystageCoreTests TestConvexProxy)
 add_test(NAME core.TestBlockGrid COMMAND RaystageCoreTests TestBlockGrid)
 add_test(NAME core.TestPreIntegration COMMAND RaystageCoreTests TestPreIntegration)
 add_test(NAME core.TestBrickLayout COMMAND RaystageCoreTests TestBrickLayout)
+add_test(NAME core.TestReferenceRayTrace COMMAND RaystageCoreTests TestReferenceRayTrace)
 foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
     TestImageMetrics)
   add_test(NAME core.${test} COMMAND RaystageCoreTests ${test})

@@ -10,6 +10,7 @@ int TestImageMetrics(int argc, char* argv[]);
 int TestBlockGrid(int argc, char* argv[]);
 int TestPreIntegration(int argc, char* argv[]);
 int TestBrickLayout(int argc, char* argv[]);
+int TestReferenceRayTrace(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
 {
@@ -23,7 +24,8 @@ int main(int argc, char* argv[])
     { "TestReferenceConvergence", TestReferenceConvergence },
     { "TestExrRoundTrip", TestExrRoundTrip }, { "TestImageMetrics", TestImageMetrics },
     { "TestBlockGrid", TestBlockGrid }, { "TestPreIntegration", TestPreIntegration },
-    { "TestBrickLayout", TestBrickLayout } };
+    { "TestBrickLayout", TestBrickLayout },
+    { "TestReferenceRayTrace", TestReferenceRayTrace } };
   for (const Entry& test : tests)
   {
     if (argc > 1 && std::strcmp(argv[1], test.Name) == 0)

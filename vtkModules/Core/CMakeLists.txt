@@ -8,6 +8,7 @@ add_library(RaystageCore STATIC
   ExrImageIO.cxx
   ImageMetrics.cxx
   PreIntegration.cxx
+  ReferenceRayTrace.cxx
   ReferenceRenderer.cxx
   TightProxy.cxx)
 target_include_directories(RaystageCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -2,9 +2,13 @@
 
 #include "vtkRaystageScalars.h"
 
+#include "ReferenceRayTrace.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -12,6 +16,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
+#include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolumeProperty.h"
 
@@ -179,3 +184,119 @@ raystage::ReferenceVolume MakeVolume(
     vtkRaystageScalars::Read(scalars, mode, component));
 }
 } // namespace vtkRaystageReferenceUtilities
+
+namespace
+{
+double FieldValue(vtkTable* table, const char* name, int component)
+{
+  vtkDataArray* array = table->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 && component < array->GetNumberOfComponents()
+    ? array->GetComponent(0, component)
+    : 0.0;
+}
+
+raystage::RayLattice LatticeOf(vtkTable* trace, const double dataRange[2], double earlyRayTermination)
+{
+  raystage::RayLattice lattice;
+  for (int c = 0; c < 3; ++c)
+  {
+    lattice.Origin[c] = FieldValue(trace, "Origin", c);
+    lattice.Step[c] = FieldValue(trace, "Step", c);
+  }
+  lattice.StepWorld = FieldValue(trace, "StepWorld", 0);
+  lattice.Offset = FieldValue(trace, "Offset", 0);
+  lattice.FirstStep = static_cast<int>(FieldValue(trace, "FirstStep", 0));
+  lattice.LastStep = static_cast<int>(FieldValue(trace, "LastStep", 0));
+  lattice.EarlyRayTermination = earlyRayTermination;
+  lattice.DataRange[0] = dataRange[0];
+  lattice.DataRange[1] = dataRange[1];
+  return lattice;
+}
+
+void AddColumn(vtkTable* table, const char* name, const std::vector<double>& values)
+{
+  vtkNew<vtkDoubleArray> column;
+  column->SetName(name);
+  column->SetNumberOfValues(table->GetNumberOfRows());
+  for (vtkIdType row = 0; row < table->GetNumberOfRows(); ++row)
+  {
+    column->SetValue(row, row < static_cast<vtkIdType>(values.size()) ? values[row] : 0.0);
+  }
+  table->AddColumn(column);
+}
+
+void AddField(vtkTable* table, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  table->GetFieldData()->AddArray(array);
+}
+
+std::vector<glm::dvec4> GpuAccumulated(vtkTable* trace)
+{
+  std::vector<glm::dvec4> acc(static_cast<std::size_t>(trace->GetNumberOfRows()));
+  const char* names[4] = { "AccumulatedR", "AccumulatedG", "AccumulatedB", "AccumulatedA" };
+  for (int c = 0; c < 4; ++c)
+  {
+    vtkDataArray* column = vtkDataArray::SafeDownCast(trace->GetColumnByName(names[c]));
+    for (std::size_t k = 0; column && k < acc.size(); ++k)
+    {
+      acc[k][c] = column->GetTuple1(static_cast<vtkIdType>(k));
+    }
+  }
+  return acc;
+}
+} // namespace
+
+int vtkRaystageReferenceUtilities::CompareRayTrace(vtkTable* gpuTrace,
+  const raystage::ReferenceVolume& volume, vtkVolumeProperty* property, const double dataRange[2],
+  double earlyRayTermination, double tolerance, std::string& error)
+{
+  raystage::ReferenceTransferFunction tf;
+  if (!gpuTrace || !gpuTrace->GetColumnByName("AccumulatedA") ||
+    !MakeTransferFunction(property, tf, error))
+  {
+    error = error.empty() ? "CompareRayTrace: no GPU trace table" : error;
+    return -2;
+  }
+  const raystage::RayTrace reference =
+    raystage::TraceReferenceRay(volume, tf, LatticeOf(gpuTrace, dataRange, earlyRayTermination));
+  if (!reference.Error.empty())
+  {
+    error = reference.Error;
+    return -2;
+  }
+  std::vector<glm::dvec4> referenceAcc;
+  std::vector<double> scalar;
+  for (const raystage::RayTraceSample& sample : reference.Samples)
+  {
+    referenceAcc.push_back(sample.Accumulated);
+    scalar.push_back(sample.Value);
+  }
+  double largest = 0.0;
+  const int first =
+    raystage::FirstDifferingSample(GpuAccumulated(gpuTrace), referenceAcc, tolerance, &largest);
+  AddColumn(gpuTrace, "ReferenceScalar", scalar);
+  const char* names[4] = { "ReferenceAccumulatedR", "ReferenceAccumulatedG",
+    "ReferenceAccumulatedB", "ReferenceAccumulatedA" };
+  for (int c = 0; c < 4; ++c)
+  {
+    std::vector<double> channel;
+    for (const glm::dvec4& acc : referenceAcc)
+    {
+      channel.push_back(acc[c]);
+    }
+    AddColumn(gpuTrace, names[c], channel);
+  }
+  std::vector<double> differs(static_cast<std::size_t>(gpuTrace->GetNumberOfRows()), 0.0);
+  for (std::size_t k = first < 0 ? differs.size() : static_cast<std::size_t>(first); k < differs.size(); ++k)
+  {
+    differs[k] = 1.0;
+  }
+  AddColumn(gpuTrace, "DiffersFromReference", differs);
+  AddField(gpuTrace, "FirstDifferingSample", first);
+  AddField(gpuTrace, "LargestDifference", largest);
+  AddField(gpuTrace, "Tolerance", tolerance);
+  return first;
+}

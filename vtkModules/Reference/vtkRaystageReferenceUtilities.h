@@ -28,6 +28,7 @@ class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkRenderWindow;
+class vtkTable;
 class vtkVolumeProperty;
 
 namespace vtkRaystageReferenceUtilities
@@ -82,6 +83,19 @@ RAYSTAGEREFERENCE_EXPORT bool MakeTransferFunction(vtkVolumeProperty* property,
  */
 RAYSTAGEREFERENCE_EXPORT raystage::ReferenceVolume MakeVolume(
   const int dimensions[3], vtkDataArray* scalars, bool magnitude, int component);
+/**
+ * The reference trace (raystage::TraceReferenceRay) of the ray of a GPU trace
+ * (vtkRaystageMapper::GetLastRayTrace) on the same lattice, added to that table:
+ * columns ReferenceScalar and ReferenceAccumulatedR/G/B/A, DiffersFromReference
+ * (1 from the first sample whose accumulated RGBA differs by more than
+ * `tolerance` in a channel, 0 before) and field data FirstDifferingSample (row,
+ * -1: none), LargestDifference and Tolerance. Per-sample DVR of component 0 of
+ * `property` over `dataRange`. Returns the first differing row, or -2 with
+ * `error` set when the table or the inputs are unusable.
+ */
+RAYSTAGEREFERENCE_EXPORT int CompareRayTrace(vtkTable* gpuTrace, const raystage::ReferenceVolume& volume,
+  vtkVolumeProperty* property, const double dataRange[2], double earlyRayTermination,
+  double tolerance, std::string& error);
 } // namespace vtkRaystageReferenceUtilities
 
 #endif // __VTK_WRAP__

@@ -38,6 +38,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageModuleChoice
     vtkRaystageModuleUniforms
     vtkRaystagePieceCompositor
+    vtkRaystageRayTrace
     vtkRaystageProgramCache
     vtkRaystageProxySource
     vtkRaystageResources

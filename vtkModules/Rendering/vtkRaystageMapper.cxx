@@ -9,6 +9,7 @@
 #include "vtkRaystageModuleUniforms.h"
 #include "vtkRaystageModules.h"
 #include "vtkRaystagePieceCompositor.h"
+#include "vtkRaystageRayTrace.h"
 #include "vtkRaystageProgramCache.h"
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRaystageProxySource.h"
@@ -31,6 +32,7 @@
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
+#include "vtkTable.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -86,6 +88,7 @@ vtkRaystageMapper::vtkRaystageMapper()
   , ProxySource(new vtkRaystageProxySource)
   , StatisticsPass(new vtkRaystageStatisticsPass)
   , PieceCompositor(new vtkRaystagePieceCompositor)
+  , RayTrace(new vtkRaystageRayTrace)
   , EntryExitTimer(new vtkOpenGLRenderTimer)
   , RayTraversalTimer(new vtkOpenGLRenderTimer)
 {
@@ -831,6 +834,10 @@ void vtkRaystageMapper::DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* re
   {
     this->RunStatisticsPass(window, ren, vol, plan);
   }
+  if (this->TracePending)
+  {
+    this->RunTracePass(window, ren, vol, plan);
+  }
 }
 
 void vtkRaystageMapper::DrawPartial(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
@@ -964,6 +971,69 @@ void vtkRaystageMapper::RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRend
   }
 }
 
+void vtkRaystageMapper::TracePixel(int x, int y)
+{
+  this->TracePending = true;
+  this->TracedPixel[0] = x;
+  this->TracedPixel[1] = y;
+  this->Modified();
+}
+
+vtkTable* vtkRaystageMapper::GetLastRayTrace()
+{
+  return this->LastRayTrace;
+}
+
+std::string vtkRaystageMapper::CompositingEndReason(const vtkRaystageFramePlan& plan) const
+{
+  const std::string& name = plan.Config.Get(Slot::Compositing)->Name;
+  if (plan.Config.Get(Slot::Compositing)->TerminatesEarly && name != "ISO" &&
+    name.compare(0, 8, "FirstHit") != 0)
+  {
+    return "EarlyTermination";
+  }
+  return name == "ISO" || name.compare(0, 8, "FirstHit") == 0 ? "Hit" : "CompositingEnded";
+}
+
+void vtkRaystageMapper::RunTracePass(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+                                     vtkVolume* vol, const vtkRaystageFramePlan& plan)
+{
+  this->TracePending = false;
+  const int* pixel = this->TracedPixel;
+  if (pixel[0] < plan.Origin[0] || pixel[1] < plan.Origin[1] ||
+    pixel[0] >= plan.Origin[0] + plan.Size[0] || pixel[1] >= plan.Origin[1] + plan.Size[1])
+  {
+    this->ReportError("Raystage: TracePixel(" + std::to_string(pixel[0]) + ", " +
+      std::to_string(pixel[1]) + ") lies outside the renderer's viewport");
+    return;
+  }
+  if (!vtkRaystageRayTrace::IsSupported(window))
+  {
+    this->ReportError("Raystage: the ray trace needs shader storage buffers (OpenGL 4.3)");
+    return;
+  }
+  vtkRaystageShaderConfiguration tracing = plan.Config;
+  tracing.Trace = true;
+  vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, tracing, false);
+  std::string error;
+  if (!program || !window->GetShaderCache()->ReadyShaderProgram(program) ||
+    !this->RayTrace->Begin(program, MaxStepsPerRay, error))
+  {
+    this->ReportError(error.empty() ? "Raystage: the ray trace program did not build" : error);
+    return;
+  }
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglScissor savedScissor(state);
+  vtkOpenGLState::ScopedglColorMask savedColorMask(state);
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  state->vtkglScissor(pixel[0], pixel[1], 1, 1);
+  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE); // the image stays as drawn
+  DrawOverScene(window, plan, [&] { this->DrawRayTraversal(window, ren, vol, program, tracing, plan); });
+  this->LastRayTrace = this->RayTrace->Read(
+    this->Resources->Volume.GetDataRange(), pixel, this->CompositingEndReason(plan));
+}
+
 void vtkRaystageMapper::RecordStatistics(const vtkRaystageFramePlan& plan)
 {
   vtkRaystageFrameStatistics& stats = this->Statistics;
@@ -1010,6 +1080,7 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->EmptySpace->ReleaseGraphicsResources(window);
   this->StatisticsPass->Release(window);
   this->PieceCompositor->Release(window);
+  this->RayTrace->Release(window);
   this->EntryExitTimer->ReleaseGraphicsResources();
   this->RayTraversalTimer->ReleaseGraphicsResources();
   this->Superclass::ReleaseGraphicsResources(window);

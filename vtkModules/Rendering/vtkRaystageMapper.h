@@ -67,6 +67,8 @@ class vtkRaystageResourceSet;
 class vtkRaystageProxyGeometry;
 class vtkRaystageProxySource;
 class vtkRaystageStatisticsPass;
+class vtkRaystageRayTrace;
+class vtkTable;
 class vtkRaystagePieceCompositor;
 class vtkMultiProcessController;
 class vtkShaderProgram;
@@ -376,6 +378,28 @@ public:
   int GetProgramCacheCapacity() const;
   ///@}
 
+  /**
+   * Requests the ray trace of one pixel (render window pixel coordinates, origin
+   * at the bottom left) at the next render: after the frame, the trace variant of
+   * its program (the same modules plus shaders/output/trace.glsl) is drawn over
+   * that pixel alone and records every sample of its ray. The normal program
+   * has no trace code; nothing is traced unless requested. One request, one trace.
+   */
+  void TracePixel(int x, int y);
+
+  /// Whether a trace is requested for the next render.
+  bool IsTracePending() const { return this->TracePending; }
+
+  /**
+   * The trace of the last request (nullptr before one): one row per sample in
+   * ray order (Index, T, WorldDistance, TextureX/Y/Z, Scalar, ScalarData,
+   * GradientX/Y/Z, StepsSkippedBefore, ClassifiedR/G/B/A, AccumulatedR/G/B/A)
+   * and field data EndReason (ExitReached, EarlyTermination, Hit,
+   * CompositingEnded, StepLimit, NoRay), StepsSkipped, FinalRGBA (what the
+   * pixel got), Pixel and the ray's lattice (see vtkRaystageRayTrace.h).
+   */
+  vtkTable* GetLastRayTrace();
+
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -468,6 +492,9 @@ protected:
   void RunStatisticsPass(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
                          const vtkRaystageFramePlan& plan);
   void RecordStatistics(const vtkRaystageFramePlan& plan);
+  void RunTracePass(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
+                    const vtkRaystageFramePlan& plan);
+  std::string CompositingEndReason(const vtkRaystageFramePlan& plan) const;
   void ReadTimers();
 
   /// A warning about the configuration (a fallback), once per distinct message.
@@ -522,6 +549,10 @@ protected:
   std::unique_ptr<vtkRaystageProxySource> ProxySource;
   std::unique_ptr<vtkRaystageStatisticsPass> StatisticsPass;
   std::unique_ptr<vtkRaystagePieceCompositor> PieceCompositor;
+  std::unique_ptr<vtkRaystageRayTrace> RayTrace;
+  bool TracePending = false;
+  int TracedPixel[2] = { 0, 0 };
+  vtkSmartPointer<vtkTable> LastRayTrace;
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 };
   std::unique_ptr<vtkOpenGLRenderTimer> EntryExitTimer;

@@ -182,6 +182,42 @@ void ExpandSkeletonIncludes(std::string& source, bool bricked, std::set<std::str
   }
 }
 
+// The ray trace variant: the trace part after the skipping slot and the
+// skeleton's //RAYSTAGE::Trace* comment lines as calls into it (one line each,
+// so the numbering stays); without Trace the comments stay comments.
+void InsertTraceCalls(std::string& source, const vtkRaystageShaderConfiguration& config)
+{
+  if (!config.Trace)
+  {
+    return;
+  }
+  vtkShaderProgram::Substitute(source, VersionLine,
+    std::string(VersionLine) + "#extension GL_ARB_shader_storage_buffer_object : require\n", false);
+  vtkShaderProgram::Substitute(
+    source, "//RAYSTAGE::TraceDec\n", "//RAYSTAGE::Include(output/trace)\n", false);
+  static const std::pair<const char*, const char*> calls[] = {
+    { "//RAYSTAGE::TraceSkip\n", "rs_traceSkip(skip);\n" },
+    { "//RAYSTAGE::TraceSample\n", "rs_traceSample(i, t, value, acc, ray);\n" },
+    { "//RAYSTAGE::TraceStop\n", "rs_traceStop();\n" },
+    { "//RAYSTAGE::TraceEnd\n", "rs_traceEnd(result, ray);\n" },
+    { "//RAYSTAGE::TraceRay\n", "rs_traceRay(ray, numSteps);\n" },
+  };
+  for (const auto& call : calls)
+  {
+    vtkShaderProgram::Substitute(source, call.first, call.second, false);
+  }
+}
+
+// In the trace part: whether a gradient module is compiled in (rs_gradient exists).
+void MarkTraceGradient(std::string& source, const vtkRaystageShaderConfiguration& config)
+{
+  const vtkRaystageModule* gradient = config.Get(vtkRaystageSlot::Gradient);
+  const bool compiled = !config.Override(vtkRaystageSlot::Gradient).empty() ||
+    (gradient && gradient->Name != "None");
+  vtkShaderProgram::Substitute(source, "//RAYSTAGE::TraceGradient\n",
+    compiled ? "#define RS_TRACE_GRADIENT\n" : "\n", false);
+}
+
 // The slots in the order their tags appear in the skeleton: a part included by
 // two modules lands in the first of them, before both use it.
 std::vector<vtkRaystageSlot> SlotsInTextOrder(const std::string& skeleton)
@@ -225,7 +261,7 @@ std::string vtkRaystageShaderConfiguration::Key() const
   {
     key += std::to_string(text.size()) + ":" + text + "|";
   }
-  return key + (this->Bricked ? "bricked" : "single");
+  return key + (this->Bricked ? "bricked" : "single") + (this->Trace ? "|trace" : "");
 }
 
 std::string vtkRaystageShaderComposer::ComposeFile(const char* key)
@@ -253,8 +289,10 @@ vtkRaystageComposedShader vtkRaystageShaderComposer::ComposeRayTraversal(
   std::string source = vtkRaystageModules::GetSource("raycast");
   vtkShaderProgram::Substitute(source, "//VTK::System::Dec\n", VersionLine, false);
   vtkShaderProgram::Substitute(source, "//VTK::Output::Dec\n", "out vec4 fragOutput0;\n", false);
+  InsertTraceCalls(source, config);
   std::set<std::string> included;
   ExpandSkeletonIncludes(source, config.Bricked, included, result);
+  MarkTraceGradient(source, config);
   for (vtkRaystageSlot slot : SlotsInTextOrder(source))
   {
     if (!FillSlot(source, slot, config, included, result))

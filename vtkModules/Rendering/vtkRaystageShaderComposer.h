@@ -34,6 +34,13 @@ struct vtkRaystageShaderConfiguration
    * is shaders/volume/bricked.glsl instead of shaders/volume/single.glsl.
    */
   bool Bricked = false;
+  /**
+   * The ray trace variant: the same modules, plus shaders/output/trace.glsl and
+   * the calls that record each sample of the ray into a shader storage buffer
+   * (vtkRaystageRayTrace). Only the variant has them: the normal program pays
+   * nothing for tracing.
+   */
+  bool Trace = false;
 
   const vtkRaystageModule* Get(vtkRaystageSlot slot) const
   {
