@@ -323,6 +323,30 @@
           the sampling rate used, and counters of entry/exit redraws and uploads.
         </Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="TracePixel"
+                         command="TracePixel"
+                         number_of_elements="2"
+                         default_values="-1 -1"
+                         panel_visibility="never">
+        <Documentation>
+          Pixel (x, y) of the view (origin bottom left) whose GPU ray is traced at
+          the next render, sample by sample (LastRayTrace); negative: none. Set a
+          new value (or -1 -1 first) to trace again.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="LastRayTrace"
+                            command="GetLastRayTrace"
+                            number_of_elements="1"
+                            information_only="1">
+        <SimpleStringInformationHelper />
+        <Documentation>
+          The last ray trace as CSV (one row per sample: Index, T, WorldDistance,
+          TextureX/Y/Z, Scalar, ScalarData, GradientX/Y/Z, StepsSkippedBefore,
+          Classified and Accumulated RGBA) followed by "# name=value" lines
+          (EndReason, StepsSkipped, FinalRGBA, the lattice). Written to a .csv
+          file it opens as a table for the SpreadSheet and Line Chart views.
+        </Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="FragmentShaderSource"
                             command="GetFragmentShaderSource"
                             number_of_elements="1"
@@ -378,6 +402,8 @@
             <Property name="InteractiveSamplingRate" />
             <Property name="CollectStatistics" panel_visibility="advanced" />
             <Property name="FrameStatistics" panel_visibility="advanced" />
+            <Property name="TracePixel" panel_visibility="never" />
+            <Property name="LastRayTrace" panel_visibility="never" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Raystage" />

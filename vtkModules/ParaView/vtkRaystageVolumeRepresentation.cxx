@@ -6,7 +6,9 @@
 
 #include "vtkRaystageMapper.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkImageData.h"
 #include "vtkInformationVector.h"
@@ -18,6 +20,8 @@
 #include "vtkPolyData.h"
 #include "vtkScalarsToColors.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
 #include "vtkVolumeProperty.h"
 
 vtkStandardNewMacro(vtkRaystageVolumeRepresentation);
@@ -359,6 +363,47 @@ const char* vtkRaystageVolumeRepresentation::GetFrameStatistics()
        << "\nTextureBytesLargestRank=" << s.TextureBytesLargestRank << "\n";
   this->FrameStatisticsText = text.str();
   return this->FrameStatisticsText.c_str();
+}
+
+void vtkRaystageVolumeRepresentation::TracePixel(int x, int y)
+{
+  if (x >= 0 && y >= 0)
+  {
+    this->GetRaystageMapper()->TracePixel(x, y);
+  }
+}
+
+const char* vtkRaystageVolumeRepresentation::GetLastRayTrace()
+{
+  vtkTable* trace = this->GetRaystageMapper()->GetLastRayTrace();
+  std::ostringstream text;
+  text.precision(9);
+  for (vtkIdType c = 0; trace && c < trace->GetNumberOfColumns(); ++c)
+  {
+    text << (c ? "," : "") << trace->GetColumnName(c);
+  }
+  text << (trace ? "\n" : "");
+  for (vtkIdType row = 0; trace && row < trace->GetNumberOfRows(); ++row)
+  {
+    for (vtkIdType c = 0; c < trace->GetNumberOfColumns(); ++c)
+    {
+      text << (c ? "," : "") << trace->GetValue(row, c).ToDouble();
+    }
+    text << "\n";
+  }
+  vtkFieldData* fields = trace ? trace->GetFieldData() : nullptr;
+  for (int a = 0; fields && a < fields->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = fields->GetAbstractArray(a);
+    text << "# " << array->GetName() << "=";
+    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+    {
+      text << (c ? " " : "") << array->GetVariantValue(c).ToString();
+    }
+    text << "\n";
+  }
+  this->LastRayTraceText = text.str();
+  return this->LastRayTraceText.c_str();
 }
 
 const char* vtkRaystageVolumeRepresentation::GetFragmentShaderSource()

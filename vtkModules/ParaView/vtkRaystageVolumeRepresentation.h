@@ -114,6 +114,21 @@ public:
    */
   const char* GetFragmentShaderSource();
 
+  /**
+   * Requests the GPU ray trace of pixel (x, y) of the view's render window
+   * (origin bottom left) at the next render (vtkRaystageMapper::TracePixel);
+   * negative coordinates request nothing.
+   */
+  void TracePixel(int x, int y);
+
+  /**
+   * The last ray trace (vtkRaystageMapper::GetLastRayTrace) as CSV: a header
+   * row of column names, one row per sample, then one "# name=value" line per
+   * field (EndReason, StepsSkipped, FinalRGBA, ...). Empty before a trace.
+   * Valid until the next call.
+   */
+  const char* GetLastRayTrace();
+
   /// The mapper that renders this representation.
   vtkRaystageMapper* GetRaystageMapper();
 
@@ -160,6 +175,7 @@ protected:
   vtkSmartPointer<vtkPolyData> ProxyPiece;
 
   std::string FrameStatisticsText; // what GetFrameStatistics returns
+  std::string LastRayTraceText;    // what GetLastRayTrace returns
 
   /**
    * Warns once about each shared setting that is set but not read, and about
