@@ -8,7 +8,9 @@
 // classification override that makes values above 0.6 opaque red is flagged at
 // the first sample whose value passes 0.6 (by lattice index: the override
 // keeps the proxy from being cut to the visible blocks). Also: the normal program has no trace
-// code, and a trace request builds one more program, once.
+// code, and a trace request builds one more program, once; with Phong shading
+// the gradient columns are filled and the trace still ends at the pixel; on the
+// sparse volume with empty-space skipping steps are skipped and it still matches.
 #include "RaystageFloatFramebuffer.h"
 #include "RaystageTestUtilities.h"
 
@@ -144,6 +146,77 @@ int FirstAbove(vtkTable* trace, double threshold, double& opacityBefore)
   }
   return -1;
 }
+// Phong shading compiles a gradient in: the trace's gradient columns are filled
+// and the trace still ends at the pixel. Also prints the steps skipped along a row.
+int CheckShadedTrace(vtkRenderer* renderer, vtkRaystageMapper* mapper)
+{
+  mapper->SetShadingMode(vtkRaystageMapper::PHONG);
+  double pixel[4];
+  vtkTable* trace = TraceCentre(renderer, mapper, pixel);
+  if (!trace)
+  {
+    std::printf("FAILED: no shaded trace\n");
+    return 1;
+  }
+  double largestGradient = 0.0;
+  for (vtkIdType row = 0; row < trace->GetNumberOfRows(); ++row)
+  {
+    const double g[3] = { Column(trace, "GradientX", row), Column(trace, "GradientY", row),
+      Column(trace, "GradientZ", row) };
+    largestGradient = std::max(largestGradient, std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
+  }
+  std::printf("Phong: gradient compiled %g, largest traced gradient %.4g\n",
+    Field(trace, "GradientCompiled"), largestGradient);
+  int failures = CheckAgainstPixel(trace, pixel);
+  if (Field(trace, "GradientCompiled") != 1.0 || !(largestGradient > 0.0))
+  {
+    std::printf("FAILED: the shaded trace has no gradients\n");
+    ++failures;
+  }
+  mapper->SetShadingMode(vtkRaystageMapper::SHADING_NONE);
+  for (int x = 8; x < Size; x += 24)
+  {
+    mapper->TracePixel(x, Size / 2);
+    renderer->GetRenderWindow()->Render();
+    vtkTable* t = mapper->GetLastRayTrace();
+    std::printf("pixel (%d, %d): %lld samples, %g steps skipped, %s\n", x, Size / 2,
+      static_cast<long long>(t ? t->GetNumberOfRows() : -1), t ? Field(t, "StepsSkipped") : -1.0,
+      t ? EndReason(t).c_str() : "no trace");
+  }
+  return failures;
+}
+// The sparse volume (blobs and a shell, most 8^3 blocks empty) with empty-space
+// skipping: the trace counts skipped steps and still matches the pixel and the
+// reference (which takes every lattice sample; the skipped ones add nothing).
+int CheckSkippingTrace(double earlyTermination)
+{
+  auto image = raystage_test::MakeSparseVolume(64);
+  auto property = raystage_test::MakeSparseProperty(64);
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetEarlyRayTermination(earlyTermination);
+  auto volume = raystage_test::MakeVolume(mapper, property);
+  vtkRenderer* renderer;
+  auto window = raystage_test::MakeWindow(Size, Size, &renderer);
+  raystage_test::UseFloatFramebuffer(renderer);
+  renderer->AddVolume(volume);
+  raystage_test::FrameCamera(renderer, 30, 20);
+  double pixel[4];
+  vtkTable* trace = TraceCentre(renderer, mapper, pixel);
+  if (!trace)
+  {
+    std::printf("FAILED: no sparse trace\n");
+    return 1;
+  }
+  int failures = CheckAgainstPixel(trace, pixel);
+  failures += CompareWithReference(trace, image, property, earlyTermination, -1, "sparse, skipping");
+  if (!(Field(trace, "StepsSkipped") > 0.0))
+  {
+    std::printf("FAILED: the sparse trace skipped nothing\n");
+    ++failures;
+  }
+  return failures;
+}
 } // namespace
 
 int TestRaystageRayTrace(int, char*[])
@@ -179,6 +252,8 @@ int TestRaystageRayTrace(int, char*[])
   }
   int failures = CheckAgainstPixel(trace, pixel);
   failures += CompareWithReference(trace, image, property, earlyTermination, -1, "reference");
+  failures += CheckShadedTrace(renderer, mapper);
+  failures += CheckSkippingTrace(earlyTermination);
 
   double opacityBefore;
   const int changed = FirstAbove(trace, 0.6, opacityBefore);

@@ -247,6 +247,25 @@ std::vector<glm::dvec4> GpuAccumulated(vtkTable* trace)
   }
   return acc;
 }
+// The reference at the GPU trace's rows, by lattice index: samples the GPU
+// skipped as empty add nothing, so the reference after them is the reference at
+// the next one taken. Stops where the reference has no such sample (then shorter).
+void AlignToGpuRows(vtkTable* gpuTrace, const raystage::RayTrace& reference,
+  std::vector<glm::dvec4>& accumulated, std::vector<double>& scalar)
+{
+  vtkDataArray* index = vtkDataArray::SafeDownCast(gpuTrace->GetColumnByName("Index"));
+  const int first = reference.Samples.empty() ? 0 : reference.Samples.front().Index;
+  for (vtkIdType row = 0; index && row < index->GetNumberOfTuples(); ++row)
+  {
+    const long k = static_cast<long>(index->GetTuple1(row)) - first;
+    if (k < 0 || k >= static_cast<long>(reference.Samples.size()))
+    {
+      break;
+    }
+    accumulated.push_back(reference.Samples[k].Accumulated);
+    scalar.push_back(reference.Samples[k].Value);
+  }
+}
 } // namespace
 
 int vtkRaystageReferenceUtilities::CompareRayTrace(vtkTable* gpuTrace,
@@ -269,14 +288,9 @@ int vtkRaystageReferenceUtilities::CompareRayTrace(vtkTable* gpuTrace,
   }
   std::vector<glm::dvec4> referenceAcc;
   std::vector<double> scalar;
-  for (const raystage::RayTraceSample& sample : reference.Samples)
-  {
-    referenceAcc.push_back(sample.Accumulated);
-    scalar.push_back(sample.Value);
-  }
+  AlignToGpuRows(gpuTrace, reference, referenceAcc, scalar);
   double largest = 0.0;
-  const int first =
-    raystage::FirstDifferingSample(GpuAccumulated(gpuTrace), referenceAcc, tolerance, &largest);
+  const int differing = raystage::FirstDifferingSample(GpuAccumulated(gpuTrace), referenceAcc, tolerance, &largest);
   AddColumn(gpuTrace, "ReferenceScalar", scalar);
   const char* names[4] = { "ReferenceAccumulatedR", "ReferenceAccumulatedG",
     "ReferenceAccumulatedB", "ReferenceAccumulatedA" };
@@ -290,13 +304,14 @@ int vtkRaystageReferenceUtilities::CompareRayTrace(vtkTable* gpuTrace,
     AddColumn(gpuTrace, names[c], channel);
   }
   std::vector<double> differs(static_cast<std::size_t>(gpuTrace->GetNumberOfRows()), 0.0);
-  for (std::size_t k = first < 0 ? differs.size() : static_cast<std::size_t>(first); k < differs.size(); ++k)
+  for (std::size_t k = differing < 0 ? differs.size() : static_cast<std::size_t>(differing);
+       k < differs.size(); ++k)
   {
     differs[k] = 1.0;
   }
   AddColumn(gpuTrace, "DiffersFromReference", differs);
-  AddField(gpuTrace, "FirstDifferingSample", first);
+  AddField(gpuTrace, "FirstDifferingSample", differing);
   AddField(gpuTrace, "LargestDifference", largest);
   AddField(gpuTrace, "Tolerance", tolerance);
-  return first;
+  return differing;
 }
