@@ -75,6 +75,14 @@
 //       "partial" returns rs_accumulate(ray) and "resolve" rs_compositeEnd of the
 //       ranks' combined accumulators (pieces of a dataset on several ranks).
 //
+//   Depth (not a slot: the composer includes depth/none, or depth/write when
+//   vtkRaystageShaderConfiguration::WritesDepth) defines
+//                    void rs_depthAt(vec3 t);   (the compositing marks its hit)
+//                    void rs_depthAtOpacity(float alpha, vec3 t); (... if alpha passes)
+//                    void rs_depthStep(float before, float after, vec3 t, rs_Ray ray);
+//                    void rs_writeDepth(ivec2 pixel);
+//       compositing modules whose record says HasDepth may call rs_depthAt*.
+//
 //   //RAYSTAGE::EntryExit       shaders/entryexit/*.glsl
 //       must define  bool rs_entryExit(ivec2 pixel, out vec3 entry, out vec3 exit);
 //           the texture coordinates where the pixel's ray enters and leaves the
@@ -147,6 +155,10 @@ struct rs_Ray
 // an atlas and a page table (volume/bricked: the composer puts that file here
 // when vtkRaystageShaderConfiguration::Bricked is set).
 //RAYSTAGE::Include(volume/single)
+
+// The pixel's depth: where the accumulated opacity first reaches a threshold,
+// or the compositing's hit (depth/write), or nothing (depth/none).
+//RAYSTAGE::Include(depth/none)
 
 // True where texture position t lies on a face shared with another piece: a
 // ray that enters or leaves there continues in that piece.
@@ -237,7 +249,10 @@ vec4 rs_accumulate(rs_Ray ray)
       continue;
     }
     rs_countSample(t);
-    if (!rs_compositeSample(acc, rs_sampleVolume(t), t, ray))
+    float before = acc.a;
+    bool goesOn = rs_compositeSample(acc, rs_sampleVolume(t), t, ray);
+    rs_depthStep(before, acc.a, t, ray);
+    if (!goesOn)
     {
       break;
     }
@@ -289,6 +304,7 @@ void main()
   vec3 spanWorld = in_textureToWorldLinear * span;
   ray.viewDirWorld = length(spanWorld) > 0.0 ? normalize(spanWorld) : vec3(0.0, 0.0, -1.0);
   fragOutput0 = rs_output(ray);
+  rs_writeDepth(ivec2(texCoord * in_viewportSize));
   // A module (a user's override) that computed no number: show it in magenta
   // rather than let NaN or Inf into the framebuffer and everything blended after it.
   if (any(isnan(fragOutput0)) || any(isinf(fragOutput0)))

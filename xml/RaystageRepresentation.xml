@@ -72,6 +72,24 @@
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>A ray stops once its opacity reaches this value; 1 disables it.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="WriteDepth"
+                         command="SetWriteDepth"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Write the volume's depth where its accumulated opacity reaches the
+        depth threshold (DVR; first-hit and ISO modes at the hit), so that geometry and
+        annotations drawn after the volume are hidden behind it. MIP, MinIP, Average,
+        Additive and MIDA write none.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DepthThreshold"
+                            command="SetDepthThreshold"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>The accumulated opacity at which the volume writes its depth
+        (Write Depth).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Jittering"
                          command="SetJittering"
                          number_of_elements="1"
@@ -361,6 +379,12 @@
                       label="Use Cropping" />
             <Property name="SamplingRate" />
             <Property name="EarlyRayTermination" />
+            <Property name="WriteDepth"
+                      exposed_name="RaystageWriteDepth"
+                      label="Write Depth" />
+            <Property name="DepthThreshold"
+                      exposed_name="RaystageDepthThreshold"
+                      label="Depth Threshold" />
             <Property name="Jittering" />
             <Property name="DebugOutput" />
             <Property name="GradientMode" />

@@ -11,6 +11,7 @@ bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
   if (rs_classify(value, t).a > 0.0)
   {
     acc = vec4(rs_wholeTexture(t), 1.0);
+    rs_depthAt(t); // the depth is the hit's
     return false;
   }
   return true;

@@ -76,6 +76,7 @@ void rs_compositeCrossing(inout vec4 acc, vec3 a, float fa, vec3 b, float iso, r
   vec3 color = rs_shade(c.rgb, hit, ray);
   acc.rgb += (1.0 - acc.a) * alpha * color;
   acc.a += (1.0 - acc.a) * alpha;
+  rs_depthAtOpacity(acc.a, hit); // the depth: the first surface that makes it opaque enough
 }
 
 // The isosurfaces crossed on the way from a (value fa, rank ra) to b (rank rb),

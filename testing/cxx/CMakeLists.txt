@@ -43,6 +43,8 @@ list(APPEND plain_tests
 list(APPEND plain_tests TestRaystagePreIntegrationAccuracy)
 # Issue 11: bricking past the texture limit and the memory budget.
 list(APPEND plain_tests TestRaystageBricking)
+# Issue 12: the volume writes depth (threshold crossing) for geometry drawn after it.
+list(APPEND plain_tests TestRaystageDepth)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -85,6 +87,7 @@ add_test(NAME core.TestBlockGrid COMMAND RaystageCoreTests TestBlockGrid)
 add_test(NAME core.TestPreIntegration COMMAND RaystageCoreTests TestPreIntegration)
 add_test(NAME core.TestBrickLayout COMMAND RaystageCoreTests TestBrickLayout)
 foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
+    TestReferenceOpacityCrossing
     TestImageMetrics)
   add_test(NAME core.${test} COMMAND RaystageCoreTests ${test})
   set_tests_properties(core.${test} PROPERTIES WORKING_DIRECTORY "${temporary}")

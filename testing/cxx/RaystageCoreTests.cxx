@@ -5,6 +5,7 @@
 int TestConvexProxy(int argc, char* argv[]);
 int TestReferenceAnalytic(int argc, char* argv[]);
 int TestReferenceConvergence(int argc, char* argv[]);
+int TestReferenceOpacityCrossing(int argc, char* argv[]);
 int TestExrRoundTrip(int argc, char* argv[]);
 int TestImageMetrics(int argc, char* argv[]);
 int TestBlockGrid(int argc, char* argv[]);
@@ -21,6 +22,7 @@ int main(int argc, char* argv[])
   const Entry tests[] = { { "TestConvexProxy", TestConvexProxy },
     { "TestReferenceAnalytic", TestReferenceAnalytic },
     { "TestReferenceConvergence", TestReferenceConvergence },
+    { "TestReferenceOpacityCrossing", TestReferenceOpacityCrossing },
     { "TestExrRoundTrip", TestExrRoundTrip }, { "TestImageMetrics", TestImageMetrics },
     { "TestBlockGrid", TestBlockGrid }, { "TestPreIntegration", TestPreIntegration },
     { "TestBrickLayout", TestBrickLayout } };

@@ -88,9 +88,17 @@ struct TestBox
   // World length of the part of segment [from, to] inside the box.
   double ChordLength(const glm::dvec3& from, const glm::dvec3& to) const
   {
+    double s0, s1;
+    return this->Clip(from, to, s0, s1) ? (s1 - s0) * glm::length(to - from) : 0.0;
+  }
+
+  // The parameters in [0,1] of segment [from, to] where it enters and leaves the box.
+  bool Clip(const glm::dvec3& from, const glm::dvec3& to, double& s0, double& s1) const
+  {
     const glm::dmat3 toLocal = glm::transpose(this->Rotation);
     const glm::dvec3 a = toLocal * (from - this->Origin), d = toLocal * (to - from);
-    double s0 = 0.0, s1 = 1.0;
+    s0 = 0.0;
+    s1 = 1.0;
     for (int i = 0; i < 3; ++i)
     {
       double lo = -a[i] / d[i], hi = (this->Size[i] - a[i]) / d[i];
@@ -101,7 +109,7 @@ struct TestBox
       s0 = std::max(s0, lo);
       s1 = std::min(s1, hi);
     }
-    return s1 > s0 ? (s1 - s0) * glm::length(to - from) : 0.0;
+    return s1 > s0;
   }
 };
 
@@ -250,6 +258,63 @@ int TestReferenceAnalytic(int, char*[])
   inside.Far = 10.0;
   failures += CheckHomogeneousBox("inside", inside, box);
   return failures == 0 ? 0 : 1;
+}
+
+// The opacity crossing in a homogeneous box: the opacity 1 - exp(-sigma d) reaches
+// the threshold at d = -ln(1 - threshold) / sigma from where the ray enters.
+int TestReferenceOpacityCrossing(int, char*[])
+{
+  const TestBox box = RotatedBox();
+  TestCamera camera = TestCamera::LookAt({ 1.5, 1.2, 3.0 }, { 0, 0, 0 }, { 0, 1, 0 });
+  camera.Width = 64;
+  camera.Height = 48;
+  camera.HalfHeight = std::tan(glm::radians(15.0));
+  camera.Near = 0.5;
+  camera.Far = 8.0;
+  const double opacity = 0.6, unitDistance = 0.5, threshold = 0.7;
+  const raystage::ReferenceVolume volume(glm::ivec3(5, 4, 3), std::vector<double>(60, 0.5));
+  const auto tf = raystage::ReferenceTransferFunction::Constant({ 1, 1, 1 }, opacity, unitDistance);
+  const auto refCamera = raystage::ReferenceCamera::FromWorldToClip(
+    camera.Width, camera.Height, camera.WorldToClip(), box.TextureToWorld());
+  const double expected = std::log1p(-threshold) / std::log1p(-opacity) * unitDistance;
+  double maxError = 0.0, maxDepthError = 0.0;
+  int crossing = 0, through = 0, wrong = 0;
+  for (int y = 0; y < camera.Height; ++y)
+  {
+    for (int x = 0; x < camera.Width; ++x)
+    {
+      glm::dvec3 from, to, t;
+      camera.Ray(x, y, from, to);
+      double s0 = 0.0, s1 = 0.0;
+      const bool hits = box.Clip(from, to, s0, s1);
+      const double chord = hits ? (s1 - s0) * glm::length(to - from) : 0.0;
+      const bool found = raystage::ReferenceOpacityCrossing(volume, tf, refCamera, x, y,
+        threshold, 4.0, t);
+      if (std::abs(chord - expected) < 1e-6)
+      {
+        continue; // grazing the threshold: either answer is right
+      }
+      wrong += found != (chord > expected) ? 1 : 0;
+      through += hits && !found ? 1 : 0;
+      if (found)
+      {
+        ++crossing;
+        const glm::dvec3 world(box.TextureToWorld() * glm::dvec4(t, 1.0));
+        const glm::dvec3 entry = from + s0 * (to - from);
+        maxError = std::max(maxError, std::abs(glm::length(world - entry) - expected));
+        const glm::dvec4 clip = camera.WorldToClip() * glm::dvec4(world, 1.0);
+        maxDepthError = std::max(maxDepthError,
+          std::abs(raystage::ReferenceWindowDepth(refCamera, t) - (0.5 * clip.z / clip.w + 0.5)));
+      }
+    }
+  }
+  const bool ok = wrong == 0 && crossing > 100 && through > 10 && maxError < 1e-9 &&
+    maxDepthError < 1e-12;
+  std::printf("homogeneous box, threshold %.2f at %.4f world units in: %d pixels cross, %d go "
+              "through, %d wrong; max distance error %.3g (bound 1e-9), window depth error "
+              "%.3g %s\n",
+    threshold, expected, crossing, through, wrong, maxError, maxDepthError, ok ? "ok" : "FAILED");
+  return ok ? 0 : 1;
 }
 
 int TestReferenceConvergence(int, char*[])

@@ -385,4 +385,53 @@ ReferenceResult RenderReference(const ReferenceVolume& volume,
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
+
+bool ReferenceOpacityCrossing(const ReferenceVolume& volume,
+  const ReferenceTransferFunction& transferFunction, const ReferenceCamera& camera, int px,
+  int py, double threshold, double samplesPerVoxel, glm::dvec3& position)
+{
+  glm::dvec3 entry, exit;
+  if (!(threshold > 0.0 && threshold < 1.0) || !(samplesPerVoxel > 0.0) ||
+    !std::isfinite(samplesPerVoxel) || !volume.IsValid() || !transferFunction.IsValid() ||
+    !ReferenceRaySegment(camera, px, py, entry, exit))
+  {
+    return false;
+  }
+  const glm::dvec3 toIndex(volume.GetDimensions() - 1);
+  const double worldLength =
+    glm::length(glm::dvec3(camera.TextureToWorld * glm::dvec4(exit - entry, 0.0)));
+  if (!(worldLength > 0.0))
+  {
+    return false;
+  }
+  const double voxels = glm::length((exit - entry) * toIndex);
+  const long long steps =
+    std::max(1LL, static_cast<long long>(std::ceil(voxels * samplesPerVoxel)));
+  const double h = worldLength / static_cast<double>(steps);
+  const double target = -std::log1p(-threshold); // the optical depth of that opacity
+  double depth = 0.0;
+  double previous = transferFunction.ColorAndExtinction(volume.SampleTexture(entry)).a;
+  for (long long i = 1; i <= steps; ++i)
+  {
+    const double s = static_cast<double>(i) / static_cast<double>(steps);
+    const double sample =
+      transferFunction.ColorAndExtinction(volume.SampleTexture(entry + s * (exit - entry))).a;
+    const double step = 0.5 * h * (previous + sample);
+    if (step > 0.0 && depth + step >= target)
+    {
+      const double f = (target - depth) / step;
+      position = entry + ((static_cast<double>(i - 1) + f) / static_cast<double>(steps)) * (exit - entry);
+      return true;
+    }
+    depth += step;
+    previous = sample;
+  }
+  return false;
+}
+
+double ReferenceWindowDepth(const ReferenceCamera& camera, const glm::dvec3& t)
+{
+  const glm::dvec4 clip = glm::inverse(camera.ClipToTexture) * glm::dvec4(t, 1.0);
+  return 0.5 * clip.z / clip.w + 0.5;
+}
 } // namespace raystage

@@ -143,6 +143,21 @@ ReferenceResult RenderReference(const ReferenceVolume& volume,
  */
 bool ReferenceRaySegment(
   const ReferenceCamera& camera, int px, int py, glm::dvec3& entry, glm::dvec3& exit);
+
+/**
+ * Where the accumulated opacity 1 - exp(-optical depth) of the ray through pixel
+ * centre (px + 0.5, py + 0.5) first reaches threshold (in (0, 1)): the texture
+ * position, with the optical depth integrated as RenderReference does (trapezoid
+ * steps at samplesPerVoxel) and interpolated linearly within the step that
+ * crosses. False when the ray misses the box or never gets that opaque (and for a
+ * threshold outside (0, 1) or a non-positive samplesPerVoxel).
+ */
+bool ReferenceOpacityCrossing(const ReferenceVolume& volume,
+  const ReferenceTransferFunction& transferFunction, const ReferenceCamera& camera, int px,
+  int py, double threshold, double samplesPerVoxel, glm::dvec3& position);
+
+/// Window depth (0 near plane, 1 far plane) of texture position t seen by the camera.
+double ReferenceWindowDepth(const ReferenceCamera& camera, const glm::dvec3& t);
 } // namespace raystage
 
 #endif

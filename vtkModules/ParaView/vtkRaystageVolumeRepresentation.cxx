@@ -268,6 +268,16 @@ void vtkRaystageVolumeRepresentation::SetEarlyRayTermination(double threshold)
   this->GetRaystageMapper()->SetEarlyRayTermination(threshold);
 }
 
+void vtkRaystageVolumeRepresentation::SetWriteDepth(bool write)
+{
+  this->GetRaystageMapper()->SetWriteDepth(write);
+}
+
+void vtkRaystageVolumeRepresentation::SetDepthThreshold(double threshold)
+{
+  this->GetRaystageMapper()->SetDepthThreshold(threshold);
+}
+
 void vtkRaystageVolumeRepresentation::SetJittering(bool jitter)
 {
   this->GetRaystageMapper()->SetJittering(jitter);

@@ -62,6 +62,8 @@ public:
   /// Forwarded to vtkRaystageMapper.
   void SetSamplingRate(double rate);
   void SetEarlyRayTermination(double threshold);
+  void SetWriteDepth(bool write);
+  void SetDepthThreshold(double threshold);
   void SetJittering(bool jitter);
   void SetDebugOutput(int output);
   ///@}

@@ -70,6 +70,9 @@ public:
   virtual void Unbind() = 0;
   ///@}
 
+  /// The viewport's depth before the volume, as captured by the last redraw (window depth).
+  vtkTextureObject* GetSceneDepth() { return this->SceneDepth; }
+
   virtual void ReleaseGraphicsResources(vtkWindow* window);
 
 protected:

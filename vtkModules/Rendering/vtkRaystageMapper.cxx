@@ -176,6 +176,11 @@ void vtkRaystageMapper::SetEarlyRayTermination(double threshold)
   this->SetFiniteClamped("EarlyRayTermination", threshold, 0.0, 1.0, this->EarlyRayTermination);
 }
 
+void vtkRaystageMapper::SetDepthThreshold(double threshold)
+{
+  this->SetFiniteClamped("DepthThreshold", threshold, 0.0, 1.0, this->DepthThreshold);
+}
+
 void vtkRaystageMapper::SetInteractiveSamplingRate(double rate)
 {
   this->SetFiniteClamped("InteractiveSamplingRate", rate, 0.01, 64.0,
@@ -419,6 +424,35 @@ bool vtkRaystageMapper::CombinesPieces() const
   // Debug outputs show one stage's image per piece: "over" is what they mean.
   return this->PieceCompositor->IsDistributed() && this->DebugOutput == 0 &&
     this->GetPieceCombine() != vtkRaystagePieceCombine::Over;
+}
+
+bool vtkRaystageMapper::WritesDepthIn(const vtkRaystageShaderConfiguration& config) const
+{
+  // Pieces combined by a rule other than "over" draw accumulators, not this
+  // frame's image: they never come here (DrawPartial), and write no depth.
+  const vtkRaystageModule* compositing = config.Get(Slot::Compositing);
+  return this->WriteDepth && this->DebugOutput == FINAL && compositing && compositing->HasDepth;
+}
+
+void vtkRaystageMapper::BindDepthOutput(
+  vtkOpenGLRenderWindow* window, vtkShaderProgram* program, const vtkRaystageFramePlan& plan)
+{
+  // GL_ALWAYS: the volume's own composition is unchanged; depth/write puts back
+  // the incoming depth wherever the threshold is not reached.
+  vtkOpenGLState* state = window->GetState();
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDepthFunc(GL_ALWAYS);
+  state->vtkglDepthMask(GL_TRUE);
+  vtkTextureObject* incoming = plan.EntryExit->GetSceneDepth();
+  incoming->Activate();
+  program->SetUniformi("in_depthIncoming", incoming->GetTextureUnit());
+  program->SetUniformf("in_depthThreshold", static_cast<float>(this->DepthThreshold));
+  const vtkRaystageModule* classification = plan.Config.Get(Slot::Classification);
+  program->SetUniformf(
+    "in_depthStepEnd", classification && classification->StepsEndAtSamples ? 0.0f : 0.5f);
+  float textureToClip[16];
+  vtkRaystageMatrixUtilities::ToColumnMajor(plan.TextureToClip, textureToClip);
+  program->SetUniformMatrix4x4("in_textureToClip", textureToClip);
 }
 
 std::function<void()> vtkRaystageMapper::RoundDrawer(vtkOpenGLRenderWindow* window,
@@ -817,14 +851,16 @@ void vtkRaystageMapper::DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* re
     this->DrawPartial(window, ren, vol, plan);
     return;
   }
-  vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, plan.Config, true);
+  vtkRaystageShaderConfiguration config = plan.Config;
+  config.WritesDepth = this->WritesDepthIn(config);
+  vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, config, true);
   if (!program)
   {
     return;
   }
   DrawOverScene(window, plan, [&] {
     this->RayTraversalTimer->ReusableStart();
-    this->DrawRayTraversal(window, ren, vol, program, plan.Config, plan);
+    this->DrawRayTraversal(window, ren, vol, program, config, plan);
     this->RayTraversalTimer->ReusableStop();
   });
   if (this->CollectStatistics)
@@ -878,9 +914,14 @@ void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRende
   vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
   vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_CULL_FACE);
   state->vtkglDepthMask(GL_FALSE);
+  if (config.WritesDepth)
+  {
+    this->BindDepthOutput(window, program, plan);
+  }
   this->BindResources(program, vol, config.Needs(), plan);
   this->SetRayTraversalUniforms(program, config, plan);
   const vtkRaystageUniformContext context{ ren, vol->GetProperty(),
@@ -898,6 +939,10 @@ void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRende
   }
   this->Programs->DrawQuad(program);
   this->UnbindResources(config.Needs(), plan);
+  if (config.WritesDepth)
+  {
+    plan.EntryExit->GetSceneDepth()->Deactivate();
+  }
 }
 
 void vtkRaystageMapper::BindResources(vtkShaderProgram* program, vtkVolume* vol, unsigned needs,
@@ -1020,6 +1065,8 @@ void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SamplingRate: " << this->SamplingRate << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
+  os << indent << "WriteDepth: " << this->WriteDepth << "\n";
+  os << indent << "DepthThreshold: " << this->DepthThreshold << "\n";
   os << indent << "Jittering: " << this->Jittering << "\n";
   os << indent << "DebugOutput: " << this->DebugOutput << "\n";
   os << indent << "VectorMode: " << this->VectorMode << "\n";

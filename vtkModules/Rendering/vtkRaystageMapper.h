@@ -183,6 +183,34 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Write depth (off by default, like VTK's stock GPU ray caster): the volume's
+   * pixels get the window depth where the accumulated opacity first reaches
+   * DepthThreshold (DVR, within the step), or of the hit (FirstHitPoint,
+   * FirstHitNormal; ISO: the first surface at which the opacity passes the
+   * threshold). Pixels where it never does keep the depth they had. Geometry
+   * drawn after the volume (a later renderer layer that preserves the depth
+   * buffer, annotations) is then hidden behind it. Other compositing modes
+   * (MIP, MinIP, Average, Additive, MIDA), debug outputs and pieces combined
+   * across ranks by a rule other than "over" write no depth.
+   */
+  vtkSetMacro(WriteDepth, bool);
+  vtkGetMacro(WriteDepth, bool);
+  vtkBooleanMacro(WriteDepth, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The accumulated opacity that counts as the volume's surface for WriteDepth
+   * (default 0.5: geometry behind is hidden where at least half of it would be,
+   * so the visibility error is at most one half either way; clamped to [0, 1];
+   * NaN is refused). A threshold above EarlyRayTermination is never reached.
+   */
+  void SetDepthThreshold(double threshold);
+  vtkGetMacro(DepthThreshold, double);
+  ///@}
+
+  ///@{
   /// Random per-pixel offset of the first sample (turns banding into noise).
   vtkSetMacro(Jittering, bool);
   vtkGetMacro(Jittering, bool);
@@ -432,6 +460,11 @@ protected:
   void CompositePieces(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
                        const vtkRaystageFramePlan& plan, bool hasPartial);
   bool CombinesPieces() const;
+  /// WriteDepth applies to this frame's final image (its compositing has a depth).
+  bool WritesDepthIn(const vtkRaystageShaderConfiguration& config) const;
+  /// Depth test (GL_ALWAYS) and writes on, the incoming depth and the uniforms of depth/write.
+  void BindDepthOutput(vtkOpenGLRenderWindow* window, vtkShaderProgram* program,
+    const vtkRaystageFramePlan& plan);
   /// One round of an ordered combination (MIDA), or nullptr when it cannot be built.
   std::function<void()> RoundDrawer(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
                                     vtkVolume* vol, const vtkRaystageFramePlan& plan);
@@ -491,6 +524,8 @@ protected:
   vtkRaystageFrameStatistics Statistics;
   double SamplingRate = 2.0;
   double EarlyRayTermination = 0.99;
+  bool WriteDepth = false;
+  double DepthThreshold = 0.5;
   bool Jittering = false;
   int DebugOutput = FINAL;
   int VectorMode = NO_VECTOR_MODE;

@@ -62,6 +62,18 @@ vtkRaystageModule Compositing(int mode, const char* name, const char* file, bool
   return m;
 }
 
+vtkRaystageModule EndingAtSamples(vtkRaystageModule m)
+{
+  m.StepsEndAtSamples = true;
+  return m;
+}
+
+vtkRaystageModule WithDepth(vtkRaystageModule m)
+{
+  m.HasDepth = true;
+  return m;
+}
+
 vtkRaystageModule CombinedBy(vtkRaystageModule m, vtkRaystagePieceCombine combine)
 {
   m.PieceCombine = combine;
@@ -85,22 +97,22 @@ std::deque<vtkRaystageModule> BuiltInModules()
     Classification(1, "TransferFunction1D", "classification/transfer_function_1d", Rule::Table1D),
     Classification(2, "TransferFunction2D", "classification/transfer_function_2d", Rule::Table2D,
       RS_NEEDS_GRADIENT | RS_NEEDS_TRANSFER_FUNCTION_2D),
-    Classification(3, "PreIntegrated", "classification/pre_integrated", Rule::PreIntegrated,
-      RS_NEEDS_PRE_INTEGRATION),
+    EndingAtSamples(Classification(3, "PreIntegrated", "classification/pre_integrated",
+      Rule::PreIntegrated, RS_NEEDS_PRE_INTEGRATION)),
     Module(Slot::Shading, 0, "None", "shading/none"),
     Lit(1, "Lambert", "shading/lambert"),
     Lit(2, "Phong", "shading/phong"),
     Lit(3, "BlinnPhong", "shading/blinn_phong"),
-    Compositing(0, "DVR", "compositing/dvr", true, true, true),
+    WithDepth(Compositing(0, "DVR", "compositing/dvr", true, true, true)),
     CombinedBy(Compositing(1, "MIP", "compositing/mip", false, false, false), vtkRaystagePieceCombine::MaximumValue),
     CombinedBy(Compositing(2, "MinIP", "compositing/minip", false, false, false), vtkRaystagePieceCombine::MinimumValue),
     CombinedBy(Compositing(3, "Average", "compositing/average", false, false, false), vtkRaystagePieceCombine::ValueSum),
     CombinedBy(Compositing(4, "Additive", "compositing/additive", false, true, false), vtkRaystagePieceCombine::Sum),
-    WithUniforms(Compositing(5, "ISO", "compositing/iso", true, false, true, RS_NEEDS_ISO_VALUES),
-      vtkRaystageModuleUniforms::SetIsosurfaces),
-    Compositing(6, "FirstHitPoint", "compositing/first_hit_point", false, true, false),
-    Compositing(7, "FirstHitNormal", "compositing/first_hit_normal", false, true, false,
-      RS_NEEDS_GRADIENT),
+    WithDepth(WithUniforms(Compositing(5, "ISO", "compositing/iso", true, false, true,
+      RS_NEEDS_ISO_VALUES), vtkRaystageModuleUniforms::SetIsosurfaces)),
+    WithDepth(Compositing(6, "FirstHitPoint", "compositing/first_hit_point", false, true, false)),
+    WithDepth(Compositing(7, "FirstHitNormal", "compositing/first_hit_normal", false, true, false,
+      RS_NEEDS_GRADIENT)),
     CombinedBy(Compositing(8, "MIDA", "compositing/mida", true, false, true),
       vtkRaystagePieceCombine::Ordered),
     // MIDA continuing the pieces in front (the rounds of the Ordered combination).

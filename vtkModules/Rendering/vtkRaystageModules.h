@@ -93,8 +93,20 @@ struct vtkRaystageModule
   bool ExactWithoutInvisibleSamples = false;
   /// Compositing: ends rays at in_earlyRayTermination.
   bool TerminatesEarly = false;
+  /**
+   * Compositing: the pixel has a depth (vtkRaystageMapper::WriteDepth): the
+   * accumulator's alpha is the opacity along the ray, or the module marks its
+   * hit with rs_depthAt (shaders/depth/write.glsl).
+   */
+  bool HasDepth = false;
   /// Compositing: how the pieces' accumulators combine across ranks.
   vtkRaystagePieceCombine PieceCombine = vtkRaystagePieceCombine::Over;
+  /**
+   * Classification: a step's colour and opacity cover the segment from the
+   * sample before to this one (pre-integration), not the step centred on the
+   * sample (per-sample classification): where depth/write places a crossing.
+   */
+  bool StepsEndAtSamples = false;
   /// Classification: how empty blocks are found (NotSkippable: never skip).
   vtkRaystageBlockRule BlockRule = vtkRaystageBlockRule::NotSkippable;
   /**

@@ -147,14 +147,19 @@ void RestoreSkeletonLines(std::string& source)
 // The skeleton's own parts (the volume sampler): each include line becomes the
 // part as a source string of its own, and the skeleton's numbering resumes
 // after it (RestoreSkeletonLines). A bricked volume gets volume/bricked in
-// place of volume/single.
-void ExpandSkeletonIncludes(std::string& source, bool bricked, std::set<std::string>& included,
-  vtkRaystageComposedShader& result)
+// place of volume/single; a program that writes depth depth/write for depth/none.
+void ExpandSkeletonIncludes(std::string& source, const vtkRaystageShaderConfiguration& config,
+  std::set<std::string>& included, vtkRaystageComposedShader& result)
 {
-  if (bricked)
+  if (config.Bricked)
   {
     vtkShaderProgram::Substitute(
       source, "//RAYSTAGE::Include(volume/single)", "//RAYSTAGE::Include(volume/bricked)", false);
+  }
+  if (config.WritesDepth)
+  {
+    vtkShaderProgram::Substitute(
+      source, "//RAYSTAGE::Include(depth/none)", "//RAYSTAGE::Include(depth/write)", false);
   }
   static const std::string tag = "\n//RAYSTAGE::Include(";
   size_t at;
@@ -225,7 +230,7 @@ std::string vtkRaystageShaderConfiguration::Key() const
   {
     key += std::to_string(text.size()) + ":" + text + "|";
   }
-  return key + (this->Bricked ? "bricked" : "single");
+  return key + (this->Bricked ? "bricked" : "single") + (this->WritesDepth ? "|depth" : "");
 }
 
 std::string vtkRaystageShaderComposer::ComposeFile(const char* key)
@@ -254,7 +259,7 @@ vtkRaystageComposedShader vtkRaystageShaderComposer::ComposeRayTraversal(
   vtkShaderProgram::Substitute(source, "//VTK::System::Dec\n", VersionLine, false);
   vtkShaderProgram::Substitute(source, "//VTK::Output::Dec\n", "out vec4 fragOutput0;\n", false);
   std::set<std::string> included;
-  ExpandSkeletonIncludes(source, config.Bricked, included, result);
+  ExpandSkeletonIncludes(source, config, included, result);
   for (vtkRaystageSlot slot : SlotsInTextOrder(source))
   {
     if (!FillSlot(source, slot, config, included, result))

@@ -35,6 +35,12 @@ struct vtkRaystageShaderConfiguration
    */
   bool Bricked = false;
 
+  /**
+   * The program writes gl_FragDepth where the accumulated opacity reaches a
+   * threshold (shaders/depth/write.glsl instead of shaders/depth/none.glsl).
+   */
+  bool WritesDepth = false;
+
   const vtkRaystageModule* Get(vtkRaystageSlot slot) const
   {
     return this->Modules[static_cast<int>(slot)];
