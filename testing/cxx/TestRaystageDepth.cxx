@@ -23,6 +23,8 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
+#include "vtkContourValues.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
@@ -138,6 +140,121 @@ int CompareDepth(const char* name, const std::vector<float>& depth, vtkImageData
   return ok ? 0 : 1;
 }
 
+// Texture position of window depth d at pixel (x, y).
+glm::dvec3 DepthToTexture(const raystage::ReferenceCamera& camera, int x, int y, float d)
+{
+  const glm::dvec4 ndc(
+    (x + 0.5) / Size * 2.0 - 1.0, (y + 0.5) / Size * 2.0 - 1.0, 2.0 * d - 1.0, 1.0);
+  const glm::dvec4 h = camera.ClipToTexture * ndc;
+  return glm::dvec3(h) / h.w;
+}
+
+// The hit modes: with opacity 0 below 0.45 and 0.8 above, FirstHitPoint's depth
+// is the first sample past the value 0.45 (within a step after the reference's
+// first non-zero opacity), and ISO's at 0.46 (alpha 0.8, past the threshold)
+// its bisection-refined crossing of 0.46 (the reference's onset of a function
+// that is 0 below 0.46). Thin features that the GPU's samples step over (and
+// the reference's 64 per voxel do not) lie farther: the checks are that no
+// pixel is in front by more than a step and at most 5% are behind by more.
+int CompareHits(vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkImageData* image,
+  vtkVolume* volume, vtkCamera* camera)
+{
+  vtkVolumeProperty* property = volume->GetProperty();
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity();
+  vtkNew<vtkPiecewiseFunction> saveAll;
+  saveAll->DeepCopy(opacity);
+  opacity->RemoveAllPoints();
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(0.45, 0.0);
+  opacity->AddPoint(0.4501, 0.8);
+  opacity->AddPoint(1.0, 0.8);
+  property->GetIsoSurfaceValues()->SetValue(0, 0.46);
+  raystage::ReferenceTransferFunction tf;
+  std::string error;
+  if (!ref::MakeTransferFunction(property, tf, error))
+  {
+    std::printf("FAILED: reference transfer function: %s\n", error.c_str());
+    return 1;
+  }
+  mapper->SetCompositingMode(vtkRaystageMapper::FIRST_HIT_POINT);
+  window->Render();
+  const std::vector<float> firstHit = ReadDepth(window);
+  mapper->SetCompositingMode(vtkRaystageMapper::ISO);
+  window->Render();
+  const std::vector<float> iso = ReadDepth(window);
+  mapper->SetCompositingMode(vtkRaystageMapper::DVR);
+  opacity->DeepCopy(saveAll);
+  const double stepVoxels = 1.0 / mapper->GetSamplingRate();
+
+  int dims[3];
+  image->GetDimensions(dims);
+  const raystage::ReferenceVolume values =
+    ref::MakeVolume(dims, image->GetPointData()->GetScalars(), false, 0);
+  vtkNew<vtkMatrix4x4> textureToWorld;
+  vtkRaystageProxyGeometry::ComputeTextureToData(image, textureToWorld);
+  const raystage::ReferenceCamera refCamera = ref::MakeCamera(camera, Size, Size, textureToWorld);
+  const glm::dvec3 toIndex(dims[0] - 1, dims[1] - 1, dims[2] - 1);
+  std::vector<glm::dvec4> isoTable(65536, glm::dvec4(1.0, 1.0, 1.0, 0.0));
+  for (size_t i = 0; i < isoTable.size(); ++i)
+  {
+    isoTable[i].a = static_cast<double>(i) / (isoTable.size() - 1) >= 0.46 ? 0.8 : 0.0;
+  }
+  const raystage::ReferenceTransferFunction isoTf(0.0, 1.0, isoTable, 0.3);
+  int hits = 0, hitBeyond = 0, hitNearer = 0, isoPixels = 0, isoBeyond = 0, nearer = 0;
+  double hitMax = 0.0, isoMax = 0.0;
+  for (int y = 0; y < Size; ++y)
+  {
+    for (int x = 0; x < Size; ++x)
+    {
+      const size_t p = static_cast<size_t>(y) * Size + x;
+      glm::dvec3 onset;
+      if (firstHit[p] < 1.0f &&
+        raystage::ReferenceOpacityCrossing(values, tf, refCamera, x, y, 1e-9, 64.0, onset))
+      {
+        const double steps =
+          glm::length((DepthToTexture(refCamera, x, y, firstHit[p]) - onset) * toIndex) / stepVoxels;
+        glm::dvec3 entry, exit;
+        raystage::ReferenceRaySegment(refCamera, x, y, entry, exit);
+        hitNearer += steps > 1.0 &&
+            glm::dot(DepthToTexture(refCamera, x, y, firstHit[p]) - onset, exit - entry) < 0.0
+          ? 1
+          : 0;
+        ++hits;
+        hitMax = std::max(hitMax, steps);
+        hitBeyond += steps > 1.0 ? 1 : 0;
+      }
+      if (iso[p] < 1.0f &&
+        raystage::ReferenceOpacityCrossing(values, isoTf, refCamera, x, y, 1e-9, 64.0, onset))
+      {
+        const double steps =
+          glm::length((DepthToTexture(refCamera, x, y, iso[p]) - onset) * toIndex) / stepVoxels;
+        glm::dvec3 entry, exit;
+        raystage::ReferenceRaySegment(refCamera, x, y, entry, exit);
+        nearer += steps > 1.0 &&
+            glm::dot(DepthToTexture(refCamera, x, y, iso[p]) - onset, exit - entry) < 0.0
+          ? 1
+          : 0;
+        ++isoPixels;
+        isoMax = std::max(isoMax, steps);
+        isoBeyond += steps > 1.0 ? 1 : 0;
+      }
+    }
+  }
+  std::printf("FirstHitPoint: %d pixels with a depth and a reference onset, %d (%.2f%%) beyond "
+              "one step (%d of them nearer), max %.3f steps; ISO (0.46): %d pixels with a depth and a reference "
+              "crossing, %d (%.2f%%) beyond one step (%d of them nearer), max %.3f steps\n",
+    hits, hitBeyond, hits ? 100.0 * hitBeyond / hits : 0.0, hitNearer, hitMax, isoPixels, isoBeyond,
+    isoPixels ? 100.0 * isoBeyond / isoPixels : 0.0, nearer, isoMax);
+  // Not in front of the surface by more than a step (first hit: but for a few
+  // grazing rays, where the mapper's transfer-function table is already above
+  // 0 a little below 0.45); behind it only where the samples stepped over a
+  // thin feature.
+  const bool ok = hits > 1000 && hitNearer <= hits / 1000 && hitBeyond <= hits * 5 / 100 &&
+    isoPixels > 1000 && nearer == 0 && isoBeyond <= isoPixels * 5 / 100;
+  std::printf("hit modes %s\n", ok ? "ok" : "FAILED");
+  return ok ? 0 : 1;
+}
+
 struct SphereFigures
 {
   int Sphere = 0, Hidden = 0, HiddenOk = 0, Shown = 0, ShownOk = 0, OverWithoutDepth = 0;
@@ -247,6 +364,7 @@ int TestRaystageDepth(int, char*[])
   failures += CompareDepth(
     "PreIntegrated", ReadDepth(window), image, volume, camera, mapper->GetSamplingRate());
   mapper->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_1D);
+  failures += CompareHits(window, mapper, image, volume, camera);
 
   actor->VisibilityOn();
   window->Render();

@@ -9,7 +9,8 @@ set(python_tests
   TestRaystageSpeedFeatures
   TestRaystageResize
   TestRaystageCropping
-  TestRaystagePanel)
+  TestRaystagePanel
+  TestRaystageDepthProperty)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)
