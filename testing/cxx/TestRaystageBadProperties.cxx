@@ -51,6 +51,12 @@ void CheckNumbers()
   mapper->SetEarlyRayTermination(-5);
   Expect(mapper->GetSamplingRate() == 64.0 && mapper->GetEarlyRayTermination() == 0.0,
     "huge rate clamped to 64, negative threshold to 0");
+  errors.Reset();
+  mapper->SetDepthThreshold(nan);
+  Expect(errors.Count == 1 && mapper->GetDepthThreshold() == 0.5,
+    "NaN depth threshold refused with an error, 0.5 kept");
+  mapper->SetDepthThreshold(7.0);
+  Expect(mapper->GetDepthThreshold() == 1.0, "depth threshold clamped to 1");
 }
 
 void CheckUnitDistance(vtkImageData* image)
