@@ -2,9 +2,10 @@
 // window depth of the first ray position where the accumulated opacity reaches
 // in_depthThreshold: within the step it crosses, for DVR (the skeleton's
 // rs_depthStep), or at the hit that the compositing marks (rs_depthAt: first-hit
-// point and normal; rs_depthAtOpacity: the ISO surface where the opacity passes). Where it never does, the incoming scene depth is
-// written back, so the depth buffer keeps what it held (the pass draws with
-// GL_ALWAYS; a pixel without a ray is discarded and keeps it too).
+// point and normal; rs_depthAtOpacity: the ISO surface where the opacity
+// passes). Where it never does, the incoming scene depth is written back, so
+// the depth buffer keeps what it held (the pass draws with GL_ALWAYS; a pixel
+// without a ray is discarded and keeps it too).
 uniform float in_depthThreshold;     // accumulated opacity that counts as a surface
 uniform mat4 in_textureToClip;       // texture coordinates -> clip coordinates
 uniform sampler2D in_depthIncoming;  // the depth buffer before the volume
