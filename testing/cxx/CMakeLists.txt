@@ -45,6 +45,8 @@ list(APPEND plain_tests TestRaystagePreIntegrationAccuracy)
 list(APPEND plain_tests TestRaystageBricking)
 # Issue 12: the GPU ray trace of one pixel against the pixel and the reference.
 list(APPEND plain_tests TestRaystageRayTrace)
+# Issue 12: the volume writes depth (threshold crossing) for geometry drawn after it.
+list(APPEND plain_tests TestRaystageDepth)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -88,6 +90,7 @@ add_test(NAME core.TestPreIntegration COMMAND RaystageCoreTests TestPreIntegrati
 add_test(NAME core.TestBrickLayout COMMAND RaystageCoreTests TestBrickLayout)
 add_test(NAME core.TestReferenceRayTrace COMMAND RaystageCoreTests TestReferenceRayTrace)
 foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
+    TestReferenceOpacityCrossing
     TestImageMetrics)
   add_test(NAME core.${test} COMMAND RaystageCoreTests ${test})
   set_tests_properties(core.${test} PROPERTIES WORKING_DIRECTORY "${temporary}")

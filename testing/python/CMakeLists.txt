@@ -10,7 +10,8 @@ set(python_tests
   TestRaystageResize
   TestRaystageCropping
   TestRaystagePanel
-  TestRaystageRayTrace)
+  TestRaystageRayTrace
+  TestRaystageDepthProperty)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)
