@@ -154,9 +154,15 @@ AtlasChange BrickAtlas::Update(
   }
   const size_t count = static_cast<size_t>(std::count(resident.begin(), resident.end(), 1));
   const size_t needed = std::max<size_t>(count, 1);
+  // Memory for what is visible: an atlas over 1.1 x what is needed shrinks
+  // when a tighter packing exists (a residency change then re-uploads the
+  // resident bricks once).
+  const glm::ivec3 tight = PackSlots(needed, maxSlots, texels);
+  const size_t tightCapacity = static_cast<size_t>(tight.x) * tight.y * tight.z;
+  const bool oversized = 10 * this->GetCapacity() > 11 * needed && tightCapacity > 0 &&
+    tightCapacity < this->GetCapacity();
   if (texels != this->SlotTexels || layout.GetBrickDims() != this->BrickDims ||
-    this->Slots.size() != resident.size() || needed > this->GetCapacity() ||
-    this->GetCapacity() > 2 * needed)
+    this->Slots.size() != resident.size() || needed > this->GetCapacity() || oversized)
   {
     this->SlotTexels = texels;
     this->BrickDims = layout.GetBrickDims();

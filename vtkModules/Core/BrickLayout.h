@@ -131,8 +131,9 @@ struct AtlasChange
  * @brief Slots of the resident bricks in a 3D atlas, and the page table.
  *
  * Update keeps the slots of bricks that stay resident and places newly resident ones in
- * free slots while the atlas has room and is not more than twice what is needed; else it
- * packs all resident bricks into a new atlas of the fewest slots within the limit.
+ * free slots while the atlas has room and is at most 1.1 times what is needed (or no
+ * tighter packing exists); else it packs all resident bricks into a new atlas of the
+ * fewest slots within the limit.
  */
 class BrickAtlas
 {
