@@ -83,15 +83,14 @@ bool vtkRaystageBrickedVolume::UpdateResidency(vtkOpenGLRenderWindow* window,
     return false;
   }
   atlas->Activate(); // a unit of its own: binding on the active unit would replace another's
-  GLint alignment = 1;
-  glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  std::vector<unsigned char> layer;
-  for (size_t index : change.Uploads)
   {
-    this->UploadBrick(atlas, index, layer);
+    vtkRaystageUnpackAlignment alignment;
+    std::vector<unsigned char> layer;
+    for (size_t index : change.Uploads)
+    {
+      this->UploadBrick(atlas, index, layer);
+    }
   }
-  glPixelStorei(GL_UNPACK_ALIGNMENT, alignment); // other uploads rely on the context's
   atlas->Deactivate();
   this->BrickUploads += static_cast<int>(change.Uploads.size());
   this->Resident = resident;

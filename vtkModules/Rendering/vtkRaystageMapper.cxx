@@ -471,7 +471,7 @@ std::function<void()> vtkRaystageMapper::RoundDrawer(vtkOpenGLRenderWindow* wind
     return nullptr;
   }
   return [this, window, ren, vol, program, partial, &plan] {
-    window->GetShaderCache()->ReadyShaderProgram(program);
+    vtkRaystageProgramCache::Use(window, program);
     this->PieceCompositor->BindIncoming(program);
     this->DrawRayTraversal(window, ren, vol, program, partial, plan);
     this->PieceCompositor->UnbindIncoming();
@@ -504,7 +504,7 @@ void vtkRaystageMapper::CompositePieces(vtkOpenGLRenderWindow* window, vtkRender
     return;
   }
   DrawOverScene(window, plan, [&] {
-    window->GetShaderCache()->ReadyShaderProgram(program);
+    vtkRaystageProgramCache::Use(window, program);
     this->PieceCompositor->BindCombined(program);
     this->DrawRayTraversal(window, ren, vol, program, resolve, plan);
     this->PieceCompositor->UnbindCombined();
@@ -911,10 +911,7 @@ void vtkRaystageMapper::DrawRayTraversal(vtkOpenGLRenderWindow* window, vtkRende
                                          const vtkRaystageShaderConfiguration& config,
                                          const vtkRaystageFramePlan& plan)
 {
-  // The shader cache skips binding the program it bound last, but passes in
-  // between (uploads, other programs released) may have unbound it.
-  window->GetShaderCache()->ClearLastShaderBound();
-  window->GetShaderCache()->ReadyShaderProgram(program);
+  vtkRaystageProgramCache::Use(window, program);
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
@@ -1059,7 +1056,7 @@ void vtkRaystageMapper::RunTracePass(vtkOpenGLRenderWindow* window, vtkRenderer*
   tracing.Trace = true;
   vtkShaderProgram* program = this->FindOrBuildProgram(window, vol, tracing, false);
   std::string error;
-  if (!program || !window->GetShaderCache()->ReadyShaderProgram(program) ||
+  if (!program || !vtkRaystageProgramCache::Use(window, program) ||
     !this->RayTrace->Begin(program, MaxStepsPerRay, error))
   {
     this->ReportError(error.empty() ? "Raystage: the ray trace program did not build" : error);

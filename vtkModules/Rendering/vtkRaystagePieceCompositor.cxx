@@ -11,6 +11,7 @@
 #include <cfloat>
 #include <climits>
 #include <cmath>
+#include <numeric>
 
 namespace
 {
@@ -95,11 +96,17 @@ bool vtkRaystagePieceCompositor::ShareRange(const double* local, double shared[2
 void vtkRaystagePieceCompositor::ShareBytes(vtkIdType local, vtkIdType& sum, vtkIdType& largest)
 {
   sum = largest = local;
-  if (this->IsDistributed())
+  if (!this->IsDistributed())
   {
-    this->Controller->AllReduce(&local, &sum, 1, vtkCommunicator::SUM_OP);
-    this->Controller->AllReduce(&local, &largest, 1, vtkCommunicator::MAX_OP);
+    return;
   }
+  // One collective: each rank's count in its own place, summed.
+  const int ranks = this->Controller->GetNumberOfProcesses();
+  std::vector<vtkIdType> mine(ranks, 0), all(ranks, 0);
+  mine[this->Controller->GetLocalProcessId()] = local;
+  this->Controller->AllReduce(mine.data(), all.data(), ranks, vtkCommunicator::SUM_OP);
+  sum = std::accumulate(all.begin(), all.end(), vtkIdType(0));
+  largest = *std::max_element(all.begin(), all.end());
 }
 
 void vtkRaystagePieceCompositor::DrawPartial(vtkOpenGLRenderWindow* window, const int size[2],

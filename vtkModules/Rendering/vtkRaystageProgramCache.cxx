@@ -148,21 +148,11 @@ const vtkRaystageProgramCache::Entry* vtkRaystageProgramCache::Build(
   return &this->Entries.front();
 }
 
-namespace
+bool vtkRaystageProgramCache::Use(vtkOpenGLRenderWindow* window, vtkShaderProgram* program)
 {
-// The shader cache binds a program only when it is not the last one bound, by
-// pointer: a program made later at a freed one's address would not be bound
-// (its uniforms would go to another program: GL_INVALID_OPERATION).
-void ForgetIfBound(vtkWindow* window, vtkShaderProgram* program)
-{
-  auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
-  vtkOpenGLShaderCache* cache = glWindow ? glWindow->GetShaderCache() : nullptr;
-  if (cache && cache->GetLastShaderBound() == program)
-  {
-    cache->ReleaseCurrentShader();
-  }
+  window->GetShaderCache()->ClearLastShaderBound();
+  return window->GetShaderCache()->ReadyShaderProgram(program) != nullptr;
 }
-} // namespace
 
 vtkRaystageProgramCache::Entry vtkRaystageProgramCache::Compile(
   vtkOpenGLRenderWindow* window, const vtkRaystageComposedShader& composed)
@@ -183,7 +173,6 @@ vtkRaystageProgramCache::Entry vtkRaystageProgramCache::Compile(
   entry.Error =
     vtkRaystageShaderComposer::DescribeCompileLog(program->CompileLog, composed.SourceNames);
   program->ReleaseGraphicsResources(window);
-  ForgetIfBound(window, program);
   return entry;
 }
 
@@ -196,7 +185,6 @@ void vtkRaystageProgramCache::EvictBeyondCapacity(vtkWindow* window)
     {
       this->ReleaseQuadVAO(oldest.Program);
       oldest.Program->ReleaseGraphicsResources(window);
-      ForgetIfBound(window, oldest.Program);
     }
     this->BySource.erase(oldest.Source);
     this->Entries.pop_back();

@@ -67,6 +67,15 @@ public:
   const Entry* Build(
     vtkOpenGLRenderWindow* window, const std::string& key, const vtkRaystageComposedShader& composed);
 
+  /**
+   * Binds a program of the cache for drawing. The shader cache skips binding
+   * the program it bound last (by pointer), but a program can be unbound
+   * behind its back between passes, or a new one made at a freed one's
+   * address: its uniforms would then go nowhere (GL_INVALID_OPERATION).
+   * False when it cannot be bound.
+   */
+  static bool Use(vtkOpenGLRenderWindow* window, vtkShaderProgram* program);
+
   /// Draws a quad over the current viewport with a program of the cache, already bound.
   void DrawQuad(vtkShaderProgram* program);
 

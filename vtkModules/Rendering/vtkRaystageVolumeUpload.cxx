@@ -63,7 +63,7 @@ unsigned int TexelDataType(int texelType)
 // Whether the array's own memory is already the texels (one unsigned 8/16-bit component).
 bool IsTexelMemory(vtkDataArray* scalars, const vtkRaystageVolumeFormat& format)
 {
-  return !format.Normalised && format.TypeMinimum == 0.0 &&
+  return !format.IsNormalised() && format.TypeMinimum == 0.0 &&
     scalars->GetNumberOfComponents() == 1 && scalars->GetDataType() == format.TexelType &&
     scalars->HasStandardMemoryLayout();
 }
@@ -75,7 +75,7 @@ void vtkRaystageVolumeUpload::ReadTexels(vtkDataArray* scalars, int vectorMode,
   vtkIdType first, vtkIdType count, void* slab)
 {
   const int component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, vectorComponent);
-  if (format.Normalised)
+  if (format.IsNormalised())
   {
     vtkRaystageScalars::ReadNormalisedTuples(scalars, vectorMode, vectorComponent, range, first,
       count, static_cast<float*>(slab));
@@ -104,6 +104,20 @@ unsigned int vtkRaystageVolumeUpload::GetPixelType(const vtkRaystageVolumeFormat
 }
 
 //------------------------------------------------------------------------------
+vtkRaystageUnpackAlignment::vtkRaystageUnpackAlignment()
+{
+  GLint saved = 1;
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &saved);
+  this->Saved = saved;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+}
+
+vtkRaystageUnpackAlignment::~vtkRaystageUnpackAlignment()
+{
+  glPixelStorei(GL_UNPACK_ALIGNMENT, this->Saved);
+}
+
+//------------------------------------------------------------------------------
 vtkRaystageVolumeFormat vtkRaystageVolumeUpload::ChooseFormat(
   vtkDataArray* scalars, int vectorMode, int vectorComponent, const double range[2])
 {
@@ -118,7 +132,6 @@ vtkRaystageVolumeFormat vtkRaystageVolumeUpload::ChooseFormat(
   const bool eightBit = scalars->GetDataTypeSize() == 1;
   format.TexelType = eightBit ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT;
   format.BytesPerVoxel = eightBit ? 1 : 2;
-  format.Normalised = false;
   format.TypeMinimum = (type == VTK_UNSIGNED_CHAR || type == VTK_UNSIGNED_SHORT)
     ? 0.0
     : scalars->GetDataTypeMin();
@@ -151,10 +164,7 @@ void vtkRaystageVolumeUpload::UploadRegion(vtkTextureObject* texture, vtkDataArr
     : static_cast<int>(std::max<size_t>(1, SlabBytes / (layer * format.BytesPerVoxel)));
   std::vector<unsigned char> slab(direct ? 0 : layer * format.BytesPerVoxel * std::min(depth, size[2]));
   texture->Activate(); // a unit of its own: binding on the active unit would replace another's
-  // Other uploads rely on the context's unpacking state (VTK sets alignment 1): restore it.
-  GLint alignment = 1;
-  glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  vtkRaystageUnpackAlignment alignment;
   glPixelStorei(GL_UNPACK_ROW_LENGTH, dims[0]);
   glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, dims[1]);
   for (int z = 0; z < size[2]; z += depth)
@@ -177,6 +187,5 @@ void vtkRaystageVolumeUpload::UploadRegion(vtkTextureObject* texture, vtkDataArr
   }
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
   texture->Deactivate();
 }

@@ -34,7 +34,23 @@ struct vtkRaystageVolumeFormat
   double Scale = 1.0;         ///< normalised value = texel * Scale + Shift
   double Shift = 0.0;
   double TypeMinimum = 0.0;   ///< subtracted from 8/16-bit values before they become texels
-  bool Normalised = true;     ///< R32F texels already normalised (Scale 1, Shift 0)
+
+  /// R32F texels are normalised on the CPU (Scale 1, Shift 0); 8/16-bit ones in the shader.
+  bool IsNormalised() const { return this->TexelType == VTK_FLOAT; }
+};
+
+/// Texel rows unpacked with alignment 1 while it lives; the context's alignment after
+/// (other uploads rely on it: VTK sets 1, and a 4 there broke odd-width uploads).
+class vtkRaystageUnpackAlignment
+{
+public:
+  vtkRaystageUnpackAlignment();
+  ~vtkRaystageUnpackAlignment();
+  vtkRaystageUnpackAlignment(const vtkRaystageUnpackAlignment&) = delete;
+  void operator=(const vtkRaystageUnpackAlignment&) = delete;
+
+private:
+  int Saved = 1;
 };
 
 class vtkRaystageVolumeUpload
