@@ -152,9 +152,10 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
                                       std::string& error)
 {
   const vtkMTimeType dataTime = std::max(image->GetMTime(), scalars->GetMTime());
-  const int mode = vtkRaystageScalars::ReadsMagnitude(scalars, vectorMode)
-    ? vtkRaystageScalars::MAGNITUDE
-    : vtkRaystageScalars::COMPONENT;
+  const int mode = vectorMode == vtkRaystageVolumeUpload::ALL_COMPONENTS
+    ? vectorMode
+    : (vtkRaystageScalars::ReadsMagnitude(scalars, vectorMode) ? vtkRaystageScalars::MAGNITUDE
+                                                                : vtkRaystageScalars::COMPONENT);
   component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, component);
   const bool ready = this->IsBricked() ? this->UploadedScalars != nullptr : this->IsReady();
   changed = !ready || dataTime > this->UploadTime || scalars != this->UploadedScalars ||
@@ -178,6 +179,14 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     vtkRaystageVolumeUpload::ChooseFormat(scalars, vectorMode, component, this->DataRange);
   // Bricked, the bricks are uploaded by UpdateResidency; else the one texture now.
   const bool bricked = this->LayOutBricks(window, scalars, vectorMode, component);
+  if (bricked && this->Format.Components > 1)
+  {
+    error = "Raystage: a volume of " + std::to_string(this->Format.Components) +
+      " components drawn together must fit one 3D texture (the axes within "
+      "GL_MAX_3D_TEXTURE_SIZE, the bytes within MaximumTextureMemory); it is not bricked.";
+    this->UploadedScalars = nullptr;
+    return false;
+  }
   if (!bricked && !this->CreateSingleTexture(window, scalars, vectorMode, component))
   {
     error = "Raystage: could not create the 3D texture (" + std::to_string(this->Dimensions[0]) +
@@ -238,6 +247,17 @@ void vtkRaystageVolumeTexture::Bind(vtkShaderProgram* program)
   this->BindTexture(program, "in_volume");
   program->SetUniformf("in_volumeScale", static_cast<float>(this->Format.Scale));
   program->SetUniformf("in_volumeShift", static_cast<float>(this->Format.Shift));
+  if (this->Format.Components > 1) // shaders/volume/components.glsl
+  {
+    float scale[4], shift[4];
+    for (int c = 0; c < 4; ++c)
+    {
+      scale[c] = static_cast<float>(this->Format.ComponentScale[c]);
+      shift[c] = static_cast<float>(this->Format.ComponentShift[c]);
+    }
+    program->SetUniform4f("in_componentsScale", scale);
+    program->SetUniform4f("in_componentsShift", shift);
+  }
   if (this->IsBricked())
   {
     this->Bricks->Bind(program);

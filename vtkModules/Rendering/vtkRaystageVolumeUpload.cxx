@@ -47,10 +47,94 @@ void ReadShifted(vtkDataArray* scalars, int component, vtkIdType first, vtkIdTyp
   }
 }
 
-unsigned int InternalFormat(int texelType)
+unsigned int InternalFormat(int texelType, int components = 1)
 {
-  return texelType == VTK_UNSIGNED_CHAR ? GL_R8
-                                        : (texelType == VTK_UNSIGNED_SHORT ? GL_R16 : GL_R32F);
+  static const unsigned int formats[3][4] = { { GL_R8, GL_RG8, GL_RGB8, GL_RGBA8 },
+    { GL_R16, GL_RG16, GL_RGB16, GL_RGBA16 }, { GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F } };
+  const int row = texelType == VTK_UNSIGNED_CHAR ? 0 : (texelType == VTK_UNSIGNED_SHORT ? 1 : 2);
+  return formats[row][std::min(std::max(components, 1), 4) - 1];
+}
+
+unsigned int PixelFormat(int components)
+{
+  static const unsigned int formats[4] = { GL_RED, GL_RG, GL_RGB, GL_RGBA };
+  return formats[std::min(std::max(components, 1), 4) - 1];
+}
+
+// out[i * n + c] = component c of tuple first + i minus the type's minimum (all n components).
+struct InterleavedShiftWorker
+{
+  template <typename ArrayT, typename T>
+  void operator()(ArrayT* array, vtkIdType first, vtkIdType count, double typeMinimum, T* out) const
+  {
+    const auto tuples = vtk::DataArrayTupleRange(array, first, first + count);
+    const int n = array->GetNumberOfComponents();
+    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        for (int c = 0; c < n; ++c)
+        {
+          out[i * n + c] = static_cast<T>(static_cast<double>(tuples[i][c]) - typeMinimum);
+        }
+      }
+    });
+  }
+};
+
+template <typename T>
+void ReadInterleavedShifted(
+  vtkDataArray* scalars, vtkIdType first, vtkIdType count, double typeMinimum, T* out)
+{
+  InterleavedShiftWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(scalars, worker, first, count, typeMinimum, out))
+  {
+    worker(scalars, first, count, typeMinimum, out);
+  }
+}
+
+// Every component normalised over its own range, interleaved (float texels of ALL_COMPONENTS).
+void ReadInterleavedNormalised(vtkDataArray* scalars, const vtkRaystageVolumeFormat& format,
+  vtkIdType first, vtkIdType count, float* out)
+{
+  std::vector<float> channel(count);
+  for (int c = 0; c < format.Components; ++c)
+  {
+    vtkRaystageScalars::ReadNormalisedTuples(scalars, vtkRaystageScalars::COMPONENT, c,
+      format.ComponentRange[c], first, count, channel.data());
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      out[i * format.Components + c] = channel[i];
+    }
+  }
+}
+
+// The format of ALL_COMPONENTS: each component's range, scale and shift.
+vtkRaystageVolumeFormat ChooseComponentsFormat(vtkDataArray* scalars)
+{
+  vtkRaystageVolumeFormat format;
+  const int type = scalars->GetDataType();
+  const bool small = type == VTK_CHAR || type == VTK_SIGNED_CHAR || type == VTK_UNSIGNED_CHAR ||
+    type == VTK_SHORT || type == VTK_UNSIGNED_SHORT;
+  const bool eightBit = scalars->GetDataTypeSize() == 1;
+  format.Components = std::min(std::max(scalars->GetNumberOfComponents(), 1), 4);
+  format.SourceType = type;
+  format.TexelType = !small ? VTK_FLOAT : (eightBit ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT);
+  format.BytesPerVoxel = format.Components * (!small ? 4 : (eightBit ? 1 : 2));
+  format.TypeMinimum = (!small || type == VTK_UNSIGNED_CHAR || type == VTK_UNSIGNED_SHORT)
+    ? 0.0
+    : scalars->GetDataTypeMin();
+  const double maxCode = eightBit ? 255.0 : 65535.0;
+  for (int c = 0; c < format.Components; ++c)
+  {
+    double* range = format.ComponentRange[c];
+    vtkRaystageScalars::FindFiniteRange(scalars, vtkRaystageScalars::COMPONENT, c, range);
+    const double width = range[1] - range[0];
+    format.ComponentScale[c] = !small ? 1.0 : (width > 0 ? maxCode / width : 0.0);
+    format.ComponentShift[c] = !small ? 0.0 : (width > 0 ? (format.TypeMinimum - range[0]) / width : 0.0);
+  }
+  format.Scale = format.ComponentScale[0];
+  format.Shift = format.ComponentShift[0];
+  return format;
 }
 
 unsigned int TexelDataType(int texelType)
@@ -64,10 +148,30 @@ unsigned int TexelDataType(int texelType)
 bool IsTexelMemory(vtkDataArray* scalars, const vtkRaystageVolumeFormat& format)
 {
   return !format.IsNormalised() && format.TypeMinimum == 0.0 &&
-    scalars->GetNumberOfComponents() == 1 && scalars->GetDataType() == format.TexelType &&
+    scalars->GetNumberOfComponents() == format.Components &&
+    scalars->GetDataType() == format.TexelType &&
     scalars->HasStandardMemoryLayout();
 }
 
+// The interleaved texels of every component (ALL_COMPONENTS).
+void ReadComponentTexels(vtkDataArray* scalars, const vtkRaystageVolumeFormat& format,
+  vtkIdType first, vtkIdType count, void* slab)
+{
+  if (format.IsNormalised())
+  {
+    ReadInterleavedNormalised(scalars, format, first, count, static_cast<float*>(slab));
+  }
+  else if (format.TexelType == VTK_UNSIGNED_CHAR)
+  {
+    ReadInterleavedShifted(
+      scalars, first, count, format.TypeMinimum, static_cast<unsigned char*>(slab));
+  }
+  else
+  {
+    ReadInterleavedShifted(
+      scalars, first, count, format.TypeMinimum, static_cast<unsigned short*>(slab));
+  }
+}
 } // namespace
 
 void vtkRaystageVolumeUpload::ReadTexels(vtkDataArray* scalars, int vectorMode,
@@ -75,7 +179,11 @@ void vtkRaystageVolumeUpload::ReadTexels(vtkDataArray* scalars, int vectorMode,
   vtkIdType first, vtkIdType count, void* slab)
 {
   const int component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, vectorComponent);
-  if (format.IsNormalised())
+  if (format.Components > 1)
+  {
+    ReadComponentTexels(scalars, format, first, count, slab);
+  }
+  else if (format.IsNormalised())
   {
     vtkRaystageScalars::ReadNormalisedTuples(scalars, vectorMode, vectorComponent, range, first,
       count, static_cast<float*>(slab));
@@ -121,6 +229,10 @@ vtkRaystageUnpackAlignment::~vtkRaystageUnpackAlignment()
 vtkRaystageVolumeFormat vtkRaystageVolumeUpload::ChooseFormat(
   vtkDataArray* scalars, int vectorMode, int vectorComponent, const double range[2])
 {
+  if (scalars && vectorMode == ALL_COMPONENTS && scalars->GetNumberOfComponents() > 1)
+  {
+    return ChooseComponentsFormat(scalars);
+  }
   vtkRaystageVolumeFormat format;
   const int type = scalars ? scalars->GetDataType() : VTK_FLOAT;
   const bool small = type == VTK_CHAR || type == VTK_SIGNED_CHAR || type == VTK_UNSIGNED_CHAR ||
@@ -146,10 +258,10 @@ vtkRaystageVolumeFormat vtkRaystageVolumeUpload::ChooseFormat(
 bool vtkRaystageVolumeUpload::Allocate(
   vtkTextureObject* texture, const vtkRaystageVolumeFormat& format, const int size[3])
 {
-  texture->SetInternalFormat(InternalFormat(format.TexelType));
-  texture->SetFormat(GL_RED);
+  texture->SetInternalFormat(InternalFormat(format.TexelType, format.Components));
+  texture->SetFormat(PixelFormat(format.Components));
   texture->SetDataType(TexelDataType(format.TexelType));
-  return texture->Allocate3D(size[0], size[1], size[2], 1, format.TexelType);
+  return texture->Allocate3D(size[0], size[1], size[2], format.Components, format.TexelType);
 }
 
 void vtkRaystageVolumeUpload::UploadRegion(vtkTextureObject* texture, vtkDataArray* scalars,
@@ -183,7 +295,7 @@ void vtkRaystageVolumeUpload::UploadRegion(vtkTextureObject* texture, vtkDataArr
     const size_t corner =
       (static_cast<size_t>(first[1]) * dims[0] + first[0]) * format.BytesPerVoxel;
     glTexSubImage3D(GL_TEXTURE_3D, 0, offset[0], offset[1], offset[2] + z, size[0], size[1],
-      count, GL_RED, TexelDataType(format.TexelType), bytes + corner);
+      count, PixelFormat(format.Components), TexelDataType(format.TexelType), bytes + corner);
   }
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);

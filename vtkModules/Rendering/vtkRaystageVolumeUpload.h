@@ -17,6 +17,12 @@
  * The shader's value is texel * Scale + Shift: (v - range[0]) / (range[1] -
  * range[0]) for both (shaders/raycast.glsl, rs_sampleVolume). Regions let a
  * brick of the volume go to its own place in a larger texture.
+ *
+ * With the vector mode ALL_COMPONENTS an array of 2 to 4 components becomes
+ * one RG / RGB / RGBA texture of the same texel types (8/16-bit in place,
+ * the rest R32F-like, normalised on the CPU per component), each component
+ * normalised over its own finite range by its ComponentScale/ComponentShift
+ * (shaders/volume/components.glsl); Scale and Shift are component 0's.
  */
 #ifndef vtkRaystageVolumeUpload_h
 #define vtkRaystageVolumeUpload_h
@@ -34,6 +40,11 @@ struct vtkRaystageVolumeFormat
   double Scale = 1.0;         ///< normalised value = texel * Scale + Shift
   double Shift = 0.0;
   double TypeMinimum = 0.0;   ///< subtracted from 8/16-bit values before they become texels
+  int Components = 1;         ///< channels per texel: 1, or 2-4 for ALL_COMPONENTS
+  double ComponentScale[4] = { 1, 1, 1, 1 }; ///< per channel: normalised = texel * scale + shift
+  double ComponentShift[4] = { 0, 0, 0, 0 };
+  double ComponentRange[4][2] = { { 0, 1 }, { 0, 1 }, { 0, 1 }, { 0, 1 } }; ///< finite ranges
+  int SourceType = VTK_FLOAT; ///< the scalars' own type (ALL_COMPONENTS)
 
   /// R32F texels are normalised on the CPU (Scale 1, Shift 0); 8/16-bit ones in the shader.
   bool IsNormalised() const { return this->TexelType == VTK_FLOAT; }
@@ -56,6 +67,9 @@ private:
 class vtkRaystageVolumeUpload
 {
 public:
+  /// The vector mode that uploads every component (2 to 4) as the channels of one texel.
+  static constexpr int ALL_COMPONENTS = 2;
+
   /**
    * The texel format for reading `scalars` (vector mode, component as
    * vtkRaystageScalars) normalised over `range`.
