@@ -33,6 +33,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageModules
   PRIVATE_CLASSES
     vtkRaystageBrickedVolume
+    vtkRaystageComponentTables
     vtkRaystageEmptySpace
     vtkRaystageFloatTarget
     vtkRaystageModuleChoice

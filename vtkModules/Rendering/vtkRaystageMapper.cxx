@@ -292,9 +292,22 @@ vtkImageData* vtkRaystageMapper::GetInputImage()
   return image;
 }
 
-vtkDataArray* vtkRaystageMapper::SelectScalars(vtkImageData* image)
+vtkDataArray* vtkRaystageMapper::SelectScalars(vtkImageData* image, vtkVolumeProperty* property)
 {
   std::string error;
+  // Components drawn together (as the stock mapper draws them) whatever the vector mode asks.
+  vtkDataArray* whole = vtkRaystageScalars::Select(image, this->ScalarMode, this->ArrayAccessMode,
+    this->ArrayId, this->ArrayName, vtkRaystageScalars::COMPONENT, 0, error);
+  const int components = whole ? whole->GetNumberOfComponents() : 1;
+  this->DrawnComponents =
+    vtkRaystageModuleChoice::ReadsAllComponents(components, property, this->VectorMode)
+    ? components
+    : 1;
+  if (this->DrawnComponents > 1)
+  {
+    return whole;
+  }
+  error.clear();
   vtkDataArray* scalars =
     vtkRaystageScalars::Select(image, this->ScalarMode, this->ArrayAccessMode, this->ArrayId,
                                this->ArrayName, this->VectorMode, this->VectorComponent, error);
@@ -327,7 +340,7 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkRaystageModules::RefreshShaderDirectory(); // edited live module files compile now
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   vtkImageData* image = window && vol && vol->GetProperty() ? this->GetInputImage() : nullptr;
-  vtkDataArray* scalars = image ? this->SelectScalars(image) : nullptr;
+  vtkDataArray* scalars = image ? this->SelectScalars(image, vol->GetProperty()) : nullptr;
   // On several ranks every rank gets here every frame: the collectives below
   // are made whether this rank has data or not.
   double sharedRange[2];
@@ -353,8 +366,8 @@ bool vtkRaystageMapper::DrawPiece(vtkOpenGLRenderWindow* window, vtkRenderer* re
   bool uploaded = false;
   std::string error;
   this->Resources->Volume.SetBricking(this->TextureBudgetBytes(window), this->MaximumBrickSize);
-  if (!this->Resources->Volume.Update(window, image, scalars, this->VectorMode,
-                                      this->VectorComponent, sharedRange, uploaded, error))
+  if (!this->Resources->Volume.Update(window, image, scalars, this->UploadVectorMode(),
+                                      this->UploadVectorComponent(), sharedRange, uploaded, error))
   {
     this->ReportError(error);
     return false;
@@ -362,7 +375,10 @@ bool vtkRaystageMapper::DrawPiece(vtkOpenGLRenderWindow* window, vtkRenderer* re
   if (uploaded)
   {
     // The block grid reads its values from the scalars, a slab at a time (no copy).
-    this->EmptySpace->SetVolume(scalars, this->VectorMode, this->VectorComponent,
+    this->EmptySpace->SetVolume(scalars,
+                                this->DrawnComponents > 1 ? vtkRaystageScalars::COMPONENT
+                                                          : this->VectorMode,
+                                this->UploadVectorComponent(),
                                 this->Resources->Volume.GetDataRange(),
                                 this->Resources->Volume.GetDimensions());
   }
@@ -393,6 +409,11 @@ void vtkRaystageMapper::SetController(vtkMultiProcessController* controller)
 vtkMultiProcessController* vtkRaystageMapper::GetController()
 {
   return this->PieceCompositor->GetController();
+}
+
+int vtkRaystageMapper::UploadVectorMode() const
+{
+  return this->DrawnComponents > 1 ? vtkRaystageVolumeUpload::ALL_COMPONENTS : this->VectorMode;
 }
 
 const double* vtkRaystageMapper::ShareDataRange(vtkDataArray* scalars, double shared[2])
@@ -654,6 +675,8 @@ vtkRaystageShaderConfiguration vtkRaystageMapper::ChooseModules(vtkImageData* im
   settings.Overrides[static_cast<int>(Slot::Shading)] = TextOrEmpty(this->ShadingShader);
   settings.Overrides[static_cast<int>(Slot::Compositing)] = TextOrEmpty(this->CompositingShader);
   settings.GradientArrayName = this->GradientArrayName;
+  settings.Components = this->DrawnComponents;
+  settings.IndependentComponents = vol->GetProperty()->GetIndependentComponents() != 0;
   return vtkRaystageModuleChoice::Choose(settings, image, vol->GetProperty(), note);
 }
 

@@ -34,9 +34,21 @@
  * isosurface values (ISO), and Ambient, Diffuse, Specular, SpecularPower with
  * the renderer's lights (as directional lights) for shading.
  * Scalars: any numeric point array with one component, or one component or the
- * magnitude of a multi-component array (VectorMode). Unsupported input (cell
- * data, bit arrays, empty or 2D images, vectors without a mode) is reported
- * through vtkErrorMacro and nothing is drawn.
+ * magnitude of a multi-component array (VectorMode). Several components are
+ * drawn together as VTK's stock GPU ray caster draws them (their own
+ * classification modules, chosen from the input and the property): with the
+ * property's IndependentComponents off, 4 components as direct RGBA (colour
+ * = components 0-2, opacity = the opacity function of component 3) and 2 as
+ * luminance-alpha (colour function of component 0, opacity function of
+ * component 1), whatever the vector mode; with IndependentComponents on and
+ * no vector mode, 2 to 4 components each through its own colour and opacity
+ * functions, unit distance and component weight, mixed as stock mixes them.
+ * Shading takes the gradient of component 0 (stock's for dependent
+ * components; stock lights each independent component by its own gradient).
+ * These volumes are not bricked, not empty-space skipped and not composited
+ * across ranks with a shared range. Unsupported input (cell data, bit arrays,
+ * empty or 2D images, other vectors without a mode) is reported through
+ * vtkErrorMacro and nothing is drawn.
  */
 #ifndef vtkRaystageMapper_h
 #define vtkRaystageMapper_h
@@ -69,6 +81,7 @@ class vtkRaystageProxySource;
 class vtkRaystageStatisticsPass;
 class vtkRaystageRayTrace;
 class vtkTable;
+class vtkVolumeProperty;
 class vtkRaystagePieceCompositor;
 class vtkMultiProcessController;
 class vtkShaderProgram;
@@ -166,7 +179,7 @@ public:
 
   enum VectorModeType
   {
-    NO_VECTOR_MODE = -1, ///< the scalars must have one component
+    NO_VECTOR_MODE = -1, ///< one component, or 2-4 independent ones drawn together
     MAGNITUDE = 0,       ///< same values as vtkScalarsToColors::MAGNITUDE
     COMPONENT = 1        ///< same values as vtkScalarsToColors::COMPONENT
   };
@@ -324,7 +337,7 @@ public:
   ///@}
 
   ///@{
-  /// How a multi-component array becomes one scalar.
+  /// How a multi-component array becomes one scalar (not read for 2 or 4 dependent ones).
   vtkSetClampMacro(VectorMode, int, NO_VECTOR_MODE, COMPONENT);
   vtkGetMacro(VectorMode, int);
   vtkSetClampMacro(VectorComponent, int, 0, 3);
@@ -444,8 +457,15 @@ protected:
 
   // Input.
   vtkImageData* GetInputImage();
-  /// The scalars to render, or nullptr after reporting why there are none.
-  vtkDataArray* SelectScalars(vtkImageData* image);
+  /**
+   * The scalars to render, or nullptr after reporting why there are none.
+   * Sets DrawnComponents: the components drawn together
+   * (vtkRaystageModuleChoice::ReadsAllComponents), else 1.
+   */
+  vtkDataArray* SelectScalars(vtkImageData* image, vtkVolumeProperty* property);
+  /// The vector mode and component the volume texture and block grid read.
+  int UploadVectorMode() const;
+  int UploadVectorComponent() const { return this->DrawnComponents > 1 ? 0 : this->VectorComponent; }
   /// The connected proxy's polydata with texture coordinates, or nullptr.
   vtkPolyData* GetUsableProxy();
 
@@ -557,6 +577,7 @@ protected:
   int DebugOutput = FINAL;
   int VectorMode = NO_VECTOR_MODE;
   int VectorComponent = 0;
+  int DrawnComponents = 1; // of the last SelectScalars
   int GradientMode = CENTRAL_DIFFERENCE;
   int ClassificationMode = TRANSFER_FUNCTION_1D;
   int ShadingMode = SHADING_NONE;

@@ -30,6 +30,22 @@ const vtkRaystageModule* ChooseClassification(
   return classification;
 }
 
+// Several components drawn together: their own classification in place of the chosen one.
+const vtkRaystageModule* ChooseComponentClassification(
+  const vtkRaystageModuleSettings& settings, std::string& note)
+{
+  const char* name = settings.IndependentComponents ? "IndependentComponents"
+    : settings.Components == 4                      ? "DependentRGBA"
+                                                    : "LuminanceAlpha";
+  const vtkRaystageModule* chosen = Chosen(settings, Slot::Classification);
+  if (chosen && chosen->Mode != vtkRaystageMapper::TRANSFER_FUNCTION_1D)
+  {
+    note += "Raystage: " + chosen->Name + " classification is for one component; " +
+      std::to_string(settings.Components) + " components are drawn with " + name + ". ";
+  }
+  return vtkRaystageModules::FindByName(Slot::Classification, name);
+}
+
 // A gradient is compiled in only when a module (or a user's text) reads one.
 const vtkRaystageModule* ChooseGradient(const vtkRaystageModuleSettings& settings,
   const vtkRaystageShaderConfiguration& config, vtkImageData* image, std::string& note)
@@ -77,7 +93,9 @@ vtkRaystageShaderConfiguration vtkRaystageModuleChoice::Choose(
     note += "Raystage: " + compositing->Name + " compositing has no isosurface values "
       "(vtkVolumeProperty::GetIsoSurfaceValues); nothing is drawn. ";
   }
-  config.Set(Slot::Classification, ChooseClassification(settings, property, note));
+  config.Set(Slot::Classification, settings.Components > 1
+      ? ChooseComponentClassification(settings, note)
+      : ChooseClassification(settings, property, note));
   // Shading (and the user's shading text) only where the compositing shades.
   const bool shades = compositing->Shades;
   config.Set(Slot::Shading,
@@ -92,6 +110,20 @@ vtkRaystageShaderConfiguration vtkRaystageModuleChoice::Choose(
   config.Set(Slot::Statistics, vtkRaystageModules::Find(Slot::Statistics, counts ? 1 : 0));
   config.Set(Slot::Skipping, vtkRaystageModules::Find(Slot::Skipping, 0));
   return config;
+}
+
+bool vtkRaystageModuleChoice::ReadsAllComponents(
+  int components, vtkVolumeProperty* property, int vectorMode)
+{
+  if (!property || components < 2 || components > 4)
+  {
+    return false;
+  }
+  if (!property->GetIndependentComponents())
+  {
+    return components == 2 || components == 4;
+  }
+  return vectorMode == vtkRaystageMapper::NO_VECTOR_MODE;
 }
 
 bool vtkRaystageModuleChoice::IsExactWithoutInvisibleBlocks(

@@ -25,10 +25,23 @@ struct vtkRaystageModuleSettings
   std::array<int, vtkRaystageSlotCount> Modes{};
   std::array<std::string, vtkRaystageSlotCount> Overrides;
   const char* GradientArrayName = nullptr;
+  /// Components of the scalars drawn together (ReadsAllComponents), else 1.
+  int Components = 1;
+  /// The property's IndependentComponents (with Components > 1).
+  bool IndependentComponents = true;
 };
 
 namespace vtkRaystageModuleChoice
 {
+/**
+ * Whether the mapper draws every component of scalars with `components`
+ * components together, as VTK's stock GPU ray caster does: 2 or 4 dependent
+ * components (the property's IndependentComponents off; any vector mode,
+ * as ParaView's MapScalars off forces component mode), or 2 to 4
+ * independent components when no vector mode picks one value.
+ */
+bool ReadsAllComponents(int components, vtkVolumeProperty* property, int vectorMode);
+
 /// The configuration for the settings (Skipping "None", EntryExit left to the plan).
 vtkRaystageShaderConfiguration Choose(const vtkRaystageModuleSettings& settings,
   vtkImageData* image, vtkVolumeProperty* property, std::string& note);

@@ -52,6 +52,13 @@ vtkRaystageModule Classification(int mode, const char* name, const char* file, R
   return m;
 }
 
+// Multi-component volumes (chosen from the input and IndependentComponents, not by a mode).
+// Not skippable: the block grid holds one value per point, not the components' opacities.
+vtkRaystageModule Components(const char* name, const char* file)
+{
+  return Classification(-1, name, file, Rule::NotSkippable, RS_NEEDS_COMPONENT_TABLES);
+}
+
 vtkRaystageModule Compositing(int mode, const char* name, const char* file, bool shades,
   bool exactWithoutInvisible, bool terminatesEarly, unsigned needs = 0)
 {
@@ -99,6 +106,9 @@ std::deque<vtkRaystageModule> BuiltInModules()
       RS_NEEDS_GRADIENT | RS_NEEDS_TRANSFER_FUNCTION_2D),
     EndingAtSamples(Classification(3, "PreIntegrated", "classification/pre_integrated",
       Rule::PreIntegrated, RS_NEEDS_PRE_INTEGRATION)),
+    Components("DependentRGBA", "classification/dependent_rgba"),
+    Components("LuminanceAlpha", "classification/luminance_alpha"),
+    Components("IndependentComponents", "classification/independent_components"),
     Module(Slot::Shading, 0, "None", "shading/none"),
     Lit(1, "Lambert", "shading/lambert"),
     Lit(2, "Phong", "shading/phong"),

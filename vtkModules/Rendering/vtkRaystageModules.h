@@ -44,7 +44,10 @@ enum vtkRaystageNeeds : unsigned
   RS_NEEDS_GRADIENT_VOLUME = 1u << 3,      ///< the GradientArrayName point array
   RS_NEEDS_SAMPLE_COUNTS = 1u << 4,        ///< the counting statistics module
   RS_NEEDS_ENTRY_EXIT_TEXTURES = 1u << 5,  ///< rasterised entry and exit points
-  RS_NEEDS_ISO_VALUES = 1u << 6            ///< the property's isosurface values, sorted (a texture)
+  RS_NEEDS_ISO_VALUES = 1u << 6,           ///< the property's isosurface values, sorted (a texture)
+  /// every component of the scalars in one texture (volume/components) and their
+  /// functions, one row per component (vtkRaystageComponentTables)
+  RS_NEEDS_COMPONENT_TABLES = 1u << 7
 };
 
 /// How empty-space skipping tells empty blocks under a classification module.

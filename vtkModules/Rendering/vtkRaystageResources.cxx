@@ -2,6 +2,7 @@
 #include "vtkRaystageResources.h"
 
 #include "vtkRaystageBrickedVolume.h"
+#include "vtkRaystageComponentTables.h"
 #include "vtkRaystageMatrixUtilities.h"
 #include "vtkRaystageModuleUniforms.h"
 #include "vtkRaystageModules.h"
@@ -648,6 +649,13 @@ void vtkRaystageIsoValueTable::Release(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
+vtkRaystageResourceSet::vtkRaystageResourceSet()
+  : ComponentTables(new vtkRaystageComponentTables)
+{
+}
+
+vtkRaystageResourceSet::~vtkRaystageResourceSet() = default;
+
 bool vtkRaystageResourceSet::UpdateForModules(vtkOpenGLRenderWindow* window, unsigned needs,
                                               vtkImageData* image, vtkVolumeProperty* property,
                                               const char* gradientArrayName,
@@ -671,6 +679,10 @@ bool vtkRaystageResourceSet::UpdateForModules(vtkOpenGLRenderWindow* window, uns
   {
     this->IsoValues.Update(window, property, this->Volume);
   }
+  if (needs & RS_NEEDS_COMPONENT_TABLES)
+  {
+    this->ComponentTables->Update(window, property);
+  }
   return true;
 }
 
@@ -690,6 +702,10 @@ void vtkRaystageResourceSet::Bind(vtkShaderProgram* program, unsigned needs,
   if (needs & RS_NEEDS_ISO_VALUES)
   {
     this->IsoValues.Bind(program);
+  }
+  if (needs & RS_NEEDS_COMPONENT_TABLES)
+  {
+    this->ComponentTables->Bind(program, this->Volume.GetFormat());
   }
   if (needs & RS_NEEDS_GRADIENT_VOLUME)
   {
@@ -713,6 +729,10 @@ void vtkRaystageResourceSet::Unbind(unsigned needs)
   {
     this->IsoValues.Unbind();
   }
+  if (needs & RS_NEEDS_COMPONENT_TABLES)
+  {
+    this->ComponentTables->Unbind();
+  }
   if (needs & RS_NEEDS_GRADIENT_VOLUME)
   {
     this->Gradients.Unbind();
@@ -723,7 +743,7 @@ void vtkRaystageResourceSet::Release(vtkWindow* window)
 {
   for (vtkRaystageResource* resource : std::initializer_list<vtkRaystageResource*>{
          &this->Volume, &this->Table1D, &this->Table2D, &this->PreIntegration, &this->Gradients,
-         &this->IsoValues })
+         &this->IsoValues, this->ComponentTables.get() })
   {
     resource->Release(window);
   }

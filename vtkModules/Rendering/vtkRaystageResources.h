@@ -303,16 +303,22 @@ private:
   bool Notice = false;
 };
 
+class vtkRaystageComponentTables;
+
 /// The resources of one mapper, updated and bound as the configuration's modules need.
 class vtkRaystageResourceSet
 {
 public:
+  vtkRaystageResourceSet();
+  ~vtkRaystageResourceSet();
+
   vtkRaystageVolumeTexture Volume;
   vtkRaystageTransferFunctionTable Table1D;
   vtkRaystageTransferFunction2DTable Table2D;
   vtkRaystagePreIntegrationTable PreIntegration;
   vtkRaystageGradientTexture Gradients;
   vtkRaystageIsoValueTable IsoValues;
+  std::unique_ptr<vtkRaystageComponentTables> ComponentTables; ///< multi-component classifications
 
   /**
    * Updates what the modules need (vtkRaystageNeeds bits) beyond the volume and
