@@ -47,6 +47,8 @@ list(APPEND plain_tests TestRaystageBricking)
 list(APPEND plain_tests TestRaystageRayTrace)
 # Issue 12: the volume writes depth (threshold crossing) for geometry drawn after it.
 list(APPEND plain_tests TestRaystageDepth)
+# Issue 9: multi-component volumes (dependent RGBA, luminance-alpha, independent) against stock.
+list(APPEND plain_tests TestRaystageMultiComponent)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)

@@ -117,8 +117,16 @@ int TestRaystageInputTypes(int, char*[])
   {
     vec->SetTuple3(i, 0.5, s->GetComponent(i, 0), 0.25);
   }
+  // 2 to 4 components without a vector mode are drawn together as independent
+  // components (cxx.TestRaystageMultiComponent); more need a vector mode.
+  vtkNew<vtkFloatArray> five;
+  five->SetName("five");
+  five->SetNumberOfComponents(5);
+  five->SetNumberOfTuples(vectors->GetNumberOfPoints());
+  five->FillValue(0.5f);
+  vectors->GetPointData()->SetScalars(five);
+  failures += ExpectError(scene, vectors, "5-component scalars, no vector mode", "components");
   vectors->GetPointData()->SetScalars(vec);
-  failures += ExpectError(scene, vectors, "3-component scalars, no vector mode", "components");
   scene.Mapper->SetVectorMode(vtkRaystageMapper::COMPONENT);
   scene.Mapper->SetVectorComponent(1);
   const double vectorRmse = raystage_test::RMSE255(scene.Render(vectors, 0.0, 1.0), reference);

@@ -228,11 +228,21 @@ STRESS_CASE(type, no_scalars)
   Scene scene = MakeScene(image);
   return Judge(scene, Expect::Error);
 }
+// 2 to 4 components without a vector mode are drawn as independent components.
 STRESS_CASE(type, three_components_without_mode)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(16, 16, 16);
   image->AllocateScalars(VTK_FLOAT, 3);
+  image->GetPointData()->GetScalars()->Fill(0.8);
+  Scene scene = MakeScene(image);
+  return Judge(scene, Expect::ImageOrError);
+}
+STRESS_CASE(type, five_components_without_mode)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(16, 16, 16);
+  image->AllocateScalars(VTK_FLOAT, 5);
   Scene scene = MakeScene(image);
   return Judge(scene, Expect::Error);
 }
