@@ -3,6 +3,7 @@ find_program(PVPYTHON_EXECUTABLE NAMES pvpython REQUIRED)
 set(python_tests
   TestRaystagePipeline
   TestRaystageVsStockVolume
+  TestRaystageMultiComponent
   TestRaystageGradientFilter
   TestRaystageShaderModules
   TestRaystageShaderOverrides

@@ -8,6 +8,7 @@
 
 #include "vtkAbstractArray.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkImageData.h"
@@ -199,18 +200,24 @@ void vtkRaystageVolumeRepresentation::UpdateMapperParameters()
   this->GetRaystageMapper()->SetWholeExtent(this->WholeExtent);
   this->GetRaystageMapper()->SetOwnedExtent(this->OwnedExtent);
   this->GetRaystageMapper()->SetController(this->RanksWithData);
-  // The base class forwards the vector mode only to ParaView's own mappers.
+  // The base class forwards the vector mode only to ParaView's own mappers. As
+  // there, MapScalars off or MultiComponentsMapping on (IndependentComponents
+  // off) draws 2 or 4 components together (luminance-alpha, direct RGBA: the
+  // mapper's multi-component classifications); otherwise the colour map's
+  // magnitude or component is the value.
   vtkColorTransferFunction* ctf =
     this->Property ? this->Property->GetRGBTransferFunction(0) : nullptr;
   if (ctf)
   {
+    const bool independent = this->Property->GetIndependentComponents() != 0;
     vtkRaystageMapper* mapper = this->GetRaystageMapper();
-    mapper->SetVectorMode(ctf->GetVectorMode() == vtkScalarsToColors::MAGNITUDE
+    mapper->SetVectorMode(independent && ctf->GetVectorMode() == vtkScalarsToColors::MAGNITUDE
         ? vtkRaystageMapper::MAGNITUDE
         : vtkRaystageMapper::COMPONENT);
-    mapper->SetVectorComponent(ctf->GetVectorComponent());
+    mapper->SetVectorComponent(independent ? ctf->GetVectorComponent() : 0);
   }
   this->ReportIgnoredSettings();
+  this->ReportUnmappedComponents();
 }
 
 void vtkRaystageVolumeRepresentation::ReportOnce(
@@ -248,6 +255,20 @@ void vtkRaystageVolumeRepresentation::ReportIgnoredSettings()
   this->ReportOnce("GlobalIllumination",
     this->GlobalIlluminationReach != 0.0f || this->VolumetricScatteringBlending != 0.0f,
     "GlobalIlluminationReach and VolumetricScatteringBlending are ignored by Raystage.");
+}
+
+void vtkRaystageVolumeRepresentation::ReportUnmappedComponents()
+{
+  // As the stock mapper's, dependent components are 2 (luminance-alpha) or 4 (RGBA).
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetRaystageMapper()->GetInput());
+  vtkDataArray* scalars = image ? this->GetInputArrayToProcess(0, image) : nullptr;
+  const int components = scalars ? scalars->GetNumberOfComponents() : 1;
+  this->ReportOnce("DependentComponents",
+    this->Property && !this->Property->GetIndependentComponents() && components != 2 &&
+      components != 4 && components > 1,
+    "MapScalars off (or MultiComponentsMapping on) draws 2 components (colour map of the "
+    "first, opacity of the second) or 4 (direct RGBA); this array's other count of "
+    "components is drawn by its first component through the colour map.");
 }
 
 void vtkRaystageVolumeRepresentation::SetGlobalIlluminationReach(float reach)

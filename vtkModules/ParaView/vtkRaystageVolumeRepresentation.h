@@ -184,6 +184,8 @@ protected:
    * a missing colour array; called at every render.
    */
   void ReportIgnoredSettings();
+  /// Reported once: MapScalars off for an array of neither 2 nor 4 components.
+  void ReportUnmappedComponents();
   /**
    * Warns with `message` the first time `set` is true for `key`; forgets the
    * key when `set` is false, so that setting it again warns again.
