@@ -11,12 +11,18 @@
 //   opacity function, mixed with the component weights, as the stock mapper does.
 // - The same RGBA image lit (Phong / Shade on): the gradient of component 0.
 //
-// Each case must be within 2/255 RMSE of stock. The independent cases' fields fade
+// Each case must be within 2/255 RMSE of stock, and (unlit) of the converged CPU
+// reference (vtkRaystageReferenceRenderer, which draws components as the same
+// classification: ReferenceComponents.h), both clamped to what the window shows. The independent cases' fields fade
 // out before the box's faces: where a volume is dense up to its faces the two mappers
 // differ there by themselves (fields as the dependent ones, one-hot weights: 2.63/255,
 // equal to Raystage's single-component path against stock on the same field). A single-component scene's
 // source has none of the multi-component code.
 #include "RaystageTestUtilities.h"
+
+#include "ImageMetrics.h"
+#include "vtkRaystageReferenceRenderer.h"
+#include "vtkRaystageReferenceUtilities.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
@@ -141,6 +147,7 @@ struct Case
   bool Independent;
   bool Lit;
   int VectorMode; // what Raystage is given (ParaView passes the colour map's)
+  double ReferenceTolerance = 2.0; // 0: the RMSE against the reference is printed only
 };
 
 double Compare(const Case& c, vtkRenderer* ren, vtkRenderWindow* window, std::string& source)
@@ -168,6 +175,49 @@ double Compare(const Case& c, vtkRenderer* ren, vtkRenderWindow* window, std::st
   raystage_test::WritePNG(stock, "MultiComponent-" + c.Name + "-stock.png");
   return raystage_test::RMSE255(raystage, stock);
 }
+// Raystage (no early termination) against the converged CPU reference, which
+// draws the components as the same classification (ReferenceComponents.h), in a
+// float framebuffer over transparent black.
+double CompareWithReference(const Case& c, double samplingRate)
+{
+  vtkRenderer* ren;
+  auto window = raystage_test::MakeWindow(128, 128, &ren);
+  window->SetAlphaBitPlanes(1);
+  ren->SetBackground(0, 0, 0);
+  ren->SetBackgroundAlpha(0.0);
+  auto property = MakeCaseProperty(c.Image, c.Independent);
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->SetInputData(c.Image);
+  mapper->SetVectorMode(c.VectorMode);
+  mapper->SetEarlyRayTermination(1.0);
+  mapper->SetSamplingRate(samplingRate);
+  auto volume = raystage_test::MakeVolume(mapper, property);
+  ren->AddVolume(volume);
+  raystage_test::FrameCameraFromFront(ren, 30, 20);
+  window->Render();
+  raystage::FloatImage framebuffer, expected;
+  vtkNew<vtkRaystageReferenceRenderer> reference;
+  reference->SetInputData(c.Image);
+  reference->SetVolume(volume);
+  reference->SetFromRenderer(ren);
+  reference->SetVectorMode(c.VectorMode);
+  reference->SetSamplesPerVoxel(4.0);
+  reference->AutomaticConvergenceOn();
+  reference->Update();
+  if (!vtkRaystageReferenceUtilities::ReadFramebuffer(window, framebuffer) ||
+    !vtkRaystageReferenceUtilities::ToFloatImage(reference->GetOutput(), expected))
+  {
+    return 1e9;
+  }
+  // What the window shows: the stock mixing of independent components can exceed 1.
+  for (float& v : expected.Pixels)
+  {
+    v = std::min(1.f, std::max(0.f, v));
+  }
+  const raystage::ImageComparison all = raystage::CompareImages(framebuffer, expected);
+  return all.Valid ? 255.0 * all.RMSE : 1e9;
+}
+
 // Independent components with weights (1, 0, 0) draw what component 0 alone draws
 // through Raystage's single-component path (VectorMode COMPONENT, its functions).
 double CompareOneHotWithSingle(vtkRenderer* ren, vtkRenderWindow* window)
@@ -218,7 +268,11 @@ int TestRaystageMultiComponent(int, char*[])
   const int none = vtkRaystageMapper::NO_VECTOR_MODE;
   const Case cases[] = {
     { "rgba-uchar", MakeImage(4, VTK_UNSIGNED_CHAR, 1, 0), false, false, magnitude },
-    { "rgba-float", MakeImage(4, VTK_FLOAT, 40.0, -7.0), false, false, none },
+    // Floats are colours as they are: most of these are clamped to 0 or 1 and the opacity
+    // component passes [0, 1] within a fraction of a voxel, where the GPU's 8-bit
+    // filtering weights differ from the reference's exact trilinear values (stock's too).
+    { "rgba-float", MakeImage(4, VTK_FLOAT, 40.0, -7.0), false, false, none, 0.0 },
+    { "rgba-float01", MakeImage(4, VTK_FLOAT, 1.0, 0.0), false, false, none },
     { "la-uchar", MakeImage(2, VTK_UNSIGNED_CHAR, 1, 0), false, false, magnitude },
     { "la-float", MakeImage(2, VTK_FLOAT, 3.0, 100.0), false, false, none },
     { "independent-float", MakeImage(3, VTK_FLOAT, 10.0, 2.0, true), true, false, none },
@@ -234,6 +288,14 @@ int TestRaystageMultiComponent(int, char*[])
     std::printf("%-18s RMSE Raystage vs stock %.3f/255 %s\n", c.Name.c_str(), rmse,
       ok ? "ok" : "TOO HIGH");
     failures += ok ? 0 : 1;
+    if (!c.Lit)
+    {
+      const double toReference = CompareWithReference(c, 2.0);
+      const bool close = c.ReferenceTolerance <= 0 || toReference < c.ReferenceTolerance;
+      std::printf("%-18s RMSE Raystage vs reference %.3f/255 %s\n", c.Name.c_str(), toReference,
+        c.ReferenceTolerance <= 0 ? "(not checked)" : (close ? "ok" : "TOO HIGH"));
+      failures += close ? 0 : 1;
+    }
   }
   const double oneHot = CompareOneHotWithSingle(ren, window);
   std::printf("independent, weights (1, 0, 0) vs component 0 alone: RMSE %.3f/255\n", oneHot);

@@ -83,7 +83,13 @@ int TestReferenceRendererInputs(int, char*[])
   vectors->SetDimensions(5, 5, 5);
   vectors->AllocateScalars(VTK_DOUBLE, 3);
   vectors->GetPointData()->GetScalars()->Fill(100.0);
-  failures += ExpectFailure("3 components, no vector mode", vectors, renderer);
+  // 2 to 4 components without a vector mode are drawn together (independent, as the
+  // mapper draws them: cxx.TestRaystageMultiComponent); more need a vector mode.
+  vtkNew<vtkImageData> five;
+  five->SetDimensions(5, 5, 5);
+  five->AllocateScalars(VTK_DOUBLE, 5);
+  five->GetPointData()->GetScalars()->Fill(100.0);
+  failures += ExpectFailure("5 components, no vector mode", five, renderer);
   renderer->SetVectorMode(vtkRaystageReferenceRenderer::COMPONENT);
   renderer->SetVectorComponent(5);
   failures += ExpectFailure("component 5 of 3", vectors, renderer);

@@ -8,6 +8,7 @@ add_library(RaystageCore STATIC
   ExrImageIO.cxx
   ImageMetrics.cxx
   PreIntegration.cxx
+  ReferenceComponents.cxx
   ReferenceRayTrace.cxx
   ReferenceRenderer.cxx
   TightProxy.cxx)

@@ -234,10 +234,37 @@ void StorePixel(FloatImage& image, int x, int y, const RayAccumulator& ray)
   p[3] = static_cast<float>(1.0 - ray.Transmittance);
 }
 
-struct RenderPass
+// A volume's values through a transfer function.
+class VolumeClassifier : public ReferenceClassifier
 {
+public:
+  VolumeClassifier(const ReferenceVolume& volume, const ReferenceTransferFunction& function)
+    : Volume(volume)
+    , TransferFunction(function)
+  {
+  }
+  glm::ivec3 GetDimensions() const override { return this->Volume.GetDimensions(); }
+  std::string Check() const override
+  {
+    if (!this->Volume.IsValid())
+    {
+      return "the volume is empty or its values do not match its dimensions";
+    }
+    return this->TransferFunction.IsValid() ? "" : "the transfer function is empty";
+  }
+  glm::dvec4 Classify(const glm::dvec3& index) const override
+  {
+    return this->TransferFunction.ColorAndExtinction(this->Volume.SampleIndex(index));
+  }
+
+private:
   const ReferenceVolume& Volume;
   const ReferenceTransferFunction& TransferFunction;
+};
+
+struct RenderPass
+{
+  const ReferenceClassifier& Classifier;
   const ReferenceCamera& Camera;
   double SamplesPerVoxel;
   double Cutoff;
@@ -260,7 +287,7 @@ struct RenderPass
   void Integrate(const glm::dvec3& entry, const glm::dvec3& exit, RayAccumulator& fine,
     RayAccumulator& coarse) const
   {
-    const glm::dvec3 toIndex(this->Volume.GetDimensions() - 1);
+    const glm::dvec3 toIndex(this->Classifier.GetDimensions() - 1);
     const glm::dvec3 spanIndex = (exit - entry) * toIndex;
     const double worldLength =
       glm::length(glm::dvec3(this->Camera.TextureToWorld * glm::dvec4(exit - entry, 0.0)));
@@ -296,7 +323,7 @@ struct RenderPass
 
   glm::dvec4 Classify(const glm::dvec3& index) const
   {
-    return this->TransferFunction.ColorAndExtinction(this->Volume.SampleIndex(index));
+    return this->Classifier.Classify(index);
   }
 
   void Run(int threads)
@@ -324,17 +351,13 @@ struct RenderPass
   }
 };
 
-std::string CheckInputs(const ReferenceVolume& volume,
-  const ReferenceTransferFunction& transferFunction, const ReferenceCamera& camera,
+std::string CheckInputs(const ReferenceClassifier& classifier, const ReferenceCamera& camera,
   const ReferenceSettings& settings)
 {
-  if (!volume.IsValid())
+  const std::string error = classifier.Check();
+  if (!error.empty())
   {
-    return "the volume is empty or its values do not match its dimensions";
-  }
-  if (!transferFunction.IsValid())
-  {
-    return "the transfer function is empty";
+    return error;
   }
   if (camera.Width <= 0 || camera.Height <= 0)
   {
@@ -352,8 +375,14 @@ ReferenceResult RenderReference(const ReferenceVolume& volume,
   const ReferenceTransferFunction& transferFunction, const ReferenceCamera& camera,
   const ReferenceSettings& settings)
 {
+  return RenderReference(VolumeClassifier(volume, transferFunction), camera, settings);
+}
+
+ReferenceResult RenderReference(const ReferenceClassifier& classifier,
+  const ReferenceCamera& camera, const ReferenceSettings& settings)
+{
   ReferenceResult result;
-  result.Error = CheckInputs(volume, transferFunction, camera, settings);
+  result.Error = CheckInputs(classifier, camera, settings);
   if (!result.Error.empty())
   {
     return result;
@@ -365,7 +394,7 @@ ReferenceResult RenderReference(const ReferenceVolume& volume,
   double samplesPerVoxel = settings.SamplesPerVoxel;
   for (;;)
   {
-    RenderPass pass{ volume, transferFunction, camera, samplesPerVoxel,
+    RenderPass pass{ classifier, camera, samplesPerVoxel,
       settings.TransmittanceCutoff, FloatImage(camera.Width, camera.Height),
       FloatImage(camera.Width, camera.Height) };
     pass.Run(threads);

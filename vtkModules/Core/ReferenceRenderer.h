@@ -87,6 +87,22 @@ private:
   std::vector<glm::dvec4> Table; // rgb, sigma
 };
 
+/**
+ * What a sample at index coordinates looks like: rgb colour, a = extinction per
+ * world unit. A volume with a transfer function is one; several components
+ * drawn together (ReferenceComponents.h) are another.
+ */
+class ReferenceClassifier
+{
+public:
+  virtual ~ReferenceClassifier() = default;
+  /// Points per axis of the sampled lattice.
+  virtual glm::ivec3 GetDimensions() const = 0;
+  /// "" when the classifier can be rendered, else why not.
+  virtual std::string Check() const = 0;
+  virtual glm::dvec4 Classify(const glm::dvec3& index) const = 0;
+};
+
 /// Image size and the projective map from a pixel's NDC to texture space.
 struct ReferenceCamera
 {
@@ -135,6 +151,10 @@ struct ReferenceResult
 ReferenceResult RenderReference(const ReferenceVolume& volume,
   const ReferenceTransferFunction& transferFunction, const ReferenceCamera& camera,
   const ReferenceSettings& settings = ReferenceSettings());
+
+/// Renders what the classifier gives, as the volume and transfer function above.
+ReferenceResult RenderReference(const ReferenceClassifier& classifier,
+  const ReferenceCamera& camera, const ReferenceSettings& settings = ReferenceSettings());
 
 /**
  * The segment of the ray through pixel centre (px + 0.5, py + 0.5) inside the

@@ -60,6 +60,43 @@ void WarnNotConverged(vtkRaystageReferenceRenderer* renderer, const raystage::Re
     << " samples per voxel: halving the step still changes the image by RMSE "
     << result.ConvergenceRMSE << " (tolerance " << renderer->GetConvergenceTolerance() << ").");
 }
+// The image of the scalars: one value per point through component 0's functions,
+// or several components drawn together as vtkRaystageMapper draws them
+// (vtkRaystageReferenceUtilities::DrawsAllComponents).
+bool RenderScalars(vtkRaystageReferenceRenderer* self, vtkImageData* input, vtkDataArray* scalars,
+  std::string& error, raystage::ReferenceResult& result)
+{
+  int dims[3];
+  input->GetDimensions(dims);
+  vtkNew<vtkMatrix4x4> textureToWorld;
+  ComputeTextureToWorld(input, self->GetVolumeMatrix(), textureToWorld);
+  const raystage::ReferenceCamera camera = vtkRaystageReferenceUtilities::MakeCamera(
+    self->GetCamera(), self->GetWidth(), self->GetHeight(), textureToWorld);
+  if (vtkRaystageReferenceUtilities::DrawsAllComponents(
+        scalars, self->GetVolumeProperty(), self->GetVectorMode()))
+  {
+    const auto classifier = vtkRaystageReferenceUtilities::MakeComponentClassifier(
+      scalars, dims, self->GetVolumeProperty(), error);
+    if (classifier)
+    {
+      result = raystage::RenderReference(*classifier, camera, SettingsOf(self));
+    }
+  }
+  else
+  {
+    raystage::ReferenceTransferFunction transferFunction;
+    if (vtkRaystageReferenceUtilities::MakeTransferFunction(
+          self->GetVolumeProperty(), transferFunction, error))
+    {
+      const raystage::ReferenceVolume volume(glm::ivec3(dims[0], dims[1], dims[2]),
+        vtkRaystageScalars::Read(scalars, self->GetVectorMode(), self->GetVectorComponent()));
+      result = raystage::RenderReference(volume, transferFunction, camera, SettingsOf(self));
+    }
+  }
+  error = error.empty() ? result.Error : error;
+  return error.empty() && result.Image.Width > 0;
+}
+
 } // namespace
 
 vtkStandardNewMacro(vtkRaystageReferenceRenderer);
@@ -170,9 +207,12 @@ vtkDataArray* vtkRaystageReferenceRenderer::SelectScalars(
     error.empty() ? this->GetInputArrayToProcess(0, inputVector, association) : nullptr;
   if (error.empty())
   {
+    // Components drawn together are read whatever the vector mode says.
+    const bool all = vtkRaystageReferenceUtilities::DrawsAllComponents(
+      scalars, this->VolumeProperty, this->VectorMode);
     error = vtkRaystageScalars::CheckArray(image, scalars,
-      association != vtkDataObject::FIELD_ASSOCIATION_POINTS, this->VectorMode,
-      this->VectorComponent);
+      association != vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      all ? vtkRaystageScalars::COMPONENT : this->VectorMode, all ? 0 : this->VectorComponent);
   }
   if (!error.empty())
   {
@@ -206,29 +246,11 @@ int vtkRaystageReferenceRenderer::RequestData(
   {
     return 0;
   }
-  raystage::ReferenceTransferFunction transferFunction;
   std::string error;
-  if (!vtkRaystageReferenceUtilities::MakeTransferFunction(
-        this->VolumeProperty, transferFunction, error))
+  raystage::ReferenceResult result;
+  if (!RenderScalars(this, input, scalars, error, result))
   {
     vtkErrorMacro(<< error);
-    return 0;
-  }
-  int dims[3];
-  input->GetDimensions(dims);
-  const raystage::ReferenceVolume volume(glm::ivec3(dims[0], dims[1], dims[2]),
-    vtkRaystageScalars::Read(scalars, this->VectorMode, this->VectorComponent));
-
-  vtkNew<vtkMatrix4x4> textureToWorld;
-  ComputeTextureToWorld(input, this->VolumeMatrix, textureToWorld);
-  const raystage::ReferenceCamera camera = vtkRaystageReferenceUtilities::MakeCamera(
-    this->Camera, this->Width, this->Height, textureToWorld);
-
-  const raystage::ReferenceResult result =
-    raystage::RenderReference(volume, transferFunction, camera, SettingsOf(this));
-  if (!result.Error.empty())
-  {
-    vtkErrorMacro(<< result.Error);
     return 0;
   }
   if (this->AutomaticConvergence && !result.Converged)

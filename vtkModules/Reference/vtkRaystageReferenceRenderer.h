@@ -167,6 +167,7 @@ private:
 
   // The scalars to render, or null after reporting why not.
   vtkDataArray* SelectScalars(vtkImageData* image, vtkInformationVector** inputVector);
+
 };
 
 #endif

@@ -2,6 +2,7 @@
 
 #include "vtkRaystageScalars.h"
 
+#include "ReferenceComponents.h"
 #include "ReferenceRayTrace.h"
 
 #include "vtkCamera.h"
@@ -130,13 +131,43 @@ raystage::ReferenceCamera MakeCamera(
     ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1)), ToGlm(textureToWorld));
 }
 
+namespace
+{
+// Dependent RGBA: the values the stock mapper reads (8/16-bit texels over the type's
+// maximum, floats as they are, the rest over [lo, hi]); the opacity component's
+// as the data value its table (over [lo, hi]) is read at.
+void DirectValues(int type, double lo, double hi, bool opacity, std::vector<double>& values)
+{
+  const double divisor = type == VTK_UNSIGNED_CHAR ? VTK_UNSIGNED_CHAR_MAX
+    : (type == VTK_CHAR || type == VTK_SIGNED_CHAR) ? VTK_SIGNED_CHAR_MAX
+    : type == VTK_UNSIGNED_SHORT                    ? VTK_UNSIGNED_SHORT_MAX
+    : type == VTK_SHORT                             ? VTK_SHORT_MAX
+    : type == VTK_FLOAT                             ? 1.0
+                                                    : 0.0;
+  const double width = hi > lo ? hi - lo : 1.0;
+  for (double& v : values)
+  {
+    const double x = divisor > 0.0 ? v / divisor : (v - lo) / width;
+    v = opacity ? lo + std::min(std::max(x, 0.0), 1.0) * (hi - lo) : x;
+  }
+}
+} // namespace
+
 bool MakeTransferFunction(
   vtkVolumeProperty* property, raystage::ReferenceTransferFunction& out, std::string& error)
 {
-  vtkPiecewiseFunction* opacity = property ? property->GetScalarOpacity(0) : nullptr;
-  const bool rgb = property && property->GetColorChannels(0) == 3;
-  vtkColorTransferFunction* color = rgb ? property->GetRGBTransferFunction(0) : nullptr;
-  vtkPiecewiseFunction* gray = property && !rgb ? property->GetGrayTransferFunction(0) : nullptr;
+  return MakeTransferFunction(
+    property, 0, property ? property->GetScalarOpacityUnitDistance(0) : 1.0, out, error);
+}
+
+bool MakeTransferFunction(vtkVolumeProperty* property, int component, double unitDistance,
+  raystage::ReferenceTransferFunction& out, std::string& error)
+{
+  vtkPiecewiseFunction* opacity = property ? property->GetScalarOpacity(component) : nullptr;
+  const bool rgb = property && property->GetColorChannels(component) == 3;
+  vtkColorTransferFunction* color = rgb ? property->GetRGBTransferFunction(component) : nullptr;
+  vtkPiecewiseFunction* gray =
+    property && !rgb ? property->GetGrayTransferFunction(component) : nullptr;
   if (!opacity || (!color && !gray))
   {
     error = "the volume property has no scalar opacity or colour function";
@@ -171,9 +202,57 @@ bool MakeTransferFunction(
     table[i] = glm::dvec4(colors[3 * i], colors[3 * i + 1], colors[3 * i + 2],
       std::isfinite(alphas[i]) ? std::min(1.0, std::max(0.0, alphas[i])) : 0.0);
   }
-  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
-  out = raystage::ReferenceTransferFunction(lo, hi, table, unitDistance > 0.0 ? unitDistance : 1.0);
+  const bool usable = unitDistance > 0.0 && std::isfinite(unitDistance);
+  out = raystage::ReferenceTransferFunction(lo, hi, table, usable ? unitDistance : 1.0);
   return true;
+}
+
+bool DrawsAllComponents(vtkDataArray* scalars, vtkVolumeProperty* property, int vectorMode)
+{
+  const int n = scalars ? scalars->GetNumberOfComponents() : 1;
+  if (!property || n < 2 || n > 4)
+  {
+    return false;
+  }
+  return property->GetIndependentComponents() ? vectorMode == vtkRaystageScalars::NO_VECTOR_MODE
+                                              : (n == 2 || n == 4);
+}
+
+std::unique_ptr<raystage::ReferenceClassifier> MakeComponentClassifier(
+  vtkDataArray* scalars, const int dimensions[3], vtkVolumeProperty* property, std::string& error)
+{
+  const int n = scalars->GetNumberOfComponents();
+  const bool independent = property->GetIndependentComponents() != 0;
+  const auto mode = independent ? raystage::ReferenceComponentMode::Independent
+    : (n == 4 ? raystage::ReferenceComponentMode::DependentRGBA
+              : raystage::ReferenceComponentMode::LuminanceAlpha);
+  std::vector<raystage::ReferenceComponent> components(n);
+  for (int c = 0; c < n; ++c)
+  {
+    raystage::ReferenceComponent& component = components[c];
+    std::vector<double> values = vtkRaystageScalars::Read(scalars, vtkRaystageScalars::COMPONENT, c);
+    double range[2];
+    vtkRaystageScalars::FiniteRange(values, range);
+    component.Lo = range[0];
+    component.Hi = range[1];
+    if (mode == raystage::ReferenceComponentMode::DependentRGBA)
+    {
+      DirectValues(scalars->GetDataType(), component.Lo, component.Hi, c == 3, values);
+    }
+    component.Values = raystage::ReferenceVolume(
+      glm::ivec3(dimensions[0], dimensions[1], dimensions[2]), std::move(values));
+    component.Weight = property->GetComponentWeight(c);
+    // Dependent components share component 0's functions; the opacity reads its own unit distance.
+    if (!MakeTransferFunction(property, independent ? c : 0,
+          property->GetScalarOpacityUnitDistance(c), component.Function, error))
+    {
+      return nullptr;
+    }
+  }
+  std::unique_ptr<raystage::ReferenceClassifier> classifier(
+    new raystage::ReferenceComponentClassifier(mode, std::move(components)));
+  error = classifier->Check();
+  return error.empty() ? std::move(classifier) : nullptr;
 }
 
 raystage::ReferenceVolume MakeVolume(

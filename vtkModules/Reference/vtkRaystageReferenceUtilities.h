@@ -20,6 +20,7 @@
 #include "FloatImage.h"        // RaystageCore
 #include "ReferenceRenderer.h" // RaystageCore
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,27 @@ constexpr int TransferFunctionTableSize = 65536;
  */
 RAYSTAGEREFERENCE_EXPORT bool MakeTransferFunction(vtkVolumeProperty* property,
   raystage::ReferenceTransferFunction& out, std::string& error);
+
+/// The same for the functions of component `component` and the given unit distance.
+RAYSTAGEREFERENCE_EXPORT bool MakeTransferFunction(vtkVolumeProperty* property, int component,
+  double unitDistance, raystage::ReferenceTransferFunction& out, std::string& error);
+
+/**
+ * Whether vtkRaystageMapper draws every component of `scalars` together
+ * (vtkRaystageModuleChoice::ReadsAllComponents, the same rule): 2 or 4
+ * dependent components, or 2 to 4 independent ones without a vector mode.
+ */
+RAYSTAGEREFERENCE_EXPORT bool DrawsAllComponents(
+  vtkDataArray* scalars, vtkVolumeProperty* property, int vectorMode);
+
+/**
+ * The reference classifier of the components of `scalars` (DrawsAllComponents)
+ * as vtkRaystageMapper's multi-component classifications draw them: the
+ * values, functions, unit distances and weights the stock mapper reads
+ * (raystage::ReferenceComponentClassifier). Null with `error` set if it cannot be made.
+ */
+RAYSTAGEREFERENCE_EXPORT std::unique_ptr<raystage::ReferenceClassifier> MakeComponentClassifier(
+  vtkDataArray* scalars, const int dimensions[3], vtkVolumeProperty* property, std::string& error);
 
 /**
  * One double per point of a 3D image: component `component` of `scalars`, or
