@@ -556,7 +556,7 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   plan.Proxy = this->ChooseProxy(plan.Config, note);
   plan.Cropped = this->ChooseCropBox(image, plan, note);
   this->ReportConfigurationNote(note);
-  plan.EntryExit = this->ChooseEntryExit(plan.TightProxy || plan.Proxy || plan.Cropped);
+  plan.EntryExit = this->ChooseEntryExit(plan);
   plan.Config.Set(Slot::EntryExit,
                   vtkRaystageModules::FindByName(Slot::EntryExit, plan.EntryExit->GetModuleName()));
   if (!plan.Config.Get(Slot::EntryExit))
@@ -715,14 +715,25 @@ bool vtkRaystageMapper::ChooseCropBox(vtkImageData* image, vtkRaystageFramePlan&
   return true;
 }
 
-vtkRaystageEntryExitProvider* vtkRaystageMapper::ChooseEntryExit(bool needsProxy)
+vtkRaystageEntryExitProvider* vtkRaystageMapper::ChooseEntryExit(const vtkRaystageFramePlan& plan)
 {
-  if (this->EntryExitProvider)
+  // A connected proxy is rasterised; the box, its crop and the tight hull of
+  // the visible blocks are one convex cut, computed per ray.
+  vtkRaystageEntryExitProvider* chosen = this->EntryExitProvider;
+  if (!chosen)
   {
-    return this->EntryExitProvider;
+    chosen = plan.Proxy ? static_cast<vtkRaystageEntryExitProvider*>(this->EntryExitPoints)
+                        : static_cast<vtkRaystageEntryExitProvider*>(this->BoxEntryExit);
   }
-  return needsProxy ? static_cast<vtkRaystageEntryExitProvider*>(this->EntryExitPoints)
-                    : static_cast<vtkRaystageEntryExitProvider*>(this->BoxEntryExit);
+  static const std::vector<double> noPlanes;
+  const std::vector<double>& planes =
+    plan.TightProxy ? this->EmptySpace->GetTightPlanes() : noPlanes;
+  auto* box = vtkRaystageBoxEntryExit::SafeDownCast(chosen);
+  if (box && !box->SetCut(plan.CropBox, planes) && !this->EntryExitProvider)
+  {
+    chosen = this->EntryExitPoints; // more planes than the module holds
+  }
+  return chosen;
 }
 
 //------------------------------------------------------------------------------

@@ -5,9 +5,10 @@
  * Renders the point scalars of a vtkImageData (input port 0) by ray casting
  * between entry and exit points from an entry/exit provider (stage 2, a
  * vtkRaystageEntryExitProvider): by default vtkRaystageEntryExitPoints, which
- * rasterises a proxy geometry (the output of vtkRaystageProxyGeometry connected
- * to input port 1, or the tight hull of the visible blocks), or, for the plain
- * box of the volume, vtkRaystageBoxEntryExit, which needs no render passes.
+ * rasterises a proxy geometry connected to input port 1 (the output of
+ * vtkRaystageProxyGeometry), or else vtkRaystageBoxEntryExit, which computes
+ * entry and exit per ray for the box cut to the cropping sub-volume and the
+ * tight hull of the visible blocks, with no render passes or targets.
  * SetEntryExitProvider puts another one in place.
  *
  * The fragment program is the skeleton shaders/raycast.glsl with one module per
@@ -470,7 +471,7 @@ protected:
   vtkPolyData* ChooseProxy(const vtkRaystageShaderConfiguration& config, std::string& note);
   /// The vtkVolumeMapper cropping sub-volume in texture space (plan.CropBox), if it applies.
   bool ChooseCropBox(vtkImageData* image, vtkRaystageFramePlan& plan, std::string& note);
-  vtkRaystageEntryExitProvider* ChooseEntryExit(bool needsProxy);
+  vtkRaystageEntryExitProvider* ChooseEntryExit(const vtkRaystageFramePlan& plan);
 
   /// The whole dataset's box and shared faces in this image's texture space.
   void ComputeLattice(vtkImageData* image, vtkRaystageFramePlan& plan) const;
