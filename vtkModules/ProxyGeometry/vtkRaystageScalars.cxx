@@ -153,6 +153,39 @@ std::array<double, 2> ChunkedFiniteRange(vtkDataArray* scalars, int vectorMode, 
   return range;
 }
 
+// The range of one component of an integer array, read in its own type (all
+// its values are finite). vtkDataArray::GetRange takes about 55 ns a value here
+// (57 s for a 1024^3 unsigned char array); this loop about 1 ns.
+struct IntegerRangeWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, int component, double range[2]) const
+  {
+    using T = vtk::GetAPIType<ArrayT>;
+    const auto tuples = vtk::DataArrayTupleRange(array);
+    vtkSMPThreadLocal<std::array<T, 2>> local(
+      std::array<T, 2>{ std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest() });
+    vtkSMPTools::For(0, tuples.size(), [&](vtkIdType begin, vtkIdType end) {
+      std::array<T, 2>& found = local.Local();
+      T lo = found[0], hi = found[1];
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const T v = tuples[i][component];
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+      found = { lo, hi };
+    });
+    range[0] = std::numeric_limits<double>::max();
+    range[1] = std::numeric_limits<double>::lowest();
+    for (const std::array<T, 2>& found : local)
+    {
+      range[0] = std::min(range[0], static_cast<double>(found[0]));
+      range[1] = std::max(range[1], static_cast<double>(found[1]));
+    }
+  }
+};
+
 std::array<double, 2> ReadFiniteRange(vtkDataArray* scalars, int vectorMode, int component)
 {
   return vtkRaystageScalars::NeedsDoublePrecision(scalars)
@@ -326,15 +359,15 @@ void vtkRaystageScalars::FindFiniteRange(
     return;
   }
   // One component: its values are exact in float unless NeedsDoublePrecision,
-  // so the array's cached range is the range of what is uploaded. Integers are
-  // all finite: their range is the one ParaView has already computed (for the
-  // colour map), where the finite range would be a second pass.
+  // so the range of the array's values is the range of what is uploaded.
+  // Integers are all finite: one typed pass finds their range.
   const int type = scalars->GetDataType();
   if (type == VTK_FLOAT || type == VTK_DOUBLE)
   {
     scalars->GetFiniteRange(range, component);
   }
-  else
+  else if (!vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Integrals>::Execute(
+             scalars, IntegerRangeWorker{}, component, range))
   {
     scalars->GetRange(range, component);
   }

@@ -104,8 +104,9 @@ public:
 
   /**
    * The finite range of the values ReadNormalised() reads, without a copy of
-   * the array: its cached finite range for one component, the magnitudes read a
-   * chunk at a time otherwise. (0, 0) when there is no finite value.
+   * the array: one typed pass (integers) or the finite range (floats) for one
+   * component, the magnitudes read a chunk at a time otherwise. (0, 0) when
+   * there is no finite value.
    */
   static void FindFiniteRange(
     vtkDataArray* scalars, int vectorMode, int vectorComponent, double range[2]);
