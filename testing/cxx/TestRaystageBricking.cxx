@@ -1,6 +1,7 @@
 // Bricking (issue 11) through the mapper: forced bricks of 32 cells on a sparse 128^3
 // volume against the one texture, every compositing mode, central and Sobel gradients and
-// pre-integration, empty-space skipping on (RMSE <= 0.5/255 each); residency (a
+// pre-integration, the 2D transfer function, empty-space skipping on (RMSE <= 0.5/255
+// each, and equal sample counts from the statistics pass); residency (a
 // transfer-function edit that makes more blocks visible uploads their bricks, and the image
 // still matches the one texture); and an axis past GL_MAX_3D_TEXTURE_SIZE (2100 x 64 x 64)
 // against the same function sampled at 1050 x 64 x 64, which fits one texture (within 1/255),
@@ -128,6 +129,76 @@ int CompareModes(vtkRenderWindow* window, vtkRaystageMapper* mapper)
       ++failures;
     }
   }
+  return failures;
+}
+
+// A 64 x 64 2D function (value x gradient magnitude, the mapper's default axes):
+// colour by value, opaque above a value of 0.2 and below 80% of the gradient axis.
+vtkSmartPointer<vtkImageData> MakeFunction2D()
+{
+  auto function = vtkSmartPointer<vtkImageData>::New();
+  function->SetDimensions(64, 64, 1);
+  function->AllocateScalars(VTK_FLOAT, 4);
+  vtkDataArray* rgba = function->GetPointData()->GetScalars();
+  for (int j = 0; j < 64; ++j)
+  {
+    for (int i = 0; i < 64; ++i)
+    {
+      const double value = i / 63.0;
+      const double a = value > 0.2 && j < 51 ? 0.2 + 0.6 * value : 0.0;
+      const double tuple[4] = { value, 1.0 - 0.5 * value, 0.3, a };
+      rgba->SetTuple(j * 64 + i, tuple);
+    }
+  }
+  return function;
+}
+
+// One frame with the one texture and one with bricks of 32 cells: RMSE, and the
+// sample counts (the lattice and the skipped blocks are the bricks' too).
+int CompareOneSetting(vtkRenderWindow* window, vtkRaystageMapper* mapper, const char* name)
+{
+  mapper->SetMaximumBrickSize(0);
+  auto single = raystage_test::Capture(window);
+  const vtkRaystageFrameStatistics one = mapper->GetLastFrameStatistics();
+  mapper->SetMaximumBrickSize(32);
+  auto bricked = raystage_test::Capture(window);
+  const vtkRaystageFrameStatistics cut = mapper->GetLastFrameStatistics();
+  const double rmse = raystage_test::RMSE255(bricked, single);
+  double background[3];
+  window->GetRenderers()->GetFirstRenderer()->GetBackground(background);
+  const double content = raystage_test::MeanDifferenceFrom(bricked, background);
+  std::printf("%-20s %8.4f/255, content %.2f, bricks %d/%d; samples %lld and %lld, in visible blocks %lld and "
+              "%lld (one texture, bricked)\n",
+    name, rmse, content, cut.ResidentBricks, cut.Bricks, static_cast<long long>(one.SamplesTaken),
+    static_cast<long long>(cut.SamplesTaken), static_cast<long long>(one.SamplesInNonEmptyBlocks),
+    static_cast<long long>(cut.SamplesInNonEmptyBlocks));
+  if (!(rmse <= 0.5) || content < 0.1 || cut.Bricks != 64 || one.SamplesTaken == 0 ||
+    one.SamplesTaken != cut.SamplesTaken ||
+    one.SamplesInNonEmptyBlocks != cut.SamplesInNonEmptyBlocks)
+  {
+    std::printf("FAILED: %s bricked differs from the one texture\n", name);
+    return 1;
+  }
+  return 0;
+}
+
+// The 2D transfer function (its gradient-magnitude block grid decides residency
+// and skipping) and the statistics pass, across brick seams.
+int Compare2DAndStatistics(vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkVolume* volume)
+{
+  mapper->CollectStatisticsOn();
+  SetMode(mapper, Modes[0]);
+  int failures = CompareOneSetting(window, mapper, "DVR statistics");
+  vtkVolumeProperty* property = volume->GetProperty();
+  property->SetTransferFunction2D(MakeFunction2D());
+  property->SetTransferFunctionModeTo2D();
+  mapper->SetClassificationMode(M::TRANSFER_FUNCTION_2D);
+  failures += CompareOneSetting(window, mapper, "DVR 2D TF");
+  mapper->SetShadingMode(M::PHONG);
+  failures += CompareOneSetting(window, mapper, "DVR 2D TF Phong");
+  property->SetTransferFunctionModeTo1D();
+  SetMode(mapper, Modes[0]);
+  mapper->CollectStatisticsOff();
   return failures;
 }
 
@@ -278,6 +349,7 @@ int TestRaystageBricking(int, char*[])
   volume->GetProperty()->SetSpecular(0.3);
   volume->GetProperty()->GetIsoSurfaceValues()->SetValue(0, 0.5);
   int failures = CompareModes(window, mapper);
+  failures += Compare2DAndStatistics(window, mapper, volume);
   failures += CompareNative(window, mapper, image, volume);
   failures += CheckResidency(window, mapper, volume);
   failures += CompareSpeed(window, mapper);
