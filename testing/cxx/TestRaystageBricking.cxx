@@ -202,6 +202,37 @@ int Compare2DAndStatistics(vtkRenderWindow* window, vtkRaystageMapper* mapper, v
   return failures;
 }
 
+// Memory for what is visible under the texture budget: a 256^3 float volume (64 MiB,
+// vtkRaystageVolumeTexture::SparseBrickingBytes) whose visible blocks fill at most half
+// of its 64-cell bricks is cut into bricks and holds only those; skipping off (no
+// culling) keeps one texture, and both draw the same picture.
+int CheckSparseBricking()
+{
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->EmptySpaceSkippingOff();
+  auto image = raystage_test::MakeAnalyticVolume(256, Blobs);
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 160, 30, 20);
+  vtkVolume* volume = raystage_test::SceneVolume(window);
+  UseTransferFunction(volume->GetProperty(), 0.5);
+  auto whole = raystage_test::Capture(window);
+  const vtkRaystageFrameStatistics one = mapper->GetLastFrameStatistics();
+  mapper->EmptySpaceSkippingOn();
+  auto sparse = raystage_test::Capture(window);
+  const vtkRaystageFrameStatistics cut = mapper->GetLastFrameStatistics();
+  const double rmse = raystage_test::RMSE255(sparse, whole);
+  std::printf("sparse 256^3 float: skipping off %d brick(s), %.2f MiB; on %d/%d bricks resident, "
+              "%.2f MiB; RMSE %.4f/255\n",
+    one.Bricks, one.ResidentTextureBytes / 1048576.0, cut.ResidentBricks, cut.Bricks,
+    cut.ResidentTextureBytes / 1048576.0, rmse);
+  if (one.Bricks != 1 || cut.Bricks != 64 || 2 * cut.ResidentBricks > cut.Bricks ||
+    !(cut.ResidentTextureBytes < 0.6 * one.ResidentTextureBytes) || !(rmse <= 0.5))
+  {
+    std::printf("FAILED: a sparse volume over 64 MiB holds only its visible bricks\n");
+    return 1;
+  }
+  return 0;
+}
+
 // A transfer function that shows only the blobs' cores, then one that shows more of them.
 int CheckResidency(vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkVolume* volume)
 {
@@ -354,6 +385,7 @@ int TestRaystageBricking(int, char*[])
   failures += CheckResidency(window, mapper, volume);
   failures += CompareSpeed(window, mapper);
   failures += CheckOverLimit();
+  failures += CheckSparseBricking();
   std::printf("%s\n", failures ? "FAILED" : "PASSED");
   return failures ? 1 : 0;
 }

@@ -80,8 +80,8 @@ bool vtkRaystageVolumeTexture::IsBricked() const
   return !this->Bricks->GetLayout().IsSingleBrick();
 }
 
-bool vtkRaystageVolumeTexture::LayOutBricks(
-  vtkOpenGLRenderWindow* window, vtkDataArray* scalars, int vectorMode, int component)
+raystage::BrickLayoutOptions vtkRaystageVolumeTexture::MakeBrickLayoutOptions(
+  vtkOpenGLRenderWindow* window) const
 {
   raystage::BrickLayoutOptions options;
   const int limit = vtkTextureObject::GetMaximumTextureSize3D(window);
@@ -89,9 +89,19 @@ bool vtkRaystageVolumeTexture::LayOutBricks(
   options.BudgetBytes = this->BudgetBytes;
   options.BytesPerVoxel = this->Format.BytesPerVoxel;
   options.MaximumBrickSize = this->MaximumBrickSize;
+  if (this->SparseBricked && options.MaximumBrickSize <= 0)
+  {
+    options.MaximumBrickSize = raystage::BrickLayout::DefaultBrickSize;
+  }
+  return options;
+}
+
+bool vtkRaystageVolumeTexture::LayOutBricks(
+  vtkOpenGLRenderWindow* window, vtkDataArray* scalars, int vectorMode, int component)
+{
   const glm::ivec3 dims(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2]);
-  this->Bricks->SetVolume(raystage::BrickLayout::Choose(dims, options), scalars, vectorMode,
-    component, this->DataRange, this->Format);
+  this->Bricks->SetVolume(raystage::BrickLayout::Choose(dims, this->MakeBrickLayoutOptions(window)),
+    scalars, vectorMode, component, this->DataRange, this->Format);
   this->UploadedBudgetBytes = this->BudgetBytes;
   this->UploadedMaximumBrickSize = this->MaximumBrickSize;
   if (!this->IsBricked())
@@ -103,12 +113,43 @@ bool vtkRaystageVolumeTexture::LayOutBricks(
   return true;
 }
 
+bool vtkRaystageVolumeTexture::IsWorthBricking(
+  vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy& occupancy)
+{
+  const double bytes = static_cast<double>(this->Format.BytesPerVoxel) * this->Dimensions[0] *
+    this->Dimensions[1] * this->Dimensions[2];
+  if (this->SparseBricked || !this->UploadedScalars || bytes < SparseBrickingBytes)
+  {
+    return false;
+  }
+  raystage::BrickLayoutOptions options = this->MakeBrickLayoutOptions(window);
+  options.MaximumBrickSize = raystage::BrickLayout::DefaultBrickSize;
+  const glm::ivec3 dims(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2]);
+  const raystage::BrickLayout layout = raystage::BrickLayout::Choose(dims, options);
+  if (occupancy.Layout.PointDims != layout.GetPointDims())
+  {
+    return false;
+  }
+  const std::vector<uint8_t> resident = raystage::ComputeResidentBricks(layout, occupancy);
+  const size_t count = static_cast<size_t>(std::count(resident.begin(), resident.end(), 1));
+  return 2 * count <= resident.size();
+}
+
 bool vtkRaystageVolumeTexture::UpdateResidency(
   vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy* occupancy, std::string& error)
 {
   if (!this->IsBricked())
   {
-    return true;
+    if (!occupancy || !this->IsWorthBricking(window, *occupancy))
+    {
+      return true;
+    }
+    this->SparseBricked = true;
+    if (!this->LayOutBricks(
+          window, this->UploadedScalars, this->UploadedVectorMode, this->UploadedComponent))
+    {
+      return true;
+    }
   }
   const raystage::BrickLayout& layout = this->Bricks->GetLayout();
   std::vector<uint8_t> resident(layout.GetNumberOfBricks(), 1);
@@ -176,6 +217,7 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   }
   this->Format =
     vtkRaystageVolumeUpload::ChooseFormat(scalars, vectorMode, component, this->DataRange);
+  this->SparseBricked = false; // decided again by the next UpdateResidency
   // Bricked, the bricks are uploaded by UpdateResidency; else the one texture now.
   const bool bricked = this->LayOutBricks(window, scalars, vectorMode, component);
   if (!bricked && !this->CreateSingleTexture(window, scalars, vectorMode, component))
@@ -190,6 +232,7 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   this->UploadTime = dataTime;
   this->UploadedScalars = scalars;
   this->UploadedMode = mode;
+  this->UploadedVectorMode = vectorMode;
   this->UploadedComponent = component;
   return true;
 }

@@ -64,6 +64,7 @@ protected:
 namespace raystage
 {
 struct BlockOccupancy;
+struct BrickLayoutOptions;
 }
 
 /**
@@ -91,7 +92,10 @@ public:
   /**
    * Bricked volumes: makes resident the bricks with a visible block of
    * `occupancy` within two points (raystage::ComputeResidentBricks), or every
-   * brick for nullptr, and uploads what is new. True at once for one texture.
+   * brick for nullptr, and uploads what is new. One texture of at least
+   * SparseBrickingBytes is first cut into bricks when `occupancy` leaves at
+   * most half of them resident (memory for what is visible; the next upload
+   * decides again). True at once for one texture that stays one.
    */
   bool UpdateResidency(
     vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy* occupancy, std::string& error);
@@ -122,7 +126,13 @@ public:
   void UnbindVolume();
   void Release(vtkWindow* window) override;
 
+  /// One-texture volumes smaller than this stay one texture however sparse (bricks cost time).
+  static constexpr double SparseBrickingBytes = 64.0 * 1024.0 * 1024.0;
+
 private:
+  /// Whether one texture is to be cut into bricks under `occupancy` (see UpdateResidency).
+  bool IsWorthBricking(vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy& occupancy);
+  raystage::BrickLayoutOptions MakeBrickLayoutOptions(vtkOpenGLRenderWindow* window) const;
   /// Lays out the bricks; false when the volume is one texture (uploaded by Update itself).
   bool LayOutBricks(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, int vectorMode,
     int component);
@@ -140,7 +150,9 @@ private:
   vtkMTimeType UploadTime = 0;
   vtkDataArray* UploadedScalars = nullptr; // identity only
   int UploadedMode = -2;
+  int UploadedVectorMode = -1;
   int UploadedComponent = -1;
+  bool SparseBricked = false; // cut into bricks by UpdateResidency, not by size
   double DataRange[2] = { 0, 1 };
   bool SharedRange = false; // DataRange was given, not found
   int Dimensions[3] = { 0, 0, 0 };
