@@ -26,6 +26,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <initializer_list>
 
@@ -118,10 +119,13 @@ bool vtkRaystageVolumeTexture::IsWorthBricking(
 {
   const double bytes = static_cast<double>(this->Format.BytesPerVoxel) * this->Dimensions[0] *
     this->Dimensions[1] * this->Dimensions[2];
-  if (this->SparseBricked || !this->UploadedScalars || bytes < SparseBrickingBytes)
+  // Asked again only when what is visible changed (a new upload forgets).
+  const std::array<size_t, 2> checked = { occupancy.OccupiedBlocks, occupancy.EmptyBlocks };
+  if (!this->UploadedScalars || bytes < SparseBrickingBytes || checked == this->SparseChecked)
   {
     return false;
   }
+  this->SparseChecked = checked;
   raystage::BrickLayoutOptions options = this->MakeBrickLayoutOptions(window);
   options.MaximumBrickSize = raystage::BrickLayout::DefaultBrickSize;
   const glm::ivec3 dims(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2]);
@@ -140,15 +144,14 @@ bool vtkRaystageVolumeTexture::UpdateResidency(
 {
   if (!this->IsBricked())
   {
-    if (!occupancy || !this->IsWorthBricking(window, *occupancy))
+    const bool pending = this->SingleTexturePending;
+    this->SingleTexturePending = false;
+    this->SparseBricked = occupancy && this->IsWorthBricking(window, *occupancy);
+    if (!this->SparseBricked ||
+      !this->LayOutBricks(
+        window, this->UploadedScalars, this->UploadedVectorMode, this->UploadedComponent))
     {
-      return true;
-    }
-    this->SparseBricked = true;
-    if (!this->LayOutBricks(
-          window, this->UploadedScalars, this->UploadedVectorMode, this->UploadedComponent))
-    {
-      return true;
+      return pending ? this->UploadSingleTexture(window, error) : true;
     }
   }
   const raystage::BrickLayout& layout = this->Bricks->GetLayout();
@@ -197,7 +200,8 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     ? vtkRaystageScalars::MAGNITUDE
     : vtkRaystageScalars::COMPONENT;
   component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, component);
-  const bool ready = this->IsBricked() ? this->UploadedScalars != nullptr : this->IsReady();
+  const bool ready = this->UploadedScalars != nullptr &&
+    (this->IsBricked() || this->SingleTexturePending || this->IsReady());
   changed = !ready || dataTime > this->UploadTime || scalars != this->UploadedScalars ||
     this->BudgetBytes != this->UploadedBudgetBytes ||
     this->MaximumBrickSize != this->UploadedMaximumBrickSize ||
@@ -218,16 +222,10 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   this->Format =
     vtkRaystageVolumeUpload::ChooseFormat(scalars, vectorMode, component, this->DataRange);
   this->SparseBricked = false; // decided again by the next UpdateResidency
-  // Bricked, the bricks are uploaded by UpdateResidency; else the one texture now.
-  const bool bricked = this->LayOutBricks(window, scalars, vectorMode, component);
-  if (!bricked && !this->CreateSingleTexture(window, scalars, vectorMode, component))
-  {
-    error = "Raystage: could not create the 3D texture (" + std::to_string(this->Dimensions[0]) +
-      " x " + std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) +
-      ").";
-    this->UploadedScalars = nullptr;
-    return false;
-  }
+  this->SparseChecked = { 0, 0 };
+  // Texels are uploaded by UpdateResidency, once the frame knows what is visible:
+  // the bricks, or the one texture (unless it is worth cutting into bricks).
+  this->SingleTexturePending = !this->LayOutBricks(window, scalars, vectorMode, component);
   ++this->Version;
   this->UploadTime = dataTime;
   this->UploadedScalars = scalars;
@@ -235,6 +233,20 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   this->UploadedVectorMode = vectorMode;
   this->UploadedComponent = component;
   return true;
+}
+
+bool vtkRaystageVolumeTexture::UploadSingleTexture(vtkOpenGLRenderWindow* window, std::string& error)
+{
+  if (this->CreateSingleTexture(
+        window, this->UploadedScalars, this->UploadedVectorMode, this->UploadedComponent))
+  {
+    return true;
+  }
+  error = "Raystage: could not create the 3D texture (" + std::to_string(this->Dimensions[0]) +
+    " x " + std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) +
+    ").";
+  this->UploadedScalars = nullptr;
+  return false;
 }
 
 bool vtkRaystageVolumeTexture::CreateSingleTexture(

@@ -16,6 +16,7 @@
 #include "vtkRaystageVolumeUpload.h" // for vtkRaystageVolumeFormat
 #include "vtkTextureObject.h"
 
+#include <array>  // for std::array
 #include <memory>
 #include "vtkType.h"
 
@@ -90,12 +91,14 @@ public:
   /// More than one brick: the program must sample with volume/bricked, after UpdateResidency.
   bool IsBricked() const;
   /**
-   * Bricked volumes: makes resident the bricks with a visible block of
-   * `occupancy` within two points (raystage::ComputeResidentBricks), or every
-   * brick for nullptr, and uploads what is new. One texture of at least
-   * SparseBrickingBytes is first cut into bricks when `occupancy` leaves at
-   * most half of them resident (memory for what is visible; the next upload
-   * decides again). True at once for one texture that stays one.
+   * Uploads the texels after an Update. Bricked volumes: makes resident the
+   * bricks with a visible block of `occupancy` within two points
+   * (raystage::ComputeResidentBricks), or every brick for nullptr, and uploads
+   * what is new. A one-texture volume of at least SparseBrickingBytes is cut
+   * into bricks (before its texture is uploaded, when it is new) once
+   * `occupancy` leaves at most half of them resident: memory for what is
+   * visible. It stays bricked until new data is uploaded. False with `error`
+   * when the texture cannot be made.
    */
   bool UpdateResidency(
     vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy* occupancy, std::string& error);
@@ -108,11 +111,13 @@ public:
   ///@}
 
   /**
-   * Uploads `scalars` (one component or, by mode/component, of a vector) if
-   * they, their values, the mode or the shared range changed since the last
-   * upload. The values are normalised over their own finite range, or over
-   * `sharedRange` when given (all ranks' pieces of one dataset). False with
-   * `error` set when the texture cannot be made.
+   * Prepares an upload of `scalars` (one component or, by mode/component, of
+   * a vector) if they, their values, the mode or the shared range changed
+   * since the last upload: range, format and brick layout, with the texels
+   * left to UpdateResidency (so the block grid is built before the texture
+   * takes its memory). The values are normalised over their own finite
+   * range, or over `sharedRange` when given (all ranks' pieces of one
+   * dataset). False with `error` set when there is no finite value.
    */
   bool Update(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkDataArray* scalars,
     int vectorMode, int component, const double* sharedRange, bool& changed, std::string& error);
@@ -138,6 +143,8 @@ private:
     int component);
   bool CreateSingleTexture(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, int vectorMode,
     int component);
+  /// CreateSingleTexture of the prepared upload; false with `error` set.
+  bool UploadSingleTexture(vtkOpenGLRenderWindow* window, std::string& error);
   // The range to normalise over (found or shared); false when there is no finite value.
   bool FindRange(vtkDataArray* scalars, int vectorMode, int component, const double* sharedRange,
     std::string& error);
@@ -152,7 +159,9 @@ private:
   int UploadedMode = -2;
   int UploadedVectorMode = -1;
   int UploadedComponent = -1;
-  bool SparseBricked = false; // cut into bricks by UpdateResidency, not by size
+  bool SparseBricked = false;        // cut into bricks by UpdateResidency, not by size
+  bool SingleTexturePending = false; // prepared by Update, for UpdateResidency to upload
+  std::array<size_t, 2> SparseChecked = { { 0, 0 } }; // occupancy IsWorthBricking last saw
   double DataRange[2] = { 0, 1 };
   bool SharedRange = false; // DataRange was given, not found
   int Dimensions[3] = { 0, 0, 0 };
