@@ -11,6 +11,7 @@ set(python_tests
   TestRaystageCropping
   TestRaystagePanel
   TestRaystageRayTrace
+  TestRaystageRayTraceTable
   TestRaystageDepthProperty)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
