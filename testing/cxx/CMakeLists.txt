@@ -82,13 +82,14 @@ set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_COD
 # The math core alone: no VTK, no GL.
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
   TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx TestPreIntegration.cxx
-  TestBrickLayout.cxx TestReferenceRayTrace.cxx)
+  TestBrickLayout.cxx TestReferenceRayTrace.cxx TestStageView.cxx)
 target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
 add_test(NAME core.TestConvexProxy COMMAND RaystageCoreTests TestConvexProxy)
 add_test(NAME core.TestBlockGrid COMMAND RaystageCoreTests TestBlockGrid)
 add_test(NAME core.TestPreIntegration COMMAND RaystageCoreTests TestPreIntegration)
 add_test(NAME core.TestBrickLayout COMMAND RaystageCoreTests TestBrickLayout)
 add_test(NAME core.TestReferenceRayTrace COMMAND RaystageCoreTests TestReferenceRayTrace)
+add_test(NAME core.TestStageView COMMAND RaystageCoreTests TestStageView)
 foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
     TestReferenceOpacityCrossing
     TestImageMetrics)

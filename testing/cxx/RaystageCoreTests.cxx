@@ -12,6 +12,7 @@ int TestBlockGrid(int argc, char* argv[]);
 int TestPreIntegration(int argc, char* argv[]);
 int TestBrickLayout(int argc, char* argv[]);
 int TestReferenceRayTrace(int argc, char* argv[]);
+int TestStageView(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
 {
@@ -27,7 +28,8 @@ int main(int argc, char* argv[])
     { "TestExrRoundTrip", TestExrRoundTrip }, { "TestImageMetrics", TestImageMetrics },
     { "TestBlockGrid", TestBlockGrid }, { "TestPreIntegration", TestPreIntegration },
     { "TestBrickLayout", TestBrickLayout },
-    { "TestReferenceRayTrace", TestReferenceRayTrace } };
+    { "TestReferenceRayTrace", TestReferenceRayTrace },
+    { "TestStageView", TestStageView } };
   for (const Entry& test : tests)
   {
     if (argc > 1 && std::strcmp(argv[1], test.Name) == 0)

@@ -10,6 +10,7 @@ add_library(RaystageCore STATIC
   PreIntegration.cxx
   ReferenceRayTrace.cxx
   ReferenceRenderer.cxx
+  StageView.cxx
   TightProxy.cxx)
 target_include_directories(RaystageCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(RaystageCore PUBLIC glm::glm)
