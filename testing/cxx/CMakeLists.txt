@@ -47,6 +47,8 @@ list(APPEND plain_tests TestRaystageBricking)
 list(APPEND plain_tests TestRaystageRayTrace)
 # Issue 12: the volume writes depth (threshold crossing) for geometry drawn after it.
 list(APPEND plain_tests TestRaystageDepth)
+# Issue 12: the stage capture behind the Raystage Inspector (CaptureStages).
+list(APPEND plain_tests TestRaystageStages)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)

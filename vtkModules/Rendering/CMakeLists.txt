@@ -44,13 +44,17 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageResources
     vtkRaystageShaderComposer
     vtkRaystageShaderFolder
+    vtkRaystageStageCapture
     vtkRaystageStatisticsPass
     vtkRaystageVolumeUpload
+  NOWRAP_HEADERS
+    vtkRaystageStageFiles.h
   PRIVATE_HEADERS
     vtkRaystageFramePlan.h
     vtkRaystageMatrixUtilities.h
     vtkRaystageShaderLibrary.h
   SOURCES
+    vtkRaystageStageFiles.cxx
     "${CMAKE_CURRENT_BINARY_DIR}/vtkRaystageShaderLibrary.cxx"
     ${shader_sources})
 vtk_module_include(Raystage::Rendering PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")

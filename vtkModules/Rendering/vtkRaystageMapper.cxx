@@ -16,6 +16,7 @@
 #include "vtkRaystageResources.h"
 #include "vtkRaystageScalars.h"
 #include "vtkRaystageShaderComposer.h"
+#include "vtkRaystageStageCapture.h"
 #include "vtkRaystageStatisticsPass.h"
 
 #include "vtkCamera.h"
@@ -89,6 +90,7 @@ vtkRaystageMapper::vtkRaystageMapper()
   , StatisticsPass(new vtkRaystageStatisticsPass)
   , PieceCompositor(new vtkRaystagePieceCompositor)
   , RayTrace(new vtkRaystageRayTrace)
+  , StageCapture(new vtkRaystageStageCapture)
   , EntryExitTimer(new vtkOpenGLRenderTimer)
   , RayTraversalTimer(new vtkOpenGLRenderTimer)
 {
@@ -850,6 +852,10 @@ void vtkRaystageMapper::DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* re
   if (this->CombinesPieces())
   {
     this->DrawPartial(window, ren, vol, plan);
+    if (this->StageCapturePending)
+    {
+      this->RunStageCapture(window, ren, vol, plan);
+    }
     return;
   }
   vtkRaystageShaderConfiguration config = plan.Config;
@@ -871,6 +877,10 @@ void vtkRaystageMapper::DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* re
   if (this->TracePending)
   {
     this->RunTracePass(window, ren, vol, plan);
+  }
+  if (this->StageCapturePending)
+  {
+    this->RunStageCapture(window, ren, vol, plan);
   }
 }
 
@@ -1074,6 +1084,102 @@ void vtkRaystageMapper::RunTracePass(vtkOpenGLRenderWindow* window, vtkRenderer*
     this->Resources->Volume.GetDataRange(), pixel, this->CompositingEndReason(plan));
 }
 
+//------------------------------------------------------------------------------
+// The stage capture.
+
+void vtkRaystageMapper::CaptureStages()
+{
+  this->StageCapturePending = true;
+  this->Modified();
+}
+
+vtkImageData* vtkRaystageMapper::GetStageImage(int stage)
+{
+  return this->StageCapture->Get(stage);
+}
+
+const char* vtkRaystageMapper::GetStageName(int stage)
+{
+  return vtkRaystageStageCapture::Name(stage);
+}
+
+int vtkRaystageMapper::GetStageCaptureCount() const
+{
+  return this->StageCapture->GetCount();
+}
+
+bool vtkRaystageMapper::CaptureRayStage(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+  vtkVolume* vol, const vtkRaystageFramePlan& plan, int stage, const char* output,
+  bool writesDepth)
+{
+  // The frame's modules with the stage's output: its own program-cache entry
+  // (the Final one with the frame's depth is the frame's program itself).
+  vtkRaystageShaderConfiguration config = plan.Config;
+  const vtkRaystageModule* module = vtkRaystageModules::FindByName(Slot::Output, output);
+  config.Set(Slot::Output, module);
+  if (module && (module->Needs & RS_NEEDS_SAMPLE_COUNTS))
+  {
+    config.Set(Slot::Statistics, vtkRaystageModules::Find(Slot::Statistics, 1));
+  }
+  config.WritesDepth = writesDepth;
+  vtkShaderProgram* program = module ? this->FindOrBuildProgram(window, vol, config, false) : nullptr;
+  if (!program)
+  {
+    this->ReportError(std::string("Raystage: the stage capture's ") + output +
+      " program did not build; no stages were captured.");
+    return false;
+  }
+  this->StageCapture->DrawStage(window, stage,
+    [&] { this->DrawRayTraversal(window, ren, vol, program, config, plan); });
+  return true;
+}
+
+void vtkRaystageMapper::RunStageCapture(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+  vtkVolume* vol, const vtkRaystageFramePlan& plan)
+{
+  this->StageCapturePending = false;
+  vtkRaystageStageCapture& capture = *this->StageCapture;
+  capture.Begin(plan.Size);
+  // The proxy the frame's provider rasterised, or the box of the volume.
+  static const std::vector<float> box = vtkRaystageStageCapture::BoxTriangles();
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+  const std::vector<float>& triangles = plan.EntryExit->UsesProxyGeometry() && image
+    ? this->ProxySource->Triangles(image, plan.Proxy,
+        plan.TightProxy ? &this->EmptySpace->GetTightPlanes() : nullptr,
+        this->EmptySpace->GetNumberOfClassifications(), plan.CropBox)
+    : box;
+  float textureToClip[16];
+  vtkRaystageMatrixUtilities::ToColumnMajor(plan.TextureToClip, textureToClip);
+  if (!capture.DrawProxy(window, triangles, textureToClip, plan.Mirrored))
+  {
+    this->ReportError("Raystage: the stage capture's proxy program did not build.");
+    return;
+  }
+  const vtkRaystageModule* compositing = plan.Config.Get(Slot::Compositing);
+  const bool ok = this->CaptureRayStage(window, ren, vol, plan, STAGE_ENTRY_POINTS, "EntryPoints", false) &&
+    this->CaptureRayStage(window, ren, vol, plan, STAGE_EXIT_POINTS, "ExitPoints", false) &&
+    this->CaptureRayStage(window, ren, vol, plan, STAGE_SAMPLE_COUNT, "Statistics", false) &&
+    (!plan.Skipping ||
+      this->CaptureRayStage(window, ren, vol, plan, STAGE_SKIPPED_FRACTION, "SkippedFraction", false)) &&
+    (!compositing->HasDepth ||
+      this->CaptureRayStage(window, ren, vol, plan, STAGE_DEPTH, "Depth", true)) &&
+    this->CaptureRayStage(window, ren, vol, plan, STAGE_FINAL_COLOUR, "Final",
+      this->DebugOutput == FINAL && this->WritesDepthIn(plan.Config));
+  if (!ok)
+  {
+    return;
+  }
+  if (!plan.Skipping)
+  {
+    capture.FillEmpty(STAGE_SKIPPED_FRACTION, STAGE_ENTRY_POINTS); // nothing skipped
+  }
+  if (!compositing->HasDepth)
+  {
+    capture.FillEmpty(STAGE_DEPTH, -1); // this compositing writes no depth
+  }
+  capture.Finish();
+}
+
 void vtkRaystageMapper::RecordStatistics(const vtkRaystageFramePlan& plan)
 {
   vtkRaystageFrameStatistics& stats = this->Statistics;
@@ -1121,6 +1227,7 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->StatisticsPass->Release(window);
   this->PieceCompositor->Release(window);
   this->RayTrace->Release(window);
+  this->StageCapture->Release(window);
   this->EntryExitTimer->ReleaseGraphicsResources();
   this->RayTraversalTimer->ReleaseGraphicsResources();
   this->Superclass::ReleaseGraphicsResources(window);
@@ -1176,4 +1283,6 @@ void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Programs cached: " << this->GetNumberOfCachedPrograms() << " of at most "
      << this->GetProgramCacheCapacity() << "\n";
   os << indent << "NumberOfProgramBuilds: " << this->GetNumberOfProgramBuilds() << "\n";
+  os << indent << "StageCaptureCount: " << this->GetStageCaptureCount()
+     << (this->StageCapturePending ? " (capture pending)" : "") << "\n";
 }

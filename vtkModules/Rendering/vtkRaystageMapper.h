@@ -67,6 +67,7 @@ class vtkRaystageResourceSet;
 class vtkRaystageProxyGeometry;
 class vtkRaystageProxySource;
 class vtkRaystageStatisticsPass;
+class vtkRaystageStageCapture;
 class vtkRaystageRayTrace;
 class vtkTable;
 class vtkRaystagePieceCompositor;
@@ -428,6 +429,57 @@ public:
    */
   vtkTable* GetLastRayTrace();
 
+  /// The intermediate images the inspector shows (CaptureStages).
+  enum StageType
+  {
+    STAGE_PROXY_GEOMETRY = 0,   ///< proxy front faces coloured by texture coordinate (RGB), A = 1 where covered
+    STAGE_ENTRY_POINTS = 1,     ///< texture-space entry point (RGB), A = 1 where a ray starts
+    STAGE_EXIT_POINTS = 2,      ///< texture-space exit point (RGB), A = 1 where a ray starts
+    STAGE_RAY_LENGTH = 3,       ///< R = ray length in texture space (G = B = R), A = 1 where a ray starts
+    STAGE_SAMPLE_COUNT = 4,     ///< R = samples taken on the ray, G = samples in visible blocks, B = texture reads, A = 1 ray cast
+    STAGE_SKIPPED_FRACTION = 5, ///< R = fraction of the ray's lattice steps skipped as empty (G = B = R), A = 1 where a ray starts
+    STAGE_ACCUMULATED_OPACITY = 6, ///< R = G = B = A = the ray's accumulated opacity
+    STAGE_DEPTH = 7,            ///< R = window depth [0,1] written (threshold crossing / hit), G = B = R, A = 1 where written, else 0
+    STAGE_FINAL_COLOUR = 8,     ///< the pixel's float RGBA as the frame composites it (premultiplied)
+    NUMBER_OF_STAGES = 9
+  };
+
+  /**
+   * Asks the next render to also draw every stage into float targets (off
+   * screen, separate programs; the normal frame is unchanged). After the
+   * frame's own pass, each stage is drawn with the frame's configuration and
+   * that stage's Output module (output/entry_points, exit_points, statistics,
+   * skipped_fraction, depth, final) into a viewport-sized RGBA32F target and
+   * read back; the proxy geometry stage rasterises the frame's proxy
+   * triangles (the box of the volume for the box provider), nearest front
+   * face per pixel, before any near-plane cap or scene-depth clipping. Ray
+   * length and accumulated opacity are derived on the CPU from the entry/exit
+   * and final colour readbacks; the skipped fraction is 0 without drawing when
+   * the frame skips no empty space, and the depth stage is empty (A = 0) for
+   * compositing modes that have no depth (MIP, MinIP, Average, Additive,
+   * MIDA). The final colour is drawn by the frame's own Final program, so it
+   * equals the float value the frame blended (DebugOutput other than Final:
+   * the composited volume, not the debug view). On several ranks each rank
+   * captures its own piece (for MIP, MinIP, Average, Additive and MIDA: the
+   * piece's own final colour, not the combined one). Jittering is hashed on
+   * the window pixel: with a renderer viewport not at the window's origin its
+   * noise differs from the frame's. One request, one capture; nothing runs
+   * when none is requested.
+   */
+  void CaptureStages();
+
+  /// Whether a capture is requested for the next render.
+  bool IsStageCapturePending() const { return this->StageCapturePending; }
+
+  /// The last captured stage: viewport-sized vtkImageData, point array "RGBA" (float, 4 components, row 0 = bottom); nullptr before any capture.
+  vtkImageData* GetStageImage(int stage);
+
+  /// Stable short name ("proxy_geometry", "entry_points", "exit_points", "ray_length", "sample_count", "skipped_fraction", "accumulated_opacity", "depth", "final_colour"); nullptr out of range.
+  static const char* GetStageName(int stage);
+
+  /// Increases with each completed capture (the inspector refreshes when it changes).
+  int GetStageCaptureCount() const;
+
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -528,6 +580,13 @@ protected:
   void RunTracePass(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
                     const vtkRaystageFramePlan& plan);
   std::string CompositingEndReason(const vtkRaystageFramePlan& plan) const;
+  /// Draws and reads back every stage (CaptureStages) after the frame.
+  void RunStageCapture(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
+                       const vtkRaystageFramePlan& plan);
+  /// One stage: the frame's configuration with that Output module (by name) into a float target.
+  bool CaptureRayStage(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
+                       const vtkRaystageFramePlan& plan, int stage, const char* output,
+                       bool writesDepth);
   void ReadTimers();
 
   /// A warning about the configuration (a fallback), once per distinct message.
@@ -586,6 +645,8 @@ protected:
   std::unique_ptr<vtkRaystagePieceCompositor> PieceCompositor;
   std::unique_ptr<vtkRaystageRayTrace> RayTrace;
   bool TracePending = false;
+  std::unique_ptr<vtkRaystageStageCapture> StageCapture;
+  bool StageCapturePending = false;
   int TracedPixel[2] = { 0, 0 };
   vtkSmartPointer<vtkTable> LastRayTrace;
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };

@@ -126,6 +126,9 @@ std::deque<vtkRaystageModule> BuiltInModules()
     Module(Slot::Output, -1, "Partial", "output/partial"),
     Module(Slot::Output, -1, "Resolve", "output/resolve"),
     Module(Slot::Output, -1, "PieceOrder", "output/piece_order"),
+    // The stage capture's (vtkRaystageMapper::CaptureStages); Depth only with depth/write.
+    Module(Slot::Output, -1, "SkippedFraction", "output/skipped_fraction"),
+    Module(Slot::Output, -1, "Depth", "output/depth"),
     Module(Slot::Skipping, 0, "None", "skipping/none"),
     Module(Slot::Skipping, 1, "EmptyBlocks", "skipping/empty_blocks"),
     Module(Slot::Statistics, 0, "None", "statistics/none"),

@@ -1,0 +1,47 @@
+/**
+ * @file    vtkRaystageStageFiles.h
+ * @brief   The captured stages of a vtkRaystageMapper written as files (EXR and PNG).
+ *
+ * After a render that captured (vtkRaystageMapper::CaptureStages), WriteStages
+ * writes every stage as <folder>/<name>.exr (32-bit float RGBA, lossless,
+ * raystage::WriteExr) and <folder>/<name>.png (8 bits, to look at): the colour
+ * stages (proxy geometry, entry and exit points, final colour) as their RGB
+ * clamped to [0, 1]; the scalar stages (ray length, sample count, skipped
+ * fraction, accumulated opacity, depth) as R through a pseudo-colour ramp
+ * (dark blue, blue, cyan, yellow, white) from the image's finite minimum to
+ * its maximum over the pixels with A > 0, and those with A = 0 dark grey.
+ * In the Rendering module (not the plain Toolkit library) so the ParaView
+ * representation can call it.
+ */
+#ifndef vtkRaystageStageFiles_h
+#define vtkRaystageStageFiles_h
+
+#include "RaystageRenderingModule.h" // for export macro
+
+#include <string>
+
+class vtkImageData;
+class vtkRaystageMapper;
+
+namespace raystage_toolkit
+{
+/**
+ * Writes every captured stage of `mapper` into `folder` (created if missing).
+ * False, with `error` saying why, when the mapper has captured nothing yet,
+ * the folder cannot be made or a file cannot be written.
+ */
+RAYSTAGERENDERING_EXPORT bool WriteStages(
+  vtkRaystageMapper* mapper, const std::string& folder, std::string& error);
+
+/// Whether a stage is shown as its RGB (colour) rather than R through the ramp (scalar).
+RAYSTAGERENDERING_EXPORT bool IsColourStage(int stage);
+
+/**
+ * The 8-bit RGB picture of one stage image (point array "RGBA", 4 floats) as
+ * WriteStages puts in its PNG; nullptr if the image has no such array.
+ */
+RAYSTAGERENDERING_EXPORT vtkImageData* NewStagePicture(vtkImageData* stage, bool colour);
+} // namespace raystage_toolkit
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRaystageStageFiles.h
