@@ -4,8 +4,17 @@ set(raystage_ui_interfaces)
 set(raystage_ui_sources)
 if (PARAVIEW_USE_QT)
   find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
-  set(raystage_ui_interfaces pqRaystagePanelInterface)
+  # The Raystage Inspector (issue 12): a dock, hidden until opened from the View menu.
+  paraview_plugin_add_dock_window(
+    CLASS_NAME pqRaystageInspector
+    DOCK_AREA Right
+    INTERFACES raystage_dock_interfaces
+    SOURCES raystage_dock_sources)
+  set(raystage_ui_interfaces pqRaystagePanelInterface ${raystage_dock_interfaces})
   set(raystage_ui_sources
+    ${raystage_dock_sources}
+    qt/pqRaystageInspector.cxx
+    qt/pqRaystageInspector.h
     qt/pqRaystagePanelInterface.cxx
     qt/pqRaystagePanelInterface.h
     qt/pqRaystageHiddenPropertyDecorator.cxx
@@ -33,4 +42,7 @@ paraview_add_plugin(Raystage
   XML_DOCUMENTATION OFF)
 if (PARAVIEW_USE_QT)
   target_include_directories(Raystage PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/qt")
+  # The inspector: pqActiveObjects, pqObjectBuilder, and Core's StageView.
+  target_link_libraries(Raystage PRIVATE ParaView::pqApplicationComponents ParaView::pqCore
+    RaystageCore)
 endif ()

@@ -84,7 +84,8 @@ set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_COD
 # The math core alone: no VTK, no GL.
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
   TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx TestPreIntegration.cxx
-  TestBrickLayout.cxx TestReferenceRayTrace.cxx TestStageView.cxx)
+  TestBrickLayout.cxx TestReferenceRayTrace.cxx TestStageView.cxx
+  CheckStageExports.cxx)
 target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
 add_test(NAME core.TestConvexProxy COMMAND RaystageCoreTests TestConvexProxy)
 add_test(NAME core.TestBlockGrid COMMAND RaystageCoreTests TestBlockGrid)

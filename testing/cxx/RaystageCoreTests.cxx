@@ -13,6 +13,7 @@ int TestPreIntegration(int argc, char* argv[]);
 int TestBrickLayout(int argc, char* argv[]);
 int TestReferenceRayTrace(int argc, char* argv[]);
 int TestStageView(int argc, char* argv[]);
+int CheckStageExports(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
 {
@@ -29,7 +30,8 @@ int main(int argc, char* argv[])
     { "TestBlockGrid", TestBlockGrid }, { "TestPreIntegration", TestPreIntegration },
     { "TestBrickLayout", TestBrickLayout },
     { "TestReferenceRayTrace", TestReferenceRayTrace },
-    { "TestStageView", TestStageView } };
+    { "TestStageView", TestStageView },
+    { "CheckStageExports", CheckStageExports } };
   for (const Entry& test : tests)
   {
     if (argc > 1 && std::strcmp(argv[1], test.Name) == 0)

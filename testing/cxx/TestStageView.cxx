@@ -42,7 +42,7 @@ int CheckRangesAndNames()
       !StageChannelFromName("depth?", channel), "channel names");
   failures += Check(ResolveChannel("final_colour", StageChannel::Auto) == StageChannel::RGB &&
       ResolveChannel("ray_length", StageChannel::Auto) == StageChannel::R &&
-      ResolveChannel("depth", StageChannel::Auto) == StageChannel::Depth &&
+      ResolveChannel("depth", StageChannel::Auto) == StageChannel::R &&
       ResolveChannel("depth", StageChannel::G) == StageChannel::G, "Auto per stage");
   const ChannelRange depth = DisplayRange(image.data(), 4, StageChannel::Depth);
   failures += Check(depth.Valid && depth.Min == 0 && depth.Max == 1, "Depth range is [0, 1]");

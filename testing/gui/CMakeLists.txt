@@ -24,3 +24,35 @@ set_tests_properties(gui.TestRaystagePanel PROPERTIES
   PASS_REGULAR_EXPRESSION "is finished. Success =  true"
   FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;Unhandled error;ImageNotFound;Failed Image Test;Success =  false"
   TIMEOUT 300)
+
+# The Raystage Inspector (issue 12): opened from the View menu on a Wavelet shown
+# as Raystage, a capture, two thumbnails enlarged, Export into a fresh folder (its
+# 18 files and a final colour EXR that is not black checked by CheckStageExports
+# after the GUI run) and a picture of the panel compared with a baseline.
+set(GUI_OUTPUT "${gui_output}")
+set(INSPECTOR_EXPORT "${gui_output}/inspector-export")
+configure_file(TestRaystageInspectorGUI.xml.in
+  "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorGUI.xml" @ONLY)
+add_test(NAME gui.TestRaystageInspectorClean
+  COMMAND "${CMAKE_COMMAND}" -E rm -rf "${INSPECTOR_EXPORT}")
+set_tests_properties(gui.TestRaystageInspectorClean PROPERTIES
+  FIXTURES_SETUP raystage_inspector_clean)
+add_test(NAME gui.TestRaystageInspector
+  COMMAND "${PARAVIEW_EXECUTABLE}" --dr --plugins=Raystage
+    "--test-directory=${gui_output}"
+    "--test-script=${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorGUI.xml"
+    --exit)
+set_tests_properties(gui.TestRaystageInspector PROPERTIES
+  ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:Raystage>"
+  WORKING_DIRECTORY "${gui_output}"
+  FIXTURES_REQUIRED raystage_inspector_clean
+  FIXTURES_SETUP raystage_inspector_export
+  PASS_REGULAR_EXPRESSION "is finished. Success =  true"
+  FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;Unhandled error;ImageNotFound;Failed Image Test;Success =  false"
+  TIMEOUT 300)
+if (TARGET RaystageCoreTests)
+  add_test(NAME gui.TestRaystageInspectorExport
+    COMMAND RaystageCoreTests CheckStageExports "${INSPECTOR_EXPORT}")
+  set_tests_properties(gui.TestRaystageInspectorExport PROPERTIES
+    FIXTURES_REQUIRED raystage_inspector_export)
+endif ()

@@ -74,10 +74,6 @@ StageChannel ResolveChannel(const std::string& stageName, StageChannel channel)
   {
     return channel;
   }
-  if (stageName == "depth")
-  {
-    return StageChannel::Depth;
-  }
   return IsColourStage(stageName) ? StageChannel::RGB : StageChannel::R;
 }
 

@@ -20,7 +20,7 @@ namespace raystage
 /// What of a stage image is shown.
 enum class StageChannel
 {
-  Auto,  ///< the stage's natural view: RGB for colour stages, R ramped for scalar ones, Depth for depth
+  Auto,  ///< the stage's natural view: RGB for colour stages, R ramped over its range for scalar ones
   RGB,   ///< R, G, B clamped to [0, 1]; unwritten pixels dark grey
   R,     ///< one component through the ramp over its finite range (written pixels)
   G,
@@ -55,7 +55,7 @@ constexpr unsigned char UnwrittenGrey = 48;
 /// Whether a stage (by its short name, vtkRaystageMapper::GetStageName) holds colours, not a scalar.
 bool IsColourStage(const std::string& stageName);
 
-/// The channel Auto resolves to for a stage: RGB, R or Depth.
+/// The channel Auto resolves to for a stage: RGB (colour stages) or R (scalar ones, depth too).
 StageChannel ResolveChannel(const std::string& stageName, StageChannel channel);
 
 /**

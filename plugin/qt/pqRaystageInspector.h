@@ -1,0 +1,97 @@
+/**
+ * @class   pqRaystageInspector
+ * @brief   The Raystage Inspector: a dock panel showing every intermediate image
+ *          of the last frame of the active Raystage display (issue 12).
+ *
+ * It follows pqActiveObjects' active representation. When that is a display
+ * whose Representation is Raystage, "Capture" (and, with "Auto refresh" on,
+ * every render of its view while the dock is visible) asks the display's
+ * mapper for CaptureStages (in client/server: the display's CaptureStages
+ * command property), renders the view once more and reads the stage images
+ * (vtkRaystageMapper::GetStageImage) from the client-side representation: a
+ * grid of thumbnails (click one to enlarge it), a channel selector (Auto, RGB,
+ * R, G, B, A, Depth) with a pseudo-colour ramp and its legend for scalar
+ * channels (raystage::StageToDisplay), and a readout of the float RGBA under
+ * the cursor. In a client/server session the images stay on the server: the
+ * panel says so and Export writes them there.
+ *
+ * Export captures once and writes <name>.exr (float RGBA) and <name>.png of
+ * every stage into the chosen folder (raystage_toolkit::WriteStages); in
+ * client/server it sets the display's StageExportDirectory (a folder on the
+ * server) for one capture instead, where the representation has it. "Trace pixel": a click in the enlarged
+ * image sets the display's TracePixel, renders, and copies its LastRayTrace
+ * into a "Raystage Ray Trace" source (vtkRaystageRayTraceTable; created once,
+ * then updated) for the SpreadSheet and Line Chart views. The "Shader" tab
+ * shows the assembled fragment shader (FragmentShaderSource; the lines
+ * "//RAYSTAGE::<Slot>: <file>" and "//RAYSTAGE::ResumeSkeleton" that bound
+ * each module highlighted) and the last compile error the mapper reported.
+ *
+ * Hidden at start (View menu, "Raystage Inspector"), so ParaView's layout is
+ * unchanged until the user opens it.
+ */
+#ifndef pqRaystageInspector_h
+#define pqRaystageInspector_h
+
+#include <QDockWidget>
+
+#include <memory>
+
+class pqDataRepresentation;
+class vtkObject;
+class vtkSMProxy;
+
+class pqRaystageInspector : public QDockWidget
+{
+  Q_OBJECT
+  typedef QDockWidget Superclass;
+
+public:
+  explicit pqRaystageInspector(QWidget* parent = nullptr);
+  ~pqRaystageInspector() override;
+
+public Q_SLOTS:
+  /// Captures every stage of the active Raystage display and shows them.
+  void capture();
+  /// Writes every stage as EXR and PNG into the export folder (see the class comment).
+  void exportStages();
+  /// Saves a picture of the panel as PNG (the path field, else a file dialog).
+  void savePanelImage();
+
+protected:
+  bool eventFilter(QObject* object, QEvent* event) override;
+
+private Q_SLOTS:
+  void setRepresentation(pqDataRepresentation* display);
+  void onEndRender();
+  void browseExportFolder();
+  void updateImages();
+  void selectStage(int stage);
+
+private:
+  Q_DISABLE_COPY(pqRaystageInspector)
+
+  void buildPanel();
+  QWidget* buildImagesTab();
+  QWidget* buildShaderTab();
+  QWidget* buildControls();
+  void connectDisplay();
+  void disconnectDisplay();
+  /// Reads the captured images of the local mapper; false (and why, in the status) if none.
+  bool readStages();
+  void updateShaderTab();
+  void updateLegend(int stage);
+  void setStatus(const QString& text);
+  /// The stage image pixel under a point of the enlarged image; false outside it.
+  bool enlargedPixel(const QPoint& point, int& x, int& y) const;
+  void showReadout(const QPoint& point);
+  void tracePixel(int x, int y);
+  void copyTraceIntoSource(const QString& text);
+  /// Client/server: the representation writes the files on the server (StageExportDirectory).
+  void exportOnServer(vtkSMProxy* sub, const QString& folder);
+  void onMapperError(vtkObject* caller, unsigned long event, void* data);
+
+  struct pqInternals;
+  std::unique_ptr<pqInternals> Internals;
+};
+
+#endif
