@@ -154,6 +154,8 @@ struct pqRaystageInspector::pqInternals
   vtkWeakPointer<vtkRaystageMapper> ObservedMapper;
   unsigned long ErrorObserver = 0;
   bool Rendering = false; // a render of the inspector's own: no auto refresh
+  bool Available = false;         // the display is a Raystage one
+  bool AvailabilityKnown = false; // Available is up to date for this display
   int ShownCapture = -1;
   int Selected = vtkRaystageMapper::STAGE_FINAL_COLOUR;
   StageImage Stages[StageCount];
@@ -171,6 +173,8 @@ struct pqRaystageInspector::pqInternals
   QLabel* LegendRange = nullptr;
   QLabel* Readout = nullptr;
   QPushButton* Trace = nullptr;
+  QPushButton* Export = nullptr;
+  QLabel* TraceStatus = nullptr;
   QLineEdit* ExportFolder = nullptr;
   QLineEdit* PanelImagePath = nullptr;
   QPlainTextEdit* ShaderSource = nullptr;
@@ -241,6 +245,7 @@ QWidget* pqRaystageInspector::buildControls()
   browse->setObjectName("BrowseExportFolder");
   QPushButton* exportButton = new QPushButton("Export", controls);
   exportButton->setObjectName("Export");
+  d.Export = exportButton;
   grid->addWidget(d.Capture, 0, 0);
   grid->addWidget(d.AutoRefresh, 0, 1);
   grid->addWidget(new QLabel("Channel", controls), 0, 2);
@@ -311,6 +316,10 @@ QWidget* pqRaystageInspector::buildImagesTab()
   d.Readout = new QLabel("Move over an image for its float RGBA.", tab);
   d.Readout->setObjectName("Readout");
   layout->addWidget(d.Readout);
+  d.TraceStatus = new QLabel(tab);
+  d.TraceStatus->setObjectName("TraceStatus");
+  d.TraceStatus->setWordWrap(true);
+  layout->addWidget(d.TraceStatus);
   layout->addStretch(1);
   return tab;
 }
@@ -345,11 +354,29 @@ void pqRaystageInspector::setRepresentation(pqDataRepresentation* display)
   this->Internals->View = display ? display->getView() : nullptr;
   this->Internals->ShownCapture = -1;
   this->connectDisplay();
-  if (!RaystageSubProxy(display))
+  this->Internals->AvailabilityKnown = false;
+  this->updateAvailability();
+}
+
+void pqRaystageInspector::updateAvailability()
+{
+  pqInternals& d = *this->Internals;
+  const bool raystage = RaystageSubProxy(d.Display) != nullptr;
+  if (d.AvailabilityKnown && raystage == d.Available)
+  {
+    return;
+  }
+  d.AvailabilityKnown = true;
+  d.Available = raystage;
+  this->observeMapper(raystage ? LocalMapper(d.Display) : nullptr);
+  d.Capture->setEnabled(raystage);
+  d.Trace->setEnabled(raystage);
+  d.Export->setEnabled(raystage);
+  if (!raystage)
   {
     this->setStatus("The active display is not a Raystage display.");
   }
-  else if (display->getServer() && display->getServer()->isRemote())
+  else if (d.Display->getServer() && d.Display->getServer()->isRemote())
   {
     this->setStatus("Client/server: the stage images are on the server. Export writes them "
                     "there (StageExportDirectory, a folder on the server).");
@@ -367,12 +394,6 @@ void pqRaystageInspector::connectDisplay()
   {
     QObject::connect(d.View, &pqView::endRender, this, &pqRaystageInspector::onEndRender);
   }
-  d.ObservedMapper = LocalMapper(d.Display);
-  if (d.ObservedMapper)
-  {
-    d.ErrorObserver = d.ObservedMapper->AddObserver(
-      vtkCommand::ErrorEvent, this, &pqRaystageInspector::onMapperError);
-  }
 }
 
 void pqRaystageInspector::disconnectDisplay()
@@ -382,12 +403,20 @@ void pqRaystageInspector::disconnectDisplay()
   {
     QObject::disconnect(d.View, &pqView::endRender, this, &pqRaystageInspector::onEndRender);
   }
+  this->observeMapper(nullptr);
+}
+
+void pqRaystageInspector::observeMapper(vtkRaystageMapper* mapper)
+{
+  pqInternals& d = *this->Internals;
   if (d.ObservedMapper && d.ErrorObserver)
   {
     d.ObservedMapper->RemoveObserver(d.ErrorObserver);
   }
-  d.ObservedMapper = nullptr;
-  d.ErrorObserver = 0;
+  d.ObservedMapper = mapper;
+  d.ErrorObserver = mapper
+    ? mapper->AddObserver(vtkCommand::ErrorEvent, this, &pqRaystageInspector::onMapperError)
+    : 0;
 }
 
 void pqRaystageInspector::onMapperError(vtkObject*, unsigned long, void* data)
@@ -404,6 +433,7 @@ void pqRaystageInspector::onMapperError(vtkObject*, unsigned long, void* data)
 void pqRaystageInspector::onEndRender()
 {
   pqInternals& d = *this->Internals;
+  this->updateAvailability(); // the display may have become Raystage, or stopped being
   if (d.Rendering || !this->isVisible() || !d.AutoRefresh->isChecked() ||
     !RaystageSubProxy(d.Display))
   {
@@ -643,8 +673,13 @@ void pqRaystageInspector::copyTraceIntoSource(const QString& text)
   pqInternals& d = *this->Internals;
   if (!d.TraceSource)
   {
+    // A new source becomes the active one: keep the traced display's source active, so
+    // the inspector stays on it.
+    pqActiveObjects& active = pqActiveObjects::instance();
+    pqPipelineSource* traced = active.activeSource();
     pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
     d.TraceSource = builder->createSource("sources", "RaystageRayTrace", d.Display->getServer());
+    active.setActiveSource(traced);
   }
   if (!d.TraceSource)
   {
@@ -658,10 +693,10 @@ void pqRaystageInspector::copyTraceIntoSource(const QString& text)
   d.TraceSource->setModifiedState(pqProxy::UNMODIFIED);
   const int samples = std::max(0, static_cast<int>(text.count('\n')) - 1 -
       static_cast<int>(text.count("\n# ")));
-  this->setStatus(QString("Traced: %1 samples in \"%2\" (open it in a SpreadSheet or Line "
-                          "Chart view).")
-                    .arg(samples)
-                    .arg(d.TraceSource->getSMName()));
+  d.TraceStatus->setText(QString("Traced: %1 samples in \"%2\" (open it in a SpreadSheet or "
+                                 "Line Chart view).")
+                           .arg(samples)
+                           .arg(d.TraceSource->getSMName()));
 }
 
 void pqRaystageInspector::exportStages()

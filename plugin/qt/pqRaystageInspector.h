@@ -38,6 +38,7 @@
 
 class pqDataRepresentation;
 class vtkObject;
+class vtkRaystageMapper;
 class vtkSMProxy;
 
 class pqRaystageInspector : public QDockWidget
@@ -76,6 +77,10 @@ private:
   QWidget* buildControls();
   void connectDisplay();
   void disconnectDisplay();
+  /// Enables the actions and says what the panel can do when the display is (no longer) Raystage.
+  void updateAvailability();
+  /// Moves the ErrorEvent observer (the compile log) to `mapper` (nullptr: none).
+  void observeMapper(vtkRaystageMapper* mapper);
   /// Reads the captured images of the local mapper; false (and why, in the status) if none.
   bool readStages();
   void updateShaderTab();
