@@ -365,6 +365,39 @@
           file it opens as a table for the SpreadSheet and Line Chart views.
         </Documentation>
       </StringVectorProperty>
+      <Property name="CaptureStages"
+                command="CaptureStages"
+                panel_widget="command_button">
+        <Documentation>
+          Captures every stage of the next frame as float images (proxy geometry,
+          entry and exit points, ray length, sample count, skipped fraction,
+          accumulated opacity, depth, final colour), drawn off screen by separate
+          programs; the frame itself is unchanged. With StageExportDirectory set,
+          each stage is then written as an EXR (float RGBA) and a PNG file.
+        </Documentation>
+      </Property>
+      <StringVectorProperty name="StageExportDirectory"
+                            command="SetStageExportDirectory"
+                            number_of_elements="1"
+                            default_values="">
+        <FileListDomain name="files" />
+        <Documentation>
+          Folder (on the rendering server) into which each capture writes
+          &lt;name&gt;.exr and &lt;name&gt;.png per stage; empty: nothing is written.
+        </Documentation>
+        <Hints>
+          <UseDirectoryName />
+          <AcceptAnyFile />
+        </Hints>
+      </StringVectorProperty>
+      <IntVectorProperty name="StageCaptureCount"
+                         command="GetStageCaptureCount"
+                         number_of_elements="1"
+                         default_values="0"
+                         information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>Completed stage captures (grows with each one).</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="FragmentShaderSource"
                             command="GetFragmentShaderSource"
                             number_of_elements="1"
@@ -428,6 +461,9 @@
             <Property name="FrameStatistics" panel_visibility="advanced" />
             <Property name="TracePixel" panel_visibility="never" />
             <Property name="LastRayTrace" panel_visibility="never" />
+            <Property name="CaptureStages" panel_visibility="advanced" />
+            <Property name="StageExportDirectory" panel_visibility="advanced" />
+            <Property name="StageCaptureCount" panel_visibility="never" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Raystage" />

@@ -11,7 +11,8 @@ set(python_tests
   TestRaystageCropping
   TestRaystagePanel
   TestRaystageRayTrace
-  TestRaystageDepthProperty)
+  TestRaystageDepthProperty
+  TestRaystageStages)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)

@@ -5,9 +5,11 @@
 #include <vector>
 
 #include "vtkRaystageMapper.h"
+#include "vtkRaystageStageFiles.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkImageData.h"
@@ -18,6 +20,7 @@
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
 #include "vtkPolyData.h"
+#include "vtkRenderer.h"
 #include "vtkScalarsToColors.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
@@ -43,7 +46,13 @@ vtkRaystageVolumeRepresentation::vtkRaystageVolumeRepresentation()
   this->ProxyPiece = vtkSmartPointer<vtkPolyData>::New();
 }
 
-vtkRaystageVolumeRepresentation::~vtkRaystageVolumeRepresentation() = default;
+vtkRaystageVolumeRepresentation::~vtkRaystageVolumeRepresentation()
+{
+  if (this->ObservedRenderer)
+  {
+    this->ObservedRenderer->RemoveObserver(this->RendererObserver);
+  }
+}
 
 vtkRaystageMapper* vtkRaystageVolumeRepresentation::GetRaystageMapper()
 {
@@ -383,6 +392,70 @@ void vtkRaystageVolumeRepresentation::TracePixel(int x, int y)
   }
 }
 
+void vtkRaystageVolumeRepresentation::CaptureStages()
+{
+  this->GetRaystageMapper()->CaptureStages();
+}
+
+void vtkRaystageVolumeRepresentation::SetStageExportDirectory(const char* dir)
+{
+  const std::string folder = dir ? dir : "";
+  if (folder != this->StageExportDirectory)
+  {
+    this->StageExportDirectory = folder;
+    this->Modified();
+  }
+}
+
+int vtkRaystageVolumeRepresentation::GetStageCaptureCount()
+{
+  return this->GetRaystageMapper()->GetStageCaptureCount();
+}
+
+bool vtkRaystageVolumeRepresentation::AddToView(vtkView* view)
+{
+  vtkPVRenderView* renderView = vtkPVRenderView::SafeDownCast(view);
+  if (renderView && !this->ObservedRenderer)
+  {
+    this->ObservedRenderer = renderView->GetRenderer();
+    this->RendererObserver = this->ObservedRenderer->AddObserver(
+      vtkCommand::EndEvent, this, &vtkRaystageVolumeRepresentation::WriteCapturedStages);
+  }
+  return this->Superclass::AddToView(view);
+}
+
+bool vtkRaystageVolumeRepresentation::RemoveFromView(vtkView* view)
+{
+  vtkPVRenderView* renderView = vtkPVRenderView::SafeDownCast(view);
+  if (renderView && this->ObservedRenderer == renderView->GetRenderer())
+  {
+    this->ObservedRenderer->RemoveObserver(this->RendererObserver);
+    this->ObservedRenderer = nullptr;
+  }
+  return this->Superclass::RemoveFromView(view);
+}
+
+void vtkRaystageVolumeRepresentation::WriteCapturedStages()
+{
+  vtkRaystageMapper* mapper = this->GetRaystageMapper();
+  const int count = mapper->GetStageCaptureCount();
+  if (count == this->WrittenCaptureCount || this->StageExportDirectory.empty())
+  {
+    this->WrittenCaptureCount = count;
+    return;
+  }
+  this->WrittenCaptureCount = count;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+  const std::string folder = this->StageExportDirectory +
+    (rank > 0 ? "/rank" + std::to_string(rank) : std::string());
+  std::string error;
+  if (!raystage_toolkit::WriteStages(mapper, folder, error))
+  {
+    vtkErrorMacro(<< "Raystage: the captured stages were not written: " << error);
+  }
+}
+
 const char* vtkRaystageVolumeRepresentation::GetLastRayTrace()
 {
   vtkTable* trace = this->GetRaystageMapper()->GetLastRayTrace();
@@ -425,6 +498,8 @@ void vtkRaystageVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ProxyPiece points: " << this->ProxyPiece->GetNumberOfPoints() << "\n";
+  os << indent << "StageExportDirectory: "
+     << (this->StageExportDirectory.empty() ? "(none)" : this->StageExportDirectory) << "\n";
   os << indent << "RaystageMapper:\n";
   this->GetRaystageMapper()->PrintSelf(os, indent.GetNextIndent());
 }

@@ -42,6 +42,7 @@
 #include "RaystageParaViewModule.h" // for export macro
 #include "vtkImageVolumeRepresentation.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
+#include "vtkWeakPointer.h"  // for vtkWeakPointer
 
 #include <set>    // for std::set
 #include <string> // for std::string
@@ -50,6 +51,8 @@ class vtkImageData;
 class vtkMultiProcessController;
 class vtkPolyData;
 class vtkRaystageMapper;
+class vtkRenderer;
+class vtkView;
 
 class RAYSTAGEPARAVIEW_EXPORT vtkRaystageVolumeRepresentation : public vtkImageVolumeRepresentation
 {
@@ -135,6 +138,33 @@ public:
   vtkRaystageMapper* GetRaystageMapper();
 
   /**
+   * Asks the next render to capture every stage of the frame as float images
+   * (vtkRaystageMapper::CaptureStages); ParaView renders on the server, so the
+   * images are the server's mapper's. On several ranks each rank captures its own piece.
+   */
+  void CaptureStages();
+
+  ///@{
+  /**
+   * After each capture, the stages are written as <dir>/<name>.exr (float
+   * RGBA) and <dir>/<name>.png (raystage_toolkit::WriteStages; on several
+   * ranks, rank r > 0 writes into <dir>/rank<r>); "" (the default): nothing
+   * is written. A folder that cannot be written is reported with an error.
+   */
+  void SetStageExportDirectory(const char* dir);
+  const char* GetStageExportDirectory() const { return this->StageExportDirectory.c_str(); }
+  ///@}
+
+  /// Completed captures of the mapper (vtkRaystageMapper::GetStageCaptureCount).
+  int GetStageCaptureCount();
+
+  ///@{
+  /// Observes the view's renderer, to write a capture's files when its render ends.
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+  ///@}
+
+  /**
    * Besides the superclass's passes: REQUEST_UPDATE gives the view this
    * process's proxy geometry as piece ProxyGeometryPiece; REQUEST_RENDER
    * connects the delivered piece to the mapper's proxy-geometry port.
@@ -178,6 +208,13 @@ protected:
 
   std::string FrameStatisticsText; // what GetFrameStatistics returns
   std::string LastRayTraceText;    // what GetLastRayTrace returns
+
+  /// The renderer's EndEvent: writes a new capture's files (StageExportDirectory).
+  void WriteCapturedStages();
+  std::string StageExportDirectory;
+  int WrittenCaptureCount = 0;                  // the capture the files are of
+  vtkWeakPointer<vtkRenderer> ObservedRenderer; // whose EndEvent calls WriteCapturedStages
+  unsigned long RendererObserver = 0;
 
   /**
    * Warns once about each shared setting that is set but not read, and about

@@ -155,6 +155,7 @@ void vtkSMRaystageVolumeRepresentationProxy::RefreshRenderInformation()
   }
   this->UpdatePropertyInformation(this->GetProperty("FrameStatistics"));
   this->UpdatePropertyInformation(this->GetProperty("FragmentShaderSource"));
+  this->UpdatePropertyInformation(this->GetProperty("StageCaptureCount"));
   this->Location = location;
 }
 
