@@ -1151,14 +1151,12 @@ void vtkRaystageMapper::RunStageCapture(vtkOpenGLRenderWindow* window, vtkRender
   this->StageCapturePending = false;
   vtkRaystageStageCapture& capture = *this->StageCapture;
   capture.Begin(plan.Size);
-  // The proxy the frame's provider rasterised, or the box of the volume.
-  static const std::vector<float> box = vtkRaystageStageCapture::BoxTriangles();
+  // The frame's proxy as triangles: the connected one, or the box cut to the
+  // crop box and the tight hull (what the box provider computes per ray).
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
-  const std::vector<float>& triangles = plan.EntryExit->UsesProxyGeometry() && image
-    ? this->ProxySource->Triangles(image, plan.Proxy,
-        plan.TightProxy ? &this->EmptySpace->GetTightPlanes() : nullptr,
-        this->EmptySpace->GetNumberOfClassifications(), plan.CropBox)
-    : box;
+  const std::vector<float>& triangles = this->ProxySource->Triangles(image, plan.Proxy,
+    plan.TightProxy ? &this->EmptySpace->GetTightPlanes() : nullptr,
+    this->EmptySpace->GetNumberOfClassifications(), plan.CropBox);
   float textureToClip[16];
   vtkRaystageMatrixUtilities::ToColumnMajor(plan.TextureToClip, textureToClip);
   if (!capture.DrawProxy(window, triangles, textureToClip, plan.Mirrored))

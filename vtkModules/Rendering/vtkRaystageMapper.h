@@ -451,8 +451,9 @@ public:
    * frame's own pass, each stage is drawn with the frame's configuration and
    * that stage's Output module (output/entry_points, exit_points, statistics,
    * skipped_fraction, depth, final) into a viewport-sized RGBA32F target and
-   * read back; the proxy geometry stage rasterises the frame's proxy
-   * triangles (the box of the volume for the box provider), nearest front
+   * read back; the proxy geometry stage rasterises the frame's proxy as
+   * triangles (the connected proxy, else the box cut to the cropping box and
+   * the tight hull, which the box provider computes per ray), nearest front
    * face per pixel, before any near-plane cap or scene-depth clipping. Ray
    * length and accumulated opacity are derived on the CPU from the entry/exit
    * and final colour readbacks; the skipped fraction is 0 without drawing when

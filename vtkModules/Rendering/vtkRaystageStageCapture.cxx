@@ -64,30 +64,6 @@ const char* vtkRaystageStageCapture::Name(int stage)
   return stage >= 0 && stage < NumberOfStages ? names[stage] : nullptr;
 }
 
-std::vector<float> vtkRaystageStageCapture::BoxTriangles()
-{
-  // Face `axis` = side: corners c(i, j) with the next two axes (cyclic) at i, j;
-  // (00, 10, 11), (00, 11, 01) turn about +axis, so the far side keeps them.
-  std::vector<float> triangles;
-  const int high[6][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 0 }, { 1, 1 }, { 0, 1 } };
-  const int low[6][2] = { { 0, 0 }, { 1, 1 }, { 1, 0 }, { 0, 0 }, { 0, 1 }, { 1, 1 } };
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (int side = 0; side < 2; ++side)
-    {
-      for (const auto& corner : side ? high : low)
-      {
-        float p[3];
-        p[axis] = static_cast<float>(side);
-        p[(axis + 1) % 3] = static_cast<float>(corner[0]);
-        p[(axis + 2) % 3] = static_cast<float>(corner[1]);
-        triangles.insert(triangles.end(), p, p + 3);
-      }
-    }
-  }
-  return triangles;
-}
-
 void vtkRaystageStageCapture::Begin(const int size[2])
 {
   this->Size[0] = size[0];

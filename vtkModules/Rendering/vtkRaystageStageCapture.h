@@ -42,9 +42,6 @@ public:
   /// The stage's stable short name ("entry_points", ...); nullptr out of range.
   static const char* Name(int stage);
 
-  /// The box [0,1]^3 as 12 triangles, counter-clockwise from outside (9 floats each).
-  static std::vector<float> BoxTriangles();
-
   /// Starts a capture of a size[0] x size[1] viewport.
   void Begin(const int size[2]);
 
