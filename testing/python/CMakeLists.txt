@@ -12,7 +12,8 @@ set(python_tests
   TestRaystagePanel
   TestRaystageRayTrace
   TestRaystageRayTraceTable
-  TestRaystageDepthProperty)
+  TestRaystageDepthProperty
+  TestRaystageStages)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)

@@ -558,7 +558,7 @@ bool vtkRaystageMapper::PlanFrame(vtkRenderer* ren, vtkOpenGLRenderWindow* windo
   plan.Proxy = this->ChooseProxy(plan.Config, note);
   plan.Cropped = this->ChooseCropBox(image, plan, note);
   this->ReportConfigurationNote(note);
-  plan.EntryExit = this->ChooseEntryExit(plan.TightProxy || plan.Proxy || plan.Cropped);
+  plan.EntryExit = this->ChooseEntryExit(plan);
   plan.Config.Set(Slot::EntryExit,
                   vtkRaystageModules::FindByName(Slot::EntryExit, plan.EntryExit->GetModuleName()));
   if (!plan.Config.Get(Slot::EntryExit))
@@ -717,14 +717,25 @@ bool vtkRaystageMapper::ChooseCropBox(vtkImageData* image, vtkRaystageFramePlan&
   return true;
 }
 
-vtkRaystageEntryExitProvider* vtkRaystageMapper::ChooseEntryExit(bool needsProxy)
+vtkRaystageEntryExitProvider* vtkRaystageMapper::ChooseEntryExit(const vtkRaystageFramePlan& plan)
 {
-  if (this->EntryExitProvider)
+  // A connected proxy is rasterised; the box, its crop and the tight hull of
+  // the visible blocks are one convex cut, computed per ray.
+  vtkRaystageEntryExitProvider* chosen = this->EntryExitProvider;
+  if (!chosen)
   {
-    return this->EntryExitProvider;
+    chosen = plan.Proxy ? static_cast<vtkRaystageEntryExitProvider*>(this->EntryExitPoints)
+                        : static_cast<vtkRaystageEntryExitProvider*>(this->BoxEntryExit);
   }
-  return needsProxy ? static_cast<vtkRaystageEntryExitProvider*>(this->EntryExitPoints)
-                    : static_cast<vtkRaystageEntryExitProvider*>(this->BoxEntryExit);
+  static const std::vector<double> noPlanes;
+  const std::vector<double>& planes =
+    plan.TightProxy ? this->EmptySpace->GetTightPlanes() : noPlanes;
+  auto* box = vtkRaystageBoxEntryExit::SafeDownCast(chosen);
+  if (box && !box->SetCut(plan.CropBox, planes) && !this->EntryExitProvider)
+  {
+    chosen = this->EntryExitPoints; // more planes than the module holds
+  }
+  return chosen;
 }
 
 //------------------------------------------------------------------------------
@@ -1140,14 +1151,12 @@ void vtkRaystageMapper::RunStageCapture(vtkOpenGLRenderWindow* window, vtkRender
   this->StageCapturePending = false;
   vtkRaystageStageCapture& capture = *this->StageCapture;
   capture.Begin(plan.Size);
-  // The proxy the frame's provider rasterised, or the box of the volume.
-  static const std::vector<float> box = vtkRaystageStageCapture::BoxTriangles();
+  // The frame's proxy as triangles: the connected one, or the box cut to the
+  // crop box and the tight hull (what the box provider computes per ray).
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
-  const std::vector<float>& triangles = plan.EntryExit->UsesProxyGeometry() && image
-    ? this->ProxySource->Triangles(image, plan.Proxy,
-        plan.TightProxy ? &this->EmptySpace->GetTightPlanes() : nullptr,
-        this->EmptySpace->GetNumberOfClassifications(), plan.CropBox)
-    : box;
+  const std::vector<float>& triangles = this->ProxySource->Triangles(image, plan.Proxy,
+    plan.TightProxy ? &this->EmptySpace->GetTightPlanes() : nullptr,
+    this->EmptySpace->GetNumberOfClassifications(), plan.CropBox);
   float textureToClip[16];
   vtkRaystageMatrixUtilities::ToColumnMajor(plan.TextureToClip, textureToClip);
   if (!capture.DrawProxy(window, triangles, textureToClip, plan.Mirrored))
