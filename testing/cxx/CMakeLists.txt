@@ -47,6 +47,8 @@ list(APPEND plain_tests TestRaystageBricking)
 list(APPEND plain_tests TestRaystageRayTrace)
 # Issue 12: the volume writes depth (threshold crossing) for geometry drawn after it.
 list(APPEND plain_tests TestRaystageDepth)
+# Issue 12: the stage capture behind the Raystage Inspector (CaptureStages).
+list(APPEND plain_tests TestRaystageStages)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -82,13 +84,15 @@ set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_COD
 # The math core alone: no VTK, no GL.
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
   TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx TestPreIntegration.cxx
-  TestBrickLayout.cxx TestReferenceRayTrace.cxx)
+  TestBrickLayout.cxx TestReferenceRayTrace.cxx TestStageView.cxx
+  CheckStageExports.cxx)
 target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
 add_test(NAME core.TestConvexProxy COMMAND RaystageCoreTests TestConvexProxy)
 add_test(NAME core.TestBlockGrid COMMAND RaystageCoreTests TestBlockGrid)
 add_test(NAME core.TestPreIntegration COMMAND RaystageCoreTests TestPreIntegration)
 add_test(NAME core.TestBrickLayout COMMAND RaystageCoreTests TestBrickLayout)
 add_test(NAME core.TestReferenceRayTrace COMMAND RaystageCoreTests TestReferenceRayTrace)
+add_test(NAME core.TestStageView COMMAND RaystageCoreTests TestStageView)
 foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
     TestReferenceOpacityCrossing
     TestImageMetrics)

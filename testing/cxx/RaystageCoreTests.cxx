@@ -12,6 +12,8 @@ int TestBlockGrid(int argc, char* argv[]);
 int TestPreIntegration(int argc, char* argv[]);
 int TestBrickLayout(int argc, char* argv[]);
 int TestReferenceRayTrace(int argc, char* argv[]);
+int TestStageView(int argc, char* argv[]);
+int CheckStageExports(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
 {
@@ -27,7 +29,9 @@ int main(int argc, char* argv[])
     { "TestExrRoundTrip", TestExrRoundTrip }, { "TestImageMetrics", TestImageMetrics },
     { "TestBlockGrid", TestBlockGrid }, { "TestPreIntegration", TestPreIntegration },
     { "TestBrickLayout", TestBrickLayout },
-    { "TestReferenceRayTrace", TestReferenceRayTrace } };
+    { "TestReferenceRayTrace", TestReferenceRayTrace },
+    { "TestStageView", TestStageView },
+    { "CheckStageExports", CheckStageExports } };
   for (const Entry& test : tests)
   {
     if (argc > 1 && std::strcmp(argv[1], test.Name) == 0)
