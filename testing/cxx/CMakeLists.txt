@@ -49,6 +49,8 @@ list(APPEND plain_tests TestRaystageRayTrace)
 list(APPEND plain_tests TestRaystageDepth)
 # Issue 9: multi-component volumes (dependent RGBA, luminance-alpha, independent) against stock.
 list(APPEND plain_tests TestRaystageMultiComponent)
+# Issue 12: the stage capture behind the Raystage Inspector (CaptureStages).
+list(APPEND plain_tests TestRaystageStages)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -84,7 +86,8 @@ set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_COD
 # The math core alone: no VTK, no GL.
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
   TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx TestPreIntegration.cxx
-  TestBrickLayout.cxx TestReferenceRayTrace.cxx TestReferenceComponents.cxx)
+  TestBrickLayout.cxx TestReferenceRayTrace.cxx TestReferenceComponents.cxx TestStageView.cxx
+  CheckStageExports.cxx)
 target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
 add_test(NAME core.TestConvexProxy COMMAND RaystageCoreTests TestConvexProxy)
 add_test(NAME core.TestBlockGrid COMMAND RaystageCoreTests TestBlockGrid)
@@ -92,6 +95,7 @@ add_test(NAME core.TestPreIntegration COMMAND RaystageCoreTests TestPreIntegrati
 add_test(NAME core.TestBrickLayout COMMAND RaystageCoreTests TestBrickLayout)
 add_test(NAME core.TestReferenceRayTrace COMMAND RaystageCoreTests TestReferenceRayTrace)
 add_test(NAME core.TestReferenceComponents COMMAND RaystageCoreTests TestReferenceComponents)
+add_test(NAME core.TestStageView COMMAND RaystageCoreTests TestStageView)
 foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
     TestReferenceOpacityCrossing
     TestImageMetrics)

@@ -13,6 +13,8 @@ int TestPreIntegration(int argc, char* argv[]);
 int TestBrickLayout(int argc, char* argv[]);
 int TestReferenceRayTrace(int argc, char* argv[]);
 int TestReferenceComponents(int argc, char* argv[]);
+int TestStageView(int argc, char* argv[]);
+int CheckStageExports(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
 {
@@ -29,7 +31,9 @@ int main(int argc, char* argv[])
     { "TestBlockGrid", TestBlockGrid }, { "TestPreIntegration", TestPreIntegration },
     { "TestBrickLayout", TestBrickLayout },
     { "TestReferenceRayTrace", TestReferenceRayTrace },
-    { "TestReferenceComponents", TestReferenceComponents } };
+    { "TestReferenceComponents", TestReferenceComponents },
+    { "TestStageView", TestStageView },
+    { "CheckStageExports", CheckStageExports } };
   for (const Entry& test : tests)
   {
     if (argc > 1 && std::strcmp(argv[1], test.Name) == 0)
