@@ -608,21 +608,21 @@ bool pqRaystageInspector::enlargedPixel(const QPoint& point, int& x, int& y) con
 {
   const pqInternals& d = *this->Internals;
   const StageImage& image = d.Stages[d.Selected];
-  const QPixmap* pixmap = d.Enlarged->pixmap(); // Qt 5: a pointer
-  if (!pixmap || pixmap->isNull() || image.Width <= 0)
+  const QPixmap pixmap = d.Enlarged->pixmap(Qt::ReturnByValue);
+  if (pixmap.isNull() || image.Width <= 0)
   {
     return false;
   }
   // The pixmap is centred in the label.
-  const QPoint corner((d.Enlarged->width() - pixmap->width()) / 2,
-    (d.Enlarged->height() - pixmap->height()) / 2);
+  const QPoint corner((d.Enlarged->width() - pixmap.width()) / 2,
+    (d.Enlarged->height() - pixmap.height()) / 2);
   const QPoint p = point - corner;
-  if (p.x() < 0 || p.y() < 0 || p.x() >= pixmap->width() || p.y() >= pixmap->height())
+  if (p.x() < 0 || p.y() < 0 || p.x() >= pixmap.width() || p.y() >= pixmap.height())
   {
     return false;
   }
-  x = p.x() * image.Width / pixmap->width();
-  y = image.Height - 1 - p.y() * image.Height / pixmap->height(); // row 0 at the bottom
+  x = p.x() * image.Width / pixmap.width();
+  y = image.Height - 1 - p.y() * image.Height / pixmap.height(); // row 0 at the bottom
   return true;
 }
 
