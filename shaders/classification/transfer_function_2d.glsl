@@ -4,17 +4,22 @@
 // whole image (resampled to the stock texture size) spans [0, 1] on both axes,
 // the value normalised over the data range and VTK's normalised gradient
 // magnitude (|grad f| times the mean voxel size over a quarter of the data
-// range); the image's origin and spacing are not read. in_valueTo2D maps the
+// range); the image's origin and spacing are not read. |grad f| is stock's:
+// its central difference spans n / (n - 1) voxels each way and is divided by
+// two voxels, so along each index axis it reads n / (n - 1) times the
+// one-voxel difference; in_gradientTo2DAxes applies that to rs_gradient
+// (vtkRaystageModuleUniforms::StockLookupGradient). in_valueTo2D maps the
 // normalised value and in_gradientTo2D the gradient magnitude (data units per
-// world length, rs_gradient) to texture coordinates.
+// world length) to texture coordinates.
 uniform sampler2D in_transferFunction2D;
 uniform vec2 in_valueTo2D;
 uniform vec2 in_gradientTo2D;
+uniform mat3 in_gradientTo2DAxes;
 
 vec4 rs_classify(float value, vec3 t)
 {
   float x = value * in_valueTo2D.x + in_valueTo2D.y;
-  float y = length(rs_gradient(t)) * in_gradientTo2D.x + in_gradientTo2D.y;
+  float y = length(in_gradientTo2DAxes * rs_gradient(t)) * in_gradientTo2D.x + in_gradientTo2D.y;
   return texture(in_transferFunction2D, clamp(vec2(x, y), 0.0, 1.0));
 }
 

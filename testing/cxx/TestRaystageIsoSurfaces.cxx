@@ -9,8 +9,11 @@
 // silhouette the ray leaves the volume first. Raystage composites every value
 // a step crosses. At 2 samples per voxel a step of this volume crosses up to
 // about 0.09 of the range, so stock falls behind with many values: those
-// figures are printed, not checked. At 16 samples per voxel stock keeps up,
-// and there it is checked:
+// figures are printed, not checked against each other. Against the converged
+// image (Raystage at 32 samples per voxel, which stock at 32 matches within
+// about 1/255) Raystage at 2 samples per voxel is the closer one at every count
+// (stock's error grows with the count: it misses surfaces, drawing less), and
+// that is checked. At 16 samples per voxel stock keeps up, and there it is checked:
 // - every count matches stock within 2/255 (or within 0.5/255 of the 1-value
 //   baseline, if that is larger) and is not blank;
 // - the order of the values does not matter (reversed list: the same image);
@@ -103,6 +106,59 @@ int CompareCounts(Scene& scene, vtkVolumeProperty* property, const double range[
   return failures;
 }
 
+void SetRate(Scene& scene, double rate)
+{
+  scene.Volumes.Raystage->SetSamplingRate(rate);
+  scene.Volumes.Stock->SetSampleDistance(
+    static_cast<float>(raystage_test::MinimumSpacing(scene.Image) / rate));
+}
+
+struct ConvergedFigures
+{
+  double Raystage, Stock, StockConverged;
+};
+
+// Raystage and stock at `rate` and at ConvergedRate against Raystage at ConvergedRate.
+ConvergedFigures MeasureAgainstConverged(Scene& scene, double rate, double convergedRate)
+{
+  SetRate(scene, convergedRate);
+  auto converged = Render(scene, scene.Volumes.RaystageVolume);
+  auto stockConverged = Render(scene, scene.Volumes.StockVolume);
+  SetRate(scene, rate);
+  auto raystage = Render(scene, scene.Volumes.RaystageVolume);
+  auto stock = Render(scene, scene.Volumes.StockVolume);
+  std::printf("content converged %.1f, Raystage %.1f, stock %.1f /255; ",
+    raystage_test::MeanDifferenceFrom(converged, Background),
+    raystage_test::MeanDifferenceFrom(raystage, Background),
+    raystage_test::MeanDifferenceFrom(stock, Background));
+  return { raystage_test::RMSE255(raystage, converged), raystage_test::RMSE255(stock, converged),
+    raystage_test::RMSE255(stockConverged, converged) };
+}
+
+// Who is right at the default rate: both ray casters at `rate` against the
+// converged image (Raystage at 32 samples per voxel; stock at 32 is printed
+// against it and must be within 2/255: the two converge to one image). Checked:
+// Raystage is no farther from it than stock (+0.25/255) at every count.
+int CompareWithConverged(Scene& scene, vtkVolumeProperty* property, const double range[2],
+  double rate)
+{
+  constexpr double convergedRate = 32.0;
+  std::printf("%g samples per voxel against the converged image (Raystage at %g; checked):\n",
+    rate, convergedRate);
+  int failures = 0;
+  for (int count : { 1, 8, 16, 24, 64, 200 })
+  {
+    SetIsoValues(property, count, range, false);
+    std::printf("  %3d isovalues: ", count);
+    const ConvergedFigures f = MeasureAgainstConverged(scene, rate, convergedRate);
+    const bool pass = f.StockConverged < 2.0 && f.Raystage <= f.Stock + 0.25;
+    std::printf("RMSE vs converged: Raystage %.3f/255, stock %.3f/255 (stock at %g: %.3f/255) %s\n",
+      f.Raystage, f.Stock, convergedRate, f.StockConverged, pass ? "ok" : "FAILED");
+    failures += pass ? 0 : 1;
+  }
+  return failures;
+}
+
 int CheckOrder(Scene& scene, vtkVolumeProperty* property, const double range[2])
 {
   SetIsoValues(property, 64, range, false);
@@ -167,6 +223,7 @@ int TestRaystageIsoSurfaces(int, char*[])
   image->GetScalarRange(range);
 
   int failures = CompareCounts(scene, property, range, 2.0, false);
+  failures += CompareWithConverged(scene, property, range, 2.0);
   failures += CompareCounts(scene, property, range, 16.0, true);
   scene.Volumes.Raystage->SetSamplingRate(2.0); // the order and the limit: Raystage alone
   failures += CheckOrder(scene, property, range);

@@ -16,6 +16,15 @@
 // the value axis alone, "hard value edges", from their different sample
 // positions). The all-covering 2D function must equal the same 1D function
 // within 1/255 in Raystage. Prints every figure.
+//
+// Per box it also prints each ray caster against its own image at 4 x the
+// rate (stock's 2D opacities made for that rate: it does not correct them)
+// and the two converged images against each other: what is left between the
+// converged images is a difference of models, the rest is sampling. The
+// gradient axis is checked on its own first: on a ramp of n points stock reads
+// n / (n - 1) times the one-voxel central difference (its difference spans
+// n / (n - 1) voxels each way, see vtkRaystageModuleUniforms::StockLookupGradient),
+// and so must Raystage (within one 8-bit step).
 #include "RaystageTestUtilities.h"
 
 #include "vtkCamera.h"
@@ -224,6 +233,48 @@ vtkSmartPointer<vtkVolumeProperty> MakeBaseProperty(vtkImageData* image)
   return property;
 }
 
+// The same function with each texel's opacity a made 1 - (1 - a)^(1 / k): the
+// stock mapper does not correct a 2D function's opacities for its sample
+// distance (vtkOpenGLVolumeTransferFunction2D ignores it), so at k times the
+// rate it needs this function to draw what the original draws at the base rate.
+vtkSmartPointer<vtkImageData> OpacityForRate(vtkImageData* function, double k)
+{
+  auto thinner = vtkSmartPointer<vtkImageData>::New();
+  thinner->DeepCopy(function);
+  vtkDataArray* rgba = thinner->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < rgba->GetNumberOfTuples(); ++i)
+  {
+    const double a = std::min(1.0, std::max(0.0, rgba->GetComponent(i, 3)));
+    rgba->SetComponent(i, 3, 1.0 - std::pow(1.0 - a, 1.0 / k));
+  }
+  return thinner;
+}
+
+// Both ray casters at ConvergedFactor times the rate: how far each one's image at
+// the test's rate is from its own converged image, and how far the two converged
+// images are apart (what sample positions cannot explain). For information.
+void PrintConvergence(Scene& scene, const raystage_test::ComparedVolumes& volumes,
+  vtkImageData* raystage, vtkImageData* stock)
+{
+  constexpr double factor = 4.0;
+  vtkVolumeProperty* property = volumes.StockVolume->GetProperty();
+  vtkSmartPointer<vtkImageData> function = property->GetTransferFunction2D();
+  const double spacing = volumes.Stock->GetSampleDistance();
+  volumes.Raystage->SetSamplingRate(SamplesPerVoxel * factor);
+  volumes.Stock->SetSampleDistance(static_cast<float>(spacing / factor));
+  auto raystageConverged = RenderAlone(scene, volumes.RaystageVolume);
+  property->SetTransferFunction2D(OpacityForRate(function, factor));
+  auto stockConverged = RenderAlone(scene, volumes.StockVolume);
+  property->SetTransferFunction2D(function);
+  volumes.Raystage->SetSamplingRate(SamplesPerVoxel);
+  volumes.Stock->SetSampleDistance(static_cast<float>(spacing));
+  std::printf("      at %g samples/voxel vs %g: Raystage %.3f, stock %.3f /255; converged Raystage "
+              "vs converged stock %.3f/255\n",
+    SamplesPerVoxel, SamplesPerVoxel * factor, raystage_test::RMSE255(raystage, raystageConverged),
+    raystage_test::RMSE255(stock, stockConverged),
+    raystage_test::RMSE255(raystageConverged, stockConverged));
+}
+
 // Raystage against stock on the property's current 2D function; prints the figures.
 bool CompareOnce(Scene& scene, const raystage_test::ComparedVolumes& volumes, const char* name,
   bool guarded)
@@ -243,6 +294,7 @@ bool CompareOnce(Scene& scene, const raystage_test::ComparedVolumes& volumes, co
               "Raystage %6.2f /255) %s\n",
     name, rmse, rmse < 2.0 ? "met" : "not met", content, raystageContent,
     guarded ? (pass ? "ok" : "FAILED") : "(information)");
+  PrintConvergence(scene, volumes, raystage, stock);
   return pass;
 }
 
@@ -295,6 +347,45 @@ int CompareWith1D(Scene& scene, vtkImageData* image, const double range[4])
   return pass ? 0 : 1;
 }
 
+// f = x on n^3 points at spacing 1: |grad f| = 1 everywhere, at 4 / (n - 1) of the
+// gradient axis for a one-voxel central difference. An opaque 2D function whose red
+// grows with the row, k * row / (height - 1), k = 0.1 (n - 1), shows 0.4 at that
+// height; the centre pixel's red over 0.4 is the factor a ray caster's gradient axis
+// has over the one-voxel difference. Prints both; returns the two factors.
+void ReadGradientAxis(Scene& scene, int n, double factors[2])
+{
+  auto ramp = vtkSmartPointer<vtkImageData>::New();
+  ramp->SetDimensions(n, n, n);
+  ramp->SetOrigin(-0.5 * (n - 1), -0.5 * (n - 1), -0.5 * (n - 1));
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
+  for (vtkIdType id = 0; id < values->GetNumberOfTuples(); ++id)
+  {
+    values->SetValue(id, static_cast<float>(id % n));
+  }
+  ramp->GetPointData()->SetScalars(values);
+  const double k = 0.1 * (n - 1);
+  const double range[4] = { 0, n - 1.0, 0, 1 };
+  auto property = MakeBaseProperty(ramp);
+  property->SetTransferFunctionModeTo2D();
+  property->SetTransferFunction2D(MakeEditorFunction(range, [&](double, double y, int, float c[4]) {
+    c[0] = static_cast<float>(k * (y * FunctionSize) / (FunctionSize - 1.0));
+    c[3] = 1.0f;
+  }));
+  const auto volumes = raystage_test::MakeComparedVolumes(ramp, property, SamplesPerVoxel);
+  volumes.Raystage->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_2D);
+  vtkVolume* props[2] = { volumes.RaystageVolume, volumes.StockVolume };
+  for (int m = 0; m < 2; ++m)
+  {
+    double rgb[3];
+    raystage_test::CenterPixel(RenderAlone(scene, props[m]), rgb);
+    factors[m] = rgb[0] / 255.0 / 0.4;
+  }
+  std::printf("gradient axis on a ramp of %d points: factor over the one-voxel central difference: "
+              "Raystage %.4f, stock %.4f (n/(n-1) = %.4f)\n",
+    n, factors[0], factors[1], n / (n - 1.0));
+}
+
 int CompareVolume(Scene& scene, const std::string& name, vtkImageData* image)
 {
   double range[4] = { 0, 1, 0, LargestGradient(image) };
@@ -312,6 +403,17 @@ int TestRaystageTransferFunction2DStock(int, char*[])
   Scene scene;
   scene.Window = raystage_test::MakeWindow(200, 200, &scene.Renderer);
   int failures = 0;
+  for (int n : { 17, 41 })
+  {
+    // One 8-bit step of the red at 0.4 is a factor of 1/102.
+    double factors[2];
+    ReadGradientAxis(scene, n, factors);
+    if (!(std::abs(factors[0] - factors[1]) < 0.011))
+    {
+      std::printf("FAILED: Raystage's gradient axis is not stock's\n");
+      ++failures;
+    }
+  }
   const double unit[3] = { 1, 1, 1 }, uneven[3] = { 0.5, 2, 3 };
   failures += CompareVolume(scene, "waves 48^3", MakeWaves(48, unit));
   failures += CompareVolume(scene, "waves 48^3", MakeWaves(48, uneven));

@@ -765,7 +765,7 @@ void vtkRaystageMapper::ClassifyBlocks(vtkOpenGLRenderWindow* window,
 {
   const double* range = this->Resources->Volume.GetDataRange();
   double differenceToGradient[9];
-  vtkRaystageModuleUniforms::CentralDifferenceToGradient(
+  vtkRaystageModuleUniforms::CentralDifferenceToStockLookupGradient(
     plan.TextureToWorld, range, this->Resources->Volume.GetDimensions(), differenceToGradient);
   this->EmptySpace->SetDifferenceToGradient(differenceToGradient);
   const vtkRaystageModule* classification = plan.Config.Get(Slot::Classification);
@@ -962,6 +962,11 @@ void vtkRaystageMapper::BindResources(vtkShaderProgram* program, vtkVolume* vol,
                                       const vtkRaystageFramePlan& plan)
 {
   this->Resources->Bind(program, needs, vol->GetMatrix());
+  if (needs & RS_NEEDS_TRANSFER_FUNCTION_2D)
+  {
+    vtkRaystageModuleUniforms::SetStockLookupGradient(
+      program, plan.TextureToWorld, this->Resources->Volume.GetDimensions());
+  }
   plan.EntryExit->Bind(program);
   if (this->EmptySpace->GetDistanceTexture()->GetHandle())
   {

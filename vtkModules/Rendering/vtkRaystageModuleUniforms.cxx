@@ -115,6 +115,71 @@ void vtkRaystageModuleUniforms::SetSkeleton(vtkShaderProgram* program, const Ske
   SetVector3(program, "in_internalFacesHigh", inputs.InternalFacesHigh, 0.0);
 }
 
+void vtkRaystageModuleUniforms::StockLookupGradient(
+  vtkMatrix4x4* textureToWorld, const int dimensions[3], double matrix[9])
+{
+  double linear[3][3], inverse[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      linear[r][c] = textureToWorld->GetElement(r, c);
+    }
+  }
+  vtkMath::Invert3x3(linear, inverse);
+  double span[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    span[i] = dimensions[i] > 1 ? dimensions[i] / (dimensions[i] - 1.0) : 1.0;
+  }
+  // (L^-T S L^T)[r][c] = sum_i L^-1[i][r] * span[i] * L[c][i]
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      double sum = 0.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        sum += inverse[i][r] * span[i] * linear[c][i];
+      }
+      matrix[3 * r + c] = sum;
+    }
+  }
+}
+
+void vtkRaystageModuleUniforms::CentralDifferenceToStockLookupGradient(
+  vtkMatrix4x4* textureToWorld, const double dataRange[2], const int dimensions[3],
+  double matrix[9])
+{
+  double lookup[9], differences[9];
+  StockLookupGradient(textureToWorld, dimensions, lookup);
+  CentralDifferenceToGradient(textureToWorld, dataRange, dimensions, differences);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      matrix[3 * r + c] = lookup[3 * r] * differences[c] + lookup[3 * r + 1] * differences[3 + c] +
+        lookup[3 * r + 2] * differences[6 + c];
+    }
+  }
+}
+
+void vtkRaystageModuleUniforms::SetStockLookupGradient(
+  vtkShaderProgram* program, vtkMatrix4x4* textureToWorld, const int dimensions[3])
+{
+  double matrix[9];
+  StockLookupGradient(textureToWorld, dimensions, matrix);
+  float columnMajor[9];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      columnMajor[c * 3 + r] = static_cast<float>(matrix[3 * r + c]);
+    }
+  }
+  program->SetUniformMatrix3x3("in_gradientTo2DAxes", columnMajor);
+}
+
 void vtkRaystageModuleUniforms::CentralDifferenceToGradient(vtkMatrix4x4* textureToWorld,
   const double dataRange[2], const int dimensions[3], double matrix[9])
 {

@@ -50,10 +50,36 @@ void SetSkeleton(vtkShaderProgram* program, const SkeletonInputs& inputs);
  * The C++ twin of gradient/central_difference.glsl: the row-major matrix that
  * takes per-point central differences of the normalised values (v[i+1] -
  * v[i-1] per axis) to the world gradient the shader computes,
- * in_gradientToWorld * diag((n - 1) / 2). The 2D block bounds use it.
+ * in_gradientToWorld * diag((n - 1) / 2).
  */
 void CentralDifferenceToGradient(vtkMatrix4x4* textureToWorld, const double dataRange[2],
   const int dimensions[3], double matrix[9]);
+
+/**
+ * The row-major 3x3 that takes the world gradient of the scalar (what
+ * rs_gradient returns) to the gradient whose magnitude the stock mapper's 2D
+ * transfer-function lookup reads. vtkOpenGLGPUVolumeRayCastMapper's
+ * computeGradient (vtkVolumeShaderComposer.h) steps in_cellStep = 1 / (n - 1)
+ * of its texture coordinates either side of the sample, but its texels are
+ * 1 / n apart, so its central difference spans n / (n - 1) voxels each way
+ * while it divides by two voxels: along index axis i it reads n_i / (n_i - 1)
+ * times the one-voxel central difference (exactly so where the data are
+ * linear over the stencil). In world terms L^-T diag(n / (n - 1)) L^T, L the
+ * linear part of texture -> world; an axis of fewer than 2 points keeps 1.
+ */
+void StockLookupGradient(vtkMatrix4x4* textureToWorld, const int dimensions[3], double matrix[9]);
+
+/**
+ * StockLookupGradient times CentralDifferenceToGradient: central differences
+ * to the gradient the 2D lookup reads (transfer_function_2d.glsl over
+ * gradient/central_difference.glsl). The 2D block bounds use it.
+ */
+void CentralDifferenceToStockLookupGradient(vtkMatrix4x4* textureToWorld,
+  const double dataRange[2], const int dimensions[3], double matrix[9]);
+
+/// in_gradientTo2DAxes (transfer_function_2d.glsl): StockLookupGradient, column-major.
+void SetStockLookupGradient(
+  vtkShaderProgram* program, vtkMatrix4x4* textureToWorld, const int dimensions[3]);
 
 /**
  * The isosurface values ISO compositing takes: the first MaxIsoValues of the

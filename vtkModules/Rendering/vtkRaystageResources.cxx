@@ -463,7 +463,9 @@ void vtkRaystageTransferFunction2DTable::ComputeAxes(vtkImageData* image, const 
   // both in [0, 1] over the whole image; the image's origin and spacing (the
   // axis units ParaView's editor shows) are not read. The normalised gradient
   // magnitude is |grad f| (data units per world length) times the mean voxel
-  // size over a quarter of the data range, clamped to [0, 1].
+  // size over a quarter of the data range, clamped to [0, 1]; its |grad f| is
+  // stock's n / (n - 1) voxels wide difference, which the mapper applies
+  // (vtkRaystageModuleUniforms::StockLookupGradient, in_gradientTo2DAxes).
   const double range = dataRange[1] - dataRange[0];
   const double* voxel = image->GetSpacing();
   const double meanVoxel = (std::abs(voxel[0]) + std::abs(voxel[1]) + std::abs(voxel[2])) / 3.0;
