@@ -9,13 +9,16 @@ scene rendered by a one-process builtin session (a child pvpython run with
 --reference): the clipped images must agree within RMSE 1/255, and the clipped
 image must differ clearly from the unclipped one. FrameStatistics and
 FragmentShaderSource must come from the server's mapper after each render,
-without an explicit UpdatePropertyInformation (rays counted, a program). The
+without an explicit UpdatePropertyInformation (rays counted, a program), and
+so must StageCaptureCount after CaptureStages, whose files each rank writes
+(9 EXR + 9 PNG; rank 1 into rank1/). The
 server is always
 stopped at the end, also on failure. (pvserver 5.11 has no option to listen on
 the loopback interface only; it lives as long as this test.)
 """
 import argparse
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -62,7 +65,21 @@ def render_scene(prefix):
     first = render_information(display)
     display.ProxyGeometry = proxy
     clipped = rt.screenshot(view, prefix + "-clipped.png", SIZE)
-    return whole, clipped, (first, render_information(display))
+    second = render_information(display)
+    return whole, clipped, (first, second, capture_stages(view, display, prefix + "-stages"))
+
+
+def capture_stages(view, display, folder):
+    """CaptureStages with StageExportDirectory: the server's ranks write the
+    files (rank r > 0 into rank<r>/); StageCaptureCount reaches the client
+    after the render. Returns the count and the files of each folder."""
+    shutil.rmtree(folder, ignore_errors=True)
+    display.StageExportDirectory = folder
+    display.CaptureStages()
+    Render(view)
+    listing = lambda path: sorted(f for f in os.listdir(path) if "." in f) if os.path.isdir(path) else []
+    return (display.GetPropertyValue("StageCaptureCount"), listing(folder),
+            listing(os.path.join(folder, "rank1")))
 
 
 def render_information(display):
@@ -200,6 +217,11 @@ def main():
             failures.append("the %s render's statistics/source did not reach the client" % when)
     if information[0][0] == information[1][0]:
         failures.append("FrameStatistics did not refresh after the second render")
+    count, rank0, rank1 = information[2]
+    print("stage capture (pvserver): StageCaptureCount %s, %d files from rank 0, %d from rank 1"
+          % (count, len(rank0), len(rank1)))
+    if count != 1 or len(rank0) != 18 or (args.ranks > 1 and len(rank1) != 18):
+        failures.append("the stage capture did not reach the server's ranks or its count the client")
     if failures:
         raise RuntimeError("; ".join(failures))
     print("PASSED")
