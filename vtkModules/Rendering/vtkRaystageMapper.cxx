@@ -1133,7 +1133,8 @@ bool vtkRaystageMapper::CaptureRayStage(vtkOpenGLRenderWindow* window, vtkRender
     config.Set(Slot::Statistics, vtkRaystageModules::Find(Slot::Statistics, 1));
   }
   config.WritesDepth = writesDepth;
-  vtkShaderProgram* program = module ? this->FindOrBuildProgram(window, vol, config, false) : nullptr;
+  vtkShaderProgram* program =
+    module ? this->FindOrBuildProgram(window, vol, config, false) : nullptr;
   if (!program)
   {
     this->ReportError(std::string("Raystage: the stage capture's ") + output +
@@ -1145,12 +1146,9 @@ bool vtkRaystageMapper::CaptureRayStage(vtkOpenGLRenderWindow* window, vtkRender
   return true;
 }
 
-void vtkRaystageMapper::RunStageCapture(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
-  vtkVolume* vol, const vtkRaystageFramePlan& plan)
+bool vtkRaystageMapper::CaptureProxyStage(
+  vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan)
 {
-  this->StageCapturePending = false;
-  vtkRaystageStageCapture& capture = *this->StageCapture;
-  capture.Begin(plan.Size);
   // The frame's proxy as triangles: the connected one, or the box cut to the
   // crop box and the tight hull (what the box provider computes per ray).
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
@@ -1159,23 +1157,50 @@ void vtkRaystageMapper::RunStageCapture(vtkOpenGLRenderWindow* window, vtkRender
     this->EmptySpace->GetNumberOfClassifications(), plan.CropBox);
   float textureToClip[16];
   vtkRaystageMatrixUtilities::ToColumnMajor(plan.TextureToClip, textureToClip);
-  if (!capture.DrawProxy(window, triangles, textureToClip, plan.Mirrored))
+  if (!this->StageCapture->DrawProxy(window, triangles, textureToClip, plan.Mirrored))
   {
     this->ReportError("Raystage: the stage capture's proxy program did not build.");
+    return false;
+  }
+  return true;
+}
+
+void vtkRaystageMapper::RunStageCapture(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+  vtkVolume* vol, const vtkRaystageFramePlan& plan)
+{
+  this->StageCapturePending = false;
+  vtkRaystageStageCapture& capture = *this->StageCapture;
+  capture.Begin(plan.Size);
+  if (!this->CaptureProxyStage(window, plan))
+  {
+    capture.Release(window);
     return;
   }
   const vtkRaystageModule* compositing = plan.Config.Get(Slot::Compositing);
-  const bool ok = this->CaptureRayStage(window, ren, vol, plan, STAGE_ENTRY_POINTS, "EntryPoints", false) &&
-    this->CaptureRayStage(window, ren, vol, plan, STAGE_EXIT_POINTS, "ExitPoints", false) &&
-    this->CaptureRayStage(window, ren, vol, plan, STAGE_SAMPLE_COUNT, "Statistics", false) &&
-    (!plan.Skipping ||
-      this->CaptureRayStage(window, ren, vol, plan, STAGE_SKIPPED_FRACTION, "SkippedFraction", false)) &&
-    (!compositing->HasDepth ||
-      this->CaptureRayStage(window, ren, vol, plan, STAGE_DEPTH, "Depth", true)) &&
-    this->CaptureRayStage(window, ren, vol, plan, STAGE_FINAL_COLOUR, "Final",
-      this->DebugOutput == FINAL && this->WritesDepthIn(plan.Config));
+  // Stage, Output module, drawn this frame, compiled with depth/write. The
+  // final colour is the frame's own program (its depth setting included).
+  struct RayStage
+  {
+    int Stage;
+    const char* Output;
+    bool Drawn;
+    bool WritesDepth;
+  };
+  const RayStage stages[] = { { STAGE_ENTRY_POINTS, "EntryPoints", true, false },
+    { STAGE_EXIT_POINTS, "ExitPoints", true, false },
+    { STAGE_SAMPLE_COUNT, "Statistics", true, false },
+    { STAGE_SKIPPED_FRACTION, "SkippedFraction", plan.Skipping, false },
+    { STAGE_DEPTH, "Depth", compositing->HasDepth, true },
+    { STAGE_FINAL_COLOUR, "Final", true, this->WritesDepthIn(plan.Config) } };
+  bool ok = true;
+  for (const RayStage& stage : stages)
+  {
+    ok = ok && (!stage.Drawn ||
+      this->CaptureRayStage(window, ren, vol, plan, stage.Stage, stage.Output, stage.WritesDepth));
+  }
   if (!ok)
   {
+    capture.Release(window);
     return;
   }
   if (!plan.Skipping)
@@ -1187,6 +1212,7 @@ void vtkRaystageMapper::RunStageCapture(vtkOpenGLRenderWindow* window, vtkRender
     capture.FillEmpty(STAGE_DEPTH, -1); // this compositing writes no depth
   }
   capture.Finish();
+  capture.Release(window); // no GPU memory held between captures
 }
 
 void vtkRaystageMapper::RecordStatistics(const vtkRaystageFramePlan& plan)

@@ -585,6 +585,8 @@ protected:
   /// Draws and reads back every stage (CaptureStages) after the frame.
   void RunStageCapture(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
                        const vtkRaystageFramePlan& plan);
+  /// The proxy geometry stage: the frame's proxy triangles, nearest front faces.
+  bool CaptureProxyStage(vtkOpenGLRenderWindow* window, const vtkRaystageFramePlan& plan);
   /// One stage: the frame's configuration with that Output module (by name) into a float target.
   bool CaptureRayStage(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
                        const vtkRaystageFramePlan& plan, int stage, const char* output,

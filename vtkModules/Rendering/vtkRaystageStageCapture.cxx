@@ -210,6 +210,7 @@ void vtkRaystageStageCapture::Finish()
     std::memcpy(rgba->GetPointer(0), this->Texels[stage].data(), sizeof(float) * 4 * pixels);
     image->GetPointData()->SetScalars(rgba);
     image->Modified();
+    std::vector<float>().swap(this->Texels[stage]); // the image holds them now
   }
   ++this->Count;
 }

@@ -60,7 +60,10 @@ public:
   /// Stage `stage` as zeros, except A copied from stage `alphaFrom` (-1: A = 0 too).
   void FillEmpty(int stage, int alphaFrom);
 
-  /// Derives ray length and accumulated opacity and publishes the images; the count grows.
+  /**
+   * Derives ray length and accumulated opacity and publishes the images; the
+   * count grows. The readbacks are freed (the images hold the texels).
+   */
   void Finish();
 
   /// The last captured image of a stage; nullptr before any capture or out of range.
@@ -69,6 +72,7 @@ public:
   /// Completed captures.
   int GetCount() const { return this->Count; }
 
+  /// Frees the GPU targets and buffers (after each capture: nothing stays on the GPU).
   void Release(vtkWindow* window);
 
 private:
