@@ -26,6 +26,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <initializer_list>
 
@@ -80,8 +81,8 @@ bool vtkRaystageVolumeTexture::IsBricked() const
   return !this->Bricks->GetLayout().IsSingleBrick();
 }
 
-bool vtkRaystageVolumeTexture::LayOutBricks(
-  vtkOpenGLRenderWindow* window, vtkDataArray* scalars, int vectorMode, int component)
+raystage::BrickLayoutOptions vtkRaystageVolumeTexture::MakeBrickLayoutOptions(
+  vtkOpenGLRenderWindow* window) const
 {
   raystage::BrickLayoutOptions options;
   const int limit = vtkTextureObject::GetMaximumTextureSize3D(window);
@@ -89,9 +90,19 @@ bool vtkRaystageVolumeTexture::LayOutBricks(
   options.BudgetBytes = this->BudgetBytes;
   options.BytesPerVoxel = this->Format.BytesPerVoxel;
   options.MaximumBrickSize = this->MaximumBrickSize;
+  if (this->SparseBricked && options.MaximumBrickSize <= 0)
+  {
+    options.MaximumBrickSize = raystage::BrickLayout::DefaultBrickSize;
+  }
+  return options;
+}
+
+bool vtkRaystageVolumeTexture::LayOutBricks(
+  vtkOpenGLRenderWindow* window, vtkDataArray* scalars, int vectorMode, int component)
+{
   const glm::ivec3 dims(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2]);
-  this->Bricks->SetVolume(raystage::BrickLayout::Choose(dims, options), scalars, vectorMode,
-    component, this->DataRange, this->Format);
+  this->Bricks->SetVolume(raystage::BrickLayout::Choose(dims, this->MakeBrickLayoutOptions(window)),
+    scalars, vectorMode, component, this->DataRange, this->Format);
   this->UploadedBudgetBytes = this->BudgetBytes;
   this->UploadedMaximumBrickSize = this->MaximumBrickSize;
   if (!this->IsBricked())
@@ -103,12 +114,45 @@ bool vtkRaystageVolumeTexture::LayOutBricks(
   return true;
 }
 
+bool vtkRaystageVolumeTexture::IsWorthBricking(
+  vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy& occupancy)
+{
+  const double bytes = static_cast<double>(this->Format.BytesPerVoxel) * this->Dimensions[0] *
+    this->Dimensions[1] * this->Dimensions[2];
+  // Asked again only when what is visible changed (a new upload forgets).
+  const std::array<size_t, 2> checked = { occupancy.OccupiedBlocks, occupancy.EmptyBlocks };
+  if (!this->UploadedScalars || bytes < SparseBrickingBytes || checked == this->SparseChecked)
+  {
+    return false;
+  }
+  this->SparseChecked = checked;
+  raystage::BrickLayoutOptions options = this->MakeBrickLayoutOptions(window);
+  options.MaximumBrickSize = raystage::BrickLayout::DefaultBrickSize;
+  const glm::ivec3 dims(this->Dimensions[0], this->Dimensions[1], this->Dimensions[2]);
+  const raystage::BrickLayout layout = raystage::BrickLayout::Choose(dims, options);
+  if (occupancy.Layout.PointDims != layout.GetPointDims())
+  {
+    return false;
+  }
+  const std::vector<uint8_t> resident = raystage::ComputeResidentBricks(layout, occupancy);
+  const size_t count = static_cast<size_t>(std::count(resident.begin(), resident.end(), 1));
+  return 2 * count <= resident.size();
+}
+
 bool vtkRaystageVolumeTexture::UpdateResidency(
   vtkOpenGLRenderWindow* window, const raystage::BlockOccupancy* occupancy, std::string& error)
 {
   if (!this->IsBricked())
   {
-    return true;
+    const bool pending = this->SingleTexturePending;
+    this->SingleTexturePending = false;
+    this->SparseBricked = occupancy && this->IsWorthBricking(window, *occupancy);
+    if (!this->SparseBricked ||
+      !this->LayOutBricks(
+        window, this->UploadedScalars, this->UploadedVectorMode, this->UploadedComponent))
+    {
+      return pending ? this->UploadSingleTexture(window, error) : true;
+    }
   }
   const raystage::BrickLayout& layout = this->Bricks->GetLayout();
   std::vector<uint8_t> resident(layout.GetNumberOfBricks(), 1);
@@ -156,7 +200,8 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     ? vtkRaystageScalars::MAGNITUDE
     : vtkRaystageScalars::COMPONENT;
   component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, component);
-  const bool ready = this->IsBricked() ? this->UploadedScalars != nullptr : this->IsReady();
+  const bool ready = this->UploadedScalars != nullptr &&
+    (this->IsBricked() || this->SingleTexturePending || this->IsReady());
   changed = !ready || dataTime > this->UploadTime || scalars != this->UploadedScalars ||
     this->BudgetBytes != this->UploadedBudgetBytes ||
     this->MaximumBrickSize != this->UploadedMaximumBrickSize ||
@@ -176,22 +221,32 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   }
   this->Format =
     vtkRaystageVolumeUpload::ChooseFormat(scalars, vectorMode, component, this->DataRange);
-  // Bricked, the bricks are uploaded by UpdateResidency; else the one texture now.
-  const bool bricked = this->LayOutBricks(window, scalars, vectorMode, component);
-  if (!bricked && !this->CreateSingleTexture(window, scalars, vectorMode, component))
-  {
-    error = "Raystage: could not create the 3D texture (" + std::to_string(this->Dimensions[0]) +
-      " x " + std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) +
-      ").";
-    this->UploadedScalars = nullptr;
-    return false;
-  }
+  this->SparseBricked = false; // decided again by the next UpdateResidency
+  this->SparseChecked = { 0, 0 };
+  // Texels are uploaded by UpdateResidency, once the frame knows what is visible:
+  // the bricks, or the one texture (unless it is worth cutting into bricks).
+  this->SingleTexturePending = !this->LayOutBricks(window, scalars, vectorMode, component);
   ++this->Version;
   this->UploadTime = dataTime;
   this->UploadedScalars = scalars;
   this->UploadedMode = mode;
+  this->UploadedVectorMode = vectorMode;
   this->UploadedComponent = component;
   return true;
+}
+
+bool vtkRaystageVolumeTexture::UploadSingleTexture(vtkOpenGLRenderWindow* window, std::string& error)
+{
+  if (this->CreateSingleTexture(
+        window, this->UploadedScalars, this->UploadedVectorMode, this->UploadedComponent))
+  {
+    return true;
+  }
+  error = "Raystage: could not create the 3D texture (" + std::to_string(this->Dimensions[0]) +
+    " x " + std::to_string(this->Dimensions[1]) + " x " + std::to_string(this->Dimensions[2]) +
+    ").";
+  this->UploadedScalars = nullptr;
+  return false;
 }
 
 bool vtkRaystageVolumeTexture::CreateSingleTexture(
