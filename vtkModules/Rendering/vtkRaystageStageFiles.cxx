@@ -2,6 +2,7 @@
 #include "vtkRaystageStageFiles.h"
 
 #include "ExrImageIO.h" // RaystageCore
+#include "StageView.h"  // RaystageCore: the inspector's view of a stage
 #include "vtkRaystageMapper.h"
 
 #include "vtkFloatArray.h"
@@ -9,54 +10,16 @@
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
-#include <limits>
+#include <vector>
 
 namespace
 {
-// R of a scalar stage between lo and hi through dark blue, blue, cyan, yellow, white.
-void Ramp(double x, unsigned char rgb[3])
-{
-  static const double stops[5][3] = { { 0.05, 0.03, 0.25 }, { 0.1, 0.3, 0.9 },
-    { 0.1, 0.85, 0.9 }, { 0.95, 0.9, 0.15 }, { 1.0, 1.0, 1.0 } };
-  const double s = std::min(std::max(x, 0.0), 1.0) * 4.0;
-  const int i = std::min(static_cast<int>(s), 3);
-  const double f = s - i;
-  for (int c = 0; c < 3; ++c)
-  {
-    const double v = stops[i][c] + f * (stops[i + 1][c] - stops[i][c]);
-    rgb[c] = static_cast<unsigned char>(std::lround(255.0 * v));
-  }
-}
-
-unsigned char Byte(float v)
-{
-  const double clamped = std::isfinite(v) ? std::min(std::max(static_cast<double>(v), 0.0), 1.0) : 0.0;
-  return static_cast<unsigned char>(std::lround(255.0 * clamped));
-}
-
-// The finite range of R over the pixels with A > 0; false when there are none.
-bool WrittenRange(const float* rgba, vtkIdType pixels, double range[2])
-{
-  range[0] = std::numeric_limits<double>::max();
-  range[1] = -range[0];
-  for (vtkIdType p = 0; p < pixels; ++p)
-  {
-    const float r = rgba[4 * p];
-    if (rgba[4 * p + 3] > 0.0f && std::isfinite(r))
-    {
-      range[0] = std::min(range[0], static_cast<double>(r));
-      range[1] = std::max(range[1], static_cast<double>(r));
-    }
-  }
-  return range[0] <= range[1];
-}
-
 raystage::FloatImage ToFloatImage(vtkImageData* stage)
 {
   raystage::FloatImage image;
@@ -77,50 +40,48 @@ namespace raystage_toolkit
 {
 bool IsColourStage(int stage)
 {
-  return stage == vtkRaystageMapper::STAGE_PROXY_GEOMETRY ||
-    stage == vtkRaystageMapper::STAGE_ENTRY_POINTS ||
-    stage == vtkRaystageMapper::STAGE_EXIT_POINTS || stage == vtkRaystageMapper::STAGE_FINAL_COLOUR;
+  const char* name = vtkRaystageMapper::GetStageName(stage);
+  return name && raystage::IsColourStage(name); // the inspector's rule (StageView.h)
 }
 
 vtkImageData* NewStagePicture(vtkImageData* stage, bool colour)
 {
   vtkFloatArray* rgba =
     stage ? vtkFloatArray::SafeDownCast(stage->GetPointData()->GetArray("RGBA")) : nullptr;
-  if (!rgba || rgba->GetNumberOfComponents() != 4)
+  int dims[3] = { 0, 0, 0 };
+  if (stage)
+  {
+    stage->GetDimensions(dims);
+  }
+  if (!rgba || rgba->GetNumberOfComponents() != 4 ||
+    rgba->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
   {
     return nullptr;
   }
-  const vtkIdType pixels = rgba->GetNumberOfTuples();
-  const float* in = rgba->GetPointer(0);
-  double range[2] = { 0.0, 1.0 };
-  const bool any = colour || WrittenRange(in, pixels, range);
-  const double span = range[1] > range[0] ? range[1] - range[0] : 1.0;
+  // The inspector's Auto view (raystage::StageToDisplay: row 0 at the top).
+  const raystage::StageChannel channel =
+    colour ? raystage::StageChannel::RGB : raystage::StageChannel::R;
+  const std::size_t pixels = static_cast<std::size_t>(dims[0]) * dims[1];
+  const raystage::ChannelRange range =
+    raystage::DisplayRange(rgba->GetPointer(0), pixels, channel);
+  std::vector<unsigned char> display(4 * pixels);
+  raystage::StageToDisplay(rgba->GetPointer(0), dims[0], dims[1], channel, range, display.data());
   vtkNew<vtkUnsignedCharArray> rgb;
   rgb->SetName("RGB");
   rgb->SetNumberOfComponents(3);
-  rgb->SetNumberOfTuples(pixels);
-  unsigned char* out = rgb->GetPointer(0);
-  for (vtkIdType p = 0; p < pixels; ++p)
+  rgb->SetNumberOfTuples(static_cast<vtkIdType>(pixels));
+  for (int y = 0; y < dims[1]; ++y)
   {
-    const float* texel = in + 4 * p;
-    unsigned char* pixel = out + 3 * p;
-    if (colour)
+    const unsigned char* row =
+      display.data() + 4 * static_cast<std::size_t>(dims[1] - 1 - y) * dims[0];
+    unsigned char* out = rgb->GetPointer(3 * static_cast<vtkIdType>(y) * dims[0]);
+    for (int x = 0; x < dims[0]; ++x)
     {
-      pixel[0] = Byte(texel[0]);
-      pixel[1] = Byte(texel[1]);
-      pixel[2] = Byte(texel[2]);
-    }
-    else if (any && texel[3] > 0.0f && std::isfinite(texel[0]))
-    {
-      Ramp(range[1] > range[0] ? (texel[0] - range[0]) / span : 1.0, pixel);
-    }
-    else
-    {
-      pixel[0] = pixel[1] = pixel[2] = 48; // not written
+      std::copy(row + 4 * x, row + 4 * x + 3, out + 3 * x);
     }
   }
   vtkImageData* picture = vtkImageData::New();
-  picture->SetDimensions(stage->GetDimensions());
+  picture->SetDimensions(dims[0], dims[1], 1);
   picture->GetPointData()->SetScalars(rgb);
   return picture;
 }
@@ -147,13 +108,16 @@ bool WriteStages(vtkRaystageMapper* mapper, const std::string& folder, std::stri
       error = base + ".exr: " + (error.empty() ? "no RGBA float array" : error);
       return false;
     }
-    vtkImageData* picture = NewStagePicture(image, IsColourStage(stage));
+    vtkSmartPointer<vtkImageData> picture =
+      vtkSmartPointer<vtkImageData>::Take(NewStagePicture(image, IsColourStage(stage)));
     vtkNew<vtkPNGWriter> writer;
     writer->SetFileName((base + ".png").c_str());
     writer->SetInputData(picture);
-    writer->Write();
-    picture->Delete();
-    if (writer->GetErrorCode() != 0)
+    if (picture)
+    {
+      writer->Write();
+    }
+    if (!picture || writer->GetErrorCode() != 0)
     {
       error = "cannot write " + base + ".png";
       return false;

@@ -4,12 +4,13 @@
  *
  * After a render that captured (vtkRaystageMapper::CaptureStages), WriteStages
  * writes every stage as <folder>/<name>.exr (32-bit float RGBA, lossless,
- * raystage::WriteExr) and <folder>/<name>.png (8 bits, to look at): the colour
- * stages (proxy geometry, entry and exit points, final colour) as their RGB
- * clamped to [0, 1]; the scalar stages (ray length, sample count, skipped
- * fraction, accumulated opacity, depth) as R through a pseudo-colour ramp
- * (dark blue, blue, cyan, yellow, white) from the image's finite minimum to
- * its maximum over the pixels with A > 0, and those with A = 0 dark grey.
+ * raystage::WriteExr) and <folder>/<name>.png (8 bits, to look at): the
+ * Raystage Inspector's Auto view of the stage (raystage::StageToDisplay, Core's
+ * StageView.h): the colour stages (proxy geometry, entry and exit points,
+ * final colour) as their RGB clamped to [0, 1]; the scalar stages (ray length,
+ * sample count, skipped fraction, accumulated opacity, depth) as R through the
+ * pseudo-colour ramp from its finite minimum to its maximum over the pixels
+ * with A > 0; pixels with A = 0 dark grey.
  * In the Rendering module (not the plain Toolkit library) so the ParaView
  * representation can call it.
  */
