@@ -53,6 +53,7 @@ vtk_module_add_module(Raystage::Rendering
   PRIVATE_HEADERS
     vtkRaystageFramePlan.h
     vtkRaystageMatrixUtilities.h
+    vtkRaystageRasterState.h
     vtkRaystageShaderLibrary.h
   SOURCES
     vtkRaystageStageFiles.cxx

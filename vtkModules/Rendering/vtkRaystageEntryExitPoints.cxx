@@ -1,6 +1,7 @@
 #include "vtkRaystageEntryExitPoints.h"
 
 #include "vtkRaystageMatrixUtilities.h"
+#include "vtkRaystageRasterState.h"
 #include "vtkRaystageShaderComposer.h"
 
 #include "vtkMatrix4x4.h"
@@ -146,14 +147,7 @@ bool vtkRaystageEntryExitPoints::Redraw(
   float toClip[16];
   vtkRaystageMatrixUtilities::ToColumnMajor(textureToClip, toClip);
   vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglViewport savedViewport(state);
-  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
-  vtkOpenGLState::ScopedglClearColor savedClearColor(state);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglEnableDisable savedScissor(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+  const vtkRaystageSavedRasterState saved(state);
   state->PushFramebufferBindings();
   this->PointsFramebuffer->Bind();
   glFrontFace(mirrored ? GL_CW : GL_CCW);

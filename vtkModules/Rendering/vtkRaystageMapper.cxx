@@ -1075,13 +1075,12 @@ vtkTable* vtkRaystageMapper::GetLastRayTrace()
 
 std::string vtkRaystageMapper::CompositingEndReason(const vtkRaystageFramePlan& plan) const
 {
-  const std::string& name = plan.Config.Get(Slot::Compositing)->Name;
-  if (plan.Config.Get(Slot::Compositing)->TerminatesEarly && name != "ISO" &&
-    name.compare(0, 8, "FirstHit") != 0)
+  const vtkRaystageModule* compositing = plan.Config.Get(Slot::Compositing);
+  if (compositing->EndsAtHit)
   {
-    return "EarlyTermination";
+    return "Hit";
   }
-  return name == "ISO" || name.compare(0, 8, "FirstHit") == 0 ? "Hit" : "CompositingEnded";
+  return compositing->TerminatesEarly ? "EarlyTermination" : "CompositingEnded";
 }
 
 void vtkRaystageMapper::RunTracePass(vtkOpenGLRenderWindow* window, vtkRenderer* ren,

@@ -81,6 +81,12 @@ vtkRaystageModule WithDepth(vtkRaystageModule m)
   return m;
 }
 
+vtkRaystageModule EndingAtHit(vtkRaystageModule m)
+{
+  m.EndsAtHit = true;
+  return m;
+}
+
 vtkRaystageModule CombinedBy(vtkRaystageModule m, vtkRaystagePieceCombine combine)
 {
   m.PieceCombine = combine;
@@ -118,11 +124,12 @@ std::deque<vtkRaystageModule> BuiltInModules()
     CombinedBy(Compositing(2, "MinIP", "compositing/minip", false, false, false), vtkRaystagePieceCombine::MinimumValue),
     CombinedBy(Compositing(3, "Average", "compositing/average", false, false, false), vtkRaystagePieceCombine::ValueSum),
     CombinedBy(Compositing(4, "Additive", "compositing/additive", false, true, false), vtkRaystagePieceCombine::Sum),
-    WithDepth(WithUniforms(Compositing(5, "ISO", "compositing/iso", true, false, true,
-      RS_NEEDS_ISO_VALUES), vtkRaystageModuleUniforms::SetIsosurfaces)),
-    WithDepth(Compositing(6, "FirstHitPoint", "compositing/first_hit_point", false, true, false)),
-    WithDepth(Compositing(7, "FirstHitNormal", "compositing/first_hit_normal", false, true, false,
-      RS_NEEDS_GRADIENT)),
+    EndingAtHit(WithDepth(WithUniforms(Compositing(5, "ISO", "compositing/iso", true, false, true,
+      RS_NEEDS_ISO_VALUES), vtkRaystageModuleUniforms::SetIsosurfaces))),
+    EndingAtHit(WithDepth(
+      Compositing(6, "FirstHitPoint", "compositing/first_hit_point", false, true, false))),
+    EndingAtHit(WithDepth(Compositing(7, "FirstHitNormal", "compositing/first_hit_normal", false,
+      true, false, RS_NEEDS_GRADIENT))),
     CombinedBy(Compositing(8, "MIDA", "compositing/mida", true, false, true),
       vtkRaystagePieceCombine::Ordered),
     // MIDA continuing the pieces in front (the rounds of the Ordered combination).

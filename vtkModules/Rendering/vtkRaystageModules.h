@@ -102,6 +102,8 @@ struct vtkRaystageModule
    * hit with rs_depthAt (shaders/depth/write.glsl).
    */
   bool HasDepth = false;
+  /// Compositing: a ray ends where it finds its surface (a trace's EndReason "Hit").
+  bool EndsAtHit = false;
   /// Compositing: how the pieces' accumulators combine across ranks.
   vtkRaystagePieceCombine PieceCombine = vtkRaystagePieceCombine::Over;
   /**

@@ -1,6 +1,7 @@
 // VTK-HeaderTest-Exclude: vtkRaystageStageCapture.cxx
 #include "vtkRaystageStageCapture.h"
 
+#include "vtkRaystageRasterState.h"
 #include "vtkRaystageShaderComposer.h"
 
 #include "vtkFloatArray.h"
@@ -108,14 +109,7 @@ bool vtkRaystageStageCapture::DrawProxy(vtkOpenGLRenderWindow* window,
     return false;
   }
   vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglViewport savedViewport(state);
-  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
-  vtkOpenGLState::ScopedglClearColor savedClearColor(state);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglEnableDisable savedScissor(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+  const vtkRaystageSavedRasterState saved(state);
   state->PushFramebufferBindings();
   if (this->ProxyTargetSize[0] != this->Size[0] || this->ProxyTargetSize[1] != this->Size[1] ||
     !this->ProxyColour->GetHandle())
