@@ -431,6 +431,21 @@
             <Property name="ScalarOpacityUnitDistance"
                       exposed_name="RaystageScalarOpacityUnitDistance"
                       label="Scalar Opacity Unit Distance" />
+            <!-- Likewise the separate opacity array (as Volume: colour from the
+                 colour array, opacity from this array's component or magnitude),
+                 shown by default (advanced in Volume's group). -->
+            <Property name="UseSeparateOpacityArray"
+                      exposed_name="RaystageUseSeparateOpacityArray"
+                      label="Use Separate Opacity Array"
+                      panel_visibility="default" />
+            <Property name="OpacityArrayName"
+                      exposed_name="RaystageOpacityArrayName"
+                      label="Volume Opacity Array"
+                      panel_visibility="default" />
+            <Property name="OpacityComponent"
+                      exposed_name="RaystageOpacityComponent"
+                      label="Opacity Component"
+                      panel_visibility="default" />
             <Property name="UseCropping"
                       exposed_name="RaystageUseCropping"
                       label="Use Cropping" />

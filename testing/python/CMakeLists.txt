@@ -4,6 +4,7 @@ set(python_tests
   TestRaystagePipeline
   TestRaystageVsStockVolume
   TestRaystageMultiComponent
+  TestRaystageSeparateOpacity
   TestRaystageGradientFilter
   TestRaystageShaderModules
   TestRaystageShaderOverrides
@@ -61,6 +62,22 @@ if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
     PASS_REGULAR_EXPRESSION "PASSED"
     FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
     TIMEOUT 900)
+endif ()
+
+# Multi-component volumes (direct RGBA, luminance-alpha, independent components,
+# a separate opacity array) on 1, 2 and 3 ranks: equal images.
+if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
+  add_test(NAME python.TestRaystageMPIComponents
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageMPIComponents.py"
+      --plugin "$<TARGET_FILE:Raystage>"
+      --temp "${temporary}/mpi-components"
+      --pvbatch "${PVBATCH_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}")
+  set_tests_properties(python.TestRaystageMPIComponents PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+    PASS_REGULAR_EXPRESSION "PASSED"
+    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
+    TIMEOUT 600)
 endif ()
 
 # Client/server: a pvpython client against `mpiexec -np 2 pvserver`, which the

@@ -151,6 +151,12 @@ void vtkRaystageVolumeRepresentation::KeepGhostLayers(vtkImageData* input)
     // bounds the view orders the pieces by stay the owned ones.
     vtkNew<vtkImageData> withGhosts;
     withGhosts->ShallowCopy(input);
+    if (this->UseSeparateOpacityArray)
+    {
+      // As the superclass does for its own copy: the colour and the opacity
+      // as the 2-component "<colour>_and_opacity" array the mapper draws.
+      this->AppendOpacityComponent(withGhosts);
+    }
     this->Cache = withGhosts.GetPointer();
     this->DataSize = withGhosts->GetActualMemorySize();
   }
@@ -255,9 +261,6 @@ void vtkRaystageVolumeRepresentation::ReportIgnoredSettings()
     "Shade is ignored by Raystage: use ShadingMode.");
   this->ReportOnce("VolumeAnisotropy", this->Property->GetScatteringAnisotropy() != 0.0,
     "VolumeAnisotropy is ignored by Raystage.");
-  this->ReportOnce("UseSeparateOpacityArray", this->UseSeparateOpacityArray,
-    "UseSeparateOpacityArray is not supported by Raystage: the opacity comes from the "
-    "colour array.");
   this->ReportOnce("ColorArray2", this->UseTransfer2D && !this->UseGradientForTransfer2D,
     "Raystage's 2D transfer function reads the gradient magnitude: a second array "
     "(UseGradientForTransfer2D off) is ignored.");
@@ -271,7 +274,10 @@ void vtkRaystageVolumeRepresentation::ReportUnmappedComponents()
   // As the stock mapper's, dependent components are 2 (luminance-alpha) or 4 (RGBA).
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetRaystageMapper()->GetInput());
   vtkDataArray* scalars = image ? this->GetInputArrayToProcess(0, image) : nullptr;
-  const int components = scalars ? scalars->GetNumberOfComponents() : 1;
+  // A separate opacity array is drawn as the superclass's 2-component
+  // "<colour>_and_opacity" array (luminance-alpha), whatever the colour array holds.
+  const int components =
+    this->UseSeparateOpacityArray ? 2 : (scalars ? scalars->GetNumberOfComponents() : 1);
   this->ReportOnce("DependentComponents",
     this->Property && !this->Property->GetIndependentComponents() && components != 2 &&
       components != 4 && components > 1,

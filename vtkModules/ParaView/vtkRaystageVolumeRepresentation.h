@@ -16,12 +16,21 @@
  *
  * Settings of the volume representation that Raystage does not read are
  * reported once each, with a warning naming what to use instead, when a
- * render finds them set (BlendMode, Shade, VolumeAnisotropy, the separate
- * opacity array, a second array for the 2D transfer function, global
- * illumination); the warning comes again only after the setting was cleared
- * and set anew. A display without a colour array (Solid Color) draws nothing
- * and says so once. Cropping (UseCropping, CroppingOrigin, CroppingScale),
- * the unit distance, the lighting coefficients and IsosurfaceValues are read.
+ * render finds them set (BlendMode, Shade, VolumeAnisotropy, a second array
+ * for the 2D transfer function, global illumination); the warning comes again
+ * only after the setting was cleared and set anew. A display without a colour
+ * array (Solid Color) draws nothing and says so once. Cropping (UseCropping,
+ * CroppingOrigin, CroppingScale), the unit distance, the lighting
+ * coefficients and IsosurfaceValues are read.
+ *
+ * The separate opacity array (UseSeparateOpacityArray, OpacityArrayName,
+ * OpacityComponent) works as in Volume: the superclass appends the colour
+ * array's component (or magnitude) and the opacity array's as the
+ * 2-component "<colour>_and_opacity" array, selects it and turns the
+ * property's IndependentComponents off, and the mapper draws it as
+ * luminance-alpha (colour map of component 0, opacity function of component
+ * 1, in the opacity array's data units). On several ranks the piece kept with
+ * its ghost layers gets the same array.
  *
  * The proxy geometry goes to the mapper through the view's data delivery, as
  * the image does: each process hands the view its proxy as an extra piece

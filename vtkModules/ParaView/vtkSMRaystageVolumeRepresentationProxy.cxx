@@ -11,6 +11,7 @@
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMSessionProxyManager.h"
+#include "vtkSMStringVectorProperty.h"
 
 #include <cstring>
 #include <vector>
@@ -52,7 +53,8 @@ bool Is(const char* name, const char* what)
 bool IsTiedToVolume(const char* name)
 {
   for (const char* tied :
-    { "ScalarOpacityUnitDistance", "UseCropping", "CroppingOrigin", "CroppingScale" })
+    { "ScalarOpacityUnitDistance", "UseCropping", "CroppingOrigin", "CroppingScale",
+      "UseSeparateOpacityArray", "OpacityArrayName", "OpacityComponent" })
   {
     if (Is(name, tied))
     {
@@ -292,8 +294,17 @@ bool vtkSMRaystageVolumeRepresentationProxy::CopyIfDifferent(vtkSMProperty* from
   {
     return false;
   }
-  const std::vector<double> source = vtkSMPropertyHelper(from).GetDoubleArray();
-  if (source == vtkSMPropertyHelper(to).GetDoubleArray())
+  auto* fromStrings = vtkSMStringVectorProperty::SafeDownCast(from);
+  auto* toStrings = vtkSMStringVectorProperty::SafeDownCast(to);
+  if (fromStrings || toStrings)
+  {
+    // A string list (OpacityArrayName: association and name) is compared as strings.
+    if (fromStrings && toStrings && fromStrings->GetElements() == toStrings->GetElements())
+    {
+      return false;
+    }
+  }
+  else if (vtkSMPropertyHelper(from).GetDoubleArray() == vtkSMPropertyHelper(to).GetDoubleArray())
   {
     return false;
   }

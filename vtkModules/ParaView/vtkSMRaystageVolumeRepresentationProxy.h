@@ -19,11 +19,14 @@
  *   together with the rest of ParaView's "Volume Rendering" group): a change
  *   of either is copied to the other, and the mapper reads IsosurfaceValues.
  *
- * - `ScalarOpacityUnitDistance`, `UseCropping`, `CroppingOrigin` and
- *   `CroppingScale` are read by Raystage as by Volume; ParaView shows them in
- *   groups visible for Volume only, so the Raystage group exposes this
- *   sub-proxy's own copies (`RaystageScalarOpacityUnitDistance`, ...). An edit
- *   of a copy is written back to the volume representation's property.
+ * - `ScalarOpacityUnitDistance`, `UseCropping`, `CroppingOrigin`,
+ *   `CroppingScale` and the separate opacity array (`UseSeparateOpacityArray`,
+ *   `OpacityArrayName`, `OpacityComponent`) are read by Raystage as by Volume;
+ *   ParaView shows them in groups visible for Volume only, so the Raystage
+ *   group exposes this sub-proxy's own copies
+ *   (`RaystageScalarOpacityUnitDistance`, `RaystageUseSeparateOpacityArray`,
+ *   ...). An edit of a copy is written back to the volume representation's
+ *   property.
  *
  * Changes are pushed to the server at once, so the values agree in scripts,
  * the GUI and state files alike.

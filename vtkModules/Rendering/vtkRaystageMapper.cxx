@@ -41,6 +41,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkRaystageMapper);
@@ -345,10 +346,10 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkDataArray* scalars = image ? this->SelectScalars(image, vol->GetProperty()) : nullptr;
   // On several ranks every rank gets here every frame: the collectives below
   // are made whether this rank has data or not.
-  double sharedRange[2];
-  const double* range = this->ShareDataRange(scalars, sharedRange);
+  vtkRaystageSharedRanges sharedRanges;
+  const vtkRaystageSharedRanges* shared = this->ShareDataRanges(scalars, sharedRanges);
   vtkRaystageFramePlan plan;
-  const bool drawn = scalars && this->DrawPiece(window, ren, image, scalars, vol, range, plan);
+  const bool drawn = scalars && this->DrawPiece(window, ren, image, scalars, vol, shared, plan);
   if (this->CombinesPieces())
   {
     this->CompositePieces(window, ren, vol, plan, drawn);
@@ -363,13 +364,14 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
 bool vtkRaystageMapper::DrawPiece(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
                                   vtkImageData* image, vtkDataArray* scalars, vtkVolume* vol,
-                                  const double* sharedRange, vtkRaystageFramePlan& plan)
+                                  const vtkRaystageSharedRanges* shared,
+                                  vtkRaystageFramePlan& plan)
 {
   bool uploaded = false;
   std::string error;
   this->Resources->Volume.SetBricking(this->TextureBudgetBytes(window), this->MaximumBrickSize);
   if (!this->Resources->Volume.Update(window, image, scalars, this->UploadVectorMode(),
-                                      this->UploadVectorComponent(), sharedRange, uploaded, error))
+                                      this->UploadVectorComponent(), shared, uploaded, error))
   {
     this->ReportError(error);
     return false;
@@ -418,22 +420,46 @@ int vtkRaystageMapper::UploadVectorMode() const
   return this->DrawnComponents > 1 ? vtkRaystageVolumeUpload::ALL_COMPONENTS : this->VectorMode;
 }
 
-const double* vtkRaystageMapper::ShareDataRange(vtkDataArray* scalars, double shared[2])
+const vtkRaystageSharedRanges* vtkRaystageMapper::ShareDataRanges(
+  vtkDataArray* scalars, vtkRaystageSharedRanges& shared)
 {
   if (!this->PieceCompositor->IsDistributed())
   {
     return nullptr;
   }
-  double local[2];
-  const bool has = scalars != nullptr;
-  if (has)
+  // One collective of five ranges, whatever this rank holds: the value's, then
+  // each of four components' (for components drawn together; NaN: none).
+  constexpr int Ranges = 5;
+  double local[2 * Ranges];
+  std::fill(local, local + 2 * Ranges, std::numeric_limits<double>::quiet_NaN());
+  if (scalars)
   {
     const int component = vtkRaystageScalars::ReadsMagnitude(scalars, this->VectorMode)
       ? -1
       : vtkRaystageScalars::ReadComponent(scalars, this->VectorMode, this->VectorComponent);
     scalars->GetFiniteRange(local, component);
+    const int components = std::min(scalars->GetNumberOfComponents(), Ranges - 1);
+    for (int c = 0; components > 1 && c < components; ++c)
+    {
+      scalars->GetFiniteRange(local + 2 * (c + 1), c);
+    }
   }
-  return this->PieceCompositor->ShareRange(has ? local : nullptr, shared) ? shared : nullptr;
+  double all[2 * Ranges];
+  bool usable[Ranges];
+  this->PieceCompositor->ShareRanges(scalars ? local : nullptr, Ranges, all, usable);
+  if (!usable[0])
+  {
+    return nullptr;
+  }
+  shared.Value[0] = all[0];
+  shared.Value[1] = all[1];
+  for (int c = 0; c < Ranges - 1; ++c)
+  {
+    shared.HasComponent[c] = usable[c + 1];
+    shared.Components[c][0] = all[2 * (c + 1)];
+    shared.Components[c][1] = all[2 * (c + 1) + 1];
+  }
+  return &shared;
 }
 
 vtkRaystagePieceCombine vtkRaystageMapper::GetPieceCombine() const

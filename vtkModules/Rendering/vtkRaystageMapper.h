@@ -82,6 +82,7 @@ class vtkRaystageProxySource;
 class vtkRaystageStatisticsPass;
 class vtkRaystageStageCapture;
 class vtkRaystageRayTrace;
+struct vtkRaystageSharedRanges;
 class vtkTable;
 class vtkVolumeProperty;
 class vtkRaystagePieceCompositor;
@@ -526,7 +527,7 @@ protected:
   // The frame plan: one function decides the rate, modules, skipping and stage 2.
   /// Uploads, plans and draws this rank's image (or its partial); false if nothing was drawn.
   bool DrawPiece(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkImageData* image,
-                 vtkDataArray* scalars, vtkVolume* vol, const double* sharedRange,
+                 vtkDataArray* scalars, vtkVolume* vol, const vtkRaystageSharedRanges* shared,
                  vtkRaystageFramePlan& plan);
   void DrawPartial(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
                    const vtkRaystageFramePlan& plan);
@@ -550,8 +551,12 @@ protected:
   void ComputeLattice(vtkImageData* image, vtkRaystageFramePlan& plan) const;
 
   // Pieces on several ranks.
-  /// Collective: the range all ranks normalise with (nullptr when not distributed).
-  const double* ShareDataRange(vtkDataArray* scalars, double shared[2]);
+  /**
+   * Collective: the ranges all ranks normalise with, the value's and each
+   * component's (nullptr when not distributed, or no rank has a finite value).
+   */
+  const vtkRaystageSharedRanges* ShareDataRanges(
+    vtkDataArray* scalars, vtkRaystageSharedRanges& shared);
   /// How the compositing mode's pieces combine (Over where "over" is exact).
   vtkRaystagePieceCombine GetPieceCombine() const;
   /// Collective: combines the ranks' partial images; each pixel is drawn by one rank.

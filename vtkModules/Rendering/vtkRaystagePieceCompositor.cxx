@@ -78,19 +78,30 @@ int vtkRaystagePieceCompositor::Operation(vtkRaystagePieceCombine rule)
   }
 }
 
-bool vtkRaystagePieceCompositor::ShareRange(const double* local, double shared[2])
+void vtkRaystagePieceCompositor::ShareRanges(
+  const double* local, int count, double* shared, bool* usable)
 {
-  // One maximum over {-lo, hi}; a rank without scalars adds nothing.
-  const bool usable = local && std::isfinite(local[0]) && std::isfinite(local[1]);
-  const double mine[2] = { usable ? -local[0] : -DBL_MAX, usable ? local[1] : -DBL_MAX };
-  double all[2] = { mine[0], mine[1] };
+  // One maximum over {-lo, hi} of every range; a rank without scalars adds nothing.
+  std::vector<double> mine(2 * count, -DBL_MAX);
+  for (int i = 0; local && i < count; ++i)
+  {
+    if (std::isfinite(local[2 * i]) && std::isfinite(local[2 * i + 1]))
+    {
+      mine[2 * i] = -local[2 * i];
+      mine[2 * i + 1] = local[2 * i + 1];
+    }
+  }
+  std::vector<double> all(mine);
   if (this->IsDistributed())
   {
-    this->Controller->AllReduce(mine, all, 2, vtkCommunicator::MAX_OP);
+    this->Controller->AllReduce(mine.data(), all.data(), 2 * count, vtkCommunicator::MAX_OP);
   }
-  shared[0] = -all[0];
-  shared[1] = all[1];
-  return all[0] > -DBL_MAX && all[1] > -DBL_MAX;
+  for (int i = 0; i < count; ++i)
+  {
+    shared[2 * i] = -all[2 * i];
+    shared[2 * i + 1] = all[2 * i + 1];
+    usable[i] = all[2 * i] > -DBL_MAX && all[2 * i + 1] > -DBL_MAX;
+  }
 }
 
 void vtkRaystagePieceCompositor::ShareBytes(vtkIdType local, vtkIdType& sum, vtkIdType& largest)

@@ -53,10 +53,12 @@ public:
   bool IsDistributed() const;
 
   /**
-   * Collective: the finite data range over the ranks' `local` ranges (nullptr
-   * for a rank without scalars). False when no rank has one.
+   * Collective: `count` ranges {lo, hi} at once, each the union of the ranks'
+   * `local` ones (nullptr for a rank without scalars; a pair that is not
+   * finite adds nothing). usable[i] is false when no rank has range i.
+   * Every rank must pass the same count.
    */
-  bool ShareRange(const double* local, double shared[2]);
+  void ShareRanges(const double* local, int count, double* shared, bool* usable);
 
   /// Collective: the sum and the largest of the ranks' `local` byte counts.
   void ShareBytes(vtkIdType local, vtkIdType& sum, vtkIdType& largest);

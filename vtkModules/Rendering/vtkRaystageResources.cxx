@@ -195,7 +195,7 @@ int vtkRaystageVolumeTexture::GetNumberOfBrickUploads() const
 //------------------------------------------------------------------------------
 bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageData* image,
                                       vtkDataArray* scalars, int vectorMode, int component,
-                                      const double* sharedRange, bool& changed,
+                                      const vtkRaystageSharedRanges* shared, bool& changed,
                                       std::string& error)
 {
   const vtkMTimeType dataTime = std::max(image->GetMTime(), scalars->GetMTime());
@@ -210,21 +210,20 @@ bool vtkRaystageVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
     this->BudgetBytes != this->UploadedBudgetBytes ||
     this->MaximumBrickSize != this->UploadedMaximumBrickSize ||
     mode != this->UploadedMode || component != this->UploadedComponent ||
-    (sharedRange != nullptr) != this->SharedRange ||
-    (sharedRange &&
-     (sharedRange[0] != this->DataRange[0] || sharedRange[1] != this->DataRange[1]));
+    (shared != nullptr) != this->SharedRange || (shared && *shared != this->Shared);
   if (!changed)
   {
     return true;
   }
   image->GetDimensions(this->Dimensions);
-  if (!this->FindRange(scalars, vectorMode, component, sharedRange, error))
+  if (!this->FindRange(scalars, vectorMode, component, shared ? shared->Value : nullptr, error))
   {
     this->UploadedScalars = nullptr;
     return false;
   }
-  this->Format =
-    vtkRaystageVolumeUpload::ChooseFormat(scalars, vectorMode, component, this->DataRange);
+  this->Shared = shared ? *shared : vtkRaystageSharedRanges();
+  this->Format = vtkRaystageVolumeUpload::ChooseFormat(
+    scalars, vectorMode, component, this->DataRange, shared);
   this->SparseBricked = false; // decided again by the next UpdateResidency
   this->SparseChecked = { 0, 0 };
   // Texels are uploaded by UpdateResidency, once the frame knows what is visible:

@@ -116,11 +116,13 @@ public:
    * since the last upload: range, format and brick layout, with the texels
    * left to UpdateResidency (so the block grid is built before the texture
    * takes its memory). The values are normalised over their own finite
-   * range, or over `sharedRange` when given (all ranks' pieces of one
-   * dataset). False with `error` set when there is no finite value.
+   * range, or over the ranges of `shared` when given (all ranks' pieces of
+   * one dataset: the value's, and each component's for components drawn
+   * together). False with `error` set when there is no finite value.
    */
   bool Update(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkDataArray* scalars,
-    int vectorMode, int component, const double* sharedRange, bool& changed, std::string& error);
+    int vectorMode, int component, const vtkRaystageSharedRanges* shared, bool& changed,
+    std::string& error);
 
   const double* GetDataRange() const { return this->DataRange; }
   const int* GetDimensions() const { return this->Dimensions; }
@@ -163,7 +165,8 @@ private:
   bool SingleTexturePending = false; // prepared by Update, for UpdateResidency to upload
   std::array<size_t, 2> SparseChecked = { { 0, 0 } }; // occupancy IsWorthBricking last saw
   double DataRange[2] = { 0, 1 };
-  bool SharedRange = false; // DataRange was given, not found
+  bool SharedRange = false; // DataRange (and the component ranges) were given, not found
+  vtkRaystageSharedRanges Shared; // what was given, when SharedRange
   int Dimensions[3] = { 0, 0, 0 };
   vtkRaystageVolumeFormat Format;
 };

@@ -108,8 +108,10 @@ void ReadInterleavedNormalised(vtkDataArray* scalars, const vtkRaystageVolumeFor
   }
 }
 
-// The format of ALL_COMPONENTS: each component's range, scale and shift.
-vtkRaystageVolumeFormat ChooseComponentsFormat(vtkDataArray* scalars)
+// The format of ALL_COMPONENTS: each component's range (its own, or the shared one), scale
+// and shift.
+vtkRaystageVolumeFormat ChooseComponentsFormat(
+  vtkDataArray* scalars, const vtkRaystageSharedRanges* shared)
 {
   vtkRaystageVolumeFormat format;
   const int type = scalars->GetDataType();
@@ -127,7 +129,15 @@ vtkRaystageVolumeFormat ChooseComponentsFormat(vtkDataArray* scalars)
   for (int c = 0; c < format.Components; ++c)
   {
     double* range = format.ComponentRange[c];
-    vtkRaystageScalars::FindFiniteRange(scalars, vtkRaystageScalars::COMPONENT, c, range);
+    if (shared && shared->HasComponent[c])
+    {
+      range[0] = shared->Components[c][0];
+      range[1] = shared->Components[c][1];
+    }
+    else
+    {
+      vtkRaystageScalars::FindFiniteRange(scalars, vtkRaystageScalars::COMPONENT, c, range);
+    }
     const double width = range[1] - range[0];
     format.ComponentScale[c] = !small ? 1.0 : (width > 0 ? maxCode / width : 0.0);
     format.ComponentShift[c] = !small ? 0.0 : (width > 0 ? (format.TypeMinimum - range[0]) / width : 0.0);
@@ -212,6 +222,26 @@ unsigned int vtkRaystageVolumeUpload::GetPixelType(const vtkRaystageVolumeFormat
 }
 
 //------------------------------------------------------------------------------
+bool vtkRaystageSharedRanges::operator==(const vtkRaystageSharedRanges& other) const
+{
+  if (this->Value[0] != other.Value[0] || this->Value[1] != other.Value[1])
+  {
+    return false;
+  }
+  for (int c = 0; c < 4; ++c)
+  {
+    if (this->HasComponent[c] != other.HasComponent[c] ||
+      (this->HasComponent[c] &&
+        (this->Components[c][0] != other.Components[c][0] ||
+          this->Components[c][1] != other.Components[c][1])))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 vtkRaystageUnpackAlignment::vtkRaystageUnpackAlignment()
 {
   GLint saved = 1;
@@ -226,12 +256,12 @@ vtkRaystageUnpackAlignment::~vtkRaystageUnpackAlignment()
 }
 
 //------------------------------------------------------------------------------
-vtkRaystageVolumeFormat vtkRaystageVolumeUpload::ChooseFormat(
-  vtkDataArray* scalars, int vectorMode, int vectorComponent, const double range[2])
+vtkRaystageVolumeFormat vtkRaystageVolumeUpload::ChooseFormat(vtkDataArray* scalars,
+  int vectorMode, int vectorComponent, const double range[2], const vtkRaystageSharedRanges* shared)
 {
   if (scalars && vectorMode == ALL_COMPONENTS && scalars->GetNumberOfComponents() > 1)
   {
-    return ChooseComponentsFormat(scalars);
+    return ChooseComponentsFormat(scalars, shared);
   }
   vtkRaystageVolumeFormat format;
   const int type = scalars ? scalars->GetDataType() : VTK_FLOAT;

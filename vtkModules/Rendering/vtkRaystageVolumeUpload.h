@@ -22,7 +22,10 @@
  * one RG / RGB / RGBA texture of the same texel types (8/16-bit in place,
  * the rest R32F-like, normalised on the CPU per component), each component
  * normalised over its own finite range by its ComponentScale/ComponentShift
- * (shaders/volume/components.glsl); Scale and Shift are component 0's.
+ * (shaders/volume/components.glsl); Scale and Shift are component 0's. The
+ * pieces of one dataset on several ranks normalise every component over the
+ * ranges they share (vtkRaystageSharedRanges), so that equal values map to
+ * equal texels on every rank.
  */
 #ifndef vtkRaystageVolumeUpload_h
 #define vtkRaystageVolumeUpload_h
@@ -50,6 +53,20 @@ struct vtkRaystageVolumeFormat
   bool IsNormalised() const { return this->TexelType == VTK_FLOAT; }
 };
 
+/**
+ * The ranges the pieces of one dataset on several ranks are normalised over,
+ * each the union of the ranks' finite ranges (vtkRaystageMapper shares them).
+ */
+struct vtkRaystageSharedRanges
+{
+  double Value[2] = { 0, 1 }; ///< the value read (one component or the magnitude)
+  double Components[4][2] = { { 0, 1 }, { 0, 1 }, { 0, 1 }, { 0, 1 } }; ///< components drawn together
+  bool HasComponent[4] = { false, false, false, false }; ///< some rank has a finite value of it
+
+  bool operator==(const vtkRaystageSharedRanges& other) const;
+  bool operator!=(const vtkRaystageSharedRanges& other) const { return !(*this == other); }
+};
+
 /// Texel rows unpacked with alignment 1 while it lives; the context's alignment after
 /// (other uploads rely on it: VTK sets 1, and a 4 there broke odd-width uploads).
 class vtkRaystageUnpackAlignment
@@ -72,10 +89,12 @@ public:
 
   /**
    * The texel format for reading `scalars` (vector mode, component as
-   * vtkRaystageScalars) normalised over `range`.
+   * vtkRaystageScalars) normalised over `range`. With ALL_COMPONENTS each
+   * component is normalised over its own finite range, or over the shared
+   * one where `shared` has it.
    */
-  static vtkRaystageVolumeFormat ChooseFormat(
-    vtkDataArray* scalars, int vectorMode, int vectorComponent, const double range[2]);
+  static vtkRaystageVolumeFormat ChooseFormat(vtkDataArray* scalars, int vectorMode,
+    int vectorComponent, const double range[2], const vtkRaystageSharedRanges* shared = nullptr);
 
   /// Allocates `texture` (context set) as `size` texels of the format; false on failure.
   static bool Allocate(vtkTextureObject* texture, const vtkRaystageVolumeFormat& format,
