@@ -6,6 +6,8 @@ with the Raystage representation in the multi-component classifications:
 - rgba: 4 x unsigned char, Map Scalars off (direct RGBA);
 - la: 2 x float, Map Scalars off (luminance-alpha);
 - la-mapping: the same with Map Scalars on and Multi Components Mapping on;
+- la-lambert: luminance-alpha lit (Lambert: gradients of component 0 across
+  the pieces' shared faces);
 - vec-component: 3 x float, Map Scalars on, coloured by component 1
   (independent components, one function per component);
 - separate-opacity: a scalar coloured, the opacity from component 1 of the
@@ -47,19 +49,21 @@ add("scalar", [fields[1] - 0.25 * fields[0]], numpy.float32)
 """
 
 # (name, array, MapScalars, MultiComponentsMapping, colour component or None,
-#  opacity array and component or None); the ranges below are the whole
-#  dataset's (the same on every rank).
+#  opacity array and component or None, ShadingMode); the ranges below are the
+#  whole dataset's (the same on every rank).
 CASES = [
-    ("rgba", "rgba", 0, 0, None, None),
-    ("la", "la", 0, 0, None, None),
-    ("la-mapping", "la", 1, 1, None, None),
-    ("vec-component", "vec", 1, 0, 1, None),
-    ("separate-opacity", "scalar", 1, 0, 0, ("vec", 1)),
+    ("rgba", "rgba", 0, 0, None, None, 0),
+    ("la", "la", 0, 0, None, None, 0),
+    ("la-mapping", "la", 1, 1, None, None, 0),
+    ("la-lambert", "la", 0, 0, None, None, 1),
+    ("vec-component", "vec", 1, 0, 1, None, 0),
+    ("separate-opacity", "scalar", 1, 0, 0, ("vec", 1), 0),
 ]
 
 
 def configure(source, display, case):
-    name, array, map_scalars, multi_mapping, component, opacity = case
+    name, array, map_scalars, multi_mapping, component, opacity, shading = case
+    display.ShadingMode = shading
     ColorBy(display, ("POINTS", array))
     lut = GetColorTransferFunction(array)
     lut.VectorMode = "Magnitude" if component is None else "Component"
