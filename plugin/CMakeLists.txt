@@ -37,6 +37,8 @@ paraview_add_plugin(Raystage
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/Rendering/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/ParaView/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/Reference/vtk.module"
+  # `import raystage` in pvpython/pvbatch once the plugin is loaded.
+  PYTHON_MODULES raystage/__init__.py
   UI_INTERFACES ${raystage_ui_interfaces}
   SOURCES ${raystage_ui_sources}
   XML_DOCUMENTATION OFF)

@@ -14,7 +14,8 @@ set(python_tests
   TestRaystageRayTrace
   TestRaystageRayTraceTable
   TestRaystageDepthProperty
-  TestRaystageStages)
+  TestRaystageStages
+  TestRaystagePythonModule)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)
