@@ -8,7 +8,7 @@ namespace raystage_bench
 {
 const char* const Usage =
   "usage: raystage-bench [--data FILE...] [--datasets NAME,...] [--out DIR] [--size W H] "
-  "[--quick] [--sizes] [--tf FILE]\n"
+  "[--quick] [--rates R,...] [--sizes] [--tf FILE]\n"
   "  --data FILE...     volumes readable by VTK (.vti, .vtk structured points, .mhd/.mha)\n"
   "  --datasets LIST    generated volumes, comma separated: ml41 ml64 ml128 ml256 sparse128\n"
   "                     sparse256 wavelet128 wavelet256 (default: ml41,ml256,sparse256,\n"
@@ -16,6 +16,8 @@ const char* const Usage =
   "  --out DIR          output folder (default bench-output)\n"
   "  --size W H         image size (default 512 512)\n"
   "  --quick            rates 0.5 1 2 4, smaller volumes, 5 timed frames: a few minutes\n"
+  "  --rates LIST       sampling rates (samples per voxel), comma separated, instead of\n"
+  "                     0.25 0.5 1 2 4 8 (or --quick's)\n"
   "  --sizes            also the size rows (dataset group \"sizes\": sparse512u8,\n"
   "                     sparse1024u8, ml1024u16, long2100u8; sparse64u8 is a small one):\n"
   "                     memory, texture bytes, time to first image, ms/frame and RMSE of\n"
@@ -37,6 +39,24 @@ void AppendList(const char* text, std::vector<std::string>& names)
       names.push_back(name);
     }
   }
+}
+
+// Positive finite rates of a comma-separated list; false when one is not.
+bool AppendRates(const char* text, std::vector<double>& rates)
+{
+  std::vector<std::string> names;
+  AppendList(text, names);
+  for (const std::string& name : names)
+  {
+    char* end = nullptr;
+    const double rate = std::strtod(name.c_str(), &end);
+    if (*end != '\0' || !(rate > 0.0) || !(rate <= 1024.0))
+    {
+      return false;
+    }
+    rates.push_back(rate);
+  }
+  return !rates.empty();
 }
 } // namespace
 
@@ -62,6 +82,10 @@ bool ParseValueOption(const std::string& arg, int argc, char* argv[], int& i, Op
   if (arg == "--datasets")
   {
     AppendList(argv[++i], options.Datasets);
+  }
+  else if (arg == "--rates")
+  {
+    return AppendRates(argv[++i], options.Rates);
   }
   else if (arg == "--out")
   {
@@ -115,6 +139,10 @@ bool ParseOptions(int argc, char* argv[], Options& options)
 
 std::vector<double> SamplingRates(const Options& options)
 {
+  if (!options.Rates.empty())
+  {
+    return options.Rates;
+  }
   return options.Quick ? std::vector<double>{ 0.5, 1.0, 2.0, 4.0 }
                        : std::vector<double>{ 0.25, 0.5, 1.0, 2.0, 4.0, 8.0 };
 }

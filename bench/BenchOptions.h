@@ -21,6 +21,7 @@ struct Options
   bool Quick = false;
   bool Sizes = false;               // --sizes: the size rows of the "sizes" group
   std::string TransferFunctionFile; // --tf: a ParaView preset JSON for every dataset
+  std::vector<double> Rates;        // --rates: instead of the default ones
   // The hidden --size-row DATASET MAPPER IMAGE: this process is the child that measures one
   // size row (BenchSizes.h) and writes its float image to IMAGE.
   std::string ChildDataset;

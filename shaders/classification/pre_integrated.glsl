@@ -6,23 +6,31 @@
 // integrated exactly along the segment, so thin features of the transfer
 // function between samples are not missed.
 //
-// The segment model. A straight value ramp from one sample to the next has,
-// on a smooth transfer function, about twice the error of transfer_function_1d's
-// per-sample steps (both O(h^2), same sign): between samples the value is
-// curved, and at the edges of trilinear data kinked. So each step is split at
-// its middle and the two halves are looked up (no extra volume sample). The
-// middle is the straight one minus k times the second difference of the step's
-// two samples and the one before them: k = 1/6 makes the two straight halves
-// hold the area of the quadratic through the three samples (the leading error
-// cancels for smooth values; 1/8, the quadratic's own middle, leaves a quarter
-// of it); where the three samples rise or fall steadily with one much larger
-// step (a kink of the trilinear field: an edge starting or ending), k grows
-// towards 1/3, the expected middle of a ramp that starts or ends at a uniformly
-// placed point of the step. The partial segments at both ends of the ray, and
-// the step after the first sample or a skip (no regular sample before it), are
-// split at their straight middle. The middle may leave the two samples' range
-// (by k times the second difference); skipping empty blocks left the images
-// unchanged in TestRaystagePreIntegrationAccuracy and TestRaystageEmptySpaceSkipping.
+// The segment model. Each step is split at its middle and the two halves are
+// looked up. A straight value ramp from one sample to the next would have, on a
+// smooth transfer function, about twice the error of transfer_function_1d's
+// per-sample steps (both O(h^2), same sign), and where a step spans more than
+// a voxel it cuts every peak of the value between samples: pre-integration
+// then sees less than is there (biased low), where transfer_function_1d's point
+// samples err either way.
+// - Steps of half a voxel or less (in_samplingRate >= 1.5): the middle is
+//   estimated from the samples, no extra read. It is the straight one minus k
+//   times the second difference of the step's two samples and the one before
+//   them: k = 1/6 makes the two straight halves hold the area of the quadratic
+//   through the three samples; where the three samples rise or fall steadily
+//   with one much larger step (a kink of the trilinear field: an edge starting
+//   or ending), k grows towards 1/3, the expected middle of a ramp that starts
+//   or ends at a uniformly placed point of the step.
+// - Longer steps (in_samplingRate < 1.5): the middle is read from the volume,
+//   one more texture read per step. The estimate fails there: on
+//   Marschner-Lobb 128^3 at rate 0.25 it gave 0.865/255 against the converged
+//   reference where transfer_function_1d gives 0.584 (the read middle: 0.48);
+//   on neghip at rate 1, 0.57 against 0.56 (read: 0.34).
+// The partial segments at both ends of the ray are split the same way (their
+// middle read, or straight); the step after a skip is constant (empty space).
+// The estimated middle may leave the two samples' range (by k times the second
+// difference); skipping empty blocks left the images unchanged in
+// TestRaystagePreIntegrationAccuracy and TestRaystageEmptySpaceSkipping.
 // Single samples (rs_classify) read the plain 1D table.
 uniform sampler2D in_transferFunction1D;
 uniform sampler2D in_preIntegration;
@@ -30,6 +38,9 @@ uniform vec2 in_valueToTable;
 uniform float in_tableSize;
 uniform float in_preIntegrationSize;
 uniform float in_preIntegrationStep;
+
+// Steps up to this many samples per voxel read their middle from the volume.
+const float rs_readMiddleBelowRate = 1.5;
 
 // The sample before `previous` at the regular spacing; < 0 when there is none.
 float rs_preIntegratedOlder = -1.0;
@@ -88,6 +99,14 @@ float rs_preIntegratedMiddle(float older, float previous, float value)
   return straight - k * (d1 - d0);
 }
 
+// The middle of the segment from texture position a (value `front`) to b
+// (value `back`): read from the volume for long steps, else straight.
+float rs_preIntegratedPartialMiddle(vec3 a, float front, vec3 b, float back)
+{
+  return in_samplingRate < rs_readMiddleBelowRate ? rs_sampleVolume(0.5 * (a + b))
+                                                 : 0.5 * (front + back);
+}
+
 // The fraction of a step between two points of the ray.
 float rs_stepsBetween(vec3 a, vec3 b, rs_Ray ray)
 {
@@ -105,9 +124,12 @@ vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
     // The first segment runs from the entry point to the first sample.
     float entry = rs_sampleVolume(ray.entry);
     float len = rs_stepsBetween(ray.entry, t, ray) * ray.stepWorld;
-    return rs_preIntegratedSegment(entry, 0.5 * (entry + value), value, len);
+    float middle = rs_preIntegratedPartialMiddle(ray.entry, entry, t, value);
+    return rs_preIntegratedSegment(entry, middle, value, len);
   }
-  float middle = rs_preIntegratedMiddle(rs_resumed ? -1.0 : older, previous, value);
+  float middle = rs_resumed ? value
+    : in_samplingRate < rs_readMiddleBelowRate ? rs_sampleVolume(t - 0.5 * ray.step)
+                                               : rs_preIntegratedMiddle(older, previous, value);
   return rs_preIntegratedSegment(previous, middle, value, ray.stepWorld);
 }
 
@@ -122,5 +144,6 @@ vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)
   }
   float exitValue = rs_sampleVolume(ray.exit);
   float len = rs_stepsBetween(t, ray.exit, ray) * ray.stepWorld;
-  return rs_preIntegratedSegment(last, 0.5 * (last + exitValue), exitValue, len);
+  float middle = rs_preIntegratedPartialMiddle(t, last, ray.exit, exitValue);
+  return rs_preIntegratedSegment(last, middle, exitValue, len);
 }

@@ -2,15 +2,17 @@
 // transfer function at every sampling rate of raystage-bench (0.25 to 8 samples
 // per voxel), against the converged CPU reference, with the bench's settings
 // (float framebuffer, rays end at opacity 1 - 1/255, no jittering), with
-// empty-space skipping off and on: on Marschner-Lobb 41^3 and, where
+// empty-space skipping off and on: on Marschner-Lobb 41^3 (and 128^3, smooth) and, where
 // ../shared/data has it, neghip, each under a smooth transfer function (the
-// bench's) and a peaked one. 128x128, about 30 s.
+// bench's) and a peaked one. 128x128, about 40 s.
 //
 // Before pre_integrated.glsl split each step at a curvature-corrected middle,
 // pre-integration was 1.0-1.9 x TF1D's error on the smooth functions (a straight
 // value ramp between samples has about twice the error of TF1D's per-sample
 // steps), and rays ended early lost the half step after their last sample.
-// One known gap is allowed explicitly: neghip, smooth, rate 1 (1.10 x TF1D).
+// Until steps longer than half a voxel read their middle from the volume, it
+// was 1.08 x TF1D on neghip (smooth, rate 1) and 1.48 x on Marschner-Lobb 128^3
+// (smooth, rate 0.25): the estimated middle cuts peaks of the value.
 #include "RaystageFloatFramebuffer.h"
 #include "RaystageTestUtilities.h"
 
@@ -42,8 +44,6 @@ struct Case
   std::string Name;
   vtkSmartPointer<vtkImageData> Image;
   vtkSmartPointer<vtkVolumeProperty> Property;
-  double GapRate = 0.0; // a rate where pre-integration may exceed TF1D by GapFactor
-  double GapFactor = 1.0;
 };
 
 // The converged reference of the renderer's view.
@@ -79,12 +79,6 @@ double RenderError(vtkRaystageMapper* mapper, vtkRenderer* renderer, int mode, b
     return -1.0;
   }
   return raystage::ImageRMSE(rendered, expected);
-}
-
-// How many times TF1D's error pre-integration may have at `rate`: 1 but at the known gap.
-double Allowed(const Case& c, double rate)
-{
-  return rate == c.GapRate ? c.GapFactor : 1.0;
 }
 
 // Sweeps the rates of one case; returns the number of failed checks.
@@ -123,7 +117,7 @@ int RunCase(const Case& c)
       std::printf("[%s] FAILED: no finite float image at rate %g\n", c.Name.c_str(), rate);
       ++failures;
     }
-    else if (!(pre <= Allowed(c, rate) * tf1d) || !(skipped <= Allowed(c, rate) * tf1d))
+    else if (!(pre <= tf1d) || !(skipped <= tf1d))
     {
       std::printf("[%s] FAILED: pre-integrated (%.4f/255, skipping %.4f/255) less accurate than "
                   "TF1D (%.4f/255) at rate %g\n",
@@ -156,6 +150,8 @@ std::vector<Case> MakeCases()
   auto mlSmooth = raystage_test::MakeProperty(0.0, 1.0, 0.1); // the bench's ml41
   cases.push_back({ "ml41 smooth", ml, mlSmooth });
   cases.push_back({ "ml41 peak", ml, PeakedProperty(mlSmooth, 0.0, 1.0, 0.5, 0.05) });
+  // About five samples per period of the wave at rate 0.25: the middle must be read.
+  cases.push_back({ "ml128 smooth", raystage_test::MakeMarschnerLobb(128), mlSmooth });
   const std::string dir = raystage_test::SharedDataDirectory();
   auto neghip = dir.empty() ? nullptr : raystage_test::ReadVolume(dir + "/neghip.vti");
   if (!neghip)
@@ -166,10 +162,7 @@ std::vector<Case> MakeCases()
   double range[2];
   neghip->GetPointData()->GetScalars()->GetRange(range, 0);
   auto neghipSmooth = raystage_test::MakeParaViewLikeProperty(neghip); // the bench's
-  // Known gap (not yet closed): at rate 1 the uint8 cores' edges are sharper
-  // than one step, and any value ramp between two samples smears them, while
-  // TF1D's point samples place them without bias (measured 1.10 x TF1D).
-  cases.push_back({ "neghip smooth", neghip, neghipSmooth, 1.0, 1.15 });
+  cases.push_back({ "neghip smooth", neghip, neghipSmooth });
   cases.push_back(
     { "neghip peak", neghip, PeakedProperty(neghipSmooth, range[0], range[1], 0.3, 0.03) });
   return cases;
