@@ -11,10 +11,13 @@
 // (gradient magnitudes across the whole axis) at spacing 1 and (0.5, 2, 3), and
 // on ../shared/data/neghip.vti (as is and stretched) when present.
 // Pass: per box RMSE against stock < 4/255 and the same amount drawn (within
-// 3%); whether the 2/255 target is met is printed per box (sharp edges of a
+// 3%) at 8 samples per voxel, and under 2/255 between the two converged images
+// (32 samples per voxel). At 8 the 2/255 target is met by 12 of the 16 boxes;
+// the other four are sampling error (each ray caster against its own converged
+// image: e.g. waves 5-20, Raystage 1.46, stock 2.49), and sharp edges of a
 // transfer function differ by 2.2-4/255 between the two ray casters here on
-// the value axis alone, "hard value edges", from their different sample
-// positions). The all-covering 2D function must equal the same 1D function
+// the value axis alone ("hard value edges"), from their different sample
+// positions. The all-covering 2D function must equal the same 1D function
 // within 1/255 in Raystage. Prints every figure.
 //
 // Per box it also prints each ray caster against its own image at 4 x the
@@ -252,8 +255,8 @@ vtkSmartPointer<vtkImageData> OpacityForRate(vtkImageData* function, double k)
 
 // Both ray casters at ConvergedFactor times the rate: how far each one's image at
 // the test's rate is from its own converged image, and how far the two converged
-// images are apart (what sample positions cannot explain). For information.
-void PrintConvergence(Scene& scene, const raystage_test::ComparedVolumes& volumes,
+// images are apart (what sample positions cannot explain); returns that.
+double CompareConverged(Scene& scene, const raystage_test::ComparedVolumes& volumes,
   vtkImageData* raystage, vtkImageData* stock)
 {
   constexpr double factor = 4.0;
@@ -268,11 +271,12 @@ void PrintConvergence(Scene& scene, const raystage_test::ComparedVolumes& volume
   property->SetTransferFunction2D(function);
   volumes.Raystage->SetSamplingRate(SamplesPerVoxel);
   volumes.Stock->SetSampleDistance(static_cast<float>(spacing));
+  const double converged = raystage_test::RMSE255(raystageConverged, stockConverged);
   std::printf("      at %g samples/voxel vs %g: Raystage %.3f, stock %.3f /255; converged Raystage "
-              "vs converged stock %.3f/255\n",
+              "vs converged stock %.3f/255 [2/255 %s]\n",
     SamplesPerVoxel, SamplesPerVoxel * factor, raystage_test::RMSE255(raystage, raystageConverged),
-    raystage_test::RMSE255(stock, stockConverged),
-    raystage_test::RMSE255(raystageConverged, stockConverged));
+    raystage_test::RMSE255(stock, stockConverged), converged, converged < 2.0 ? "met" : "not met");
+  return converged;
 }
 
 // Raystage against stock on the property's current 2D function; prints the figures.
@@ -285,16 +289,16 @@ bool CompareOnce(Scene& scene, const raystage_test::ComparedVolumes& volumes, co
   const double background[3] = { 0.1, 0.1, 0.15 };
   const double content = raystage_test::MeanDifferenceFrom(stock, background);
   const double raystageContent = raystage_test::MeanDifferenceFrom(raystage, background);
-  // The guard: RMSE under 4/255 (the floor of sharp transfer-function edges
-  // between the two ray casters here, see "hard value edges") and the same
-  // amount drawn within 3%; the 2/255 target is reported line by line.
-  const bool sameContent = std::abs(raystageContent - content) <= 0.03 * content + 0.1;
-  const bool pass = rmse < 4.0 && sameContent && content > 0.5;
   std::printf("  box %-17s RMSE Raystage vs stock %7.3f/255 [2/255 %s] (content: stock %6.2f, "
-              "Raystage %6.2f /255) %s\n",
-    name, rmse, rmse < 2.0 ? "met" : "not met", content, raystageContent,
-    guarded ? (pass ? "ok" : "FAILED") : "(information)");
-  PrintConvergence(scene, volumes, raystage, stock);
+              "Raystage %6.2f /255)\n",
+    name, rmse, rmse < 2.0 ? "met" : "not met", content, raystageContent);
+  const double converged = CompareConverged(scene, volumes, raystage, stock);
+  // The guard: at the test's rate RMSE under 4/255 (the floor of sharp
+  // transfer-function edges between the two ray casters here, see "hard value
+  // edges") and the same amount drawn within 3%; converged, under 2/255.
+  const bool sameContent = std::abs(raystageContent - content) <= 0.03 * content + 0.1;
+  const bool pass = rmse < 4.0 && sameContent && content > 0.5 && converged < 2.0;
+  std::printf("      %s\n", guarded ? (pass ? "ok" : "FAILED") : "(information)");
   return pass;
 }
 
