@@ -1,9 +1,11 @@
 #include "pqRaystageInspector.h"
 
 #include "StageView.h"
+#include "vtkPVRaystageStageInformation.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRaystageStageFiles.h"
 #include "vtkRaystageVolumeRepresentation.h"
+#include "vtkSMRaystageVolumeRepresentationProxy.h"
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
@@ -17,17 +19,21 @@
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLogger.h"
 #include "vtkOutputWindow.h"
+#include "vtkPVSession.h"
 #include "vtkPointData.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
+#include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
 
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -113,6 +119,55 @@ vtkRaystageMapper* LocalMapper(pqDataRepresentation* display)
   return local ? local->GetRaystageMapper() : nullptr;
 }
 
+/**
+ * Pulls an information property of the Raystage sub-proxy from the representation
+ * that renders (the server's in client/server, where a plain
+ * UpdatePropertyInformation would read the client's, which never renders).
+ */
+void PullRenderedInformation(vtkSMProxy* sub, const char* name)
+{
+  if (auto* raystage = vtkSMRaystageVolumeRepresentationProxy::SafeDownCast(sub))
+  {
+    raystage->UpdateRenderedPropertyInformation(name);
+  }
+  else if (sub->GetProperty(name))
+  {
+    sub->UpdatePropertyInformation(sub->GetProperty(name));
+  }
+}
+
+/// Whether the display's session is a client connected to a remote server.
+bool IsRemote(pqDataRepresentation* display)
+{
+  return display && display->getServer() && display->getServer()->isRemote();
+}
+
+/**
+ * Copies a stage image (point array "RGBA", 4 floats per pixel) into `target`;
+ * false (and `target` empty but named) when there is none or it is malformed.
+ */
+bool CopyStageImage(vtkImageData* image, const char* name, StageImage& target)
+{
+  target = StageImage();
+  target.Name = name ? name : "";
+  vtkFloatArray* rgba =
+    image ? vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("RGBA")) : nullptr;
+  int dims[3] = { 0, 0, 0 };
+  if (image)
+  {
+    image->GetDimensions(dims);
+  }
+  if (!rgba || rgba->GetNumberOfComponents() != 4 ||
+    rgba->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
+  {
+    return false;
+  }
+  target.Width = dims[0];
+  target.Height = dims[1];
+  target.RGBA.assign(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * rgba->GetNumberOfTuples());
+  return true;
+}
+
 /// The stage as an 8-bit image of the channel (row 0 at the top).
 QImage ToQImage(const StageImage& stage, raystage::StageChannel channel)
 {
@@ -159,6 +214,8 @@ struct pqRaystageInspector::pqInternals
   int ShownCapture = -1;
   int Selected = vtkRaystageMapper::STAGE_FINAL_COLOUR;
   StageImage Stages[StageCount];
+  /// Client/server: the stages of the last capture as gathered from the server (rank 0).
+  vtkSmartPointer<vtkPVRaystageStageInformation> Gathered;
   QString LastCompileError;
   QPointer<pqPipelineSource> TraceSource;
 
@@ -378,8 +435,8 @@ void pqRaystageInspector::updateAvailability()
   }
   else if (d.Display->getServer() && d.Display->getServer()->isRemote())
   {
-    this->setStatus("Client/server: the stage images are on the server. Export writes them "
-                    "there (StageExportDirectory, a folder on the server).");
+    this->setStatus("Client/server: Capture gathers the stage images from the server (rank 0) "
+                    "to this client; Export writes them into a folder on this client.");
   }
   else
   {
@@ -474,6 +531,10 @@ void pqRaystageInspector::capture()
 bool pqRaystageInspector::readStages()
 {
   pqInternals& d = *this->Internals;
+  if (IsRemote(d.Display))
+  {
+    return this->gatherStages();
+  }
   vtkRaystageMapper* mapper = LocalMapper(d.Display);
   if (!mapper)
   {
@@ -482,33 +543,57 @@ bool pqRaystageInspector::readStages()
   int read = 0;
   for (int stage = 0; stage < StageCount; ++stage)
   {
-    StageImage& target = d.Stages[stage];
-    target = StageImage();
-    target.Name = vtkRaystageMapper::GetStageName(stage);
-    vtkImageData* image = mapper->GetStageImage(stage);
-    vtkFloatArray* rgba = image
-      ? vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("RGBA"))
-      : nullptr;
-    int dims[3] = { 0, 0, 0 };
-    if (image)
-    {
-      image->GetDimensions(dims);
-    }
-    if (!rgba || rgba->GetNumberOfComponents() != 4 ||
-      rgba->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
-    {
-      continue;
-    }
-    target.Width = dims[0];
-    target.Height = dims[1];
-    target.RGBA.assign(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * rgba->GetNumberOfTuples());
-    ++read;
+    read += CopyStageImage(mapper->GetStageImage(stage), vtkRaystageMapper::GetStageName(stage),
+              d.Stages[stage])
+      ? 1
+      : 0;
   }
   d.ShownCapture = mapper->GetStageCaptureCount();
   this->setStatus(QString("Capture %1: %2 of %3 stage images.")
                     .arg(d.ShownCapture)
                     .arg(read)
                     .arg(StageCount));
+  return read > 0;
+}
+
+bool pqRaystageInspector::gatherStages()
+{
+  pqInternals& d = *this->Internals;
+  vtkSMProxy* sub = RaystageSubProxy(d.Display);
+  if (!sub)
+  {
+    return false;
+  }
+  // Rank 0 of the server (RootOnly): the images of the frame this client shows.
+  auto gathered = vtkSmartPointer<vtkPVRaystageStageInformation>::New();
+  QElapsedTimer timer;
+  timer.start();
+  sub->GatherInformation(gathered, vtkPVSession::RENDER_SERVER);
+  const double milliseconds = timer.nsecsElapsed() * 1e-6;
+  d.Gathered = gathered;
+  int read = 0;
+  for (int stage = 0; stage < StageCount; ++stage)
+  {
+    read += CopyStageImage(gathered->GetStageImage(stage), gathered->GetStageName(stage),
+              d.Stages[stage])
+      ? 1
+      : 0;
+  }
+  d.ShownCapture = gathered->GetCaptureCount();
+  const int ranks = d.Display->getServer()->getNumberOfPartitions();
+  this->setStatus(QString("Capture %1: %2 of %3 stage images, gathered from the server "
+                          "(rank 0 of %4).")
+                    .arg(d.ShownCapture)
+                    .arg(read)
+                    .arg(StageCount)
+                    .arg(ranks));
+  const QString transfer = QString("Gathered %1 bytes (%2 bytes of float RGBA) in %3 ms.")
+                             .arg(gathered->GetStreamBytes())
+                             .arg(gathered->GetPixelBytes())
+                             .arg(milliseconds, 0, 'f', 1);
+  d.Status->setToolTip(transfer);
+  vtkLogF(INFO, "Raystage Inspector: capture %d, %d of %d stages. %s", d.ShownCapture, read,
+    StageCount, transfer.toUtf8().constData());
   return read > 0;
 }
 
@@ -569,7 +654,7 @@ void pqRaystageInspector::updateShaderTab()
   vtkSMProxy* sub = RaystageSubProxy(d.Display);
   if (sub && sub->GetProperty("FragmentShaderSource"))
   {
-    sub->UpdatePropertyInformation();
+    PullRenderedInformation(sub, "FragmentShaderSource");
     const QString source = vtkSMPropertyHelper(sub, "FragmentShaderSource").GetAsString();
     if (source != d.ShaderSource->toPlainText())
     {
@@ -664,7 +749,7 @@ void pqRaystageInspector::tracePixel(int x, int y)
   d.Rendering = true;
   d.View->forceRender();
   d.Rendering = false;
-  sub->UpdatePropertyInformation();
+  PullRenderedInformation(sub, "LastRayTrace");
   this->copyTraceIntoSource(vtkSMPropertyHelper(sub, "LastRayTrace").GetAsString());
 }
 
@@ -709,37 +794,41 @@ void pqRaystageInspector::exportStages()
     this->setStatus(sub ? "Choose an export folder first." : "No Raystage display to export.");
     return;
   }
-  vtkRaystageMapper* mapper = LocalMapper(d.Display);
-  if (!mapper)
-  {
-    this->exportOnServer(sub, folder);
-    return;
-  }
+  const bool remote = IsRemote(d.Display);
+  d.Gathered = nullptr;
   this->capture();
+  vtkRaystageMapper* mapper = LocalMapper(d.Display);
   std::string error;
-  if (!raystage_toolkit::WriteStages(mapper, folder.toStdString(), error))
+  bool written = false;
+  if (remote && d.Gathered)
+  {
+    // Client/server: the images gathered from the server, written on this client.
+    std::vector<vtkImageData*> stages;
+    for (int stage = 0; stage < StageCount; ++stage)
+    {
+      stages.push_back(d.Gathered->GetStageImage(stage));
+    }
+    written = raystage_toolkit::WriteStageImages(stages, folder.toStdString(), error);
+  }
+  else if (!remote)
+  {
+    written = raystage_toolkit::WriteStages(mapper, folder.toStdString(), error);
+  }
+  else
+  {
+    error = "no stage images were gathered from the server";
+  }
+  if (!written)
   {
     this->setStatus(QString("Export failed: %1").arg(QString::fromStdString(error)));
     return;
   }
-  const int written = QDir(folder).entryList({ "*.exr", "*.png" }, QDir::Files).size();
-  this->setStatus(QString("Exported: %1 files in %2.").arg(written).arg(QDir(folder).dirName()));
+  const int files = QDir(folder).entryList({ "*.exr", "*.png" }, QDir::Files).size();
+  this->setStatus(QString("Exported: %1 files in %2%3.")
+                    .arg(files)
+                    .arg(QDir(folder).dirName())
+                    .arg(remote ? " (on this client, gathered from the server)" : ""));
   this->Internals->Status->setToolTip(QDir(folder).absolutePath());
-}
-
-void pqRaystageInspector::exportOnServer(vtkSMProxy* sub, const QString& folder)
-{
-  if (!sub->GetProperty("StageExportDirectory"))
-  {
-    this->setStatus("This Raystage display has no StageExportDirectory: cannot export.");
-    return;
-  }
-  vtkSMPropertyHelper(sub, "StageExportDirectory").Set(folder.toUtf8().constData());
-  sub->UpdateVTKObjects();
-  this->capture();
-  vtkSMPropertyHelper(sub, "StageExportDirectory").Set("");
-  sub->UpdateVTKObjects();
-  this->setStatus(QString("Stages written on the server to %1.").arg(folder));
 }
 
 void pqRaystageInspector::browseExportFolder()

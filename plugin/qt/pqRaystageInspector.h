@@ -12,13 +12,18 @@
  * grid of thumbnails (click one to enlarge it), a channel selector (Auto, RGB,
  * R, G, B, A, Depth) with a pseudo-colour ramp and its legend for scalar
  * channels (raystage::StageToDisplay), and a readout of the float RGBA under
- * the cursor. In a client/server session the images stay on the server: the
- * panel says so and Export writes them there.
+ * the cursor. In a client/server session each capture gathers the images of
+ * the server's rank 0 (vtkPVRaystageStageInformation through
+ * vtkSMProxy::GatherInformation on the Raystage sub-proxy; only when capturing,
+ * never at a normal render) into the same slots, so every view of the panel
+ * works on the client; the status says where the images came from, its tool
+ * tip how many bytes the gather carried and how long it took.
  *
  * Export captures once and writes <name>.exr (float RGBA) and <name>.png of
  * every stage into the chosen folder (raystage_toolkit::WriteStages); in
- * client/server it sets the display's StageExportDirectory (a folder on the
- * server) for one capture instead, where the representation has it. "Trace pixel": a click in the enlarged
+ * client/server the folder is on the client and the gathered images are
+ * written (raystage_toolkit::WriteStageImages; the display's
+ * StageExportDirectory still writes on the server). "Trace pixel": a click in the enlarged
  * image sets the display's TracePixel, renders, and copies its LastRayTrace
  * into a "Raystage Ray Trace" source (vtkRaystageRayTraceTable; created once,
  * then updated) for the SpreadSheet and Line Chart views. The "Shader" tab
@@ -81,8 +86,10 @@ private:
   void updateAvailability();
   /// Moves the ErrorEvent observer (the compile log) to `mapper` (nullptr: none).
   void observeMapper(vtkRaystageMapper* mapper);
-  /// Reads the captured images of the local mapper; false (and why, in the status) if none.
+  /// Reads the captured images (local mapper, or gathered in client/server); false if none.
   bool readStages();
+  /// Client/server: gathers the last capture's images from the server (rank 0).
+  bool gatherStages();
   void updateShaderTab();
   void updateLegend(int stage);
   void setStatus(const QString& text);
@@ -91,8 +98,6 @@ private:
   void showReadout(const QPoint& point);
   void tracePixel(int x, int y);
   void copyTraceIntoSource(const QString& text);
-  /// Client/server: the representation writes the files on the server (StageExportDirectory).
-  void exportOnServer(vtkSMProxy* sub, const QString& folder);
   void onMapperError(vtkObject* caller, unsigned long event, void* data);
 
   struct pqInternals;

@@ -51,6 +51,8 @@ list(APPEND plain_tests TestRaystageDepth)
 list(APPEND plain_tests TestRaystageMultiComponent)
 # Issue 12: the stage capture behind the Raystage Inspector (CaptureStages).
 list(APPEND plain_tests TestRaystageStages)
+# Issue 12: the stage images carried to a client (vtkPVRaystageStageInformation, WriteStageImages).
+list(APPEND plain_tests TestRaystageStageInformation)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -67,6 +69,8 @@ target_link_libraries(RaystageCxxTests PRIVATE
   VTK::ImagingCore ParaView::RemotingViews ${test_modules})
 # The CPU reference renderer and its VTK helpers (mapper-vs-reference tests).
 target_link_libraries(RaystageCxxTests PRIVATE Raystage::Reference)
+# The ParaView-side information object the inspector gathers in client/server.
+target_link_libraries(RaystageCxxTests PRIVATE Raystage::ParaView)
 vtk_module_autoinit(TARGETS RaystageCxxTests MODULES ${test_modules} Raystage::Rendering)
 
 set(baselines "${PROJECT_SOURCE_DIR}/testing/baselines")

@@ -56,3 +56,38 @@ if (TARGET RaystageCoreTests)
   set_tests_properties(gui.TestRaystageInspectorExport PROPERTIES
     FIXTURES_REQUIRED raystage_inspector_export)
 endif ()
+
+# The Raystage Inspector in client/server (issue 12): the GUI connected to a pvserver of
+# 1 and of 2 ranks (RunInspectorClientServer.py starts and always stops it), the stage
+# images gathered on the client (9 of 9), exported there and compared with the
+# server's StageExportDirectory files of the same capture (max abs difference 0).
+find_program(PVSERVER_EXECUTABLE NAMES pvserver)
+find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun)
+find_package(Python3 COMPONENTS Interpreter)
+if (PVSERVER_EXECUTABLE AND MPIEXEC_EXECUTABLE AND Python3_Interpreter_FOUND AND
+    TARGET RaystageCoreTests)
+  # The traced pixel's samples: on 2 ranks rank 0 traces the ray through its own piece.
+  set(cs_trace_samples_1 14)
+  set(cs_trace_samples_2 8)
+  foreach (ranks IN ITEMS 1 2)
+    set(CS_RANKS ${ranks})
+    set(CS_TRACE_SAMPLES ${cs_trace_samples_${ranks}})
+    set(cs_out "${gui_output}/inspector-cs-${ranks}")
+    set(CS_CLIENT_EXPORT "${cs_out}/client-export")
+    set(CS_CLIENT_EXPORT_NAME "client-export")
+    configure_file(TestRaystageInspectorClientServerGUI.xml.in
+      "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorClientServer${ranks}GUI.xml" @ONLY)
+    add_test(NAME gui.TestRaystageInspectorClientServer${ranks}
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunInspectorClientServer.py"
+        --paraview "${PARAVIEW_EXECUTABLE}" --pvserver "${PVSERVER_EXECUTABLE}"
+        --mpiexec "${MPIEXEC_EXECUTABLE}" --ranks ${ranks}
+        --plugin "$<TARGET_FILE:Raystage>" --plugin-dir "$<TARGET_FILE_DIR:Raystage>"
+        --xml "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorClientServer${ranks}GUI.xml"
+        --scene "${CMAKE_CURRENT_SOURCE_DIR}/InspectorClientServerScene.py"
+        --out "${cs_out}" --checker "$<TARGET_FILE:RaystageCoreTests>")
+    set_tests_properties(gui.TestRaystageInspectorClientServer${ranks} PROPERTIES
+      PASS_REGULAR_EXPRESSION "PASSED"
+      FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError"
+      TIMEOUT 300)
+  endforeach ()
+endif ()

@@ -1,5 +1,6 @@
 vtk_module_add_module(Raystage::ParaView
   CLASSES
+    vtkPVRaystageStageInformation
     vtkRaystageRayTraceTable
     vtkRaystageVolumeRepresentation
     vtkSMRaystageVolumeRepresentationProxy)

@@ -144,6 +144,18 @@ void vtkSMRaystageVolumeRepresentationProxy::RefreshRenderInformation()
   {
     return;
   }
+  this->UpdateRenderedPropertyInformation("FrameStatistics");
+  this->UpdateRenderedPropertyInformation("FragmentShaderSource");
+  this->UpdateRenderedPropertyInformation("StageCaptureCount");
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::UpdateRenderedPropertyInformation(const char* name)
+{
+  vtkSMProperty* property = this->ObjectsCreated && name ? this->GetProperty(name) : nullptr;
+  if (!property)
+  {
+    return;
+  }
   // The session pulls from the client whenever the proxy's location includes
   // it, but in client/server the client's representation never renders: pull
   // from the server that rendered (its root rank), which is the same object in
@@ -153,9 +165,7 @@ void vtkSMRaystageVolumeRepresentationProxy::RefreshRenderInformation()
   {
     this->Location = location & ~vtkPVSession::CLIENT;
   }
-  this->UpdatePropertyInformation(this->GetProperty("FrameStatistics"));
-  this->UpdatePropertyInformation(this->GetProperty("FragmentShaderSource"));
-  this->UpdatePropertyInformation(this->GetProperty("StageCaptureCount"));
+  this->UpdatePropertyInformation(property);
   this->Location = location;
 }
 

@@ -33,7 +33,8 @@
  * - After each render of a view that shows this representation as Raystage,
  *   the information properties (`FrameStatistics`, `FragmentShaderSource`) are
  *   pulled from the representation that rendered (the server's in
- *   client/server), so they always describe the last frame.
+ *   client/server), so they always describe the last frame; any other one
+ *   (LastRayTrace after a TracePixel) through UpdateRenderedPropertyInformation.
  * - Switching a display that is coloured by Solid Color to Raystage colours it
  *   by its first point array (as ParaView does for Volume), since Raystage
  *   needs scalars; without any array the server's representation says so.
@@ -62,6 +63,14 @@ public:
    * representation. Called after each render of the view.
    */
   void RefreshRenderInformation();
+
+  /**
+   * Pulls the information property `name` (LastRayTrace, FragmentShaderSource,
+   * ...) from the representation that renders: the server's root rank in
+   * client/server, where a plain UpdatePropertyInformation reads the client's
+   * representation, which never renders (the same object in a builtin session).
+   */
+  void UpdateRenderedPropertyInformation(const char* name);
 
 protected:
   vtkSMRaystageVolumeRepresentationProxy();

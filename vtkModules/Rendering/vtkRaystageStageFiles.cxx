@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace
@@ -93,6 +94,23 @@ bool WriteStages(vtkRaystageMapper* mapper, const std::string& folder, std::stri
     error = "no stages captured yet (vtkRaystageMapper::CaptureStages, then render)";
     return false;
   }
+  std::vector<vtkImageData*> stages;
+  for (int stage = 0; stage < vtkRaystageMapper::NUMBER_OF_STAGES; ++stage)
+  {
+    stages.push_back(mapper->GetStageImage(stage));
+  }
+  return WriteStageImages(stages, folder, error);
+}
+
+bool WriteStageImages(
+  const std::vector<vtkImageData*>& stages, const std::string& folder, std::string& error)
+{
+  if (stages.size() != static_cast<std::size_t>(vtkRaystageMapper::NUMBER_OF_STAGES))
+  {
+    error = "expected " + std::to_string(vtkRaystageMapper::NUMBER_OF_STAGES) +
+      " stage images, got " + std::to_string(stages.size());
+    return false;
+  }
   if (folder.empty() || !vtksys::SystemTools::MakeDirectory(folder))
   {
     error = "cannot make the folder '" + folder + "'";
@@ -100,9 +118,10 @@ bool WriteStages(vtkRaystageMapper* mapper, const std::string& folder, std::stri
   }
   for (int stage = 0; stage < vtkRaystageMapper::NUMBER_OF_STAGES; ++stage)
   {
-    vtkImageData* image = mapper->GetStageImage(stage);
+    vtkImageData* image = stages[stage];
     const std::string base = folder + "/" + vtkRaystageMapper::GetStageName(stage);
-    const raystage::FloatImage floats = ToFloatImage(image);
+    const raystage::FloatImage floats =
+      image ? ToFloatImage(image) : raystage::FloatImage();
     if (floats.IsEmpty() || !raystage::WriteExr(base + ".exr", floats, &error))
     {
       error = base + ".exr: " + (error.empty() ? "no RGBA float array" : error);

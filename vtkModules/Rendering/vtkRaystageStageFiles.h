@@ -20,6 +20,7 @@
 #include "RaystageRenderingModule.h" // for export macro
 
 #include <string>
+#include <vector>
 
 class vtkImageData;
 class vtkRaystageMapper;
@@ -33,6 +34,18 @@ namespace raystage_toolkit
  */
 RAYSTAGERENDERING_EXPORT bool WriteStages(
   vtkRaystageMapper* mapper, const std::string& folder, std::string& error);
+
+/**
+ * Writes stage images as WriteStages does, from a list instead of a mapper:
+ * `stages[s]` is stage s (vtkRaystageMapper::StageType, named by
+ * vtkRaystageMapper::GetStageName; point array "RGBA", 4 floats per pixel),
+ * NUMBER_OF_STAGES of them (the Raystage Inspector writes the images it
+ * gathered from a server this way). False, with `error` saying why, for
+ * another count, a missing or empty stage, a folder that cannot be made or a
+ * file that cannot be written.
+ */
+RAYSTAGERENDERING_EXPORT bool WriteStageImages(
+  const std::vector<vtkImageData*>& stages, const std::string& folder, std::string& error);
 
 /// Whether a stage is shown as its RGB (colour) rather than R through the ramp (scalar).
 RAYSTAGERENDERING_EXPORT bool IsColourStage(int stage);

@@ -1,0 +1,244 @@
+// Issue 12, the Raystage Inspector in client/server: vtkPVRaystageStageInformation,
+// which carries a capture's nine stage images from the server to the client.
+// - Before any capture (a mapper, a representation): 0 images, capture count 0, no error;
+//   the stream round trip keeps 0 images.
+// - Bad input: nullptr or another object, a stream of another stage count, a stage whose
+//   float array is missing or of the wrong length: one clear error each, 0 images, no crash.
+// - After a capture: 9 images equal to the mapper's (every float), the same after
+//   CopyToStream / CopyFromStream (binary floats: stream bytes = 16 per pixel per stage
+//   plus a small header, printed); an empty stage (no RGBA array) travels as empty.
+// - AddInformation keeps the newer capture.
+// - raystage_toolkit::WriteStageImages from the gathered images writes the same EXR as
+//   WriteStages from the mapper; a list with a missing stage is an error.
+#include "RaystageTestUtilities.h"
+#include "vtkPVRaystageStageInformation.h"
+#include "vtkRaystageStageFiles.h"
+#include "vtkRaystageVolumeRepresentation.h"
+
+#include "ExrImageIO.h"
+#include "vtkClientServerStream.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Info = vtkPVRaystageStageInformation;
+constexpr int Width = 120;
+constexpr int Height = 96;
+
+int Fail(const char* what)
+{
+  std::printf("FAILED: %s\n", what);
+  return 1;
+}
+
+/// Whether two stage images hold the same dimensions and the same floats.
+bool SameImage(vtkImageData* a, vtkImageData* b)
+{
+  if (!a || !b)
+  {
+    return a == b;
+  }
+  auto* fa = vtkFloatArray::SafeDownCast(a->GetPointData()->GetArray("RGBA"));
+  auto* fb = vtkFloatArray::SafeDownCast(b->GetPointData()->GetArray("RGBA"));
+  int da[3], db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  return fa && fb && da[0] == db[0] && da[1] == db[1] &&
+    fa->GetNumberOfValues() == fb->GetNumberOfValues() &&
+    std::memcmp(fa->GetPointer(0), fb->GetPointer(0), sizeof(float) * fa->GetNumberOfValues()) ==
+    0;
+}
+
+/// The information after a trip through a client/server stream.
+vtkSmartPointer<Info> RoundTrip(Info* info)
+{
+  vtkClientServerStream stream;
+  info->CopyToStream(&stream);
+  auto copy = vtkSmartPointer<Info>::New();
+  copy->CopyFromStream(&stream);
+  return copy;
+}
+
+int CheckBeforeCapture(vtkRaystageMapper* mapper)
+{
+  raystage_test::ErrorWatcher errors;
+  vtkNew<Info> info;
+  errors.Watch(info);
+  info->CopyFromObject(mapper);
+  auto copy = RoundTrip(info);
+  vtkNew<vtkRaystageVolumeRepresentation> representation;
+  vtkNew<Info> fromRepresentation;
+  errors.Watch(fromRepresentation);
+  fromRepresentation->CopyFromObject(representation);
+  std::printf("before a capture: %d images (count %d), after the stream %d (%llu bytes), "
+              "from a representation %d; %d errors\n",
+    info->GetNumberOfStageImages(), info->GetCaptureCount(), copy->GetNumberOfStageImages(),
+    static_cast<unsigned long long>(copy->GetStreamBytes()),
+    fromRepresentation->GetNumberOfStageImages(), errors.Count);
+  return info->GetNumberOfStageImages() == 0 && copy->GetNumberOfStageImages() == 0 &&
+      info->GetCaptureCount() == 0 && fromRepresentation->GetNumberOfStageImages() == 0 &&
+      errors.Count == 0 && info->GetStageImage(0) == nullptr && info->GetStageImage(-1) == nullptr
+    ? 0
+    : Fail("no capture must give 0 images without an error");
+}
+
+int CheckBadInput()
+{
+  raystage_test::ErrorWatcher errors;
+  vtkNew<Info> info;
+  errors.Watch(info);
+  int failures = 0;
+  info->CopyFromObject(nullptr);
+  vtkNew<vtkImageData> notARepresentation;
+  info->CopyFromObject(notARepresentation);
+  failures += errors.Count == 2 && info->GetNumberOfStageImages() == 0
+    ? 0
+    : Fail("nullptr or another object must be an error");
+  vtkClientServerStream wrongCount;
+  wrongCount << vtkClientServerStream::Reply << 1 << 5 << vtkClientServerStream::End;
+  info->CopyFromStream(&wrongCount);
+  vtkClientServerStream missingArray;
+  missingArray << vtkClientServerStream::Reply << 1 << 9 << "proxy_geometry" << 4 << 4
+               << vtkClientServerStream::End;
+  info->CopyFromStream(&missingArray);
+  const float few[3] = { 1, 2, 3 };
+  vtkClientServerStream shortArray;
+  shortArray << vtkClientServerStream::Reply << 1 << 9 << "proxy_geometry" << 4 << 4
+             << vtkClientServerStream::InsertArray(few, 3) << vtkClientServerStream::End;
+  info->CopyFromStream(&shortArray);
+  info->CopyFromStream(nullptr);
+  std::printf("bad input: %d errors (expected 6), %d images; last: %s\n", errors.Count,
+    info->GetNumberOfStageImages(), errors.Last.c_str());
+  failures += errors.Count == 6 && info->GetNumberOfStageImages() == 0 &&
+      info->GetCaptureCount() == 0
+    ? 0
+    : Fail("a malformed stream must be an error and leave no images");
+  return failures;
+}
+
+int CheckCapture(vtkRaystageMapper* mapper)
+{
+  vtkNew<Info> info;
+  info->CopyFromObject(mapper);
+  auto copy = RoundTrip(info);
+  int same = 0;
+  for (int stage = 0; stage < Info::NumberOfStages; ++stage)
+  {
+    same += SameImage(mapper->GetStageImage(stage), info->GetStageImage(stage)) &&
+        SameImage(mapper->GetStageImage(stage), copy->GetStageImage(stage)) &&
+        std::string(copy->GetStageName(stage)) == vtkRaystageMapper::GetStageName(stage)
+      ? 1
+      : 0;
+  }
+  const unsigned long long pixels = info->GetPixelBytes(), bytes = copy->GetStreamBytes();
+  std::printf("capture %d: %d images, %d equal to the mapper's after the stream; %llu bytes of "
+              "float RGBA, stream %llu bytes (%llu of header)\n",
+    copy->GetCaptureCount(), copy->GetNumberOfStageImages(), same, pixels, bytes, bytes - pixels);
+  const bool sizes = pixels == 9ull * Width * Height * 16 && bytes >= pixels &&
+    bytes < pixels + 1024;
+  return same == 9 && copy->GetNumberOfStageImages() == 9 && copy->GetCaptureCount() == 1 &&
+      sizes
+    ? 0
+    : Fail("the captured images must travel unchanged, as binary floats");
+}
+
+int CheckEmptyStageAndMerge(vtkRaystageMapper* mapper)
+{
+  // An empty stage: the depth image without its array travels as no image.
+  vtkImageData* depth = mapper->GetStageImage(vtkRaystageMapper::STAGE_DEPTH);
+  vtkSmartPointer<vtkDataArray> kept = depth->GetPointData()->GetArray("RGBA");
+  depth->GetPointData()->RemoveArray("RGBA");
+  vtkNew<Info> info;
+  info->CopyFromObject(mapper);
+  depth->GetPointData()->AddArray(kept);
+  auto copy = RoundTrip(info);
+  int failures = copy->GetNumberOfStageImages() == 8 &&
+      copy->GetStageImage(vtkRaystageMapper::STAGE_DEPTH) == nullptr &&
+      SameImage(copy->GetStageImage(8), mapper->GetStageImage(8))
+    ? 0
+    : Fail("an empty stage must travel as empty, the others unchanged");
+  vtkNew<Info> merged; // capture 0: AddInformation takes the newer capture, and its empty stage stays empty
+  merged->AddInformation(copy);
+  vtkNew<Info> full;
+  full->CopyFromObject(mapper);
+  merged->AddInformation(full); // same capture: fills the missing stage
+  std::printf("an empty stage: %d images after the stream, depth %s; merged %d images, count %d\n",
+    copy->GetNumberOfStageImages(),
+    copy->GetStageImage(vtkRaystageMapper::STAGE_DEPTH) ? "present" : "empty",
+    merged->GetNumberOfStageImages(), merged->GetCaptureCount());
+  failures += merged->GetNumberOfStageImages() == 9 && merged->GetCaptureCount() == 1
+    ? 0
+    : Fail("AddInformation must keep the newer capture and fill its missing stages");
+  return failures;
+}
+
+int CheckWriteStageImages(vtkRaystageMapper* mapper)
+{
+  vtkNew<Info> info;
+  info->CopyFromObject(mapper);
+  auto copy = RoundTrip(info);
+  const std::string folder = vtksys::SystemTools::GetCurrentWorkingDirectory() +
+    "/TestRaystageStageInformation";
+  vtksys::SystemTools::RemoveADirectory(folder);
+  std::vector<vtkImageData*> stages;
+  for (int stage = 0; stage < Info::NumberOfStages; ++stage)
+  {
+    stages.push_back(copy->GetStageImage(stage));
+  }
+  std::string error;
+  const bool fromList = raystage_toolkit::WriteStageImages(stages, folder + "/list", error);
+  const bool fromMapper = raystage_toolkit::WriteStages(mapper, folder + "/mapper", error);
+  raystage::FloatImage a, b;
+  const bool same = raystage::ReadExr(folder + "/list/final_colour.exr", a) &&
+    raystage::ReadExr(folder + "/mapper/final_colour.exr", b) && a.Pixels == b.Pixels &&
+    a.Width == Width;
+  stages[3] = nullptr;
+  std::string missing;
+  const bool refused = !raystage_toolkit::WriteStageImages(stages, folder + "/missing", missing);
+  stages.pop_back();
+  std::string count;
+  const bool refusedCount = !raystage_toolkit::WriteStageImages(stages, folder + "/count", count);
+  std::printf("WriteStageImages: %s, WriteStages: %s, final colour EXRs %s; a missing stage: %s; "
+              "8 stages: %s\n",
+    fromList ? "written" : "failed", fromMapper ? "written" : "failed", same ? "equal" : "DIFFER",
+    missing.c_str(), count.c_str());
+  return fromList && fromMapper && same && refused && refusedCount
+    ? 0
+    : Fail("WriteStageImages must write what WriteStages writes and refuse a bad list");
+}
+} // namespace
+
+int TestRaystageStageInformation(int, char*[])
+{
+  auto image = raystage_test::MakeMarschnerLobb(33);
+  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->SetInputData(image);
+  auto volume = raystage_test::MakeVolume(mapper, property);
+  vtkRenderer* ren;
+  auto window = raystage_test::MakeWindow(Width, Height, &ren);
+  ren->AddVolume(volume);
+  raystage_test::FrameCamera(ren, 30, 20);
+  int failures = CheckBeforeCapture(mapper);
+  failures += CheckBadInput();
+  mapper->CaptureStages();
+  window->Render();
+  failures += CheckCapture(mapper);
+  failures += CheckEmptyStageAndMerge(mapper);
+  failures += CheckWriteStageImages(mapper);
+  std::printf("%s\n", failures ? "FAILED" : "all stage information checks passed");
+  return failures ? 1 : 0;
+}
