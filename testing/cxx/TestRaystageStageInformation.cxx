@@ -8,6 +8,8 @@
 //   CopyToStream / CopyFromStream (binary floats: stream bytes = 16 per pixel per stage
 //   plus a small header, printed); an empty stage (no RGBA array) travels as empty.
 // - AddInformation keeps the newer capture.
+// - A capture past MaximumPixelBytes (a 1940 x 1940 view: 517 MiB of floats): one error
+//   naming the limit and StageExportDirectory, 0 images, the capture still counted.
 // - raystage_toolkit::WriteStageImages from the gathered images writes the same EXR as
 //   WriteStages from the mapper; a list with a missing stage is an error.
 #include "RaystageTestUtilities.h"
@@ -221,6 +223,29 @@ int CheckWriteStageImages(vtkRaystageMapper* mapper)
 }
 } // namespace
 
+// A view whose nine float stages exceed what one gather carries.
+int CheckTooLarge(vtkRaystageMapper* mapper, vtkRenderWindow* window)
+{
+  const int* size = window->GetSize();
+  const int restore[2] = { size[0], size[1] };
+  window->SetSize(1940, 1940);
+  mapper->CaptureStages();
+  window->Render();
+  raystage_test::ErrorWatcher errors;
+  vtkNew<Info> info;
+  errors.Watch(info);
+  info->CopyFromObject(mapper);
+  window->SetSize(restore[0], restore[1]);
+  std::printf("1940 x 1940 capture: %d error(s), %d images, capture count %d; %s\n",
+    errors.Count, info->GetNumberOfStageImages(), info->GetCaptureCount(), errors.Last.c_str());
+  return errors.Count == 1 && info->GetNumberOfStageImages() == 0 &&
+      info->GetCaptureCount() == mapper->GetStageCaptureCount() &&
+      errors.Last.find("512 MiB") != std::string::npos &&
+      errors.Last.find("StageExportDirectory") != std::string::npos
+    ? 0
+    : Fail("a capture past the gather limit must be one clear error and no images");
+}
+
 int TestRaystageStageInformation(int, char*[])
 {
   auto image = raystage_test::MakeMarschnerLobb(33);
@@ -239,6 +264,7 @@ int TestRaystageStageInformation(int, char*[])
   failures += CheckCapture(mapper);
   failures += CheckEmptyStageAndMerge(mapper);
   failures += CheckWriteStageImages(mapper);
+  failures += CheckTooLarge(mapper, window);
   std::printf("%s\n", failures ? "FAILED" : "all stage information checks passed");
   return failures ? 1 : 0;
 }

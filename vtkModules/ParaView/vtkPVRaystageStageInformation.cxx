@@ -103,6 +103,23 @@ void vtkPVRaystageStageInformation::CopyFromObject(vtkObject* object)
 void vtkPVRaystageStageInformation::CopyFromMapper(vtkRaystageMapper* mapper)
 {
   this->CaptureCount = mapper->GetStageCaptureCount();
+  vtkTypeUInt64 bytes = 0;
+  for (int stage = 0; stage < NumberOfStages; ++stage)
+  {
+    int width = 0, height = 0;
+    if (StageRGBA(mapper->GetStageImage(stage), width, height))
+    {
+      bytes += vtkTypeUInt64(16) * width * height;
+    }
+  }
+  if (bytes > MaximumPixelBytes)
+  {
+    vtkErrorMacro(<< "Raystage stage information: the capture's " << (bytes >> 20)
+                  << " MiB of float images exceed the " << (MaximumPixelBytes >> 20)
+                  << " MiB one gather carries; use a smaller view, or StageExportDirectory to "
+                     "write the stages on the server.");
+    return;
+  }
   for (int stage = 0; stage < NumberOfStages; ++stage)
   {
     int width = 0, height = 0;

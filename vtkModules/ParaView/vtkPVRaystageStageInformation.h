@@ -49,6 +49,13 @@ public:
   static constexpr int NumberOfStages = 9;
 
   /**
+   * The most float bytes one gather carries (512 MiB, a 1920 x 1920 view's
+   * nine stages): past it the capture is refused with an error naming the
+   * limit and StageExportDirectory (the files written on the server).
+   */
+  static constexpr vtkTypeUInt64 MaximumPixelBytes = vtkTypeUInt64(512) << 20;
+
+  /**
    * Copies the capture count and stage images of a vtkRaystageVolumeRepresentation's
    * mapper or of a vtkRaystageMapper; anything else (or nullptr) is an error and
    * leaves no images.
