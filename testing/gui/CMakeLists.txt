@@ -57,6 +57,43 @@ if (TARGET RaystageCoreTests)
     FIXTURES_REQUIRED raystage_inspector_export)
 endif ()
 
+# The Raystage Inspector on a real volume (issue 12): neghip.vti of ../shared/data loaded
+# and shown as Raystage by InspectorRealDataScene.py; every stage captured, three enlarged
+# (depth in the Depth channel), all exported (CheckStageExports) and a picture of the panel
+# compared with its baseline. Not added where ../shared/data does not have the volume.
+set(real_volume "${PROJECT_SOURCE_DIR}/../shared/data/neghip.vti")
+if (EXISTS "${real_volume}")
+  set(REAL_EXPORT "${gui_output}/inspector-real-export")
+  configure_file(TestRaystageInspectorRealDataGUI.xml.in
+    "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorRealDataGUI.xml" @ONLY)
+  add_test(NAME gui.TestRaystageInspectorRealDataClean
+    COMMAND "${CMAKE_COMMAND}" -E rm -rf "${REAL_EXPORT}")
+  set_tests_properties(gui.TestRaystageInspectorRealDataClean PROPERTIES
+    FIXTURES_SETUP raystage_inspector_real_clean)
+  add_test(NAME gui.TestRaystageInspectorRealData
+    COMMAND "${PARAVIEW_EXECUTABLE}" --dr --plugins=Raystage
+      "--script=${CMAKE_CURRENT_SOURCE_DIR}/InspectorRealDataScene.py"
+      "--test-directory=${gui_output}"
+      "--test-script=${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorRealDataGUI.xml"
+      --exit)
+  set_tests_properties(gui.TestRaystageInspectorRealData PROPERTIES
+    ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:Raystage>;RAYSTAGE_REAL_VOLUME=${real_volume}"
+    WORKING_DIRECTORY "${gui_output}"
+    FIXTURES_REQUIRED raystage_inspector_real_clean
+    FIXTURES_SETUP raystage_inspector_real_export
+    PASS_REGULAR_EXPRESSION "is finished. Success =  true"
+    FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;Unhandled error;ImageNotFound;Failed Image Test;Success =  false;Traceback"
+    TIMEOUT 300)
+  if (TARGET RaystageCoreTests)
+    add_test(NAME gui.TestRaystageInspectorRealDataExport
+      COMMAND RaystageCoreTests CheckStageExports "${REAL_EXPORT}")
+    set_tests_properties(gui.TestRaystageInspectorRealDataExport PROPERTIES
+      FIXTURES_REQUIRED raystage_inspector_real_export)
+  endif ()
+else ()
+  message(STATUS "gui.TestRaystageInspectorRealData: skipped (${real_volume} is absent)")
+endif ()
+
 # The Raystage Inspector in client/server (issue 12): the GUI connected to a pvserver of
 # 1 and of 2 ranks (RunInspectorClientServer.py starts and always stops it), the stage
 # images gathered on the client (9 of 9), exported there and compared with the
