@@ -91,7 +91,7 @@ set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_COD
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
   TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx TestPreIntegration.cxx
   TestBrickLayout.cxx TestReferenceRayTrace.cxx TestReferenceComponents.cxx TestStageView.cxx
-  CheckStageExports.cxx)
+  TestScreenRectangle.cxx CheckStageExports.cxx)
 target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
 add_test(NAME core.TestConvexProxy COMMAND RaystageCoreTests TestConvexProxy)
 add_test(NAME core.TestBlockGrid COMMAND RaystageCoreTests TestBlockGrid)
@@ -100,6 +100,7 @@ add_test(NAME core.TestBrickLayout COMMAND RaystageCoreTests TestBrickLayout)
 add_test(NAME core.TestReferenceRayTrace COMMAND RaystageCoreTests TestReferenceRayTrace)
 add_test(NAME core.TestReferenceComponents COMMAND RaystageCoreTests TestReferenceComponents)
 add_test(NAME core.TestStageView COMMAND RaystageCoreTests TestStageView)
+add_test(NAME core.TestScreenRectangle COMMAND RaystageCoreTests TestScreenRectangle)
 foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
     TestReferenceOpacityCrossing
     TestImageMetrics)

@@ -14,6 +14,7 @@ int TestBrickLayout(int argc, char* argv[]);
 int TestReferenceRayTrace(int argc, char* argv[]);
 int TestReferenceComponents(int argc, char* argv[]);
 int TestStageView(int argc, char* argv[]);
+int TestScreenRectangle(int argc, char* argv[]);
 int CheckStageExports(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
@@ -33,6 +34,7 @@ int main(int argc, char* argv[])
     { "TestReferenceRayTrace", TestReferenceRayTrace },
     { "TestReferenceComponents", TestReferenceComponents },
     { "TestStageView", TestStageView },
+    { "TestScreenRectangle", TestScreenRectangle },
     { "CheckStageExports", CheckStageExports } };
   for (const Entry& test : tests)
   {

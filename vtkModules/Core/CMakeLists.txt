@@ -11,6 +11,7 @@ add_library(RaystageCore STATIC
   ReferenceComponents.cxx
   ReferenceRayTrace.cxx
   ReferenceRenderer.cxx
+  ScreenRectangle.cxx
   StageView.cxx
   TightProxy.cxx)
 target_include_directories(RaystageCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

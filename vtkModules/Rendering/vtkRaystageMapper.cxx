@@ -19,6 +19,8 @@
 #include "vtkRaystageStageCapture.h"
 #include "vtkRaystageStatisticsPass.h"
 
+#include "ScreenRectangle.h"
+
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -79,6 +81,40 @@ void DrawOverScene(
   state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   draw();
+}
+
+// Confines the ray traversal to the pixels the piece's owned box can cover
+// (rays are cast only there: a fragment elsewhere would only discard), within
+// a scissor box already set. The whole viewport where the box reaches around
+// the camera. The caller saves and restores the scissor state.
+void ScissorToOwnedBox(vtkOpenGLState* state, const vtkRaystageFramePlan& plan)
+{
+  glm::dmat4 toClip;
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int column = 0; column < 4; ++column)
+    {
+      toClip[column][row] = plan.TextureToClip->GetElement(row, column);
+    }
+  }
+  const double box[6] = { plan.OwnedMin[0], plan.OwnedMax[0], plan.OwnedMin[1], plan.OwnedMax[1],
+    plan.OwnedMin[2], plan.OwnedMax[2] };
+  raystage::PixelRectangle r;
+  if (!raystage::ProjectedBoxRectangle(toClip, box, plan.Origin, plan.Size, r))
+  {
+    return;
+  }
+  if (state->GetEnumState(GL_SCISSOR_TEST))
+  {
+    int current[4];
+    state->vtkglGetIntegerv(GL_SCISSOR_BOX, current);
+    const int x0 = std::max(r.X, current[0]), y0 = std::max(r.Y, current[1]);
+    const int x1 = std::min(r.X + r.Width, current[0] + current[2]);
+    const int y1 = std::min(r.Y + r.Height, current[1] + current[3]);
+    r = { x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0) };
+  }
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  state->vtkglScissor(r.X, r.Y, r.Width, r.Height);
 }
 
 } // namespace
@@ -926,6 +962,10 @@ void vtkRaystageMapper::DrawFrame(vtkOpenGLRenderWindow* window, vtkRenderer* re
     return;
   }
   DrawOverScene(window, plan, [&] {
+    vtkOpenGLState* state = window->GetState();
+    vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglScissor savedScissor(state);
+    ScissorToOwnedBox(state, plan);
     this->RayTraversalTimer->ReusableStart();
     this->DrawRayTraversal(window, ren, vol, program, config, plan);
     this->RayTraversalTimer->ReusableStop();
