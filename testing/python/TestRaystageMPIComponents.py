@@ -8,7 +8,6 @@ RMSE of the serial one: every piece normalises each component over the range
 all ranks share, not its own."""
 import argparse
 import os
-import subprocess
 import sys
 
 import raystage_testing as rt
@@ -19,22 +18,8 @@ RANKS = (2, 3)
 
 
 def render(args, ranks):
-    here = os.path.dirname(os.path.abspath(__file__))
-    command = [args.pvbatch, "--force-offscreen-rendering",
-               os.path.join(here, "raystage_components_scene.py"), "--plugin", args.plugin,
-               "--temp", args.temp, "--out", args.temp]
-    if ranks > 1:
-        command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + \
-            command
-    # Without this process's MPI singleton variables (pvpython initialised MPI).
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PMI_"))}
-    env["PYTHONPATH"] = here
-    result = subprocess.run(command, env=env, timeout=240, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, universal_newlines=True)
-    print(result.stdout[-2000:])
-    if result.returncode != 0 or "images" not in result.stdout:
-        raise RuntimeError("pvbatch on %d ranks failed (%d)" % (ranks, result.returncode))
+    if "images" not in rt.run_pvbatch(args, "raystage_components_scene.py", ranks):
+        raise RuntimeError("pvbatch on %d ranks wrote no images" % ranks)
 
 
 def main():

@@ -11,7 +11,6 @@ ghost layers; and a volume only rank 0 reads (no rank may wait for the
 others, which never render it)."""
 import argparse
 import os
-import subprocess
 import sys
 
 import raystage_testing as rt
@@ -23,23 +22,8 @@ SHARE_SLACK = 1.25
 
 
 def render(args, ranks):
-    here = os.path.dirname(os.path.abspath(__file__))
-    command = [args.pvbatch, "--force-offscreen-rendering",
-               os.path.join(here, "raystage_modes_scene.py"), "--plugin", args.plugin,
-               "--temp", args.temp, "--out", args.temp]
-    if ranks > 1:
-        command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + \
-            command
-    # Without this process's MPI singleton variables (pvpython initialised MPI).
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PMI_"))}
-    env["PYTHONPATH"] = here
-    result = subprocess.run(command, env=env, timeout=240, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, universal_newlines=True)
-    print(result.stdout[-2000:])
-    if result.returncode != 0:
-        raise RuntimeError("pvbatch on %d ranks failed (%d)" % (ranks, result.returncode))
-    for line in result.stdout.splitlines():
+    output = rt.run_pvbatch(args, "raystage_modes_scene.py", ranks)
+    for line in output.splitlines():
         if line.startswith("TEXTURE "):
             fields = dict(item.split("=") for item in line.split()[1:])
             return int(fields["all"]), int(fields["largest"])

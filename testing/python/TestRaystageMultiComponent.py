@@ -24,35 +24,13 @@ args = rt.parse_args()
 rt.load_raystage(args, globals())
 
 N = 40
-SCRIPT_INFO = """
-executive = self.GetExecutive()
-info = executive.GetOutputInformation(0)
-info.Set(executive.WHOLE_EXTENT(), 0, %d, 0, %d, 0, %d)
-""" % (N - 1, N - 1, N - 1)
-SCRIPT = """
-import numpy
-from vtkmodules.util.numpy_support import numpy_to_vtk
-n = %d
-out = self.GetOutput()
-out.SetExtent(0, n - 1, 0, n - 1, 0, n - 1)
-out.SetSpacing(2.0 / (n - 1), 2.0 / (n - 1), 2.0 / (n - 1))
-out.SetOrigin(-1, -1, -1)
-z, y, x = numpy.meshgrid(*[numpy.linspace(-1, 1, n)] * 3, indexing="ij")
-r = numpy.sqrt(x * x + y * y + z * z)
+producer = rt.programmable_volume(N, """
 fields = [0.5 + 0.5 * x, 0.5 + 0.5 * numpy.sin(2 * y + z), 0.5 + 0.5 * numpy.cos(3 * x * z),
           numpy.maximum(0, 1 - r) * (0.75 + 0.25 * numpy.cos(6 * x))]
-def add(name, columns, dtype):
-    data = numpy.ascontiguousarray(numpy.stack([c.ravel() for c in columns], axis=1).astype(dtype))
-    array = numpy_to_vtk(data, deep=1)
-    array.SetName(name)
-    out.GetPointData().AddArray(array)
 add("rgba", [numpy.round(250 * f) for f in fields], numpy.uint8)
 add("la", [3 * fields[0] + 100, 3 * fields[3] + 100], numpy.float32)
 add("vec", [10 * fields[0] + 2, 10 * fields[3] + 2, 10 * fields[2] + 2], numpy.float32)
-""" % N
-
-producer = ProgrammableSource(OutputDataSetType="vtkImageData", Script=SCRIPT,
-                            ScriptRequestInformation=SCRIPT_INFO)
+""")
 view = rt.make_view((300, 300))
 rt.set_camera(view, [2.6, 2.0, 4.2], [0, 0, 0], angle=20)
 display = Show(producer, view)

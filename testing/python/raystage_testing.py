@@ -2,10 +2,11 @@
 import argparse
 import os
 import statistics
+import subprocess
 import time
 
-from paraview.simple import (ColorBy, CreateView, GetOpacityTransferFunction, LoadPlugin, Render,
-                             SaveScreenshot, Show, Wavelet)
+from paraview.simple import (ColorBy, CreateView, GetOpacityTransferFunction, LoadPlugin,
+                             ProgrammableSource, Render, SaveScreenshot, Show, Wavelet)
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 import numpy
@@ -97,3 +98,61 @@ def compare_to_baseline(image_path, args, name, tolerance=2.0):
     print("%s: RMSE against baseline %.3f/255 (tolerance %.1f)" % (name, error, tolerance))
     if error > tolerance:
         raise RuntimeError("%s differs from its baseline: RMSE %.3f/255" % (name, error))
+
+
+# The script head of programmable_volume: an n^3 image on [-1, 1]^3, the point
+# coordinates x, y, z (numpy, z slowest) and r = |(x, y, z)|, and add(name,
+# columns, dtype) appending a point array of those columns.
+_VOLUME_HEAD = """
+import numpy
+from vtkmodules.util.numpy_support import numpy_to_vtk
+n = %d
+out = self.GetOutput()
+out.SetExtent(0, n - 1, 0, n - 1, 0, n - 1)
+out.SetSpacing(2.0 / (n - 1), 2.0 / (n - 1), 2.0 / (n - 1))
+out.SetOrigin(-1, -1, -1)
+z, y, x = numpy.meshgrid(*[numpy.linspace(-1, 1, n)] * 3, indexing="ij")
+r = numpy.sqrt(x * x + y * y + z * z)
+def add(name, columns, dtype=numpy.float32):
+    data = numpy.ascontiguousarray(numpy.stack([c.ravel() for c in columns], axis=1).astype(dtype))
+    array = numpy_to_vtk(data, deep=1)
+    array.SetName(name)
+    out.GetPointData().AddArray(array)
+"""
+
+_VOLUME_INFO = """
+executive = self.GetExecutive()
+info = executive.GetOutputInformation(0)
+info.Set(executive.WHOLE_EXTENT(), 0, %d, 0, %d, 0, %d)
+"""
+
+
+def programmable_volume(n, arrays_script):
+    """A ProgrammableSource of an n^3 image on [-1, 1]^3 whose point arrays
+    `arrays_script` makes with add(name, columns, dtype) from x, y, z and r."""
+    return ProgrammableSource(OutputDataSetType="vtkImageData",
+                              Script=_VOLUME_HEAD % n + arrays_script,
+                              ScriptRequestInformation=_VOLUME_INFO % (n - 1, n - 1, n - 1))
+
+
+def run_pvbatch(args, scene, ranks):
+    """Runs the scene script beside this file under pvbatch (args.pvbatch), under
+    args.mpiexec on `ranks` > 1, with --plugin, --temp and --out args.temp;
+    returns its output, raises RuntimeError if it fails."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    command = [args.pvbatch, "--force-offscreen-rendering", os.path.join(here, scene),
+               "--plugin", args.plugin, "--temp", args.temp, "--out", args.temp]
+    if ranks > 1:
+        command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + \
+            command
+    # Without this process's MPI singleton variables (pvpython initialised MPI).
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PMI_"))}
+    env["PYTHONPATH"] = here
+    result = subprocess.run(command, env=env, timeout=240, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, universal_newlines=True)
+    print(result.stdout[-2000:])
+    if result.returncode != 0:
+        raise RuntimeError("pvbatch on %d ranks failed (%d)" % (ranks, result.returncode))
+    return result.stdout
+

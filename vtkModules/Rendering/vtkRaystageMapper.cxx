@@ -21,6 +21,8 @@
 
 #include "ScreenRectangle.h"
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -89,14 +91,8 @@ void DrawOverScene(
 // the camera. The caller saves and restores the scissor state.
 void ScissorToOwnedBox(vtkOpenGLState* state, const vtkRaystageFramePlan& plan)
 {
-  glm::dmat4 toClip;
-  for (int row = 0; row < 4; ++row)
-  {
-    for (int column = 0; column < 4; ++column)
-    {
-      toClip[column][row] = plan.TextureToClip->GetElement(row, column);
-    }
-  }
+  // vtkMatrix4x4 is row-major, glm column-major.
+  const glm::dmat4 toClip = glm::transpose(glm::make_mat4(plan.TextureToClip->GetData()));
   const double box[6] = { plan.OwnedMin[0], plan.OwnedMax[0], plan.OwnedMin[1], plan.OwnedMax[1],
     plan.OwnedMin[2], plan.OwnedMax[2] };
   raystage::PixelRectangle r;
@@ -466,23 +462,10 @@ const vtkRaystageSharedRanges* vtkRaystageMapper::ShareDataRanges(
   // One collective of five ranges, whatever this rank holds: the value's, then
   // each of four components' (for components drawn together; NaN: none).
   constexpr int Ranges = 5;
-  double local[2 * Ranges];
-  std::fill(local, local + 2 * Ranges, std::numeric_limits<double>::quiet_NaN());
-  if (scalars)
-  {
-    const int component = vtkRaystageScalars::ReadsMagnitude(scalars, this->VectorMode)
-      ? -1
-      : vtkRaystageScalars::ReadComponent(scalars, this->VectorMode, this->VectorComponent);
-    scalars->GetFiniteRange(local, component);
-    const int components = std::min(scalars->GetNumberOfComponents(), Ranges - 1);
-    for (int c = 0; components > 1 && c < components; ++c)
-    {
-      scalars->GetFiniteRange(local + 2 * (c + 1), c);
-    }
-  }
+  const double* local = scalars ? this->FindLocalRanges(scalars) : nullptr;
   double all[2 * Ranges];
   bool usable[Ranges];
-  this->PieceCompositor->ShareRanges(scalars ? local : nullptr, Ranges, all, usable);
+  this->PieceCompositor->ShareRanges(local, Ranges, all, usable);
   if (!usable[0])
   {
     return nullptr;
@@ -496,6 +479,37 @@ const vtkRaystageSharedRanges* vtkRaystageMapper::ShareDataRanges(
     shared.Components[c][1] = all[2 * (c + 1) + 1];
   }
   return &shared;
+}
+
+const double* vtkRaystageMapper::FindLocalRanges(vtkDataArray* scalars)
+{
+  if (scalars == this->LocalRangesArray && scalars->GetMTime() == this->LocalRangesTime &&
+    this->LocalRangesMode[0] == this->VectorMode &&
+    this->LocalRangesMode[1] == this->VectorComponent)
+  {
+    return this->LocalRanges;
+  }
+  // A range of (0, 0) with no finite value at all is no range (NaN).
+  auto find = [scalars](int mode, int component, double* range) {
+    vtkRaystageScalars::FindFiniteRange(scalars, mode, component, range);
+    if (range[0] == range[1] && !vtkRaystageScalars::HasFiniteValue(scalars, mode, component))
+    {
+      range[0] = range[1] = std::numeric_limits<double>::quiet_NaN();
+    }
+  };
+  double* ranges = this->LocalRanges;
+  std::fill(ranges, ranges + 10, std::numeric_limits<double>::quiet_NaN());
+  find(this->VectorMode, this->VectorComponent, ranges);
+  const int components = std::min(scalars->GetNumberOfComponents(), 4);
+  for (int c = 0; components > 1 && c < components; ++c)
+  {
+    find(vtkRaystageScalars::COMPONENT, c, ranges + 2 * (c + 1));
+  }
+  this->LocalRangesArray = scalars;
+  this->LocalRangesTime = scalars->GetMTime();
+  this->LocalRangesMode[0] = this->VectorMode;
+  this->LocalRangesMode[1] = this->VectorComponent;
+  return ranges;
 }
 
 vtkRaystagePieceCombine vtkRaystageMapper::GetPieceCombine() const

@@ -557,6 +557,8 @@ protected:
    */
   const vtkRaystageSharedRanges* ShareDataRanges(
     vtkDataArray* scalars, vtkRaystageSharedRanges& shared);
+  /// This piece's ranges for ShareDataRanges, from the cache unless the array changed.
+  const double* FindLocalRanges(vtkDataArray* scalars);
   /// How the compositing mode's pieces combine (Over where "over" is exact).
   vtkRaystagePieceCombine GetPieceCombine() const;
   /// Collective: combines the ranks' partial images; each pixel is drawn by one rank.
@@ -646,6 +648,13 @@ protected:
   int VectorMode = NO_VECTOR_MODE;
   int VectorComponent = 0;
   int DrawnComponents = 1; // of the last SelectScalars
+  // This piece's ranges for ShareDataRanges: the value's, then each of up to four
+  // components' (NaN: none); found as the one-process texture finds them (one typed
+  // pass) when the array, its MTime or the vector mode changes, not every frame.
+  double LocalRanges[10] = {};
+  const void* LocalRangesArray = nullptr;
+  vtkMTimeType LocalRangesTime = 0;
+  int LocalRangesMode[2] = { -1, -1 }; // VectorMode, VectorComponent
   int GradientMode = CENTRAL_DIFFERENCE;
   int ClassificationMode = TRANSFER_FUNCTION_1D;
   int ShadingMode = SHADING_NONE;
