@@ -16,8 +16,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
-# The plain C++ math core (GLM, no VTK or GL): unit tested on its own.
-add_subdirectory(vtkModules/Core)
+# Plain C++ libraries (no VTK or GL): images and I/O, the math core. Unit tested on their own.
+add_subdirectory(libraries/Images)
+add_subdirectory(libraries/Core)
 
 set(RAYSTAGE_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 set(RAYSTAGE_XML_DIR "${CMAKE_CURRENT_SOURCE_DIR}/xml")
@@ -41,7 +42,7 @@ paraview_plugin_build(
   PLUGINS ${plugins})
 
 # What the bench, the demo and the tests share (plain CMake, always built).
-add_subdirectory(vtkModules/Toolkit)
+add_subdirectory(libraries/Toolkit)
 add_subdirectory(examples)
 add_subdirectory(bench)
 

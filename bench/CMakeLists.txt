@@ -8,7 +8,7 @@ add_executable(raystage-bench
   raystage-bench.cxx BenchDatasets.cxx BenchOptions.cxx BenchReports.cxx BenchRun.cxx
   BenchSizes.cxx BenchSizeRow.cxx)
 target_link_libraries(raystage-bench PRIVATE
-  RaystageToolkit Raystage::Rendering Raystage::ProxyGeometry Raystage::Reference
+  RaystageToolkit Raystage::Rendering Raystage::ProxyGeometry Raystage::Volume Raystage::Reference
   VTK::CommonSystem VTK::vtksys ${bench_modules})
 vtk_module_autoinit(TARGETS raystage-bench MODULES ${bench_modules} Raystage::Rendering)
 
@@ -18,5 +18,5 @@ vtk_module_autoinit(TARGETS raystage-bench MODULES ${bench_modules} Raystage::Re
 # and the time of its block grids (issue 11's figures).
 add_executable(raystage-first-render raystage-first-render.cxx)
 target_link_libraries(raystage-first-render PRIVATE
-  RaystageToolkit Raystage::Rendering Raystage::ProxyGeometry ${bench_modules})
+  RaystageToolkit Raystage::Rendering Raystage::ProxyGeometry Raystage::Volume ${bench_modules})
 vtk_module_autoinit(TARGETS raystage-first-render MODULES ${bench_modules} Raystage::Rendering)

@@ -26,12 +26,14 @@ paraview_add_plugin(Raystage
   REQUIRED_ON_SERVER
   VERSION "0.1"
   MODULES
+    Raystage::Volume
     Raystage::ProxyGeometry
     Raystage::Filters
     Raystage::Rendering
     Raystage::ParaView
     Raystage::Reference
   MODULE_FILES
+    "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/Volume/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/ProxyGeometry/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/Filters/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/../vtkModules/Rendering/vtk.module"

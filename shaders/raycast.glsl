@@ -75,7 +75,7 @@
 //       "partial" returns rs_accumulate(ray) and "resolve" rs_compositeEnd of the
 //       ranks' combined accumulators (pieces of a dataset on several ranks).
 //
-//   Depth (not a slot: the composer includes depth/none, or depth/write when
+//   Depth (not a slot: the composer includes parts/depth/none, or parts/depth/write when
 //   vtkRaystageShaderConfiguration::WritesDepth) defines
 //                    void rs_depthAt(vec3 t);   (the compositing marks its hit)
 //                    void rs_depthAtOpacity(float alpha, vec3 t); (... if alpha passes)
@@ -104,7 +104,7 @@
 // variant (vtkRaystageShaderConfiguration::Trace, shaders/output/trace.glsl),
 // where they become calls recording one pixel's ray sample by sample.
 
-in vec2 texCoord; // from shaders/quad_vertex.glsl: [0,1] across the viewport
+in vec2 texCoord; // from shaders/passes/quad_vertex.glsl: [0,1] across the viewport
 
 uniform vec2 in_viewportSize;
 uniform sampler3D in_volume;          // the scalars in their own precision (R8, R16, R32F)
@@ -154,15 +154,15 @@ struct rs_Ray
 //RAYSTAGE::Statistics
 
 // float rs_sampleVolume(vec3 t): the value at texture position t, where 0 and 1
-// are the first and last point centres. One texture (volume/single) or, for a
+// are the first and last point centres. One texture (parts/volume/single) or, for a
 // volume cut into bricks (past GL_MAX_3D_TEXTURE_SIZE or the memory budget),
-// an atlas and a page table (volume/bricked: the composer puts that file here
+// an atlas and a page table (parts/volume/bricked: the composer puts that file here
 // when vtkRaystageShaderConfiguration::Bricked is set).
-//RAYSTAGE::Include(volume/single)
+//RAYSTAGE::Include(parts/volume/single)
 
 // The pixel's depth: where the accumulated opacity first reaches a threshold,
-// or the compositing's hit (depth/write), or nothing (depth/none).
-//RAYSTAGE::Include(depth/none)
+// or the compositing's hit (parts/depth/write), or nothing (parts/depth/none).
+//RAYSTAGE::Include(parts/depth/none)
 
 // True where texture position t lies on a face shared with another piece: a
 // ray that enters or leaves there continues in that piece.

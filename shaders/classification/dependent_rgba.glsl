@@ -6,8 +6,8 @@
 // are read as their texels (8/16-bit integers over the type's maximum, floats
 // as they are: in_directScale/Shift), not over their ranges, and the opacity
 // is looked up at that value in a table over component 3's data range.
-//RAYSTAGE::Include(volume/components)
-//RAYSTAGE::Include(classification/component_tables)
+//RAYSTAGE::Include(parts/volume/components)
+//RAYSTAGE::Include(parts/component_tables)
 uniform vec4 in_directScale;
 uniform vec4 in_directShift;
 

@@ -5,8 +5,8 @@
 // premultiplied colour is sum(c_i a_i w_i) and its opacity
 // sum(a_i^2) / sum(a_i w_i) over the components of weight w_i > 0
 // (in_componentWeight, the property's component weights).
-//RAYSTAGE::Include(volume/components)
-//RAYSTAGE::Include(classification/component_tables)
+//RAYSTAGE::Include(parts/volume/components)
+//RAYSTAGE::Include(parts/component_tables)
 
 // The mix of the components' colours and opacities a (per step or per unit distance).
 vec4 rs_mixComponents(vec4 n, bool perStep, rs_Ray ray)

@@ -3,8 +3,8 @@
 // caster draws them: the colour function of component 0 and the scalar
 // opacity function of component 1 (both the property's component-0
 // functions), the opacity corrected with component 1's unit distance.
-//RAYSTAGE::Include(volume/components)
-//RAYSTAGE::Include(classification/component_tables)
+//RAYSTAGE::Include(parts/volume/components)
+//RAYSTAGE::Include(parts/component_tables)
 
 vec4 rs_classify(float value, vec3 t)
 {

@@ -5,7 +5,7 @@
 // so high values show through as in MIP while the structure keeps DVR's depth
 // cues. Values are normalised to [0,1], so delta is in [0,1]. On several ranks
 // the pieces continue one another's rays (mida_resumed.glsl).
-//RAYSTAGE::Include(compositing/mida_accumulation)
+//RAYSTAGE::Include(parts/mida_accumulation)
 
 void rs_compositeBegin(inout vec4 acc)
 {

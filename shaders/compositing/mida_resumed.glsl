@@ -4,7 +4,7 @@
 // (in_incomingAccumulator, in_incomingMaximum), and pixels whose turn it is
 // not (maximum < 0) are left alone. Built only for those rounds: its samplers
 // are bound then.
-//RAYSTAGE::Include(compositing/mida_accumulation)
+//RAYSTAGE::Include(parts/mida_accumulation)
 uniform sampler2D in_incomingAccumulator;
 uniform sampler2D in_incomingMaximum;
 

@@ -5,7 +5,7 @@
 // hull of the visible blocks). A camera inside starts the ray on the near
 // plane; opaque scene geometry (in_sceneDepth, the depth buffer before the
 // volume) shortens the ray or hides it. No extra render passes.
-//RAYSTAGE::Include(unproject)
+//RAYSTAGE::Include(parts/unproject)
 uniform sampler2D in_sceneDepth;
 uniform vec3 in_boxMin;
 uniform vec3 in_boxMax;

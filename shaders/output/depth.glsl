@@ -1,8 +1,8 @@
-// Output (stage capture): the window depth depth/write writes for this pixel
+// Output (stage capture): the window depth parts/depth/write writes for this pixel
 // (compiled with it, whether WriteDepth is on or not): where the accumulated
 // opacity first reaches in_depthThreshold, or the compositing's hit, never
 // behind the incoming scene depth. r = g = b = that depth, a = 1; where
-// depth/write would put back the incoming depth (no crossing), all 0.
+// parts/depth/write would put back the incoming depth (no crossing), all 0.
 vec4 rs_output(rs_Ray ray)
 {
   rs_march(ray);

@@ -1,5 +1,5 @@
 // Shading: Lambert (ambient + diffuse, no highlight).
-//RAYSTAGE::Include(shading/lighting)
+//RAYSTAGE::Include(parts/lighting)
 float rs_specularTerm(vec3 n, vec3 toLight, vec3 toViewer)
 {
   return 0.0;

@@ -3,7 +3,7 @@
 // empty: the ray jumps to its first sample past that box of blocks. Exact:
 // block ranges include a one-voxel apron, so every sample in an empty block has
 // zero opacity (and, pre-integrated, every segment touching it).
-//RAYSTAGE::Include(skipping/block_grid)
+//RAYSTAGE::Include(parts/block_grid)
 ivec3 rs_visibleBlock = ivec3(-1); // the last block found visible: no need to look again
 
 int rs_emptySteps(vec3 t, rs_Ray ray)

@@ -1,6 +1,6 @@
 // Statistics: count. What the statistics pass and the sample-count view read:
 // samples taken, those in blocks that can be visible, and volume texture reads.
-//RAYSTAGE::Include(skipping/block_grid)
+//RAYSTAGE::Include(parts/block_grid)
 int rs_raySamples = 0;
 int rs_occupiedSamples = 0;
 int rs_textureSamples = 0;

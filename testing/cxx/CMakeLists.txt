@@ -65,7 +65,7 @@ set(test_modules
   VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::InteractionStyle VTK::RenderingFreeType)
 add_executable(RaystageCxxTests ${driver_sources})
 target_link_libraries(RaystageCxxTests PRIVATE
-  RaystageTestUtilities Raystage::Rendering Raystage::ProxyGeometry Raystage::Filters
+  RaystageTestUtilities Raystage::Rendering Raystage::ProxyGeometry Raystage::Volume Raystage::Filters
   VTK::ImagingCore ParaView::RemotingViews ${test_modules})
 # The CPU reference renderer and its VTK helpers (mapper-vs-reference tests).
 target_link_libraries(RaystageCxxTests PRIVATE Raystage::Reference)

@@ -1,4 +1,4 @@
-// The pre-integration core without VTK or GL (vtkModules/Core/PreIntegration.h):
+// The pre-integration core without VTK or GL (libraries/Core/PreIntegration.h):
 // closed forms for a constant transfer function, the optical depth of a linear
 // opacity ramp against a fine quadrature, the table's (front, back) layout, and
 // a segment equal to its two halves composited (what pre_integrated.glsl's

@@ -1,4 +1,4 @@
-// The reference ray trace without VTK or GL (vtkModules/Core/ReferenceRayTrace.h):
+// The reference ray trace without VTK or GL (libraries/Core/ReferenceRayTrace.h):
 // in a constant volume with a constant transfer function the accumulated opacity
 // after n samples is 1 - (1 - a_step)^n with a_step = 1 - (1 - a)^(h / u), the
 // colour premultiplied by it; early termination stops at the first sample past

@@ -12,7 +12,7 @@ add_executable(raystage-stress
   StressCasesGeometry.cxx
   StressCasesProperties.cxx)
 target_link_libraries(raystage-stress PRIVATE
-  RaystageToolkit Raystage::Rendering Raystage::ProxyGeometry ${stress_modules})
+  RaystageToolkit Raystage::Rendering Raystage::ProxyGeometry Raystage::Volume ${stress_modules})
 vtk_module_autoinit(TARGETS raystage-stress MODULES ${stress_modules} Raystage::Rendering)
 
 find_package(Python3 COMPONENTS Interpreter)

@@ -84,9 +84,9 @@ bool vtkRaystageEntryExitPoints::DrawPass(vtkOpenGLRenderWindow* window,
   vtkOpenGLVertexArrayObject* vao, vtkTextureObject* target, bool nearest, float* textureToClip)
 {
   // The pass programs never change: compose their text once.
-  static const std::string vs = vtkRaystageShaderComposer::ComposeFile("proxy_vertex");
-  static const std::string entryFS = vtkRaystageShaderComposer::ComposeFile("entry_points");
-  static const std::string exitFS = vtkRaystageShaderComposer::ComposeFile("exit_points");
+  static const std::string vs = vtkRaystageShaderComposer::ComposeFile("passes/proxy_vertex");
+  static const std::string entryFS = vtkRaystageShaderComposer::ComposeFile("passes/entry_points");
+  static const std::string exitFS = vtkRaystageShaderComposer::ComposeFile("passes/exit_points");
   const std::string& fs = nearest ? entryFS : exitFS;
   vtkShaderProgram* program =
     window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");

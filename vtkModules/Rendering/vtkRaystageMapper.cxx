@@ -537,7 +537,7 @@ bool vtkRaystageMapper::WritesDepthIn(const vtkRaystageShaderConfiguration& conf
 void vtkRaystageMapper::BindDepthOutput(
   vtkOpenGLRenderWindow* window, vtkShaderProgram* program, const vtkRaystageFramePlan& plan)
 {
-  // GL_ALWAYS: the volume's own composition is unchanged; depth/write puts back
+  // GL_ALWAYS: the volume's own composition is unchanged; parts/depth/write puts back
   // the incoming depth wherever the threshold is not reached.
   vtkOpenGLState* state = window->GetState();
   state->vtkglEnable(GL_DEPTH_TEST);
@@ -1284,7 +1284,7 @@ void vtkRaystageMapper::RunStageCapture(vtkOpenGLRenderWindow* window, vtkRender
     return;
   }
   const vtkRaystageModule* compositing = plan.Config.Get(Slot::Compositing);
-  // Stage, Output module, drawn this frame, compiled with depth/write. The
+  // Stage, Output module, drawn this frame, compiled with parts/depth/write. The
   // final colour is the frame's own program (its depth setting included).
   struct RayStage
   {

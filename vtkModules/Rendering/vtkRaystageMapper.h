@@ -567,7 +567,7 @@ protected:
   bool CombinesPieces() const;
   /// WriteDepth applies to this frame's final image (its compositing has a depth).
   bool WritesDepthIn(const vtkRaystageShaderConfiguration& config) const;
-  /// Depth test (GL_ALWAYS) and writes on, the incoming depth and the uniforms of depth/write.
+  /// Depth test (GL_ALWAYS) and writes on, the incoming depth and the uniforms of parts/depth/write.
   void BindDepthOutput(vtkOpenGLRenderWindow* window, vtkShaderProgram* program,
     const vtkRaystageFramePlan& plan);
   /// One round of an ordered combination (MIDA), or nullptr when it cannot be built.

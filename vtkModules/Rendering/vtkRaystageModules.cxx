@@ -143,7 +143,7 @@ std::deque<vtkRaystageModule> BuiltInModules()
     Module(Slot::Output, -1, "Partial", "output/partial"),
     Module(Slot::Output, -1, "Resolve", "output/resolve"),
     Module(Slot::Output, -1, "PieceOrder", "output/piece_order"),
-    // The stage capture's (vtkRaystageMapper::CaptureStages); Depth only with depth/write.
+    // The stage capture's (vtkRaystageMapper::CaptureStages); Depth only with parts/depth/write.
     Module(Slot::Output, -1, "SkippedFraction", "output/skipped_fraction"),
     Module(Slot::Output, -1, "Depth", "output/depth"),
     Module(Slot::Skipping, 0, "None", "skipping/none"),

@@ -45,7 +45,7 @@ enum vtkRaystageNeeds : unsigned
   RS_NEEDS_SAMPLE_COUNTS = 1u << 4,        ///< the counting statistics module
   RS_NEEDS_ENTRY_EXIT_TEXTURES = 1u << 5,  ///< rasterised entry and exit points
   RS_NEEDS_ISO_VALUES = 1u << 6,           ///< the property's isosurface values, sorted (a texture)
-  /// every component of the scalars in one texture (volume/components) and their
+  /// every component of the scalars in one texture (parts/volume/components) and their
   /// functions, one row per component (vtkRaystageComponentTables)
   RS_NEEDS_COMPONENT_TABLES = 1u << 7
 };
@@ -109,7 +109,7 @@ struct vtkRaystageModule
   /**
    * Classification: a step's colour and opacity cover the segment from the
    * sample before to this one (pre-integration), not the step centred on the
-   * sample (per-sample classification): where depth/write places a crossing.
+   * sample (per-sample classification): where parts/depth/write places a crossing.
    */
   bool StepsEndAtSamples = false;
   /// Classification: how empty blocks are found (NotSkippable: never skip).

@@ -122,7 +122,7 @@ bool vtkRaystageVolumeTexture::IsWorthBricking(
     this->Dimensions[1] * this->Dimensions[2];
   // Asked again only when what is visible changed (a new upload forgets).
   const std::array<size_t, 2> checked = { occupancy.OccupiedBlocks, occupancy.EmptyBlocks };
-  // Components drawn together stay one texture (volume/components is not bricked).
+  // Components drawn together stay one texture (parts/volume/components is not bricked).
   if (!this->UploadedScalars || this->Format.Components > 1 || bytes < SparseBrickingBytes ||
     checked == this->SparseChecked)
   {

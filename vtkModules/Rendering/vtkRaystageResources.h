@@ -74,7 +74,7 @@ struct BrickLayoutOptions;
  * normalised to [0,1] over the finite data range. One texture, or, when raystage::BrickLayout cuts the volume into bricks (an
  * axis past GL_MAX_3D_TEXTURE_SIZE, over the byte budget, or a forced brick
  * size), an atlas of the resident bricks with a page table
- * (vtkRaystageBrickedVolume; the program then samples with volume/bricked).
+ * (vtkRaystageBrickedVolume; the program then samples with parts/volume/bricked).
  */
 class vtkRaystageVolumeTexture : public vtkRaystageResource
 {
@@ -88,7 +88,7 @@ public:
    * automatic; forces bricking). A change makes the next Update lay out anew.
    */
   void SetBricking(double budgetBytes, int maximumBrickSize);
-  /// More than one brick: the program must sample with volume/bricked, after UpdateResidency.
+  /// More than one brick: the program must sample with parts/volume/bricked, after UpdateResidency.
   bool IsBricked() const;
   /**
    * Uploads the texels after an Update. Bricked volumes: makes resident the

@@ -146,20 +146,20 @@ void RestoreSkeletonLines(std::string& source)
 
 // The skeleton's own parts (the volume sampler): each include line becomes the
 // part as a source string of its own, and the skeleton's numbering resumes
-// after it (RestoreSkeletonLines). A bricked volume gets volume/bricked in
-// place of volume/single; a program that writes depth depth/write for depth/none.
+// after it (RestoreSkeletonLines). A bricked volume gets parts/volume/bricked in
+// place of parts/volume/single; a program that writes depth parts/depth/write for parts/depth/none.
 void ExpandSkeletonIncludes(std::string& source, const vtkRaystageShaderConfiguration& config,
   std::set<std::string>& included, vtkRaystageComposedShader& result)
 {
   if (config.Bricked)
   {
     vtkShaderProgram::Substitute(
-      source, "//RAYSTAGE::Include(volume/single)", "//RAYSTAGE::Include(volume/bricked)", false);
+      source, "//RAYSTAGE::Include(parts/volume/single)", "//RAYSTAGE::Include(parts/volume/bricked)", false);
   }
   if (config.WritesDepth)
   {
     vtkShaderProgram::Substitute(
-      source, "//RAYSTAGE::Include(depth/none)", "//RAYSTAGE::Include(depth/write)", false);
+      source, "//RAYSTAGE::Include(parts/depth/none)", "//RAYSTAGE::Include(parts/depth/write)", false);
   }
   static const std::string tag = "\n//RAYSTAGE::Include(";
   size_t at;
@@ -199,7 +199,7 @@ void InsertTraceCalls(std::string& source, const vtkRaystageShaderConfiguration&
   vtkShaderProgram::Substitute(source, VersionLine,
     std::string(VersionLine) + "#extension GL_ARB_shader_storage_buffer_object : require\n", false);
   vtkShaderProgram::Substitute(
-    source, "//RAYSTAGE::TraceDec\n", "//RAYSTAGE::Include(output/trace)\n", false);
+    source, "//RAYSTAGE::TraceDec\n", "//RAYSTAGE::Include(parts/trace)\n", false);
   static const std::pair<const char*, const char*> calls[] = {
     { "//RAYSTAGE::TraceSkip\n", "rs_traceSkip(skip);\n" },
     { "//RAYSTAGE::TraceSample\n", "rs_traceSample(i, t, value, acc, ray);\n" },
@@ -281,7 +281,7 @@ std::string vtkRaystageShaderComposer::ComposeFile(const char* key)
 
 std::string vtkRaystageShaderComposer::ComposeQuadVertexShader()
 {
-  std::string source = ComposeFile("quad_vertex");
+  std::string source = ComposeFile("passes/quad_vertex");
   vtkShaderProgram::Substitute(source, "//VTK::System::Dec\n", VersionLine, false);
   return source;
 }

@@ -100,8 +100,8 @@ void vtkRaystageStageCapture::AllocateProxyTargets(vtkOpenGLRenderWindow* window
 bool vtkRaystageStageCapture::DrawProxy(vtkOpenGLRenderWindow* window,
   const std::vector<float>& triangles, const float textureToClip[16], bool mirrored)
 {
-  static const std::string vs = vtkRaystageShaderComposer::ComposeFile("proxy_vertex");
-  static const std::string fs = vtkRaystageShaderComposer::ComposeFile("proxy_front_faces");
+  static const std::string vs = vtkRaystageShaderComposer::ComposeFile("passes/proxy_vertex");
+  static const std::string fs = vtkRaystageShaderComposer::ComposeFile("passes/proxy_front_faces");
   vtkShaderProgram* program =
     window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
   if (!program)

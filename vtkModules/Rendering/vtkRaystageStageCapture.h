@@ -6,7 +6,7 @@
  * object from capture to capture (updated and Modified), with the point array
  * "RGBA" (float, 4 components, row 0 at the bottom). The mapper draws the
  * ray-traversal stages through DrawStage; DrawProxy rasterises the proxy's
- * nearest front faces (shaders/proxy_front_faces.glsl); Finish derives the
+ * nearest front faces (shaders/passes/proxy_front_faces.glsl); Finish derives the
  * stages computed on the CPU (ray length from the entry and exit points,
  * accumulated opacity from the final colour) and publishes the capture.
  */

@@ -8,7 +8,7 @@ in vec3 textureCoordVS;
 uniform sampler2D in_sceneDepth;
 uniform vec2 in_viewportSize;
 
-//RAYSTAGE::Include(unproject)
+//RAYSTAGE::Include(parts/unproject)
 
 void main()
 {

@@ -21,7 +21,7 @@
 #ifndef vtkRaystageVisibleBlocks_h
 #define vtkRaystageVisibleBlocks_h
 
-#include "RaystageProxyGeometryModule.h" // for export macro
+#include "RaystageVolumeModule.h" // for export macro
 
 // Plain C++ (GLM) API: hidden from VTK's wrapping tools, which would parse all of GLM.
 #ifndef __VTK_WRAP__
@@ -41,7 +41,7 @@ class BlockMinMaxGrid;
 struct BlockGridOptions;
 }
 
-class RAYSTAGEPROXYGEOMETRY_EXPORT vtkRaystageVisibleBlocks
+class RAYSTAGEVOLUME_EXPORT vtkRaystageVisibleBlocks
 {
 public:
   vtkRaystageVisibleBlocks();

@@ -3,7 +3,7 @@
 // RG / RGB / RGBA texture (vtkRaystageVolumeUpload::ALL_COMPONENTS), and each
 // channel is normalised over its component's own finite range:
 // texel * in_componentsScale + in_componentsShift. rs_sampleVolume
-// (volume/single) reads channel 0: the value gradients are taken of, as the
+// (parts/volume/single) reads channel 0: the value gradients are taken of, as the
 // stock mapper lights dependent components by component 0. Not bricked.
 uniform vec4 in_componentsScale;
 uniform vec4 in_componentsShift;

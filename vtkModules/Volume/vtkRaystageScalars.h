@@ -26,7 +26,7 @@
 #ifndef vtkRaystageScalars_h
 #define vtkRaystageScalars_h
 
-#include "RaystageProxyGeometryModule.h" // for export macro
+#include "RaystageVolumeModule.h" // for export macro
 
 // Plain C++ API (no vtkObject): hidden from VTK's wrapping tools.
 #ifndef __VTK_WRAP__
@@ -39,7 +39,7 @@
 class vtkDataArray;
 class vtkImageData;
 
-class RAYSTAGEPROXYGEOMETRY_EXPORT vtkRaystageScalars
+class RAYSTAGEVOLUME_EXPORT vtkRaystageScalars
 {
 public:
   /// How multi-component scalars become one value (vtkRaystageMapper's values).

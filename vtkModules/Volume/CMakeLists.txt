@@ -1,0 +1,9 @@
+# The volume's data as every stage reads it, with no GL: the scalars to draw and
+# their normalised values (vtkRaystageScalars), and the blocks visible under a
+# classification with their tight hull (vtkRaystageVisibleBlocks). The mapper,
+# the proxy-geometry filter, the reference renderer and the bench share them.
+vtk_module_add_module(Raystage::Volume
+  HEADERS vtkRaystageScalars.h vtkRaystageVisibleBlocks.h
+  SOURCES vtkRaystageScalars.cxx vtkRaystageVisibleBlocks.cxx)
+# Public: vtkRaystageVisibleBlocks.h speaks raystage::BlockOccupancy.
+vtk_module_link(Raystage::Volume PUBLIC RaystageCore)
