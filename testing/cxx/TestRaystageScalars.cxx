@@ -359,7 +359,7 @@ int TestTightPlanes()
   const double identity[2] = { 1.0, 0.0 };
   const std::vector<double> planes =
     vtkRaystageVisibleBlocks::ComputeTightPlanes(scalars, vtkRaystageScalars::MAGNITUDE, 0, range,
-      image->GetDimensions(), vtkRaystageVisibleBlocks::TRANSFER_FUNCTION_1D, table, identity);
+      image->GetDimensions(), vtkRaystageBlockRule::Table1D, table, identity);
 
   vtkNew<vtkRaystageProxyGeometry> tight;
   tight->SetInputData(image);

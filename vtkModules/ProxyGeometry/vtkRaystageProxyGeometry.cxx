@@ -305,7 +305,7 @@ std::vector<double> vtkRaystageProxyGeometry::ComputeTightPlanes(
   int dims[3];
   input->GetDimensions(dims);
   return vtkRaystageVisibleBlocks::ComputeTightPlanes(scalars, this->VectorMode,
-    this->VectorComponent, range, dims, vtkRaystageVisibleBlocks::TRANSFER_FUNCTION_1D, opacities,
+    this->VectorComponent, range, dims, vtkRaystageBlockRule::Table1D, opacities,
     identity);
 }
 

@@ -31,24 +31,36 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageMapper
   NOWRAP_CLASSES
     vtkRaystageModules
+    vtkRaystageResource
   PRIVATE_CLASSES
     vtkRaystageBrickedVolume
     vtkRaystageComponentTables
     vtkRaystageEmptySpace
     vtkRaystageFloatTarget
+    vtkRaystageFramePlanner
+    vtkRaystageMapperInternals
+    vtkRaystageMessages
     vtkRaystageModuleChoice
     vtkRaystageModuleUniforms
+    vtkRaystagePass
     vtkRaystagePieceCompositor
-    vtkRaystageRayTrace
+    vtkRaystagePiecePasses
     vtkRaystageProgramCache
     vtkRaystageProxySource
+    vtkRaystageRayCaster
+    vtkRaystageRayTrace
     vtkRaystageResources
     vtkRaystageShaderComposer
     vtkRaystageShaderFolder
     vtkRaystageStageCapture
+    vtkRaystageStageCapturePass
     vtkRaystageStatisticsPass
+    vtkRaystageTracePass
+    vtkRaystageVolumeTexture
     vtkRaystageVolumeUpload
   NOWRAP_HEADERS
+    vtkRaystageFrameStatistics.h
+    vtkRaystageModes.h
     vtkRaystageStageFiles.h
   PRIVATE_HEADERS
     vtkRaystageFramePlan.h

@@ -1,5 +1,7 @@
 #include "vtkRaystageBoxEntryExit.h"
 
+#include "vtkRaystageModules.h"
+
 #include "vtkObjectFactory.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -56,4 +58,9 @@ void vtkRaystageBoxEntryExit::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Box: " << this->BoxMin[0] << " " << this->BoxMax[0] << " " << this->BoxMin[1]
      << " " << this->BoxMax[1] << " " << this->BoxMin[2] << " " << this->BoxMax[2] << "\n";
   os << indent << "CutPlanes: " << this->CutPlanes.size() / 4 << "\n";
+}
+
+const vtkRaystageModule* vtkRaystageBoxEntryExit::GetModule()
+{
+  return vtkRaystageModules::Get(vtkRaystageModuleRole::BoxEntryExit);
 }

@@ -27,7 +27,7 @@ public:
   vtkTypeMacro(vtkRaystageBoxEntryExit, vtkRaystageEntryExitProvider);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  const char* GetModuleName() override { return "Box"; }
+  const vtkRaystageModule* GetModule() override;
   bool UsesProxyGeometry() override { return false; }
 
   /// Half-spaces SetCut takes at most (the tight hull has 26).

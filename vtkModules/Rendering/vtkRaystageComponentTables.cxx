@@ -1,6 +1,7 @@
 // VTK-HeaderTest-Exclude: vtkRaystageComponentTables.cxx
 #include "vtkRaystageComponentTables.h"
 
+#include "vtkRaystageVolumeTexture.h"
 #include "vtkRaystageVolumeUpload.h"
 
 #include "vtkColorTransferFunction.h"
@@ -171,4 +172,16 @@ void vtkRaystageComponentTables::Release(vtkWindow* window)
 {
   this->vtkRaystageResource::Release(window);
   this->BuildTime = 0;
+}
+
+bool vtkRaystageComponentTables::Prepare(const vtkRaystageResourceContext& context)
+{
+  this->Update(context.Window, context.Property);
+  return true;
+}
+
+void vtkRaystageComponentTables::Bind(
+  vtkShaderProgram* program, const vtkRaystageResourceContext& context)
+{
+  this->Bind(program, context.Volume->GetFormat());
 }

@@ -32,7 +32,9 @@
 #ifndef vtkRaystageComponentTables_h
 #define vtkRaystageComponentTables_h
 
-#include "vtkRaystageResources.h" // for vtkRaystageResource
+#include "vtkRaystageResource.h" // for vtkRaystageResource
+
+#include "vtkType.h" // for vtkMTimeType
 
 #include <vector>
 
@@ -47,6 +49,12 @@ public:
   static constexpr int Size = 4096; ///< entries per row
   static constexpr int Rows = 4;
 
+  ///@{
+  /// The resource set's interface (vtkRaystageResource).
+  bool Prepare(const vtkRaystageResourceContext& context) override;
+  void Bind(vtkShaderProgram* program, const vtkRaystageResourceContext& context) override;
+  ///@}
+
   /// Rebuilds the rows if the property or its functions changed; returns whether it did.
   bool Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
 
@@ -60,9 +68,6 @@ public:
    */
   void Bind(vtkShaderProgram* program, const vtkRaystageVolumeFormat& format);
   void Release(vtkWindow* window) override;
-
-  /// The RGBA entries of a row, as uploaded.
-  const float* GetRow(int row) const { return this->Table.data() + 4 * Size * row; }
 
 private:
   void BuildRow(int row, vtkVolumeProperty* property, int functions);

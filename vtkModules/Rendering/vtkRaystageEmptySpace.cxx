@@ -62,11 +62,7 @@ raystage::BlockOccupancy vtkRaystageEmptySpace::ClassifyBlocks(vtkRaystageBlockR
   {
     opacities[i] = table[4 * i + 3];
   }
-  const vtkRaystageVisibleBlocks::ClassificationKind kind = rule == Rule::Intensity
-    ? vtkRaystageVisibleBlocks::INTENSITY
-    : (rule == Rule::PreIntegrated ? vtkRaystageVisibleBlocks::PRE_INTEGRATED
-                                   : vtkRaystageVisibleBlocks::TRANSFER_FUNCTION_1D);
-  return this->Blocks.Classify(kind, opacities, valueToTable, preIntegrationSize);
+  return this->Blocks.Classify(rule, opacities, valueToTable, preIntegrationSize);
 }
 
 bool vtkRaystageEmptySpace::Classify(vtkOpenGLRenderWindow* window, vtkRaystageBlockRule rule,

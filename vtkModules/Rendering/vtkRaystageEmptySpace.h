@@ -14,7 +14,7 @@
 #define vtkRaystageEmptySpace_h
 
 #include "vtkNew.h"
-#include "vtkRaystageModules.h"       // for vtkRaystageBlockRule
+#include "vtkRaystageBlockRule.h"     // for vtkRaystageBlockRule
 #include "vtkRaystageVisibleBlocks.h" // for the block classification
 #include "vtkTextureObject.h"
 

@@ -1,5 +1,7 @@
 #include "vtkRaystageEntryExitPoints.h"
 
+#include "vtkRaystageModules.h"
+
 #include "vtkRaystageMatrixUtilities.h"
 #include "vtkRaystageRasterState.h"
 #include "vtkRaystageShaderComposer.h"
@@ -191,4 +193,9 @@ void vtkRaystageEntryExitPoints::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Triangles: " << this->Triangles.size() / 9 << "\n";
+}
+
+const vtkRaystageModule* vtkRaystageEntryExitPoints::GetModule()
+{
+  return vtkRaystageModules::Get(vtkRaystageModuleRole::TexturesEntryExit);
 }

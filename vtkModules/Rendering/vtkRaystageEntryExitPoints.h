@@ -40,16 +40,10 @@ public:
   vtkTypeMacro(vtkRaystageEntryExitPoints, vtkRaystageEntryExitProvider);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  const char* GetModuleName() override { return "Textures"; }
+  const vtkRaystageModule* GetModule() override;
   bool UsesProxyGeometry() override { return true; }
 
   void SetProxyTriangles(const std::vector<float>& triangles) override;
-
-  ///@{
-  /// The last entry and exit textures (RGBA32F, viewport size).
-  vtkTextureObject* GetEntryTexture() { return this->EntryTexture; }
-  vtkTextureObject* GetExitTexture() { return this->ExitTexture; }
-  ///@}
 
   /// in_entryPoints, in_exitPoints.
   void Bind(vtkShaderProgram* program) override;

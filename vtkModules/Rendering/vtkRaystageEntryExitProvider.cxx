@@ -1,6 +1,7 @@
 #include "vtkRaystageEntryExitProvider.h"
 
 #include "vtkRaystageMatrixUtilities.h"
+#include "vtkRaystageModules.h"
 
 #include "vtkMatrix4x4.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -128,7 +129,8 @@ void vtkRaystageEntryExitProvider::ReleaseGraphicsResources(vtkWindow* window)
 void vtkRaystageEntryExitProvider::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Module: " << this->GetModuleName() << "\n";
+  const vtkRaystageModule* module = this->GetModule();
+  os << indent << "Module: " << (module ? module->Name : std::string("(none)")) << "\n";
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "NumberOfRedraws: " << this->NumberOfRedraws << "\n";
 }

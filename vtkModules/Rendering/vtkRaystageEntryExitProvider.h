@@ -28,6 +28,7 @@ class vtkShaderProgram;
 class vtkTextureObject;
 class vtkVolume;
 class vtkWindow;
+struct vtkRaystageModule;
 
 class RAYSTAGERENDERING_EXPORT vtkRaystageEntryExitProvider : public vtkObject
 {
@@ -35,8 +36,8 @@ public:
   vtkTypeMacro(vtkRaystageEntryExitProvider, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The EntryExit module the ray traversal reads this provider with (a vtkRaystageModules name).
-  virtual const char* GetModuleName() = 0;
+  /// The EntryExit module the ray traversal reads this provider with (a vtkRaystageModules record).
+  virtual const vtkRaystageModule* GetModule() = 0;
 
   /// Whether the provider draws a proxy geometry (then it needs SetProxyTriangles).
   virtual bool UsesProxyGeometry() = 0;

@@ -1,11 +1,12 @@
 /**
  * @file    vtkRaystageFramePlan.h
- * @brief   What vtkRaystageMapper decided for one frame (vtkRaystageMapper::PlanFrame).
+ * @brief   What vtkRaystageMapper decided for one frame (vtkRaystageFramePlanner).
  *
- * One function fills it, once per frame: the sampling rate (interactive or
+ * The planner fills it, once per frame: the sampling rate (interactive or
  * still), the modules of every slot, whether empty space is skipped, which
- * proxy and which entry/exit provider are used, and the frame's matrices. The
- * passes only read it; the statistics only record it.
+ * proxy and which entry/exit provider are used, the frame's matrices and the
+ * thresholds the ray traversal reads. The passes only read it; the statistics
+ * only record it.
  */
 #ifndef vtkRaystageFramePlan_h
 #define vtkRaystageFramePlan_h
@@ -23,12 +24,12 @@ struct vtkRaystageFramePlan
   bool Interactive = false;  ///< rendered at the interactive sampling rate
   double SamplingRate = 2.0; ///< samples per voxel this frame
   double UnitDistance = 1.0; ///< the property's scalar opacity unit distance (1 if not positive)
+  const char* GradientArrayName = nullptr; ///< the mapper's, for the precomputed gradient
   vtkRaystageShaderConfiguration Config;
   bool Classified = false; ///< the blocks were classified for this configuration
   bool Skipping = false;   ///< empty blocks are skipped
   bool TightProxy = false; ///< the default proxy is cut to the hull of the visible blocks
   vtkPolyData* Proxy = nullptr; ///< the connected proxy drawn (nullptr: the default one)
-  bool Cropped = false;         ///< the default proxy is cut to the mapper's cropping sub-volume
   double CropBox[6] = { 0, 1, 0, 1, 0, 1 }; ///< texture space
   vtkRaystageEntryExitProvider* EntryExit = nullptr;
   vtkNew<vtkMatrix4x4> TextureToWorld; ///< texture -> data -> world (the prop's matrix)
@@ -45,6 +46,11 @@ struct vtkRaystageFramePlan
   double InternalFacesHigh[3] = { 0, 0, 0 };
   int Size[2] = { 0, 0 };   ///< the renderer's tiled viewport
   int Origin[2] = { 0, 0 };
+  double EarlyRayTermination = 0.99; ///< the mapper's, for modules that terminate early
+  double DepthThreshold = 0.5;       ///< the mapper's, where the frame writes depth
+  bool WritesDepth = false;          ///< the final image writes depth (WriteDepth, its compositing has one)
+  /// Pieces on several ranks combine by a rule other than "over": the frame draws partials.
+  bool CombinesPieces = false;
 };
 
 #endif

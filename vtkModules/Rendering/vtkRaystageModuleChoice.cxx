@@ -1,7 +1,6 @@
 // VTK-HeaderTest-Exclude: vtkRaystageModuleChoice.cxx
 #include "vtkRaystageModuleChoice.h"
 
-#include "vtkRaystageMapper.h"
 #include "vtkRaystageResources.h"
 
 #include "vtkContourValues.h"
@@ -25,7 +24,7 @@ const vtkRaystageModule* ChooseClassification(
   {
     note += "Raystage: " + classification->Name + " classification needs an RGBA 2D transfer "
       "function (vtkVolumeProperty::SetTransferFunction2D); using the 1D transfer function. ";
-    return vtkRaystageModules::Find(Slot::Classification, vtkRaystageMapper::TRANSFER_FUNCTION_1D);
+    return vtkRaystageModules::Find(Slot::Classification, vtkRaystageModes::TRANSFER_FUNCTION_1D);
   }
   return classification;
 }
@@ -34,16 +33,17 @@ const vtkRaystageModule* ChooseClassification(
 const vtkRaystageModule* ChooseComponentClassification(
   const vtkRaystageModuleSettings& settings, std::string& note)
 {
-  const char* name = settings.IndependentComponents ? "IndependentComponents"
-    : settings.Components == 4                      ? "DependentRGBA"
-                                                    : "LuminanceAlpha";
+  const vtkRaystageModule* components = vtkRaystageModules::Get(settings.IndependentComponents
+      ? vtkRaystageModuleRole::IndependentComponents
+      : (settings.Components == 4 ? vtkRaystageModuleRole::DependentRGBA
+                                  : vtkRaystageModuleRole::LuminanceAlpha));
   const vtkRaystageModule* chosen = Chosen(settings, Slot::Classification);
-  if (chosen && chosen->Mode != vtkRaystageMapper::TRANSFER_FUNCTION_1D)
+  if (chosen && chosen->Mode != vtkRaystageModes::TRANSFER_FUNCTION_1D)
   {
     note += "Raystage: " + chosen->Name + " classification is for one component; " +
-      std::to_string(settings.Components) + " components are drawn with " + name + ". ";
+      std::to_string(settings.Components) + " components are drawn with " + components->Name + ". ";
   }
-  return vtkRaystageModules::FindByName(Slot::Classification, name);
+  return components;
 }
 
 // A gradient is compiled in only when a module (or a user's text) reads one.
@@ -57,22 +57,22 @@ const vtkRaystageModule* ChooseGradient(const vtkRaystageModuleSettings& setting
   }
   if (!needed)
   {
-    return vtkRaystageModules::Find(Slot::Gradient, vtkRaystageMapper::GRADIENT_NONE);
+    return vtkRaystageModules::Find(Slot::Gradient, vtkRaystageModes::GRADIENT_NONE);
   }
   const vtkRaystageModule* gradient = Chosen(settings, Slot::Gradient);
-  if (gradient->Mode == vtkRaystageMapper::GRADIENT_NONE)
+  if (gradient->Mode == vtkRaystageModes::GRADIENT_NONE)
   {
     note += "Raystage: GradientMode None, but the shading, classification or compositing needs "
             "a gradient; using central differences. ";
-    gradient = vtkRaystageModules::Find(Slot::Gradient, vtkRaystageMapper::CENTRAL_DIFFERENCE);
+    gradient = vtkRaystageModules::Find(Slot::Gradient, vtkRaystageModes::CENTRAL_DIFFERENCE);
   }
-  if ((gradient->Needs & RS_NEEDS_GRADIENT_VOLUME) &&
+  if (gradient->Reads(&vtkRaystageMakeResource<vtkRaystageGradientTexture>) &&
     !vtkRaystageGradientTexture::FindArray(image, settings.GradientArrayName))
   {
     note += "Raystage: GradientMode " + gradient->Name + " needs a 3-component point array '" +
       std::string(settings.GradientArrayName ? settings.GradientArrayName : "") +
       "' (apply RaystageGradient); using central differences. ";
-    gradient = vtkRaystageModules::Find(Slot::Gradient, vtkRaystageMapper::CENTRAL_DIFFERENCE);
+    gradient = vtkRaystageModules::Find(Slot::Gradient, vtkRaystageModes::CENTRAL_DIFFERENCE);
   }
   return gradient;
 }
@@ -87,7 +87,7 @@ vtkRaystageShaderConfiguration vtkRaystageModuleChoice::Choose(
   config.Set(Slot::Output, Chosen(settings, Slot::Output));
   const vtkRaystageModule* compositing = Chosen(settings, Slot::Compositing);
   config.Set(Slot::Compositing, compositing);
-  if ((compositing->Needs & RS_NEEDS_ISO_VALUES) && property &&
+  if (compositing->Reads(&vtkRaystageMakeResource<vtkRaystageIsoValueTable>) && property &&
     property->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
   {
     note += "Raystage: " + compositing->Name + " compositing has no isosurface values "
@@ -99,7 +99,7 @@ vtkRaystageShaderConfiguration vtkRaystageModuleChoice::Choose(
   // Shading (and the user's shading text) only where the compositing shades.
   const bool shades = compositing->Shades;
   config.Set(Slot::Shading,
-    shades ? Chosen(settings, Slot::Shading) : vtkRaystageModules::Find(Slot::Shading, 0));
+    shades ? Chosen(settings, Slot::Shading) : vtkRaystageModules::Find(Slot::Shading, vtkRaystageModes::SHADING_NONE));
   config.Overrides = settings.Overrides;
   if (!shades)
   {
@@ -107,8 +107,9 @@ vtkRaystageShaderConfiguration vtkRaystageModuleChoice::Choose(
   }
   config.Set(Slot::Gradient, ChooseGradient(settings, config, image, note));
   const bool counts = (config.Get(Slot::Output)->Needs & RS_NEEDS_SAMPLE_COUNTS) != 0;
-  config.Set(Slot::Statistics, vtkRaystageModules::Find(Slot::Statistics, counts ? 1 : 0));
-  config.Set(Slot::Skipping, vtkRaystageModules::Find(Slot::Skipping, 0));
+  config.Set(Slot::Statistics, vtkRaystageModules::Get(
+    counts ? vtkRaystageModuleRole::Counting : vtkRaystageModuleRole::NoCounting));
+  config.Set(Slot::Skipping, vtkRaystageModules::Get(vtkRaystageModuleRole::NoSkipping));
   return config;
 }
 
@@ -123,7 +124,7 @@ bool vtkRaystageModuleChoice::ReadsAllComponents(
   {
     return components == 2 || components == 4;
   }
-  return vectorMode == vtkRaystageMapper::NO_VECTOR_MODE;
+  return vectorMode == vtkRaystageModes::NO_VECTOR_MODE;
 }
 
 bool vtkRaystageModuleChoice::IsExactWithoutInvisibleBlocks(

@@ -98,7 +98,7 @@ int UsedIsoValueCount(vtkVolumeProperty* property);
 /// The shading modules: in_ambient, in_diffuse, in_specular, in_specularPower and the lights.
 void SetLighting(vtkShaderProgram* program, const vtkRaystageUniformContext& context);
 
-/// compositing/iso: in_numIsoValues (the values are the RS_NEEDS_ISO_VALUES texture).
+/// compositing/iso: in_numIsoValues (the values are the vtkRaystageIsoValueTable texture).
 void SetIsosurfaces(vtkShaderProgram* program, const vtkRaystageUniformContext& context);
 } // namespace vtkRaystageModuleUniforms
 

@@ -1,10 +1,13 @@
 // VTK-HeaderTest-Exclude: vtkRaystageModules.cxx
 #include "vtkRaystageModules.h"
 
+#include "vtkRaystageComponentTables.h"
 #include "vtkRaystageModuleUniforms.h"
+#include "vtkRaystageResources.h"
 #include "vtkRaystageShaderFolder.h"
 #include "vtkRaystageShaderLibrary.h"
 
+#include <algorithm>
 #include <deque>
 #include <map>
 
@@ -12,148 +15,181 @@ namespace
 {
 using Slot = vtkRaystageSlot;
 using Rule = vtkRaystageBlockRule;
+using Role = vtkRaystageModuleRole;
+using Combine = vtkRaystagePieceCombine;
+using M = vtkRaystageModes;
 
-vtkRaystageModule Module(Slot slot, int mode, const char* name, const char* file, unsigned needs = 0)
+template <class T>
+vtkRaystageResourceFactory Resource()
 {
-  vtkRaystageModule m;
-  m.Slot = slot;
-  m.Mode = mode;
-  m.Name = name;
-  m.File = file;
-  m.Needs = needs;
-  return m;
+  return &vtkRaystageMakeResource<T>;
 }
 
-vtkRaystageModule Lit(int mode, const char* name, const char* file)
+// One record, said field by field: Record(slot, mode, name, file).Needs(...).Shades()...
+class Record
 {
-  vtkRaystageModule m = Module(Slot::Shading, mode, name, file, RS_NEEDS_GRADIENT);
-  m.SetUniforms = vtkRaystageModuleUniforms::SetLighting;
-  return m;
-}
+public:
+  Record(Slot slot, int mode, const char* name, const char* file)
+  {
+    this->M.Slot = slot;
+    this->M.Mode = mode;
+    this->M.Name = name;
+    this->M.File = file;
+  }
+  /// A module the mapper or a pass picks for its role (no mode).
+  Record(Slot slot, Role role, const char* name, const char* file)
+    : Record(slot, -1, name, file)
+  {
+    this->M.Role = role;
+  }
+  Record& Needs(unsigned needs) { return this->M.Needs |= needs, *this; }
+  Record& Reads(vtkRaystageResourceFactory kind) { return this->M.Resources.push_back(kind), *this; }
+  Record& Uniforms(vtkRaystageUniformSetter setter) { return this->M.SetUniforms = setter, *this; }
+  Record& Skips(Rule rule) { return this->M.BlockRule = rule, *this; }
+  Record& EndsStepsAtSamples() { return this->M.StepsEndAtSamples = true, *this; }
+  Record& ReadsRayEnds() { return this->M.ReadsRayEnds = true, *this; }
+  Record& BoundedByBlockGradients() { return this->M.BoundedByBlockGradients = true, *this; }
+  Record& Shades() { return this->M.Shades = true, *this; }
+  Record& ExactWithoutInvisibleSamples() { return this->M.ExactWithoutInvisibleSamples = true, *this; }
+  Record& TerminatesEarly() { return this->M.TerminatesEarly = true, *this; }
+  Record& HasDepth() { return this->M.HasDepth = true, *this; }
+  Record& EndsAtHit() { return this->M.EndsAtHit = true, *this; }
+  Record& CombinedBy(Combine combine) { return this->M.PieceCombine = combine, *this; }
+  operator vtkRaystageModule() const { return this->M; }
 
-vtkRaystageModule WithUniforms(vtkRaystageModule m, vtkRaystageUniformSetter setter)
-{
-  m.SetUniforms = setter;
-  return m;
-}
+private:
+  vtkRaystageModule M;
+};
 
-vtkRaystageModule BoundedGradient(int mode, const char* name, const char* file)
+Record Lit(int mode, const char* name, const char* file)
 {
-  vtkRaystageModule m = Module(Slot::Gradient, mode, name, file);
-  m.BoundedByBlockGradients = true;
-  return m;
-}
-
-vtkRaystageModule Classification(int mode, const char* name, const char* file, Rule rule,
-  unsigned needs = 0)
-{
-  vtkRaystageModule m = Module(Slot::Classification, mode, name, file, needs);
-  m.BlockRule = rule;
-  return m;
+  return Record(Slot::Shading, mode, name, file)
+    .Needs(RS_NEEDS_GRADIENT)
+    .Uniforms(vtkRaystageModuleUniforms::SetLighting);
 }
 
 // Multi-component volumes (chosen from the input and IndependentComponents, not by a mode).
 // Not skippable: the block grid holds one value per point, not the components' opacities.
-vtkRaystageModule Components(const char* name, const char* file)
+Record Components(Role role, const char* name, const char* file)
 {
-  return Classification(-1, name, file, Rule::NotSkippable, RS_NEEDS_COMPONENT_TABLES);
+  return Record(Slot::Classification, role, name, file).Reads(Resource<vtkRaystageComponentTables>());
 }
 
-vtkRaystageModule Compositing(int mode, const char* name, const char* file, bool shades,
-  bool exactWithoutInvisible, bool terminatesEarly, unsigned needs = 0)
+Record Compositing(int mode, const char* name, const char* file)
 {
-  vtkRaystageModule m = Module(Slot::Compositing, mode, name, file, needs);
-  m.Shades = shades;
-  m.ExactWithoutInvisibleSamples = exactWithoutInvisible;
-  m.TerminatesEarly = terminatesEarly;
-  return m;
+  return Record(Slot::Compositing, mode, name, file);
 }
 
-vtkRaystageModule EndingAtSamples(vtkRaystageModule m)
+std::deque<vtkRaystageModule> RayStartAndGradients()
 {
-  m.StepsEndAtSamples = true;
-  return m;
+  return {
+    Record(Slot::RayStart, M::MIDPOINT, "Midpoint", "raystart/midpoint"),
+    Record(Slot::RayStart, M::JITTERED, "Jittered", "raystart/jittered"),
+    Record(Slot::Gradient, M::GRADIENT_NONE, "None", "gradient/none"),
+    Record(Slot::Gradient, M::FORWARD_DIFFERENCE, "ForwardDifference", "gradient/forward_difference"),
+    Record(Slot::Gradient, M::BACKWARD_DIFFERENCE, "BackwardDifference",
+      "gradient/backward_difference"),
+    // Central differences are what the block grid's gradient ranges are built from.
+    Record(Slot::Gradient, M::CENTRAL_DIFFERENCE, "CentralDifference", "gradient/central_difference")
+      .BoundedByBlockGradients(),
+    Record(Slot::Gradient, M::SOBEL, "Sobel", "gradient/sobel"),
+    Record(Slot::Gradient, M::PRECOMPUTED, "Precomputed", "gradient/precomputed")
+      .Reads(Resource<vtkRaystageGradientTexture>()),
+  };
 }
 
-vtkRaystageModule WithDepth(vtkRaystageModule m)
+std::deque<vtkRaystageModule> ClassificationsAndShadings()
 {
-  m.HasDepth = true;
-  return m;
+  return {
+    Record(Slot::Classification, M::INTENSITY, "Intensity", "classification/intensity")
+      .Skips(Rule::Intensity),
+    Record(Slot::Classification, M::TRANSFER_FUNCTION_1D, "TransferFunction1D",
+      "classification/transfer_function_1d")
+      .Skips(Rule::Table1D),
+    Record(Slot::Classification, M::TRANSFER_FUNCTION_2D, "TransferFunction2D",
+      "classification/transfer_function_2d")
+      .Skips(Rule::Table2D)
+      .Needs(RS_NEEDS_GRADIENT | RS_NEEDS_TRANSFER_FUNCTION_2D)
+      .Reads(Resource<vtkRaystageTransferFunction2DTable>()),
+    Record(Slot::Classification, M::PRE_INTEGRATED, "PreIntegrated", "classification/pre_integrated")
+      .Skips(Rule::PreIntegrated)
+      .Reads(Resource<vtkRaystagePreIntegrationTable>())
+      .EndsStepsAtSamples()
+      .ReadsRayEnds(),
+    Components(Role::DependentRGBA, "DependentRGBA", "classification/dependent_rgba"),
+    Components(Role::LuminanceAlpha, "LuminanceAlpha", "classification/luminance_alpha"),
+    Components(Role::IndependentComponents, "IndependentComponents",
+      "classification/independent_components"),
+    Record(Slot::Shading, M::SHADING_NONE, "None", "shading/none"),
+    Lit(M::LAMBERT, "Lambert", "shading/lambert"),
+    Lit(M::PHONG, "Phong", "shading/phong"),
+    Lit(M::BLINN_PHONG, "BlinnPhong", "shading/blinn_phong"),
+  };
 }
 
-vtkRaystageModule EndingAtHit(vtkRaystageModule m)
+std::deque<vtkRaystageModule> Compositings()
 {
-  m.EndsAtHit = true;
-  return m;
+  return {
+    Compositing(M::DVR, "DVR", "compositing/dvr")
+      .Shades().ExactWithoutInvisibleSamples().TerminatesEarly().HasDepth(),
+    Compositing(M::MIP, "MIP", "compositing/mip").CombinedBy(Combine::MaximumValue),
+    Compositing(M::MINIP, "MinIP", "compositing/minip").CombinedBy(Combine::MinimumValue),
+    Compositing(M::AVERAGE, "Average", "compositing/average").CombinedBy(Combine::ValueSum),
+    Compositing(M::ADDITIVE, "Additive", "compositing/additive")
+      .ExactWithoutInvisibleSamples().CombinedBy(Combine::Sum),
+    Compositing(M::ISO, "ISO", "compositing/iso")
+      .Shades().TerminatesEarly().HasDepth().EndsAtHit()
+      .Reads(Resource<vtkRaystageIsoValueTable>())
+      .Uniforms(vtkRaystageModuleUniforms::SetIsosurfaces),
+    Compositing(M::FIRST_HIT_POINT, "FirstHitPoint", "compositing/first_hit_point")
+      .ExactWithoutInvisibleSamples().HasDepth().EndsAtHit(),
+    Compositing(M::FIRST_HIT_NORMAL, "FirstHitNormal", "compositing/first_hit_normal")
+      .ExactWithoutInvisibleSamples().HasDepth().EndsAtHit().Needs(RS_NEEDS_GRADIENT),
+    Compositing(M::MIDA, "MIDA", "compositing/mida")
+      .Shades().TerminatesEarly().CombinedBy(Combine::Ordered),
+    // MIDA continuing the pieces in front (the rounds of the Ordered combination).
+    Record(Slot::Compositing, Role::ResumedMIDA, "MIDAResumed", "compositing/mida_resumed")
+      .Shades().TerminatesEarly(),
+  };
 }
 
-vtkRaystageModule CombinedBy(vtkRaystageModule m, vtkRaystagePieceCombine combine)
+std::deque<vtkRaystageModule> OutputsAndFrameModules()
 {
-  m.PieceCombine = combine;
-  return m;
+  return {
+    Record(Slot::Output, M::FINAL, "Final", "output/final"),
+    Record(Slot::Output, M::ENTRY_POINTS, "EntryPoints", "output/entry_points"),
+    Record(Slot::Output, M::EXIT_POINTS, "ExitPoints", "output/exit_points"),
+    Record(Slot::Output, M::RAY_LENGTH, "RayLength", "output/ray_length"),
+    Record(Slot::Output, M::SAMPLE_COUNT, "SampleCount", "output/sample_count")
+      .Needs(RS_NEEDS_SAMPLE_COUNTS),
+    Record(Slot::Output, Role::StatisticsOutput, "Statistics", "output/statistics")
+      .Needs(RS_NEEDS_SAMPLE_COUNTS),
+    Record(Slot::Output, Role::PartialOutput, "Partial", "output/partial"),
+    Record(Slot::Output, Role::ResolveOutput, "Resolve", "output/resolve"),
+    Record(Slot::Output, Role::PieceOrderOutput, "PieceOrder", "output/piece_order"),
+    // The stage capture's (vtkRaystageMapper::CaptureStages); Depth only with parts/depth/write.
+    Record(Slot::Output, Role::SkippedFractionOutput, "SkippedFraction", "output/skipped_fraction"),
+    Record(Slot::Output, Role::DepthOutput, "Depth", "output/depth"),
+    Record(Slot::Skipping, Role::NoSkipping, "None", "skipping/none"),
+    Record(Slot::Skipping, Role::EmptyBlockSkipping, "EmptyBlocks", "skipping/empty_blocks"),
+    Record(Slot::Statistics, Role::NoCounting, "None", "statistics/none"),
+    Record(Slot::Statistics, Role::Counting, "Count", "statistics/count"),
+    Record(Slot::EntryExit, Role::TexturesEntryExit, "Textures", "entryexit/textures")
+      .Needs(RS_NEEDS_ENTRY_EXIT_TEXTURES),
+    Record(Slot::EntryExit, Role::BoxEntryExit, "Box", "entryexit/box"),
+    Record(Slot::EntryExit, Role::EverywhereEntryExit, "Everywhere", "entryexit/everywhere"),
+  };
 }
 
-// The built-in modules. Modes are the values of vtkRaystageMapper's enums.
+// The built-in modules: every choice of every slot, in the order of their modes.
 std::deque<vtkRaystageModule> BuiltInModules()
 {
-  std::deque<vtkRaystageModule> all = {
-    Module(Slot::RayStart, 0, "Midpoint", "raystart/midpoint"),
-    Module(Slot::RayStart, 1, "Jittered", "raystart/jittered"),
-    Module(Slot::Gradient, 0, "None", "gradient/none"),
-    Module(Slot::Gradient, 1, "ForwardDifference", "gradient/forward_difference"),
-    Module(Slot::Gradient, 2, "BackwardDifference", "gradient/backward_difference"),
-    // Central differences are what the block grid's gradient ranges are built from.
-    BoundedGradient(3, "CentralDifference", "gradient/central_difference"),
-    Module(Slot::Gradient, 4, "Sobel", "gradient/sobel"),
-    Module(Slot::Gradient, 5, "Precomputed", "gradient/precomputed", RS_NEEDS_GRADIENT_VOLUME),
-    Classification(0, "Intensity", "classification/intensity", Rule::Intensity),
-    Classification(1, "TransferFunction1D", "classification/transfer_function_1d", Rule::Table1D),
-    Classification(2, "TransferFunction2D", "classification/transfer_function_2d", Rule::Table2D,
-      RS_NEEDS_GRADIENT | RS_NEEDS_TRANSFER_FUNCTION_2D),
-    EndingAtSamples(Classification(3, "PreIntegrated", "classification/pre_integrated",
-      Rule::PreIntegrated, RS_NEEDS_PRE_INTEGRATION)),
-    Components("DependentRGBA", "classification/dependent_rgba"),
-    Components("LuminanceAlpha", "classification/luminance_alpha"),
-    Components("IndependentComponents", "classification/independent_components"),
-    Module(Slot::Shading, 0, "None", "shading/none"),
-    Lit(1, "Lambert", "shading/lambert"),
-    Lit(2, "Phong", "shading/phong"),
-    Lit(3, "BlinnPhong", "shading/blinn_phong"),
-    WithDepth(Compositing(0, "DVR", "compositing/dvr", true, true, true)),
-    CombinedBy(Compositing(1, "MIP", "compositing/mip", false, false, false), vtkRaystagePieceCombine::MaximumValue),
-    CombinedBy(Compositing(2, "MinIP", "compositing/minip", false, false, false), vtkRaystagePieceCombine::MinimumValue),
-    CombinedBy(Compositing(3, "Average", "compositing/average", false, false, false), vtkRaystagePieceCombine::ValueSum),
-    CombinedBy(Compositing(4, "Additive", "compositing/additive", false, true, false), vtkRaystagePieceCombine::Sum),
-    EndingAtHit(WithDepth(WithUniforms(Compositing(5, "ISO", "compositing/iso", true, false, true,
-      RS_NEEDS_ISO_VALUES), vtkRaystageModuleUniforms::SetIsosurfaces))),
-    EndingAtHit(WithDepth(
-      Compositing(6, "FirstHitPoint", "compositing/first_hit_point", false, true, false))),
-    EndingAtHit(WithDepth(Compositing(7, "FirstHitNormal", "compositing/first_hit_normal", false,
-      true, false, RS_NEEDS_GRADIENT))),
-    CombinedBy(Compositing(8, "MIDA", "compositing/mida", true, false, true),
-      vtkRaystagePieceCombine::Ordered),
-    // MIDA continuing the pieces in front (the rounds of the Ordered combination).
-    Compositing(-1, "MIDAResumed", "compositing/mida_resumed", true, false, true),
-    Module(Slot::Output, 0, "Final", "output/final"),
-    Module(Slot::Output, 1, "EntryPoints", "output/entry_points"),
-    Module(Slot::Output, 2, "ExitPoints", "output/exit_points"),
-    Module(Slot::Output, 3, "RayLength", "output/ray_length"),
-    Module(Slot::Output, 4, "SampleCount", "output/sample_count", RS_NEEDS_SAMPLE_COUNTS),
-    Module(Slot::Output, -1, "Statistics", "output/statistics", RS_NEEDS_SAMPLE_COUNTS),
-    Module(Slot::Output, -1, "Partial", "output/partial"),
-    Module(Slot::Output, -1, "Resolve", "output/resolve"),
-    Module(Slot::Output, -1, "PieceOrder", "output/piece_order"),
-    // The stage capture's (vtkRaystageMapper::CaptureStages); Depth only with parts/depth/write.
-    Module(Slot::Output, -1, "SkippedFraction", "output/skipped_fraction"),
-    Module(Slot::Output, -1, "Depth", "output/depth"),
-    Module(Slot::Skipping, 0, "None", "skipping/none"),
-    Module(Slot::Skipping, 1, "EmptyBlocks", "skipping/empty_blocks"),
-    Module(Slot::Statistics, 0, "None", "statistics/none"),
-    Module(Slot::Statistics, 1, "Count", "statistics/count"),
-    Module(Slot::EntryExit, 0, "Textures", "entryexit/textures", RS_NEEDS_ENTRY_EXIT_TEXTURES),
-    Module(Slot::EntryExit, 1, "Box", "entryexit/box"),
-    Module(Slot::EntryExit, -1, "Everywhere", "entryexit/everywhere"),
-  };
+  std::deque<vtkRaystageModule> all;
+  for (const auto& part :
+    { RayStartAndGradients(), ClassificationsAndShadings(), Compositings(), OutputsAndFrameModules() })
+  {
+    all.insert(all.end(), part.begin(), part.end());
+  }
   return all;
 }
 
@@ -170,11 +206,16 @@ Registry& TheRegistry()
 }
 } // namespace
 
+bool vtkRaystageModule::Reads(vtkRaystageResourceFactory kind) const
+{
+  return std::find(this->Resources.begin(), this->Resources.end(), kind) != this->Resources.end();
+}
+
 const vtkRaystageModule* vtkRaystageModules::Find(vtkRaystageSlot slot, int mode)
 {
   for (const vtkRaystageModule& m : TheRegistry().Modules)
   {
-    if (m.Slot == slot && m.Mode == mode)
+    if (m.Slot == slot && m.Role == Role::Selectable && m.Mode == mode)
     {
       return &m;
     }
@@ -182,12 +223,11 @@ const vtkRaystageModule* vtkRaystageModules::Find(vtkRaystageSlot slot, int mode
   return nullptr;
 }
 
-const vtkRaystageModule* vtkRaystageModules::FindByName(
-  vtkRaystageSlot slot, const std::string& name)
+const vtkRaystageModule* vtkRaystageModules::Get(vtkRaystageModuleRole role)
 {
   for (const vtkRaystageModule& m : TheRegistry().Modules)
   {
-    if (m.Slot == slot && m.Name == name)
+    if (role != Role::Selectable && m.Role == role)
     {
       return &m;
     }
@@ -214,11 +254,15 @@ bool vtkRaystageModules::Register(
   std::string reason;
   for (const vtkRaystageModule* other : InSlot(module.Slot))
   {
-    if (other->Mode == module.Mode || other->Name == module.Name || other->File == module.File)
+    if ((other->Role == Role::Selectable && other->Mode == module.Mode) || other->Name == module.Name || other->File == module.File)
     {
       reason = std::string("the ") + SlotName(module.Slot) + " slot already has a module '" +
         other->Name + "' (mode " + std::to_string(other->Mode) + ", " + other->File + ")";
     }
+  }
+  if (module.Mode < 0 || module.Role != Role::Selectable)
+  {
+    reason = "a registered module is chosen by its mode: it needs a Mode of 0 or more";
   }
   if (module.Name.empty() || module.File.empty() || glsl.empty())
   {

@@ -13,6 +13,9 @@
 #define vtkRaystageModules_h
 
 #include "RaystageRenderingModule.h" // for export macro
+#include "vtkRaystageBlockRule.h"    // for vtkRaystageBlockRule
+#include "vtkRaystageModes.h"        // for the modes of the records
+#include "vtkRaystageResource.h"     // for vtkRaystageResourceFactory
 
 #include <string> // for std::string
 #include <vector> // for std::vector
@@ -34,30 +37,44 @@ enum class vtkRaystageSlot
 /// Source string 0 is the skeleton; slots are 1 to vtkRaystageSlotCount - 1.
 constexpr int vtkRaystageSlotCount = 10;
 
-/// What a module reads beyond the volume and the 1D table (bit flags).
+/**
+ * What a module reads from the scene or the frame beyond the volume and the 1D
+ * table (bit flags). GPU tables and textures are not needs: the record lists
+ * them as vtkRaystageModule::Resources.
+ */
 enum vtkRaystageNeeds : unsigned
 {
   RS_NEEDS_NOTHING = 0,
   RS_NEEDS_GRADIENT = 1u << 0,             ///< a gradient module (rs_gradient)
   RS_NEEDS_TRANSFER_FUNCTION_2D = 1u << 1, ///< the property's 2D transfer function
-  RS_NEEDS_PRE_INTEGRATION = 1u << 2,      ///< the pre-integration table of the 1D function
-  RS_NEEDS_GRADIENT_VOLUME = 1u << 3,      ///< the GradientArrayName point array
   RS_NEEDS_SAMPLE_COUNTS = 1u << 4,        ///< the counting statistics module
-  RS_NEEDS_ENTRY_EXIT_TEXTURES = 1u << 5,  ///< rasterised entry and exit points
-  RS_NEEDS_ISO_VALUES = 1u << 6,           ///< the property's isosurface values, sorted (a texture)
-  /// every component of the scalars in one texture (parts/volume/components) and their
-  /// functions, one row per component (vtkRaystageComponentTables)
-  RS_NEEDS_COMPONENT_TABLES = 1u << 7
+  RS_NEEDS_ENTRY_EXIT_TEXTURES = 1u << 5   ///< rasterised entry and exit points
 };
 
-/// How empty-space skipping tells empty blocks under a classification module.
-enum class vtkRaystageBlockRule
+/**
+ * What the mapper or one of its passes picks a module for where no mode the
+ * user sets does: a flag on the record (vtkRaystageModules::Get), never its name.
+ */
+enum class vtkRaystageModuleRole
 {
-  NotSkippable, ///< no rule: blocks are never skipped
-  Table1D,      ///< opacity of the 1D table over the block's value range
-  PreIntegrated,///< the same, dilated to the segments that touch the block
-  Intensity,    ///< opacity = value: the block's maximum
-  Table2D       ///< the 2D function over the block's value and gradient ranges
+  Selectable,             ///< chosen by its slot's mode (the record's Mode)
+  NoCounting,             ///< statistics: none
+  Counting,               ///< statistics: ray and sample counters (statistics pass, capture)
+  NoSkipping,             ///< skipping: every step sampled
+  EmptyBlockSkipping,     ///< skipping: empty blocks leapt over
+  StatisticsOutput,       ///< output of the statistics pass and the sample-count stage
+  PartialOutput,          ///< output: a piece's ray accumulator (several ranks)
+  ResolveOutput,          ///< output: the combined accumulators drawn as colour
+  PieceOrderOutput,       ///< output: the pieces' order along each ray (ordered combination)
+  SkippedFractionOutput,  ///< output: the skipped-fraction stage
+  DepthOutput,            ///< output: the depth stage
+  ResumedMIDA,            ///< compositing: MIDA continuing the pieces in front
+  TexturesEntryExit,      ///< entry/exit: rasterised textures (vtkRaystageEntryExitPoints)
+  BoxEntryExit,           ///< entry/exit: the cut box per ray (vtkRaystageBoxEntryExit)
+  EverywhereEntryExit,    ///< entry/exit: every pixel (drawing combined pieces)
+  DependentRGBA,          ///< classification: 4 dependent components
+  LuminanceAlpha,         ///< classification: 2 dependent components
+  IndependentComponents   ///< classification: 2-4 independent components
 };
 
 /**
@@ -84,10 +101,13 @@ using vtkRaystageUniformSetter = void (*)(vtkShaderProgram*, const vtkRaystageUn
 struct vtkRaystageModule
 {
   vtkRaystageSlot Slot = vtkRaystageSlot::RayStart;
-  int Mode = -1;    ///< the mapper's enum value in its slot (-1: chosen internally)
+  int Mode = -1;    ///< its value of vtkRaystageModes in its slot (-1: chosen by Role)
+  vtkRaystageModuleRole Role = vtkRaystageModuleRole::Selectable;
   std::string Name; ///< as ParaView's enumeration shows it ("TransferFunction2D")
   std::string File; ///< below shaders/, without ".glsl" ("classification/transfer_function_2d")
   unsigned Needs = RS_NEEDS_NOTHING;
+  /// The GPU resources it reads (made, prepared and bound by the resource set).
+  std::vector<vtkRaystageResourceFactory> Resources;
   /// Its own uniforms (material and lights, isosurfaces...), or nullptr for none.
   vtkRaystageUniformSetter SetUniforms = nullptr;
   /// Compositing: the shading slot is compiled in (otherwise it is "none").
@@ -115,21 +135,30 @@ struct vtkRaystageModule
   /// Classification: how empty blocks are found (NotSkippable: never skip).
   vtkRaystageBlockRule BlockRule = vtkRaystageBlockRule::NotSkippable;
   /**
+   * Classification: it also reads the volume at the ray's entry and exit points
+   * (pre-integration's first and last segments), which may lie in any brick:
+   * bricks far from visible blocks must stay resident.
+   */
+  bool ReadsRayEnds = false;
+  /**
    * Gradient: the magnitudes it returns are bounded by the block grid's
    * gradient ranges (central differences of the normalised values times the
    * mapper's difference-to-gradient matrix), so a 2D function can skip with it.
    */
   bool BoundedByBlockGradients = false;
+
+  /// Whether it reads the resource of that kind.
+  bool Reads(vtkRaystageResourceFactory kind) const;
 };
 
 class RAYSTAGERENDERING_EXPORT vtkRaystageModules
 {
 public:
-  /// The module of a slot with the mapper's mode value, or nullptr.
+  /// The selectable module of a slot with that mode (vtkRaystageModes), or nullptr.
   static const vtkRaystageModule* Find(vtkRaystageSlot slot, int mode);
 
-  /// The module of a slot with the given name, or nullptr.
-  static const vtkRaystageModule* FindByName(vtkRaystageSlot slot, const std::string& name);
+  /// The built-in module with that role (never nullptr for a role other than Selectable).
+  static const vtkRaystageModule* Get(vtkRaystageModuleRole role);
 
   /// The modules of a slot, in the order of their modes.
   static std::vector<const vtkRaystageModule*> InSlot(vtkRaystageSlot slot);

@@ -218,7 +218,7 @@ void MarkTraceGradient(std::string& source, const vtkRaystageShaderConfiguration
 {
   const vtkRaystageModule* gradient = config.Get(vtkRaystageSlot::Gradient);
   const bool compiled = !config.Override(vtkRaystageSlot::Gradient).empty() ||
-    (gradient && gradient->Name != "None");
+    (gradient && gradient->Mode != vtkRaystageModes::GRADIENT_NONE);
   vtkShaderProgram::Substitute(source, "//RAYSTAGE::TraceGradient\n",
     compiled ? "#define RS_TRACE_GRADIENT\n" : "\n", false);
 }
@@ -253,6 +253,26 @@ unsigned vtkRaystageShaderConfiguration::Needs() const
     needs |= module ? module->Needs : RS_NEEDS_NOTHING;
   }
   return needs;
+}
+
+std::vector<vtkRaystageResourceFactory> vtkRaystageShaderConfiguration::Resources() const
+{
+  std::vector<vtkRaystageResourceFactory> kinds;
+  for (const vtkRaystageModule* module : this->Modules)
+  {
+    if (!module)
+    {
+      continue; // the skeleton's place
+    }
+    for (vtkRaystageResourceFactory kind : module->Resources)
+    {
+      if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end())
+      {
+        kinds.push_back(kind);
+      }
+    }
+  }
+  return kinds;
 }
 
 std::string vtkRaystageShaderConfiguration::Key() const

@@ -62,6 +62,8 @@ struct vtkRaystageShaderConfiguration
   }
   /// The union of what the chosen modules need (vtkRaystageNeeds bits).
   unsigned Needs() const;
+  /// The resources the chosen modules read, each kind once, in slot order.
+  std::vector<vtkRaystageResourceFactory> Resources() const;
   /// One string naming the whole configuration, overrides and the volume sampler included.
   std::string Key() const;
 };

@@ -24,16 +24,13 @@
 
 namespace
 {
-// The stages' order is vtkRaystageMapper::StageType.
-enum
-{
-  ProxyStage = 0,
-  EntryStage = 1,
-  ExitStage = 2,
-  RayLengthStage = 3,
-  AccumulatedOpacityStage = 6,
-  FinalStage = 8
-};
+using M = vtkRaystageModes;
+constexpr int ProxyStage = M::STAGE_PROXY_GEOMETRY;
+constexpr int EntryStage = M::STAGE_ENTRY_POINTS;
+constexpr int ExitStage = M::STAGE_EXIT_POINTS;
+constexpr int RayLengthStage = M::STAGE_RAY_LENGTH;
+constexpr int AccumulatedOpacityStage = M::STAGE_ACCUMULATED_OPACITY;
+constexpr int FinalStage = M::STAGE_FINAL_COLOUR;
 
 void AllocateTexture(vtkTextureObject* tex, vtkOpenGLRenderWindow* window, const int size[2],
   bool depth)

@@ -15,6 +15,7 @@
 
 #include "vtkNew.h"
 #include "vtkRaystageFloatTarget.h"
+#include "vtkRaystageModes.h" // for the stages
 #include "vtkSmartPointer.h"
 
 #include <array>
@@ -32,7 +33,7 @@ class vtkWindow;
 class vtkRaystageStageCapture
 {
 public:
-  static constexpr int NumberOfStages = 9;
+  static constexpr int NumberOfStages = vtkRaystageModes::NUMBER_OF_STAGES;
 
   vtkRaystageStageCapture();
   ~vtkRaystageStageCapture();

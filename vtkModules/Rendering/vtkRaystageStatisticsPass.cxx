@@ -1,25 +1,44 @@
 // VTK-HeaderTest-Exclude: vtkRaystageStatisticsPass.cxx
 #include "vtkRaystageStatisticsPass.h"
 
+#include "vtkRaystageFramePlan.h"
+#include "vtkRaystageMessages.h"
+#include "vtkRaystageModules.h"
+#include "vtkRaystageRayCaster.h"
+
 #include <vector>
 
 vtkRaystageStatisticsPass::vtkRaystageStatisticsPass() = default;
-
 vtkRaystageStatisticsPass::~vtkRaystageStatisticsPass() = default;
 
-void vtkRaystageStatisticsPass::Run(vtkOpenGLRenderWindow* window, const int size[2],
-  const std::function<void()>& draw, vtkIdType& rays, vtkIdType& samples,
-  vtkIdType& samplesInNonEmptyBlocks, vtkIdType& textureSamples)
+vtkRaystageShaderConfiguration vtkRaystageStatisticsPass::Configure(
+  const vtkRaystageFramePlan& plan) const
 {
+  vtkRaystageShaderConfiguration counting = plan.Config;
+  counting.Set(vtkRaystageSlot::Output, vtkRaystageModules::Get(vtkRaystageModuleRole::StatisticsOutput));
+  counting.Set(vtkRaystageSlot::Statistics, vtkRaystageModules::Get(vtkRaystageModuleRole::Counting));
+  return counting;
+}
+
+void vtkRaystageStatisticsPass::Run(const vtkRaystageFrame& frame)
+{
+  const vtkRaystageShaderConfiguration counting = this->Configure(*frame.Plan);
+  vtkShaderProgram* program = frame.RayCaster->FindOrBuildProgram(frame, counting, false);
+  if (!program)
+  {
+    return;
+  }
   std::vector<float> counts;
-  this->Target.Draw(window, size, 0.0f, draw, counts);
-  rays = samples = samplesInNonEmptyBlocks = textureSamples = 0;
+  this->Target.Draw(frame.Window, frame.Plan->Size, 0.0f,
+    [&] { frame.RayCaster->Draw(frame, program, counting); }, counts);
+  Counts& last = this->Last;
+  last = Counts();
   for (size_t i = 0; i < counts.size(); i += 4)
   {
-    samples += static_cast<vtkIdType>(counts[i]);
-    samplesInNonEmptyBlocks += static_cast<vtkIdType>(counts[i + 1]);
-    textureSamples += static_cast<vtkIdType>(counts[i + 2]);
-    rays += counts[i + 3] > 0.5f ? 1 : 0;
+    last.Samples += static_cast<vtkIdType>(counts[i]);
+    last.SamplesInNonEmptyBlocks += static_cast<vtkIdType>(counts[i + 1]);
+    last.TextureSamples += static_cast<vtkIdType>(counts[i + 2]);
+    last.Rays += counts[i + 3] > 0.5f ? 1 : 0;
   }
 }
 

@@ -2,38 +2,44 @@
  * @file    vtkRaystageStatisticsPass.h
  * @brief   The counting pass of vtkRaystageMapper: one draw into a float target, read back and summed.
  *
- * The statistics output (shaders/output/statistics.glsl) writes per pixel the
- * samples taken, those in blocks that can be visible, the texture reads and 1
- * where a ray was cast; Run draws it off screen and adds them up.
+ * The frame's modules with the statistics output (shaders/output/statistics.glsl)
+ * and the counting statistics module: it writes per pixel the samples taken,
+ * those in blocks that can be visible, the texture reads and 1 where a ray was
+ * cast; Run draws it off screen and adds them up.
  */
 #ifndef vtkRaystageStatisticsPass_h
 #define vtkRaystageStatisticsPass_h
 
 #include "vtkRaystageFloatTarget.h"
+#include "vtkRaystagePass.h"
 #include "vtkType.h"
 
-#include <functional>
-
-class vtkOpenGLRenderWindow;
 class vtkWindow;
 
-class vtkRaystageStatisticsPass
+class vtkRaystageStatisticsPass : public vtkRaystagePass
 {
 public:
   vtkRaystageStatisticsPass();
-  ~vtkRaystageStatisticsPass();
-  vtkRaystageStatisticsPass(const vtkRaystageStatisticsPass&) = delete;
-  void operator=(const vtkRaystageStatisticsPass&) = delete;
+  ~vtkRaystageStatisticsPass() override;
 
-  /// Runs `draw` into a size[0] x size[1] float target and sums what it wrote.
-  void Run(vtkOpenGLRenderWindow* window, const int size[2], const std::function<void()>& draw,
-    vtkIdType& rays, vtkIdType& samples, vtkIdType& samplesInNonEmptyBlocks,
-    vtkIdType& textureSamples);
+  /// What the last Run counted.
+  struct Counts
+  {
+    vtkIdType Rays = 0;
+    vtkIdType Samples = 0;
+    vtkIdType SamplesInNonEmptyBlocks = 0;
+    vtkIdType TextureSamples = 0;
+  };
+  const Counts& GetCounts() const { return this->Last; }
 
-  void Release(vtkWindow* window);
+  /// The frame's modules with the statistics output and the counting module.
+  vtkRaystageShaderConfiguration Configure(const vtkRaystageFramePlan& plan) const override;
+  void Run(const vtkRaystageFrame& frame) override;
+  void Release(vtkWindow* window) override;
 
 private:
   vtkRaystageFloatTarget Target;
+  Counts Last;
 };
 
 #endif

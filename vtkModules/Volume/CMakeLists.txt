@@ -3,7 +3,7 @@
 # classification with their tight hull (vtkRaystageVisibleBlocks). The mapper,
 # the proxy-geometry filter, the reference renderer and the bench share them.
 vtk_module_add_module(Raystage::Volume
-  HEADERS vtkRaystageScalars.h vtkRaystageVisibleBlocks.h
+  HEADERS vtkRaystageBlockRule.h vtkRaystageScalars.h vtkRaystageVisibleBlocks.h
   SOURCES vtkRaystageScalars.cxx vtkRaystageVisibleBlocks.cxx)
 # Public: vtkRaystageVisibleBlocks.h speaks raystage::BlockOccupancy.
 vtk_module_link(Raystage::Volume PUBLIC RaystageCore)

@@ -100,20 +100,22 @@ raystage::BlockOccupancy vtkRaystageVisibleBlocks::AllVisible() const
   return occupancy;
 }
 
-raystage::BlockOccupancy vtkRaystageVisibleBlocks::Classify(ClassificationKind kind,
+raystage::BlockOccupancy vtkRaystageVisibleBlocks::Classify(vtkRaystageBlockRule rule,
   const std::vector<float>& opacities, const double valueToTable[2], int preIntegrationSize) const
 {
-  if (!this->Grid || (kind != INTENSITY && opacities.empty()))
+  using Rule = vtkRaystageBlockRule;
+  const bool byTable = rule == Rule::Table1D || rule == Rule::PreIntegrated;
+  if (!this->Grid || (rule != Rule::Intensity && (!byTable || opacities.empty())))
   {
     return this->AllVisible();
   }
-  if (kind == INTENSITY)
+  if (rule == Rule::Intensity)
   {
     return ClassifyByValue(*this->Grid);
   }
   const raystage::OpacityTable1D table(
     opacities, raystage::TableMapping{ valueToTable[0], valueToTable[1] });
-  return kind == PRE_INTEGRATED
+  return rule == Rule::PreIntegrated
     ? raystage::ClassifyBlocksPreIntegrated(*this->Grid, table, preIntegrationSize)
     : raystage::ClassifyBlocks(*this->Grid, table);
 }
@@ -180,7 +182,7 @@ std::vector<double> vtkRaystageVisibleBlocks::ComputeTightPlanes(
 
 std::vector<double> vtkRaystageVisibleBlocks::ComputeTightPlanes(vtkDataArray* scalars,
   int vectorMode, int vectorComponent, const double range[2], const int dimensions[3],
-  ClassificationKind kind, const std::vector<float>& opacities, const double valueToTable[2],
+  vtkRaystageBlockRule rule, const std::vector<float>& opacities, const double valueToTable[2],
   int preIntegrationSize)
 {
   vtkRaystageVisibleBlocks blocks;
@@ -188,5 +190,5 @@ std::vector<double> vtkRaystageVisibleBlocks::ComputeTightPlanes(vtkDataArray* s
   {
     return {};
   }
-  return ComputeTightPlanes(blocks.Classify(kind, opacities, valueToTable, preIntegrationSize));
+  return ComputeTightPlanes(blocks.Classify(rule, opacities, valueToTable, preIntegrationSize));
 }

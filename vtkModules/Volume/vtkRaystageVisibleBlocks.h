@@ -26,6 +26,7 @@
 // Plain C++ (GLM) API: hidden from VTK's wrapping tools, which would parse all of GLM.
 #ifndef __VTK_WRAP__
 
+#include "vtkRaystageBlockRule.h" // for vtkRaystageBlockRule
 #include "BlockClassification.h" // RaystageCore: raystage::BlockOccupancy
 #include "vtkSmartPointer.h"      // for the array kept
 #include "vtkType.h"              // for vtkMTimeType
@@ -52,14 +53,6 @@ public:
   /// Voxels per block and axis.
   static constexpr int BlockSize = 8;
 
-  /// How samples get their opacity (the 1D classifications of vtkRaystageMapper).
-  enum ClassificationKind
-  {
-    TRANSFER_FUNCTION_1D, ///< opacity table lookup of the value
-    PRE_INTEGRATED,       ///< pre-integrated table: ray segments between two values
-    INTENSITY             ///< opacity = value (the table is not read)
-  };
-
   /**
    * The volume: one value per tuple of `scalars` (a component or the magnitude,
    * as vtkRaystageScalars reads them with vectorMode and vectorComponent),
@@ -80,9 +73,11 @@ public:
    * u = k / (N - 1) with u = value * valueToTable[0] + valueToTable[1] (u
    * clamped to [0,1], linear interpolation: transfer_function_1d.glsl).
    * preIntegrationSize: M of the M x M pre-integration table (0 = N).
-   * Every block visible without a volume or with an empty table (not INTENSITY).
+   * Rules Table1D, PreIntegrated and Intensity (Table2D: ClassifyBy2D). Every
+   * block visible for other rules, without a volume or with an empty table
+   * (not Intensity).
    */
-  raystage::BlockOccupancy Classify(ClassificationKind kind, const std::vector<float>& opacities,
+  raystage::BlockOccupancy Classify(vtkRaystageBlockRule rule, const std::vector<float>& opacities,
     const double valueToTable[2], int preIntegrationSize = 0) const;
 
   /**
@@ -119,7 +114,7 @@ public:
    * Empty for a bad volume.
    */
   static std::vector<double> ComputeTightPlanes(vtkDataArray* scalars, int vectorMode,
-    int vectorComponent, const double range[2], const int dimensions[3], ClassificationKind kind,
+    int vectorComponent, const double range[2], const int dimensions[3], vtkRaystageBlockRule rule,
     const std::vector<float>& opacities, const double valueToTable[2], int preIntegrationSize = 0);
 
 private:
