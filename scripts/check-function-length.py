@@ -9,6 +9,7 @@ Usage: check-function-length.py [--limit N] DIR...
 import pathlib
 import sys
 
+SUFFIXES = (".cxx", ".cpp", ".h", ".hpp", ".txx")
 NOT_FUNCTIONS = ("namespace", "class ", "struct ", "enum ", "union ", "extern ")
 
 
@@ -30,16 +31,24 @@ def long_functions(path, limit):
     return found
 
 
+def find_long_functions(folders, limit):
+    """(path, line, length, head) of every function over `limit` lines in the folders.
+
+    Also used by check-architecture.py (its function-length check)."""
+    found = []
+    for folder in folders:
+        for path in sorted(pathlib.Path(folder).rglob("*")):
+            if path.suffix in SUFFIXES:
+                found += long_functions(path, limit)
+    return found
+
+
 def main(argv):
     limit = 60
     if len(argv) > 2 and argv[1] == "--limit":
         limit = int(argv[2])
         argv = argv[2:]
-    found = []
-    for folder in argv[1:]:
-        for path in sorted(pathlib.Path(folder).rglob("*")):
-            if path.suffix in (".cxx", ".cpp", ".h", ".hpp", ".txx"):
-                found += long_functions(path, limit)
+    found = find_long_functions(argv[1:], limit)
     for path, line, length, head in found:
         print(f"{path}:{line}: {length} lines: {head}")
     print(f"{len(found)} function(s) over {limit} lines")

@@ -29,4 +29,14 @@ if (Python3_Interpreter_FOUND)
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check-function-length.py"
             "${PROJECT_SOURCE_DIR}/vtkModules" "${PROJECT_SOURCE_DIR}/bench"
             "${PROJECT_SOURCE_DIR}/examples")
+  # The architecture guard (scripts/check-architecture.py): file and function lengths,
+  # data members per class, module names only in the records' table, include cycles and
+  # layering, shader folders matching the records. The self-test shows it failing on a
+  # temporary tree with one violation of each kind.
+  add_test(NAME style.Architecture
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check-architecture.py"
+            "${PROJECT_SOURCE_DIR}")
+  add_test(NAME style.ArchitectureSelfTest
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check-architecture.py"
+            --self-test)
 endif ()
