@@ -354,7 +354,9 @@ def check_function_lengths(root):
 
 # ---------------------------------------------------------------- 4. module names
 
-TABLE_HEAD = re.compile(r"\bBuiltInModules\s*\(\s*\)\s*\{")
+# The records' table: BuiltInModules() and the functions that make its parts,
+# each returning std::deque<vtkRaystageModule>.
+TABLE_HEAD = re.compile(r"std::deque<vtkRaystageModule>\s+\w+\s*\(\s*\)\s*\{")
 CONSTANT = re.compile(r"\b(?:constexpr|const)\s+(?:const\s+)?(?:char\s*\*\s*(?:const\s+)?|char\s+"
   r"|std::string(?:_view)?\s+)(\w+)\s*(?:\[\s*\w*\s*\])?\s*=\s*([^;]*);")
 RETURNS_LITERAL = re.compile(r"\b(\w+)\s*\([^;{}()]*\)\s*(?:const\s*)?(?:noexcept\s*)?"
@@ -364,9 +366,11 @@ KEYWORDS = ("if", "while", "for", "switch", "catch", "return")
 
 
 def table_span(src):
-    """(start, end) of the records' table, BuiltInModules(), in its file; else None."""
-    m = TABLE_HEAD.search(src.code) if src.rel == RECORDS_FILE else None
-    return (m.end(), matching(src.code, m.end() - 1)) if m else None
+    """(start, end) of the records' table (BuiltInModules() and its parts) in its file; else None."""
+    heads = list(TABLE_HEAD.finditer(src.code)) if src.rel == RECORDS_FILE else []
+    if not heads:
+        return None
+    return (heads[0].end(), max(matching(src.code, m.end() - 1) for m in heads))
 
 
 def parse_records(root):

@@ -142,7 +142,7 @@ bool vtkRaystageFramePlanner::PlanModules(const vtkRaystageFrame& frame,
   plan.WritesDepth = settings.WriteDepth &&
     settings.Modules.Modes[static_cast<int>(Slot::Output)] == vtkRaystageModes::FINAL &&
     compositing && compositing->HasDepth;
-  if (!this->PrepareModuleResources(frame, plan))
+  if (!this->PrepareModuleResources(frame))
   {
     frame.Messages->Error("Raystage: could not upload the textures of the " +
       plan.Config.Get(Slot::Classification)->Name + " classification / " +
@@ -248,8 +248,7 @@ bool vtkRaystageFramePlanner::HasUsableGeometry(
   return false;
 }
 
-bool vtkRaystageFramePlanner::PrepareModuleResources(
-  const vtkRaystageFrame& frame, const vtkRaystageFramePlan& plan)
+bool vtkRaystageFramePlanner::PrepareModuleResources(const vtkRaystageFrame& frame)
 {
   std::vector<std::string> warnings;
   const bool ready = frame.RayCaster->PrepareResources(frame, warnings);

@@ -84,7 +84,7 @@ private:
   static void ComputeLattice(
     const vtkRaystageFrame& frame, const vtkRaystageFrameSettings& settings, vtkRaystageFramePlan& plan);
   bool HasUsableGeometry(const vtkRaystageFrame& frame, vtkMatrix4x4* textureToWorld) const;
-  bool PrepareModuleResources(const vtkRaystageFrame& frame, const vtkRaystageFramePlan& plan);
+  bool PrepareModuleResources(const vtkRaystageFrame& frame);
   void ClassifyBlocks(const vtkRaystageFrame& frame, const vtkRaystageFramePlan& plan);
   bool UpdateResidency(const vtkRaystageFrame& frame, const vtkRaystageFramePlan& plan);
   /// The usable connected proxy, unless it is a Tight hull the configuration must not use.

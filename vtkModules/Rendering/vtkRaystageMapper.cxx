@@ -34,7 +34,7 @@ std::string TextOrEmpty(const char* text)
 } // namespace
 
 vtkRaystageMapper::vtkRaystageMapper()
-  : Internals(new vtkInternals(this))
+  : Internals(new vtkRaystageMapperInternals(this))
 {
   this->SetNumberOfInputPorts(2);
   this->SetGradientArrayName("Gradient");

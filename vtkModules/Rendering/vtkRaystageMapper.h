@@ -11,29 +11,20 @@
  * another one in place.
  *
  * The fragment program is the skeleton shaders/raycast.glsl with one module
- * per slot (ray start, gradient, classification, shading, compositing,
- * skipping, statistics, output, entry/exit): a record of vtkRaystageModules
- * each, chosen by the modes of vtkRaystageModes (this class's enums) or, for
- * modules registered at run time, their Mode. Only what the configuration needs
- * is compiled in; the volume's vtkOpenGLShaderProperty replacements apply on
- * top, and a slot's module can be replaced by user GLSL (GradientShader,
- * ClassificationShader, ShadingShader, CompositingShader). Programs are cached
- * by their text; one that does not compile is reported with its slot and line,
- * and the last good one keeps rendering.
+ * per slot, a record of vtkRaystageModules each, chosen by the modes of
+ * vtkRaystageModes (this class's enums) or a registered module's Mode. Only
+ * what the configuration needs is compiled in; the volume's shader-property
+ * replacements apply on top, and a slot can take user GLSL (*Shader). A
+ * program that does not compile is reported with its slot and line, and the
+ * last good one keeps rendering.
  *
- * Colour and opacity come from the volume property: the 1D functions with the
- * scalar opacity unit distance, its 2D transfer function, its isosurface
- * values (ISO), and Ambient, Diffuse, Specular, SpecularPower with the
- * renderer's lights for shading. Scalars: any numeric point array with one
- * component, one component or the magnitude of a vector (VectorMode), or 2-4
- * components drawn together as VTK's stock GPU ray caster draws them
- * (dependent RGBA, luminance-alpha, independent). Unsupported input is
- * reported through vtkErrorMacro and nothing is drawn.
- *
- * The frame is planned, its resources made ready, drawn and followed by the
- * passes derived from it (statistics, ray trace, stage capture, the piece
- * rounds on several ranks) in a private implementation
- * (vtkRaystageMapperInternals.h).
+ * Colour and opacity come from the volume property (1D and 2D functions, unit
+ * distance, isosurface values, material and the renderer's lights). Scalars:
+ * a numeric point array of one component, a component or the magnitude of a
+ * vector (VectorMode), or 2-4 components drawn together as VTK's stock GPU
+ * ray caster draws them. Unsupported input is reported through vtkErrorMacro
+ * and nothing is drawn. Planning, resources, drawing and the passes derived
+ * from the frame live in vtkRaystageMapperInternals.
  */
 #ifndef vtkRaystageMapper_h
 #define vtkRaystageMapper_h
@@ -51,10 +42,10 @@ class vtkDataArray;
 class vtkImageData;
 class vtkMultiProcessController;
 class vtkPolyData;
-class vtkRaystageEntryExitPoints;
 class vtkRaystageEntryExitProvider;
 class vtkTable;
 class vtkVolumeProperty;
+class vtkRaystageMapperInternals;
 struct vtkRaystageFrameSettings;
 
 class RAYSTAGERENDERING_EXPORT vtkRaystageMapper
@@ -73,21 +64,14 @@ public:
   ///@}
 
   ///@{
-  /// A ray stops once its opacity reaches this threshold; 1 disables early
-  /// termination (clamped to [0, 1]; NaN is refused).
+  /// A ray stops once its opacity reaches this (1: never; clamped to [0, 1]; NaN refused).
   void SetEarlyRayTermination(double threshold);
   vtkGetMacro(EarlyRayTermination, double);
   ///@}
 
   ///@{
-  /**
-   * Write depth (off by default, as VTK's stock GPU ray caster): the window
-   * depth where the accumulated opacity first reaches DepthThreshold (DVR), or
-   * of the hit (ISO, FirstHitPoint, FirstHitNormal); elsewhere the depth stays.
-   * Other compositing modes, debug outputs and pieces combined across ranks by a
-   * rule other than "over" write none. DepthThreshold: default 0.5, clamped to
-   * [0, 1], NaN refused.
-   */
+  /// Write the window depth where the accumulated opacity first reaches DepthThreshold
+  /// (DVR; default 0.5, clamped to [0, 1]) or of the hit (ISO, first hit); off by default.
   vtkSetMacro(WriteDepth, bool);
   vtkGetMacro(WriteDepth, bool);
   vtkBooleanMacro(WriteDepth, bool);
@@ -109,13 +93,8 @@ public:
   ///@}
 
   ///@{
-  /**
-   * Skip whole 8^3 blocks that cannot be visible under the current transfer
-   * function, along each ray and by a tight proxy around the others. Exact:
-   * the image is the same with it off. Used where the compositing's record says
-   * invisible samples add nothing (DVR, Additive, first hit) and the
-   * classification has a block rule.
-   */
+  /// Skip 8^3 blocks invisible under the transfer function (exact: the image is the same),
+  /// where the compositing ignores invisible samples and the classification has a block rule.
   vtkSetMacro(EmptySpaceSkipping, bool);
   vtkGetMacro(EmptySpaceSkipping, bool);
   vtkBooleanMacro(EmptySpaceSkipping, bool);
@@ -138,14 +117,9 @@ public:
   ///@}
 
   ///@{
-  /**
-   * The memory the volume may take as one 3D texture, in MiB (0, the default:
-   * half the dedicated video memory where the driver tells it, else 512 MiB).
-   * Past it, or past GL_MAX_3D_TEXTURE_SIZE on an axis, the volume is cut into
-   * bricks in an atlas with a page table, only those near visible blocks
-   * resident where the frame skips empty space. MaximumBrickSize: cells per
-   * brick and axis at most, and bricking forced (tests); 0: none.
-   */
+  /// MiB the volume may take as one 3D texture (0: half the video memory the driver tells,
+  /// else 512); past it or GL_MAX_3D_TEXTURE_SIZE, bricks in an atlas, the visible ones
+  /// resident. MaximumBrickSize: cells per brick and axis at most, bricking forced (0: none).
   vtkSetClampMacro(MaximumTextureMemory, int, 0, 1 << 22);
   vtkGetMacro(MaximumTextureMemory, int);
   vtkSetClampMacro(MaximumBrickSize, int, 0, 4096);
@@ -196,12 +170,8 @@ public:
   ///@}
 
   ///@{
-  /**
-   * Pieces on several ranks: the controller of the ranks that each ray cast one
-   * piece of the dataset, composited front to back (ParaView's IceT). With more
-   * than one process every rank must render every frame; the data range is
-   * shared, and modes whose pieces do not composite "over" are combined here.
-   */
+  /// Pieces on several ranks (composited by ParaView's IceT): with more than one process
+  /// every rank renders every frame, the range is shared, non-"over" modes combine here.
   void SetController(vtkMultiProcessController* controller);
   vtkMultiProcessController* GetController();
   ///@}
@@ -242,22 +212,14 @@ public:
   int GetProgramCacheCapacity() const;
   ///@}
 
-  /**
-   * Requests the ray trace of one render window pixel (origin bottom left) at
-   * the next render: every sample of its ray, in ray order (see
-   * vtkRaystageRayTrace.h for the columns and field data). One request, one
-   * trace; the normal program has no trace code.
-   */
+  /// Traces one render window pixel (origin bottom left) at the next render: every sample
+  /// of its ray (columns: vtkRaystageRayTrace.h). One request, one trace.
   void TracePixel(int x, int y);
   /// The trace of the last request (nullptr before one).
   vtkTable* GetLastRayTrace();
 
-  /**
-   * Asks the next render to also draw every stage (StageType) into float
-   * targets, off screen, with the frame's configuration and each stage's Output
-   * module; the normal frame is unchanged. On several ranks each rank captures
-   * its own piece. One request, one capture.
-   */
+  /// Asks the next render to also draw every stage (StageType) off screen into float
+  /// targets (each rank its own piece); the frame is unchanged. One request, one capture.
   void CaptureStages();
   /// Whether a capture is requested for the next render.
   bool IsStageCapturePending() const;
@@ -276,7 +238,6 @@ public:
   using Superclass::GetBounds;
 
 protected:
-  class vtkInternals;
 
   vtkRaystageMapper();
   ~vtkRaystageMapper() override;
@@ -319,7 +280,7 @@ protected:
   int VectorComponent = 0;
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 };
-  std::unique_ptr<vtkInternals> Internals;
+  std::unique_ptr<vtkRaystageMapperInternals> Internals;
 
 private:
   vtkRaystageMapper(const vtkRaystageMapper&) = delete;

@@ -48,13 +48,13 @@ void ScissorToOwnedBox(vtkOpenGLState* state, const vtkRaystageFramePlan& plan)
 }
 } // namespace
 
-vtkRaystageMapper::vtkInternals::vtkInternals(vtkRaystageMapper* mapper)
+vtkRaystageMapperInternals::vtkRaystageMapperInternals(vtkObject* mapper)
   : Messages(mapper)
   , Planner(this->EntryExitPoints, this->BoxEntryExit, &this->EntryExitTimer)
 {
 }
 
-void vtkRaystageMapper::vtkInternals::Render(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+void vtkRaystageMapperInternals::Render(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
   vtkVolume* vol, vtkImageData* image, vtkDataArray* scalars,
   const vtkRaystageFrameSettings& settings)
 {
@@ -81,7 +81,7 @@ void vtkRaystageMapper::vtkInternals::Render(vtkOpenGLRenderWindow* window, vtkR
     mine, this->Statistics.TextureBytesAllRanks, this->Statistics.TextureBytesLargestRank);
 }
 
-bool vtkRaystageMapper::vtkInternals::DrawPiece(const vtkRaystageFrame& frame,
+bool vtkRaystageMapperInternals::DrawPiece(const vtkRaystageFrame& frame,
   const vtkRaystageFrameSettings& settings, vtkDataArray* scalars,
   const vtkRaystageSharedRanges* shared, vtkRaystageFramePlan& plan)
 {
@@ -99,7 +99,7 @@ bool vtkRaystageMapper::vtkInternals::DrawPiece(const vtkRaystageFrame& frame,
   return true;
 }
 
-void vtkRaystageMapper::vtkInternals::DrawFrame(
+void vtkRaystageMapperInternals::DrawFrame(
   const vtkRaystageFrame& frame, const vtkRaystageFrameSettings& settings)
 {
   if (frame.Plan->CombinesPieces)
@@ -124,7 +124,7 @@ void vtkRaystageMapper::vtkInternals::DrawFrame(
   }
 }
 
-void vtkRaystageMapper::vtkInternals::DrawFinalImage(const vtkRaystageFrame& frame)
+void vtkRaystageMapperInternals::DrawFinalImage(const vtkRaystageFrame& frame)
 {
   vtkRaystageShaderConfiguration config = frame.Plan->Config;
   config.WritesDepth = frame.Plan->WritesDepth;
@@ -144,7 +144,7 @@ void vtkRaystageMapper::vtkInternals::DrawFinalImage(const vtkRaystageFrame& fra
   });
 }
 
-void vtkRaystageMapper::vtkInternals::RecordStatistics(const vtkRaystageFramePlan& plan)
+void vtkRaystageMapperInternals::RecordStatistics(const vtkRaystageFramePlan& plan)
 {
   vtkRaystageFrameStatistics& stats = this->Statistics;
   if (!plan.Config.Get(vtkRaystageSlot::Classification))
@@ -174,7 +174,7 @@ void vtkRaystageMapper::vtkInternals::RecordStatistics(const vtkRaystageFramePla
   stats.Bricks = volume.GetNumberOfBricks();
 }
 
-void vtkRaystageMapper::vtkInternals::ReadTimers()
+void vtkRaystageMapperInternals::ReadTimers()
 {
   // Results of earlier frames, read without waiting for the GPU.
   this->Statistics.EntryExitMilliseconds =
@@ -183,7 +183,7 @@ void vtkRaystageMapper::vtkInternals::ReadTimers()
     1000.0 * this->RayTraversalTimer.GetReusableElapsedSeconds();
 }
 
-void vtkRaystageMapper::vtkInternals::Release(vtkWindow* window)
+void vtkRaystageMapperInternals::Release(vtkWindow* window)
 {
   this->RayCaster.Release(window);
   this->EntryExitPoints->ReleaseGraphicsResources(window);

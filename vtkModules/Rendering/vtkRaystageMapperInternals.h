@@ -1,6 +1,6 @@
 /**
  * @file    vtkRaystageMapperInternals.h
- * @brief   vtkRaystageMapper's private implementation: what a frame is drawn with, and how.
+ * @brief   vtkRaystageMapper's private implementation (its vtkInternals): what a frame is drawn with, and how.
  *
  * The mapper's public header shows its API; this holds its parts and the
  * frame's order: plan (vtkRaystageFramePlanner: uploads, modules, resources,
@@ -15,7 +15,6 @@
 #include "vtkRaystageEntryExitPoints.h"
 #include "vtkRaystageFrameStatistics.h"
 #include "vtkRaystageFramePlanner.h"
-#include "vtkRaystageMapper.h"
 #include "vtkRaystageMessages.h"
 #include "vtkRaystagePiecePasses.h"
 #include "vtkRaystageRayCaster.h"
@@ -35,12 +34,13 @@ class vtkVolume;
 struct vtkRaystageFrame;
 struct vtkRaystageFramePlan;
 
-class vtkRaystageMapper::vtkInternals
+class vtkRaystageMapperInternals
 {
 public:
-  explicit vtkInternals(vtkRaystageMapper* mapper);
-  vtkInternals(const vtkInternals&) = delete;
-  void operator=(const vtkInternals&) = delete;
+  /// `mapper`: whose errors and warnings these are.
+  explicit vtkRaystageMapperInternals(vtkObject* mapper);
+  vtkRaystageMapperInternals(const vtkRaystageMapperInternals&) = delete;
+  void operator=(const vtkRaystageMapperInternals&) = delete;
 
   /// One frame of this rank's piece (collective on several ranks: every rank, every frame).
   void Render(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol, vtkImageData* image,
