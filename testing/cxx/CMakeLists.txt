@@ -53,6 +53,9 @@ list(APPEND plain_tests TestRaystageMultiComponent)
 list(APPEND plain_tests TestRaystageStages)
 # Issue 12: the stage images carried to a client (vtkPVRaystageStageInformation, WriteStageImages).
 list(APPEND plain_tests TestRaystageStageInformation)
+# Issue 21: a different picture than asked for (64-bit offsets, extreme spacings, no numeric
+# array, a 2D function read past its edges).
+list(APPEND plain_tests TestRaystageUnrenderableInput TestRaystageIntegerShift)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)

@@ -20,6 +20,7 @@
 #include "vtkPolyData.h"
 #include "vtkShortArray.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -194,13 +195,22 @@ int TestErrors()
 {
   int failures = 0;
   vtkNew<vtkImageData> empty;
-  failures += ExpectError("empty image", SelectError(empty, -1, 0), "Raystage: the input image is empty.");
+  failures += ExpectError("empty image", SelectError(empty, -1, 0),
+    "Raystage: the input image is empty (0 x 0 x 0 points, extent 0 -1 0 -1 0 -1); nothing is "
+    "drawn.");
   failures += ExpectError("2D image", SelectError(MakeImage(5, 5, 1, 1), -1, 0),
     "Raystage renders 3D images; the input has dimensions 5 x 5 x 1.");
   vtkNew<vtkImageData> noScalars;
   noScalars->SetDimensions(4, 4, 4);
   failures += ExpectError(
     "no scalars", SelectError(noScalars, -1, 0), "Raystage: the input has no point scalars to render.");
+  vtkNew<vtkStringArray> names;
+  names->SetName("names");
+  names->SetNumberOfValues(64);
+  noScalars->GetPointData()->AddArray(names);
+  failures += ExpectError("only a string array", SelectError(noScalars, -1, 0),
+    "Raystage: the input has no numeric point array to render; not numbers: 'names' "
+    "(vtkStringArray). Add a numeric point array (e.g. with vtkArrayCalculator) and choose it.");
   vtkNew<vtkImageData> cells;
   cells->SetDimensions(4, 4, 4);
   vtkNew<vtkFloatArray> cellValues;

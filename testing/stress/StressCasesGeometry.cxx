@@ -182,6 +182,16 @@ STRESS_CASE(spacing, anisotropic_1_1_10)
 STRESS_CASE(origin, huge_1e12) { return Scaled(0.0625, 1e12, 2.0); }
 STRESS_CASE(origin, negative_huge_minus_1e9) { return Scaled(0.0625, -1e9, 2.0); }
 STRESS_CASE(origin, tiny_volume_far_away) { return Scaled(1e-6, 1e6, 2.0); }
+STRESS_CASE(spacing, tiny_1em30) { return Scaled(1e-30, 0); }
+STRESS_CASE(spacing, huge_1e30) { return Scaled(1e30, 0); }
+STRESS_CASE(origin, huge_1e30_spacing_1e30) { return Scaled(1e30, 1e30, 2.0); }
+STRESS_CASE(origin, tiny_1em30_spacing_1em30) { return Scaled(1e-30, 1e-30, 2.0); }
+STRESS_CASE(origin, huge_1e30_spacing_small)
+{
+  // The box is far below the origin's precision in double: one clear message.
+  const double s[3] = { 0.0625, 0.0625, 0.0625 }, o[3] = { 1e30, 1e30, 1e30 };
+  return BadGeometry(s, o);
+}
 STRESS_CASE(origin, nan)
 {
   const double s[3] = { 0.0625, 0.0625, 0.0625 }, o[3] = { 0, kNaN, 0 };

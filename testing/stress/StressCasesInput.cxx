@@ -184,6 +184,29 @@ STRESS_CASE(type, long_long) { return Type(VTK_LONG_LONG, -1e15, 1e15); }
 STRESS_CASE(type, unsigned_long_long) { return Type(VTK_UNSIGNED_LONG_LONG, 0, 1e15); }
 STRESS_CASE(type, float) { return Type(VTK_FLOAT, -1e30, 1e30); }
 STRESS_CASE(type, double) { return Type(VTK_DOUBLE, -1e300, 1e300, false); }
+STRESS_CASE(type, string_array_only)
+{
+  // The only point array holds text: nothing numeric to render.
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(17, 17, 17);
+  vtkNew<vtkStringArray> names;
+  names->SetName("names");
+  names->SetNumberOfValues(image->GetNumberOfPoints());
+  image->GetPointData()->AddArray(names);
+  Scene scene = MakeScene(image);
+  Check check;
+  check.MustSay = "names";
+  return Judge(scene, Expect::Error, check);
+}
+STRESS_CASE(dims, 0x0x0)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(0, 0, 0);
+  Scene scene = MakeScene(image);
+  Check check;
+  check.MustSay = "empty";
+  return Judge(scene, Expect::Error, check);
+}
 STRESS_CASE(type, string_array)
 {
   auto image = MakeVolume(17);

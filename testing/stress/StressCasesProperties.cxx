@@ -110,6 +110,49 @@ const char* const compositingTail = R"(
 void rs_compositeBegin(inout vec4 acc) { acc = vec4(0.0); }
 vec4 rs_compositeEnd(vec4 acc, rs_Ray ray) { return vec4(fract(acc.rgb) * 0.5, 0.5); }
 )";
+// Waves of 7, 8 and 9 voxels (33^3): their gradients reach about 1.5 times the
+// top of a 2D function's gradient axis (VTK's normalised gradient magnitude),
+// with opacities per sample (the unit distance is the sample distance: stock
+// does not correct a 2D function's opacities for the step) low enough that
+// sample positions hardly matter, at 8 samples per voxel.
+Scene MakeTf2dScene()
+{
+  const double pi2 = 2.0 * std::acos(-1.0);
+  auto waves = raystage_toolkit::MakeGrid(33, 2.0 / 32, -1.0, "waves", [=](int i, int j, int k) {
+    return 0.5 + 0.5 * std::sin(pi2 * i / 7.0) * std::sin(pi2 * j / 8.0) * std::sin(pi2 * k / 9.0);
+  });
+  Scene scene = MakeScene(waves);
+  scene.Mapper->SetSamplingRate(8.0);
+  scene.Property->SetScalarOpacityUnitDistance(2.0 / 32 / 8.0);
+  SetOpacity(scene, { { 0, 0 }, { 0.3, 0 }, { 0.5, 0.03 }, { 0.75, 0.06 }, { 1, 0.09 } });
+  return scene;
+}
+
+// A 256 x 256 RGBA 2D function, fill(value, gradient, rgba) at each pixel
+// ([0,1] over each axis), made for a gradient range of 0.1 (origin and spacing,
+// which no ray caster reads); the scene switched to it (Raystage and stock).
+void SetTransferFunction2D(
+  Scene& scene, const std::function<void(double, double, double[4])>& fill)
+{
+  const int n = 256;
+  vtkNew<vtkImageData> function;
+  function->SetDimensions(n, n, 1);
+  function->SetSpacing(1.0 / n, 0.1 / n, 1.0);
+  function->AllocateScalars(VTK_FLOAT, 4);
+  vtkDataArray* rgba = function->GetPointData()->GetScalars();
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      double c[4] = { 0, 0, 0, 0 };
+      fill(i / (n - 1.0), j / (n - 1.0), c);
+      rgba->SetTuple(static_cast<vtkIdType>(j) * n + i, c);
+    }
+  }
+  scene.Property->SetTransferFunction2D(function);
+  scene.Property->SetTransferFunctionModeTo2D();
+  scene.Mapper->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_2D);
+}
 } // namespace
 
 // Transfer functions.
@@ -240,6 +283,52 @@ STRESS_CASE(tf, tf2d_wrong_type)
   bytes->GetPointData()->GetScalars()->Fill(255);
   scene.Property->SetTransferFunction2D(bytes);
   return Judge(scene, Expect::ImageOrError);
+}
+STRESS_CASE(tf, tf2d_whole_image_past_its_range)
+{
+  // One box over the whole 2D function, every row the 1D function, while the
+  // data's gradients reach past the image (ParaView's editor range not
+  // rescaled to the data): stock reads those at the image's edge, so Raystage
+  // must draw the 1D function's image, with skipping as without.
+  Scene oneD = MakeTf2dScene();
+  const Frame expected = Render(oneD);
+  Scene scene = MakeTf2dScene();
+  SetTransferFunction2D(scene, [&](double value, double, double c[4]) {
+    scene.Property->GetRGBTransferFunction()->GetColor(value, c);
+    c[3] = Opacity(scene)->GetValue(value);
+  });
+  scene.Mapper->SetEmptySpaceSkipping(false);
+  const Frame unskipped = Render(scene);
+  scene.Mapper->SetEmptySpaceSkipping(true);
+  const Frame frame = Render(scene);
+  if (!(RMSE255(frame, unskipped) < 0.5))
+  {
+    return Fail("WRONG", Format("skipping changes the image by %.2f/255", RMSE255(frame, unskipped)));
+  }
+  Check check;
+  check.Reference = &expected;
+  check.ReferenceTolerance = 4.0;
+  check.CompareStock = true;
+  check.StockTolerance = 2.0;
+  return JudgeFrame(scene, frame, Expect::Image, check);
+}
+STRESS_CASE(tf, tf2d_top_rows_only)
+{
+  // Only the 2D function's top rows are opaque: only samples with gradients at
+  // or past its top edge show, with skipping as without.
+  Scene scene = MakeTf2dScene();
+  SetTransferFunction2D(scene, [](double, double gradient, double c[4]) {
+    c[0] = 1.0, c[1] = 0.6, c[2] = 0.2, c[3] = gradient > 0.99 ? 0.06 : 0.0;
+  });
+  scene.Mapper->SetEmptySpaceSkipping(false);
+  const Frame unskipped = Render(scene);
+  scene.Mapper->SetEmptySpaceSkipping(true);
+  Check check;
+  check.Reference = &unskipped;
+  check.ReferenceTolerance = 0.5;
+  check.CompareStock = true; // reported: a hard edge on the gradient axis
+  check.StockTolerance = 1e9;
+  return Judge(scene, Expect::Image, check);
 }
 STRESS_CASE(tf, preintegrated_all_zero)
 {

@@ -1,5 +1,6 @@
 #include "vtkRaystageProxyGeometry.h"
 
+#include "vtkRaystageFunctionTables.h"
 #include "vtkRaystageScalars.h"
 #include "vtkRaystageVisibleBlocks.h"
 
@@ -300,7 +301,8 @@ std::vector<double> vtkRaystageProxyGeometry::ComputeTightPlanes(
   // The table spans the finite range of the scalars: normalised value = table coordinate.
   const double hi = range[1] > range[0] ? range[1] : range[0] + 1.0;
   std::vector<float> opacities(TightTableSize);
-  this->OpacityFunction->GetTable(range[0], hi, TightTableSize, opacities.data());
+  vtkRaystageFunctionTables::Sample(
+    this->OpacityFunction, range[0], hi, TightTableSize, opacities.data());
   const double identity[2] = { 1.0, 0.0 };
   int dims[3];
   input->GetDimensions(dims);

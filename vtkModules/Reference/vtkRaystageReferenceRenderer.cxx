@@ -60,6 +60,34 @@ void WarnNotConverged(vtkRaystageReferenceRenderer* renderer, const raystage::Re
     << " samples per voxel: halving the step still changes the image by RMSE "
     << result.ConvergenceRMSE << " (tolerance " << renderer->GetConvergenceTolerance() << ").");
 }
+
+// One value per point (a component or the magnitude) through component 0's
+// functions. 64-bit integers past 2^53 are read relative to their range's
+// start, subtracted exactly (as the mapper uploads them), the functions moved alike.
+void RenderOneValue(vtkRaystageReferenceRenderer* self, vtkDataArray* scalars,
+  const int dims[3], const raystage::ReferenceCamera& camera, std::string& error,
+  raystage::ReferenceResult& result)
+{
+  double range[2];
+  const int mode = self->GetVectorMode(), component = self->GetVectorComponent();
+  vtkRaystageScalars::FindFiniteRange(scalars, mode, component, range);
+  const vtkRaystageScalars::Normalisation normalisation =
+    vtkRaystageScalars::FindNormalisation(scalars, mode, component, range);
+  const double offset = normalisation.ExactIntegers ? range[0] : 0.0;
+  vtkVolumeProperty* property = self->GetVolumeProperty();
+  raystage::ReferenceTransferFunction transferFunction;
+  if (vtkRaystageReferenceUtilities::MakeTransferFunction(property, 0,
+        property ? property->GetScalarOpacityUnitDistance(0) : 1.0, transferFunction, error,
+        offset))
+  {
+    const raystage::ReferenceVolume volume(glm::ivec3(dims[0], dims[1], dims[2]),
+      normalisation.ExactIntegers
+        ? vtkRaystageScalars::ReadRelative(scalars, mode, component, normalisation)
+        : vtkRaystageScalars::Read(scalars, mode, component));
+    result = raystage::RenderReference(volume, transferFunction, camera, SettingsOf(self));
+  }
+}
+
 // The image of the scalars: one value per point through component 0's functions,
 // or several components drawn together as vtkRaystageMapper draws them
 // (vtkRaystageReferenceUtilities::DrawsAllComponents).
@@ -84,14 +112,7 @@ bool RenderScalars(vtkRaystageReferenceRenderer* self, vtkImageData* input, vtkD
   }
   else
   {
-    raystage::ReferenceTransferFunction transferFunction;
-    if (vtkRaystageReferenceUtilities::MakeTransferFunction(
-          self->GetVolumeProperty(), transferFunction, error))
-    {
-      const raystage::ReferenceVolume volume(glm::ivec3(dims[0], dims[1], dims[2]),
-        vtkRaystageScalars::Read(scalars, self->GetVectorMode(), self->GetVectorComponent()));
-      result = raystage::RenderReference(volume, transferFunction, camera, SettingsOf(self));
-    }
+    RenderOneValue(self, scalars, dims, camera, error, result);
   }
   error = error.empty() ? result.Error : error;
   return error.empty() && result.Image.Width > 0;

@@ -1,5 +1,6 @@
 #include "vtkRaystageReferenceUtilities.h"
 
+#include "vtkRaystageFunctionTables.h"
 #include "vtkRaystageScalars.h"
 
 #include "ReferenceComponents.h"
@@ -161,7 +162,7 @@ bool MakeTransferFunction(
 }
 
 bool MakeTransferFunction(vtkVolumeProperty* property, int component, double unitDistance,
-  raystage::ReferenceTransferFunction& out, std::string& error)
+  raystage::ReferenceTransferFunction& out, std::string& error, double offset)
 {
   vtkPiecewiseFunction* opacity = property ? property->GetScalarOpacity(component) : nullptr;
   const bool rgb = property && property->GetColorChannels(component) == 3;
@@ -185,17 +186,17 @@ bool MakeTransferFunction(vtkVolumeProperty* property, int component, double uni
   std::vector<double> colors(3 * n), alphas(n);
   if (color)
   {
-    color->GetTable(lo, hi, n, colors.data());
+    vtkRaystageFunctionTables::Sample(color, lo, hi, n, colors.data());
   }
   else
   {
-    gray->GetTable(lo, hi, n, alphas.data()); // reuse as scratch for the gray values
+    vtkRaystageFunctionTables::Sample(gray, lo, hi, n, alphas.data()); // scratch for the grays
     for (int i = 0; i < n; ++i)
     {
       colors[3 * i] = colors[3 * i + 1] = colors[3 * i + 2] = alphas[i];
     }
   }
-  opacity->GetTable(lo, hi, n, alphas.data());
+  vtkRaystageFunctionTables::Sample(opacity, lo, hi, n, alphas.data());
   std::vector<glm::dvec4> table(n);
   for (int i = 0; i < n; ++i)
   {
@@ -203,7 +204,8 @@ bool MakeTransferFunction(vtkVolumeProperty* property, int component, double uni
       std::isfinite(alphas[i]) ? std::min(1.0, std::max(0.0, alphas[i])) : 0.0);
   }
   const bool usable = unitDistance > 0.0 && std::isfinite(unitDistance);
-  out = raystage::ReferenceTransferFunction(lo, hi, table, usable ? unitDistance : 1.0);
+  out = raystage::ReferenceTransferFunction(
+    lo - offset, hi - offset, table, usable ? unitDistance : 1.0);
   return true;
 }
 

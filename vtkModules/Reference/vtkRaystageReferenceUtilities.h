@@ -78,9 +78,14 @@ constexpr int TransferFunctionTableSize = 65536;
 RAYSTAGEREFERENCE_EXPORT bool MakeTransferFunction(vtkVolumeProperty* property,
   raystage::ReferenceTransferFunction& out, std::string& error);
 
-/// The same for the functions of component `component` and the given unit distance.
+/**
+ * The same for the functions of component `component` and the given unit
+ * distance, for values given relative to `offset` (the table's data range
+ * moved by -offset: vtkRaystageScalars::ReadRelative's values).
+ */
 RAYSTAGEREFERENCE_EXPORT bool MakeTransferFunction(vtkVolumeProperty* property, int component,
-  double unitDistance, raystage::ReferenceTransferFunction& out, std::string& error);
+  double unitDistance, raystage::ReferenceTransferFunction& out, std::string& error,
+  double offset = 0.0);
 
 /**
  * Whether vtkRaystageMapper draws every component of `scalars` together

@@ -50,7 +50,7 @@ void vtkRaystageBrickedVolume::SetVolume(const raystage::BrickLayout& layout,
     const glm::ivec3 p = layout.FirstPoint(layout.BrickOfIndex(i));
     const vtkIdType id = (static_cast<vtkIdType>(p.z) * dims.y + p.y) * dims.x + p.x;
     vtkRaystageScalars::ReadNormalisedTuples(
-      scalars, vectorMode, component, this->Range, id, 1, &this->Constants[i]);
+      scalars, vectorMode, component, format.Normalisation, id, 1, &this->Constants[i]);
   }
 }
 

@@ -1,6 +1,7 @@
 // VTK-HeaderTest-Exclude: vtkRaystageComponentTables.cxx
 #include "vtkRaystageComponentTables.h"
 
+#include "vtkRaystageFunctionTables.h"
 #include "vtkRaystageVolumeUpload.h"
 
 #include "vtkColorTransferFunction.h"
@@ -85,17 +86,17 @@ void vtkRaystageComponentTables::BuildRow(int row, vtkVolumeProperty* property, 
   std::vector<float> colors(3 * Size), alpha(Size);
   if (color)
   {
-    color->GetTable(range[0], range[1], Size, colors.data());
+    vtkRaystageFunctionTables::Sample(color, range[0], range[1], Size, colors.data());
   }
   else
   {
-    gray->GetTable(range[0], range[1], Size, alpha.data());
+    vtkRaystageFunctionTables::Sample(gray, range[0], range[1], Size, alpha.data());
     for (int i = 0; i < Size; ++i)
     {
       colors[3 * i] = colors[3 * i + 1] = colors[3 * i + 2] = alpha[i];
     }
   }
-  opacity->GetTable(range[0], range[1], Size, alpha.data());
+  vtkRaystageFunctionTables::Sample(opacity, range[0], range[1], Size, alpha.data());
   float* out = this->Table.data() + 4 * Size * row;
   for (int i = 0; i < Size; ++i)
   {

@@ -3,6 +3,7 @@
 
 #include "vtkRaystageBrickedVolume.h"
 #include "vtkRaystageComponentTables.h"
+#include "vtkRaystageFunctionTables.h"
 #include "vtkRaystageMatrixUtilities.h"
 #include "vtkRaystageModuleUniforms.h"
 #include "vtkRaystageModules.h"
@@ -368,17 +369,17 @@ bool vtkRaystageTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
   std::vector<float> colors(3 * Size), alpha(Size);
   if (color)
   {
-    color->GetTable(this->Range[0], this->Range[1], Size, colors.data());
+    vtkRaystageFunctionTables::Sample(color, this->Range[0], this->Range[1], Size, colors.data());
   }
   else
   {
-    gray->GetTable(this->Range[0], this->Range[1], Size, alpha.data());
+    vtkRaystageFunctionTables::Sample(gray, this->Range[0], this->Range[1], Size, alpha.data());
     for (int i = 0; i < Size; ++i)
     {
       colors[3 * i] = colors[3 * i + 1] = colors[3 * i + 2] = alpha[i];
     }
   }
-  opacity->GetTable(this->Range[0], this->Range[1], Size, alpha.data());
+  vtkRaystageFunctionTables::Sample(opacity, this->Range[0], this->Range[1], Size, alpha.data());
   this->Table.assign(4 * Size, 0.f);
   for (int i = 0; i < Size; ++i)
   {

@@ -100,7 +100,7 @@ void ReadInterleavedNormalised(vtkDataArray* scalars, const vtkRaystageVolumeFor
   for (int c = 0; c < format.Components; ++c)
   {
     vtkRaystageScalars::ReadNormalisedTuples(scalars, vtkRaystageScalars::COMPONENT, c,
-      format.ComponentRange[c], first, count, channel.data());
+      format.ComponentNormalisations[c], first, count, channel.data());
     for (vtkIdType i = 0; i < count; ++i)
     {
       out[i * format.Components + c] = channel[i];
@@ -138,12 +138,15 @@ vtkRaystageVolumeFormat ChooseComponentsFormat(
     {
       vtkRaystageScalars::FindFiniteRange(scalars, vtkRaystageScalars::COMPONENT, c, range);
     }
+    format.ComponentNormalisations[c] =
+      vtkRaystageScalars::FindNormalisation(scalars, vtkRaystageScalars::COMPONENT, c, range);
     const double width = range[1] - range[0];
     format.ComponentScale[c] = !small ? 1.0 : (width > 0 ? maxCode / width : 0.0);
     format.ComponentShift[c] = !small ? 0.0 : (width > 0 ? (format.TypeMinimum - range[0]) / width : 0.0);
   }
   format.Scale = format.ComponentScale[0];
   format.Shift = format.ComponentShift[0];
+  format.Normalisation = format.ComponentNormalisations[0];
   return format;
 }
 
@@ -185,7 +188,7 @@ void ReadComponentTexels(vtkDataArray* scalars, const vtkRaystageVolumeFormat& f
 } // namespace
 
 void vtkRaystageVolumeUpload::ReadTexels(vtkDataArray* scalars, int vectorMode,
-  int vectorComponent, const double range[2], const vtkRaystageVolumeFormat& format,
+  int vectorComponent, const double vtkNotUsed(range)[2], const vtkRaystageVolumeFormat& format,
   vtkIdType first, vtkIdType count, void* slab)
 {
   const int component = vtkRaystageScalars::ReadComponent(scalars, vectorMode, vectorComponent);
@@ -195,8 +198,8 @@ void vtkRaystageVolumeUpload::ReadTexels(vtkDataArray* scalars, int vectorMode,
   }
   else if (format.IsNormalised())
   {
-    vtkRaystageScalars::ReadNormalisedTuples(scalars, vectorMode, vectorComponent, range, first,
-      count, static_cast<float*>(slab));
+    vtkRaystageScalars::ReadNormalisedTuples(scalars, vectorMode, vectorComponent,
+      format.Normalisation, first, count, static_cast<float*>(slab));
   }
   else if (format.TexelType == VTK_UNSIGNED_CHAR)
   {
@@ -269,7 +272,10 @@ vtkRaystageVolumeFormat vtkRaystageVolumeUpload::ChooseFormat(vtkDataArray* scal
     type == VTK_SHORT || type == VTK_UNSIGNED_SHORT;
   if (!small || vtkRaystageScalars::ReadsMagnitude(scalars, vectorMode))
   {
-    return format; // R32F, normalised on the CPU
+    // R32F, normalised on the CPU
+    format.Normalisation =
+      vtkRaystageScalars::FindNormalisation(scalars, vectorMode, vectorComponent, range);
+    return format;
   }
   const bool eightBit = scalars->GetDataTypeSize() == 1;
   format.TexelType = eightBit ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT;

@@ -11,8 +11,9 @@
  *   their memory; components of vectors through a slab buffer.
  * - Everything else (float, double, 32/64-bit integers, magnitudes) becomes
  *   R32F, normalised to [0,1] over the data range in double precision where
- *   the type needs it (vtkRaystageScalars::ReadNormalisedTuples), a slab of
- *   whole xy-layers at a time.
+ *   the type needs it, 64-bit integers past 2^53 subtracted as integers first
+ *   (vtkRaystageScalars::Normalisation, found once by ChooseFormat;
+ *   vtkRaystageScalars::ReadNormalisedTuples), a slab of whole xy-layers at a time.
  *
  * The shader's value is texel * Scale + Shift: (v - range[0]) / (range[1] -
  * range[0]) for both (shaders/raycast.glsl, rs_sampleVolume). Regions let a
@@ -30,6 +31,7 @@
 #ifndef vtkRaystageVolumeUpload_h
 #define vtkRaystageVolumeUpload_h
 
+#include "vtkRaystageScalars.h" // for vtkRaystageScalars::Normalisation
 #include "vtkType.h"
 
 class vtkDataArray;
@@ -48,6 +50,9 @@ struct vtkRaystageVolumeFormat
   double ComponentShift[4] = { 0, 0, 0, 0 };
   double ComponentRange[4][2] = { { 0, 1 }, { 0, 1 }, { 0, 1 }, { 0, 1 } }; ///< finite ranges
   int SourceType = VTK_FLOAT; ///< the scalars' own type (ALL_COMPONENTS)
+  /// How R32F texels are normalised on the CPU (64-bit integers exactly), and per component.
+  vtkRaystageScalars::Normalisation Normalisation;
+  vtkRaystageScalars::Normalisation ComponentNormalisations[4];
 
   /// R32F texels are normalised on the CPU (Scale 1, Shift 0); 8/16-bit ones in the shader.
   bool IsNormalised() const { return this->TexelType == VTK_FLOAT; }
@@ -110,7 +115,8 @@ public:
 
   /**
    * The texels of tuples [first, first + count) into `out` (count texels of
-   * the format's size): a row of a brick.
+   * the format's size): a row of a brick. R32F texels are normalised as the
+   * format says (its Normalisation, found by ChooseFormat for `range`).
    */
   static void ReadTexels(vtkDataArray* scalars, int vectorMode, int vectorComponent,
     const double range[2], const vtkRaystageVolumeFormat& format, vtkIdType first,

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace
 {
@@ -153,38 +154,181 @@ std::array<double, 2> ChunkedFiniteRange(vtkDataArray* scalars, int vectorMode, 
   return range;
 }
 
-// The range of one component of an integer array, read in its own type (all
-// its values are finite). vtkDataArray::GetRange takes about 55 ns a value here
+// [min, max] of one component of an integer array in its own type (all its
+// values are finite). vtkDataArray::GetRange takes about 55 ns a value here
 // (57 s for a 1024^3 unsigned char array); this loop about 1 ns.
+template <typename ArrayT>
+std::array<vtk::GetAPIType<ArrayT>, 2> TypedRange(ArrayT* array, int component)
+{
+  using T = vtk::GetAPIType<ArrayT>;
+  const auto tuples = vtk::DataArrayTupleRange(array);
+  vtkSMPThreadLocal<std::array<T, 2>> local(
+    std::array<T, 2>{ std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest() });
+  vtkSMPTools::For(0, tuples.size(), [&](vtkIdType begin, vtkIdType end) {
+    std::array<T, 2>& found = local.Local();
+    T lo = found[0], hi = found[1];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const T v = tuples[i][component];
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    found = { lo, hi };
+  });
+  std::array<T, 2> range{ std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest() };
+  for (const std::array<T, 2>& found : local)
+  {
+    range[0] = std::min(range[0], found[0]);
+    range[1] = std::max(range[1], found[1]);
+  }
+  return range;
+}
+
+// The range of one component of an integer array as doubles.
 struct IntegerRangeWorker
 {
   template <typename ArrayT>
   void operator()(ArrayT* array, int component, double range[2]) const
   {
-    using T = vtk::GetAPIType<ArrayT>;
-    const auto tuples = vtk::DataArrayTupleRange(array);
-    vtkSMPThreadLocal<std::array<T, 2>> local(
-      std::array<T, 2>{ std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest() });
-    vtkSMPTools::For(0, tuples.size(), [&](vtkIdType begin, vtkIdType end) {
-      std::array<T, 2>& found = local.Local();
-      T lo = found[0], hi = found[1];
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const T v = tuples[i][component];
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-      }
-      found = { lo, hi };
-    });
-    range[0] = std::numeric_limits<double>::max();
-    range[1] = std::numeric_limits<double>::lowest();
-    for (const std::array<T, 2>& found : local)
-    {
-      range[0] = std::min(range[0], static_cast<double>(found[0]));
-      range[1] = std::max(range[1], static_cast<double>(found[1]));
-    }
+    const auto found = TypedRange(array, component);
+    range[0] = static_cast<double>(found[0]);
+    range[1] = static_cast<double>(found[1]);
   }
 };
+
+using Integer64Types = vtkTypeList::Create<long, unsigned long, long long, unsigned long long>;
+
+// Integers of type T stored in (or read from) a normalisation's signed or unsigned pair.
+template <typename T>
+void StoreIntegers(T low, T high, vtkRaystageScalars::Normalisation& out)
+{
+  out.Unsigned = !std::is_signed<T>::value;
+  if (out.Unsigned)
+  {
+    out.UnsignedLow = static_cast<vtkTypeUInt64>(low);
+    out.UnsignedHigh = static_cast<vtkTypeUInt64>(high);
+  }
+  else
+  {
+    out.Low = static_cast<vtkTypeInt64>(low);
+    out.High = static_cast<vtkTypeInt64>(high);
+  }
+}
+
+template <typename T>
+T LowOf(const vtkRaystageScalars::Normalisation& n)
+{
+  return n.Unsigned ? static_cast<T>(n.UnsignedLow) : static_cast<T>(n.Low);
+}
+
+// The exact [min, max] of one component of a 64-bit integer array.
+struct Integer64RangeWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, int component, vtkRaystageScalars::Normalisation& out) const
+  {
+    const auto found = TypedRange(array, component);
+    StoreIntegers(found[0], found[1], out);
+  }
+};
+
+// a - b as double, exact while it fits in 53 bits (the subtraction is done in
+// the unsigned type, where it cannot overflow).
+template <typename T>
+double ExactDifference(T a, T b)
+{
+  using U = typename std::make_unsigned<T>::type;
+  return a >= b ? static_cast<double>(static_cast<U>(static_cast<U>(a) - static_cast<U>(b)))
+                : -static_cast<double>(static_cast<U>(static_cast<U>(b) - static_cast<U>(a)));
+}
+
+// out[i] = (value of tuple first + i - Low) * scale, the subtraction in integers.
+struct ExactNormaliseWorker
+{
+  template <typename ArrayT, typename Out>
+  void operator()(ArrayT* array, int component, const vtkRaystageScalars::Normalisation& n,
+    double scale, vtkIdType first, vtkIdType count, Out* out) const
+  {
+    using T = vtk::GetAPIType<ArrayT>;
+    const T low = LowOf<T>(n);
+    const auto tuples = vtk::DataArrayTupleRange(array, first, first + count);
+    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        out[i] = static_cast<Out>(ExactDifference<T>(tuples[i][component], low) * scale);
+      }
+    });
+  }
+};
+
+// The doubles that name an exact integer range: the nearest ones, the upper one
+// a step up where both are the same double.
+void NameIntegerRange(const vtkRaystageScalars::Normalisation& n, double range[2])
+{
+  range[0] = n.Unsigned ? static_cast<double>(n.UnsignedLow) : static_cast<double>(n.Low);
+  range[1] = n.Unsigned ? static_cast<double>(n.UnsignedHigh) : static_cast<double>(n.High);
+  const bool wider = n.Unsigned ? n.UnsignedHigh > n.UnsignedLow : n.High > n.Low;
+  if (wider && !(range[1] > range[0]))
+  {
+    range[1] = std::nextafter(range[0], std::numeric_limits<double>::infinity());
+  }
+}
+
+// The integers of a double (rounded, saturated to T's range).
+template <typename T>
+T IntegerOf(double v)
+{
+  const double lowest = static_cast<double>(std::numeric_limits<T>::lowest());
+  const double past = std::is_signed<T>::value ? -lowest : 18446744073709551616.0; // 2^63, 2^64
+  if (!(v > lowest))
+  {
+    return std::numeric_limits<T>::lowest();
+  }
+  return v >= past ? std::numeric_limits<T>::max() : static_cast<T>(std::round(v));
+}
+
+// A range that does not name the array's own: its integers (pieces sharing a range).
+void IntegersOfRange(const double range[2], vtkRaystageScalars::Normalisation& n)
+{
+  if (n.Unsigned)
+  {
+    StoreIntegers(IntegerOf<vtkTypeUInt64>(range[0]), IntegerOf<vtkTypeUInt64>(range[1]), n);
+  }
+  else
+  {
+    StoreIntegers(IntegerOf<vtkTypeInt64>(range[0]), IntegerOf<vtkTypeInt64>(range[1]), n);
+  }
+}
+
+// The exact range of one component of a 64-bit integer array into n; false for other arrays.
+bool FindInteger64Range(vtkDataArray* scalars, int component, vtkRaystageScalars::Normalisation& n)
+{
+  return vtkRaystageScalars::IsInteger64(scalars) &&
+    vtkArrayDispatch::DispatchByValueType<Integer64Types>::Execute(
+      scalars, Integer64RangeWorker{}, component, n);
+}
+
+// Why there are no scalars: the point arrays that hold no numbers, if any.
+std::string NoScalarsMessage(vtkImageData* image)
+{
+  vtkPointData* points = image ? image->GetPointData() : nullptr;
+  std::string others;
+  for (int i = 0; points && i < points->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* array = points->GetAbstractArray(i);
+    if (array && !vtkDataArray::SafeDownCast(array))
+    {
+      others += std::string(others.empty() ? "" : ", ") + "'" +
+        (array->GetName() ? array->GetName() : "(unnamed)") + "' (" + array->GetClassName() + ")";
+    }
+  }
+  if (others.empty())
+  {
+    return "Raystage: the input has no point scalars to render.";
+  }
+  return "Raystage: the input has no numeric point array to render; not numbers: " + others +
+    ". Add a numeric point array (e.g. with vtkArrayCalculator) and choose it.";
+}
 
 std::array<double, 2> ReadFiniteRange(vtkDataArray* scalars, int vectorMode, int component)
 {
@@ -221,12 +365,21 @@ vtkDataArray* vtkRaystageScalars::Select(vtkImageData* image, int scalarMode,
 
 std::string vtkRaystageScalars::CheckImage(vtkImageData* image)
 {
-  if (!image || image->GetNumberOfPoints() == 0)
+  if (!image)
   {
-    return "Raystage: the input image is empty.";
+    return "Raystage: there is no input image.";
   }
   int dims[3];
   image->GetDimensions(dims);
+  if (image->GetNumberOfPoints() == 0)
+  {
+    const int* e = image->GetExtent();
+    return "Raystage: the input image is empty (" + std::to_string(std::max(dims[0], 0)) + " x " +
+      std::to_string(std::max(dims[1], 0)) + " x " + std::to_string(std::max(dims[2], 0)) +
+      " points, extent " + std::to_string(e[0]) + " " + std::to_string(e[1]) + " " +
+      std::to_string(e[2]) + " " + std::to_string(e[3]) + " " + std::to_string(e[4]) + " " +
+      std::to_string(e[5]) + "); nothing is drawn.";
+  }
   if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
   {
     return "Raystage renders 3D images; the input has dimensions " + std::to_string(dims[0]) +
@@ -240,7 +393,7 @@ std::string vtkRaystageScalars::CheckArray(vtkImageData* image, vtkDataArray* sc
 {
   if (!scalars)
   {
-    return "Raystage: the input has no point scalars to render.";
+    return NoScalarsMessage(image);
   }
   const std::string name = scalars->GetName() ? scalars->GetName() : "";
   if (cellData)
@@ -362,9 +515,14 @@ void vtkRaystageScalars::FindFiniteRange(
   // so the range of the array's values is the range of what is uploaded.
   // Integers are all finite: one typed pass finds their range.
   const int type = scalars->GetDataType();
+  Normalisation exact;
   if (type == VTK_FLOAT || type == VTK_DOUBLE)
   {
     scalars->GetFiniteRange(range, component);
+  }
+  else if (FindInteger64Range(scalars, component, exact))
+  {
+    NameIntegerRange(exact, range);
   }
   else if (!vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Integrals>::Execute(
              scalars, IntegerRangeWorker{}, component, range))
@@ -377,11 +535,75 @@ void vtkRaystageScalars::FindFiniteRange(
   }
 }
 
+double vtkRaystageScalars::Normalisation::Width() const
+{
+  if (!this->ExactIntegers)
+  {
+    return this->Range[1] - this->Range[0];
+  }
+  return this->Unsigned ? ExactDifference(this->UnsignedHigh, this->UnsignedLow)
+                        : ExactDifference(this->High, this->Low);
+}
+
+bool vtkRaystageScalars::IsInteger64(vtkDataArray* scalars)
+{
+  const int type = scalars ? scalars->GetDataType() : VTK_FLOAT;
+  return scalars && scalars->GetDataTypeSize() == 8 &&
+    (type == VTK_LONG || type == VTK_UNSIGNED_LONG || type == VTK_LONG_LONG ||
+      type == VTK_UNSIGNED_LONG_LONG || type == VTK_ID_TYPE);
+}
+
+vtkRaystageScalars::Normalisation vtkRaystageScalars::FindNormalisation(
+  vtkDataArray* scalars, int vectorMode, int vectorComponent, const double range[2])
+{
+  Normalisation normalisation;
+  std::copy(range, range + 2, normalisation.Range);
+  // Below 2^53 every 64-bit integer is a double: the double path is exact.
+  constexpr double Exact = 9007199254740992.0;
+  const int component = ReadComponent(scalars, vectorMode, vectorComponent);
+  if (!scalars || !IsInteger64(scalars) || ReadsMagnitude(scalars, vectorMode) ||
+    component < 0 || component >= scalars->GetNumberOfComponents() ||
+    !(std::max(std::abs(range[0]), std::abs(range[1])) >= Exact))
+  {
+    return normalisation;
+  }
+  Normalisation exact = normalisation;
+  if (!FindInteger64Range(scalars, component, exact))
+  {
+    return normalisation; // an array class the dispatch does not know: through doubles
+  }
+  double named[2];
+  NameIntegerRange(exact, named);
+  if (named[0] != range[0] || named[1] != range[1])
+  {
+    IntegersOfRange(range, exact); // a range given for the array, not its own
+  }
+  exact.ExactIntegers = true;
+  return exact;
+}
+
 void vtkRaystageScalars::ReadNormalisedTuples(vtkDataArray* scalars, int vectorMode,
   int vectorComponent, const double range[2], vtkIdType first, vtkIdType count, float* out)
 {
+  ReadNormalisedTuples(scalars, vectorMode, vectorComponent,
+    FindNormalisation(scalars, vectorMode, vectorComponent, range), first, count, out);
+}
+
+void vtkRaystageScalars::ReadNormalisedTuples(vtkDataArray* scalars, int vectorMode,
+  int vectorComponent, const Normalisation& normalisation, vtkIdType first, vtkIdType count,
+  float* out)
+{
+  const double* range = normalisation.Range;
   const double lo = range[0];
   const double scale = range[1] > lo ? 1.0 / (range[1] - lo) : 0.0;
+  if (normalisation.ExactIntegers)
+  {
+    const double width = normalisation.Width();
+    vtkArrayDispatch::DispatchByValueType<Integer64Types>::Execute(scalars,
+      ExactNormaliseWorker{}, ReadComponent(scalars, vectorMode, vectorComponent), normalisation,
+      width > 0 ? 1.0 / width : 0.0, first, count, out);
+    return;
+  }
   if (!NeedsDoublePrecision(scalars))
   {
     ReadTuples(scalars, vectorMode, vectorComponent, first, count, out);
@@ -406,6 +628,28 @@ void vtkRaystageScalars::ReadNormalisedTuples(vtkDataArray* scalars, int vectorM
   });
 }
 
+std::vector<double> vtkRaystageScalars::ReadRelative(vtkDataArray* scalars, int vectorMode,
+  int vectorComponent, const Normalisation& normalisation)
+{
+  const double* range = normalisation.Range;
+  if (!normalisation.ExactIntegers)
+  {
+    std::vector<double> values = Read(scalars, vectorMode, vectorComponent);
+    for (double& v : values)
+    {
+      v -= range[0];
+    }
+    return values;
+  }
+  std::vector<double> values(scalars->GetNumberOfTuples());
+  const double width = normalisation.Width();
+  vtkArrayDispatch::DispatchByValueType<Integer64Types>::Execute(scalars, ExactNormaliseWorker{},
+    ReadComponent(scalars, vectorMode, vectorComponent), normalisation,
+    width > 0 ? (range[1] - range[0]) / width : 0.0, vtkIdType(0),
+    static_cast<vtkIdType>(values.size()), values.data());
+  return values;
+}
+
 std::vector<float> vtkRaystageScalars::ReadNormalised(vtkDataArray* scalars, int vectorMode,
   int vectorComponent, double range[2], bool rangeGiven)
 {
@@ -418,7 +662,8 @@ std::vector<float> vtkRaystageScalars::ReadNormalised(vtkDataArray* scalars, int
     FindFiniteRange(scalars, vectorMode, vectorComponent, range);
   }
   std::vector<float> values(scalars->GetNumberOfTuples());
-  ReadNormalisedTuples(scalars, vectorMode, vectorComponent, range, 0,
+  ReadNormalisedTuples(scalars, vectorMode, vectorComponent,
+    FindNormalisation(scalars, vectorMode, vectorComponent, range), 0,
     static_cast<vtkIdType>(values.size()), values.data());
   return values;
 }

@@ -42,6 +42,29 @@ class vtkImageData;
 class RAYSTAGEVOLUME_EXPORT vtkRaystageScalars
 {
 public:
+  /**
+   * How values are mapped to [0,1] over a range: (v - Range[0]) / (Range[1] -
+   * Range[0]) in double, except for 64-bit integers past 2^53, which double
+   * cannot hold (2e18 + [0, 1000] is 2e18 + {0, 256, ..., 1024} as doubles):
+   * those are subtracted as integers first, (v - Low) / (High - Low) with the
+   * difference exact, Low and High the array's exact minimum and maximum where
+   * Range names them (FindFiniteRange) and Range's own integers otherwise (a
+   * range shared by the pieces of a dataset). FindNormalisation() makes it.
+   */
+  struct Normalisation
+  {
+    double Range[2] = { 0.0, 1.0 };
+    bool ExactIntegers = false; ///< 64-bit integers subtracted as integers
+    bool Unsigned = false;      ///< which pair below holds Low and High
+    vtkTypeInt64 Low = 0;
+    vtkTypeInt64 High = 0;
+    vtkTypeUInt64 UnsignedLow = 0;
+    vtkTypeUInt64 UnsignedHigh = 0;
+
+    /// High - Low (exactly as double as it can be): the width the values are divided by.
+    double Width() const;
+  };
+
   /// How multi-component scalars become one value (vtkRaystageMapper's values).
   enum VectorModeType
   {
@@ -106,23 +129,51 @@ public:
    * The finite range of the values ReadNormalised() reads, without a copy of
    * the array: one typed pass (integers) or the finite range (floats) for one
    * component, the magnitudes read a chunk at a time otherwise. (0, 0) when
-   * there is no finite value.
+   * there is no finite value. 64-bit integers are named by the nearest
+   * doubles, the upper one moved up a step where both round to one double
+   * (the 1001 values below 2^64 all round to 2^64).
    */
   static void FindFiniteRange(
     vtkDataArray* scalars, int vectorMode, int vectorComponent, double range[2]);
 
   /**
-   * Tuples [first, first + count) normalised over `range` into `out`, bit for
-   * bit as ReadNormalised() gives them: a slab of the volume at a time.
+   * How ReadNormalisedTuples() maps the values read (vector mode, component)
+   * over `range`: for 64-bit integers past 2^53 one typed pass finds the exact
+   * minimum and maximum (see Normalisation); for every other array nothing is read.
+   */
+  static Normalisation FindNormalisation(
+    vtkDataArray* scalars, int vectorMode, int vectorComponent, const double range[2]);
+
+  ///@{
+  /**
+   * Tuples [first, first + count) normalised into `out`, bit for bit as
+   * ReadNormalised() gives them: a slab of the volume at a time. The range
+   * form finds the normalisation first (a pass over 64-bit integers past
+   * 2^53): readers of many slabs find it once and pass it.
    */
   static void ReadNormalisedTuples(vtkDataArray* scalars, int vectorMode, int vectorComponent,
     const double range[2], vtkIdType first, vtkIdType count, float* out);
+  static void ReadNormalisedTuples(vtkDataArray* scalars, int vectorMode, int vectorComponent,
+    const Normalisation& normalisation, vtkIdType first, vtkIdType count, float* out);
+  ///@}
+
+  /**
+   * One double per tuple relative to range[0] of the normalisation: (v -
+   * range[0]) in data units, n * (Range[1] - Range[0]) for the normalised n of
+   * exact integers (what the reference renderer samples, its functions shifted
+   * by range[0], so that 2e18 + [0, 1000] keeps its steps of 1).
+   */
+  static std::vector<double> ReadRelative(vtkDataArray* scalars, int vectorMode,
+    int vectorComponent, const Normalisation& normalisation);
 
   /// Whether any value read (as Read()) is finite: false for all-NaN/Inf scalars.
   static bool HasFiniteValue(vtkDataArray* scalars, int vectorMode, int vectorComponent);
 
   /// Whether float cannot hold the type's values (double, 32- and 64-bit integers).
   static bool NeedsDoublePrecision(vtkDataArray* scalars);
+
+  /// Whether the values are 64-bit integers, which double cannot hold past 2^53.
+  static bool IsInteger64(vtkDataArray* scalars);
 
   vtkRaystageScalars() = delete;
 };

@@ -49,7 +49,8 @@ bool vtkRaystageVisibleBlocks::SetVolume(vtkDataArray* scalars, int vectorMode,
   this->Scalars = scalars;
   this->VectorMode = vectorMode;
   this->VectorComponent = vectorComponent;
-  std::copy(range, range + 2, this->Range);
+  this->Normalisation =
+    vtkRaystageScalars::FindNormalisation(scalars, vectorMode, vectorComponent, range);
   std::copy(dimensions, dimensions + 3, this->Dimensions);
   raystage::BlockGridOptions options;
   options.BlockSize = BlockSize;
@@ -75,7 +76,7 @@ std::unique_ptr<raystage::BlockMinMaxGrid> vtkRaystageVisibleBlocks::BuildGrid(
   // Called from the core's worker threads, a slab each: the read only reads the array.
   const raystage::BlockMinMaxGrid::SlabSource source = [&](int zFirst, int zCount, float* out) {
     vtkRaystageScalars::ReadNormalisedTuples(scalars, this->VectorMode, this->VectorComponent,
-      this->Range, zFirst * slice, zCount * slice, out);
+      this->Normalisation, zFirst * slice, zCount * slice, out);
   };
   try
   {

@@ -27,6 +27,7 @@
 #ifndef __VTK_WRAP__
 
 #include "BlockClassification.h" // RaystageCore: raystage::BlockOccupancy
+#include "vtkRaystageScalars.h"  // for vtkRaystageScalars::Normalisation
 #include "vtkSmartPointer.h"      // for the array kept
 #include "vtkType.h"              // for vtkMTimeType
 
@@ -133,7 +134,7 @@ private:
   vtkSmartPointer<vtkDataArray> Scalars;
   int VectorMode = -1;
   int VectorComponent = 0;
-  double Range[2] = { 0, 1 };
+  vtkRaystageScalars::Normalisation Normalisation; // found once per SetVolume()
   int Dimensions[3] = { 0, 0, 0 };
   // The grid with gradient-magnitude ranges for ClassifyBy2D, its transform and
   // the array's modification time it was built at.
