@@ -131,6 +131,22 @@ uniform vec3 in_ownedMax;
 uniform vec3 in_internalFacesLow;
 uniform vec3 in_internalFacesHigh;
 
+// The length of v and its direction, without squaring v itself: world-space
+// vectors of volumes with spacings near 1e30 or 1e-30 (which the mapper
+// composes in double) square past what float holds (Inf, or 0). For modules
+// too: use them for world-space vectors (rs_gradient, in_textureToWorldLinear * d).
+float rs_length(vec3 v)
+{
+  float m = max(abs(v.x), max(abs(v.y), abs(v.z)));
+  return m > 0.0 ? m * length(v / m) : 0.0;
+}
+
+vec3 rs_direction(vec3 v)
+{
+  float m = max(abs(v.x), max(abs(v.y), abs(v.z)));
+  return m > 0.0 ? normalize(v / m) : vec3(0.0);
+}
+
 // True for the first sample after a skip: modules that pair a sample with the
 // one before it (pre-integration) treat it as the first of the ray.
 bool rs_resumed = false;
@@ -308,12 +324,12 @@ void main()
   float offset = rs_rayStartOffset();
   ray.origin = ray.entry + sIn * span;
   ray.step = numSteps > 0 ? boxSpan / float(numSteps) : vec3(0.0);
-  ray.stepWorld = numSteps > 0 ? length(in_textureToWorldLinear * boxSpan) / float(numSteps) : 0.0;
+  ray.stepWorld = numSteps > 0 ? rs_length(in_textureToWorldLinear * boxSpan) / float(numSteps) : 0.0;
   // The lattice samples between entry (s = 0) and exit (s = 1).
   ray.firstStep = max(0, int(ceil((0.0 - sIn) * stepsPerS - offset)));
   ray.lastStep = min(numSteps - 1, int(floor((1.0 - sIn) * stepsPerS - offset)));
   vec3 spanWorld = in_textureToWorldLinear * span;
-  ray.viewDirWorld = length(spanWorld) > 0.0 ? normalize(spanWorld) : vec3(0.0, 0.0, -1.0);
+  ray.viewDirWorld = rs_length(spanWorld) > 0.0 ? rs_direction(spanWorld) : vec3(0.0, 0.0, -1.0);
   //RAYSTAGE::TraceRay
   fragOutput0 = rs_output(ray);
   rs_writeDepth(ivec2(texCoord * in_viewportSize));

@@ -19,7 +19,7 @@ uniform mat3 in_gradientTo2DAxes;
 vec4 rs_classify(float value, vec3 t)
 {
   float x = value * in_valueTo2D.x + in_valueTo2D.y;
-  float y = length(in_gradientTo2DAxes * rs_gradient(t)) * in_gradientTo2D.x + in_gradientTo2D.y;
+  float y = rs_length(in_gradientTo2DAxes * rs_gradient(t)) * in_gradientTo2D.x + in_gradientTo2D.y;
   return texture(in_transferFunction2D, clamp(vec2(x, y), 0.0, 1.0));
 }
 

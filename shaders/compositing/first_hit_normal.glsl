@@ -11,7 +11,7 @@ bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
   if (rs_classify(value, t).a > 0.0)
   {
     vec3 g = rs_gradient(t);
-    vec3 n = length(g) > 0.0 ? normalize(g) : vec3(0.0);
+    vec3 n = rs_direction(g);
     acc = vec4(0.5 * n + 0.5, 1.0);
     rs_depthAt(t); // the depth is the hit's
     return false;

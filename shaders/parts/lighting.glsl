@@ -14,12 +14,16 @@ uniform float in_specularPower;
 float rs_specularTerm(vec3 n, vec3 toLight, vec3 toViewer);
 
 // The unit normal facing the viewer, or false where the gradient vanishes
-// (homogeneous regions have no surface to light: they stay unshaded).
+// (homogeneous regions have no surface to light: they stay unshaded):
+// below 1e-8 of in_gradientToWorld's scale (about the data range over the
+// volume's size), so that spacings of 1e30 or 1e-30 light as spacing 1 does.
 bool rs_viewerNormal(vec3 t, rs_Ray ray, out vec3 normal)
 {
   vec3 g = rs_gradient(t);
-  float magnitude = length(g);
-  if (magnitude < 1e-8)
+  float magnitude = rs_length(g);
+  float scale = rs_length(in_gradientToWorld[0]) + rs_length(in_gradientToWorld[1]) +
+    rs_length(in_gradientToWorld[2]);
+  if (!(magnitude >= 1e-8 * scale) || magnitude == 0.0)
   {
     return false;
   }

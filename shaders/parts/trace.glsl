@@ -58,7 +58,7 @@ void rs_traceSample(int i, vec3 t, float value, vec4 acc, rs_Ray ray)
   }
   vec3 span = ray.exit - ray.entry;
   float s = dot(t - ray.entry, span) / max(dot(span, span), 1e-30);
-  float world = length(in_textureToWorldLinear * (t - ray.entry));
+  float world = rs_length(in_textureToWorldLinear * (t - ray.entry));
   int at = RS_TRACE_HEADER + RS_TRACE_RECORD * k;
   rs_trace[at] = vec4(float(i), s, world, value);
   rs_trace[at + 1] = vec4(t, float(rs_traceSkippedBefore));

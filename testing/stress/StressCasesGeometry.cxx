@@ -48,6 +48,19 @@ Outcome Scaled(double s, double o, double tolerance = 2.0)
   return Judge(scene, Expect::Image, check);
 }
 
+// Marschner-Lobb at spacing s and origin o, the camera framed on it: one clear error.
+Outcome Unshowable(double s, double o, const char* words)
+{
+  auto image = MakeVolume();
+  image->SetSpacing(s, s, s);
+  image->SetOrigin(o, o, o);
+  Scene scene = MakeScene(image);
+  scene.Property->SetScalarOpacityUnitDistance(0.1 * s / 0.0625);
+  Check check;
+  check.MustSay = words;
+  return Judge(scene, Expect::Error, check);
+}
+
 Outcome BadGeometry(const double spacing[3], const double origin[3])
 {
   auto image = MakeVolume();
@@ -182,16 +195,13 @@ STRESS_CASE(spacing, anisotropic_1_1_10)
 STRESS_CASE(origin, huge_1e12) { return Scaled(0.0625, 1e12, 2.0); }
 STRESS_CASE(origin, negative_huge_minus_1e9) { return Scaled(0.0625, -1e9, 2.0); }
 STRESS_CASE(origin, tiny_volume_far_away) { return Scaled(1e-6, 1e6, 2.0); }
-STRESS_CASE(spacing, tiny_1em30) { return Scaled(1e-30, 0); }
 STRESS_CASE(spacing, huge_1e30) { return Scaled(1e30, 0); }
 STRESS_CASE(origin, huge_1e30_spacing_1e30) { return Scaled(1e30, 1e30, 2.0); }
-STRESS_CASE(origin, tiny_1em30_spacing_1em30) { return Scaled(1e-30, 1e-30, 2.0); }
-STRESS_CASE(origin, huge_1e30_spacing_small)
-{
-  // The box is far below the origin's precision in double: one clear message.
-  const double s[3] = { 0.0625, 0.0625, 0.0625 }, o[3] = { 1e30, 1e30, 1e30 };
-  return BadGeometry(s, o);
-}
+// Boxes a VTK camera cannot show (its near plane stays 1e-20 or further away)
+// or double cannot place: one clear message naming the spacing or origin.
+STRESS_CASE(spacing, tiny_1em30) { return Unshowable(1e-30, 0, "spacing"); }
+STRESS_CASE(origin, tiny_1em30_spacing_1em30) { return Unshowable(1e-30, 1e-30, "spacing"); }
+STRESS_CASE(origin, huge_1e30_spacing_small) { return Unshowable(0.0625, 1e30, "origin"); }
 STRESS_CASE(origin, nan)
 {
   const double s[3] = { 0.0625, 0.0625, 0.0625 }, o[3] = { 0, kNaN, 0 };

@@ -305,6 +305,13 @@ double* vtkRaystageMapper::GetBounds()
       std::to_string(s[0]) + ", " + std::to_string(s[1]) + ", " + std::to_string(s[2]) +
       "); nothing is drawn.");
   }
+  // A box the camera culls before Render (smaller than its near plane allows) says why here.
+  auto* input = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+  const std::string geometry = input ? vtkRaystageScalars::CheckGeometry(input) : std::string();
+  if (!geometry.empty())
+  {
+    this->ReportError(geometry);
+  }
   return bounds;
 }
 

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <type_traits>
 
@@ -330,6 +331,14 @@ std::string NoScalarsMessage(vtkImageData* image)
     ". Add a numeric point array (e.g. with vtkArrayCalculator) and choose it.";
 }
 
+// "%g, %g, %g" of three doubles.
+std::string Triple(const double v[3])
+{
+  char text[96];
+  std::snprintf(text, sizeof(text), "%g, %g, %g", v[0], v[1], v[2]);
+  return text;
+}
+
 std::array<double, 2> ReadFiniteRange(vtkDataArray* scalars, int vectorMode, int component)
 {
   return vtkRaystageScalars::NeedsDoublePrecision(scalars)
@@ -384,6 +393,57 @@ std::string vtkRaystageScalars::CheckImage(vtkImageData* image)
   {
     return "Raystage renders 3D images; the input has dimensions " + std::to_string(dims[0]) +
       " x " + std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + ".";
+  }
+  return CheckGeometry(image);
+}
+
+// The limits: see the header. The mapper composes its matrices in double; the
+// shader holds its matrices and step lengths in float.
+std::string vtkRaystageScalars::CheckGeometry(vtkImageData* image)
+{
+  if (!image)
+  {
+    return {};
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    return {}; // CheckImage's to report
+  }
+  const double* spacing = image->GetSpacing();
+  const double* origin = image->GetOrigin();
+  double largest = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double extent = std::abs(spacing[axis]) * (dims[axis] - 1);
+    if (!std::isfinite(extent) || extent == 0.0 || !std::isfinite(origin[axis]))
+    {
+      return {};
+    }
+    largest = std::max(largest, extent);
+    if (extent < 1e-32 || extent > 1e36)
+    {
+      return "Raystage: the image's spacing (" + Triple(spacing) +
+        ") makes a box that the GPU's single precision cannot hold (each axis must span 1e-32 "
+        "to 1e36 world units); rescale the spacing (e.g. vtkImageChangeInformation's "
+        "SpacingScale) and the opacity unit distance with it. Nothing is drawn.";
+    }
+    if (extent < 1e-12 * std::abs(origin[axis]))
+    {
+      return "Raystage: the image's origin (" + Triple(origin) +
+        ") is so far from 0 that double precision cannot place its samples (spacing " +
+        Triple(spacing) + ": the box spans less than 1e-12 of the origin); move the origin "
+        "towards 0 (e.g. vtkImageChangeInformation). Nothing is drawn.";
+    }
+  }
+  if (largest < 1e-19)
+  {
+    return "Raystage: the image's spacing (" + Triple(spacing) +
+      ") makes a box smaller than 1e-19 world units, which a VTK camera cannot show (its near "
+      "clipping plane stays 1e-20 or further from it); scale the spacing up (e.g. "
+      "vtkImageChangeInformation's SpacingScale) and the opacity unit distance with it. "
+      "Nothing is drawn.";
   }
   return {};
 }

@@ -81,8 +81,23 @@ public:
   static vtkDataArray* Select(vtkImageData* image, int scalarMode, int arrayAccessMode,
     int arrayId, const char* arrayName, int vectorMode, int vectorComponent, std::string& error);
 
-  /// "" for a non-empty 3D image (at least 2 points per axis), else why not.
+  /**
+   * "" for a non-empty 3D image (at least 2 points per axis) whose box a VTK
+   * camera can show and the GPU hold (at least 1e-19 world units across,
+   * each axis 1e-32 to 1e36 and more than 1e-12 of its origin), else why not.
+   */
   static std::string CheckImage(vtkImageData* image);
+
+  /**
+   * "" when the image's box can be seen through a VTK camera and drawn on the
+   * GPU: at least 1e-19 world units across (vtkCamera keeps its near plane at
+   * 1e-20 or further, so a smaller box lies in front of it and is culled), each
+   * axis 1e-32 to 1e36 (the shader's float matrices and step lengths) and more
+   * than 1e-12 of its origin (fewer doubles across it cannot place samples);
+   * else why not, naming the spacing or origin and what to do. Zero, NaN and
+   * Inf spacings and origins pass (the mapper reports them).
+   */
+  static std::string CheckGeometry(vtkImageData* image);
 
   /**
    * "" if `scalars` (cell data when `cellData`) can be rendered as point
