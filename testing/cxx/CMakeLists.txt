@@ -56,7 +56,7 @@ list(APPEND plain_tests TestRaystageStageInformation)
 # Issue 21: a different picture than asked for (64-bit offsets, extreme spacings, no numeric
 # array, a 2D function read past its edges).
 list(APPEND plain_tests TestRaystageUnrenderableInput TestRaystageIntegerShift
-  TestRaystageExtremeSpacing)
+  TestRaystageExtremeSpacing TestRaystageTransferFunction2DEdges)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
