@@ -19,6 +19,7 @@
 #include "vtkRenderer.h"
 #include "vtkVolumeProperty.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedLongLongArray.h"
 #include "vtkUnsignedShortArray.h"
 
 #include <cmath>
@@ -88,6 +89,66 @@ Outcome AfterChange(vtkImageData* image, const std::function<vtkImageData*(Scene
   check.Reference = &expected;
   check.ReferenceTolerance = 0.5;
   return JudgeFrame(scene, frame, Expect::Image, check);
+}
+
+// Marschner-Lobb's integers in [0, 1000] plus `base`, in a 64-bit array of type Array.
+template <typename Array, typename T>
+vtkSmartPointer<vtkImageData> OffsetIntegers(vtkImageData* shifted, T base)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->CopyStructure(shifted);
+  vtkDataArray* from = shifted->GetPointData()->GetScalars();
+  vtkNew<Array> values;
+  values->SetName("values");
+  values->SetNumberOfTuples(from->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < from->GetNumberOfTuples(); ++i)
+  {
+    values->SetValue(i, base + static_cast<T>(from->GetTuple1(i)));
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+// The function's nodes moved from fractions of [lo, hi] to the same fractions of [to0, to1].
+void MoveNodes(vtkVolumeProperty* from, vtkVolumeProperty* to, double lo, double hi,
+  double to0, double to1)
+{
+  auto move = [&](double x) { return to0 + (x - lo) / (hi - lo) * (to1 - to0); };
+  vtkColorTransferFunction* color = from->GetRGBTransferFunction();
+  vtkPiecewiseFunction* opacity = from->GetScalarOpacity();
+  to->GetRGBTransferFunction()->RemoveAllPoints();
+  to->GetScalarOpacity()->RemoveAllPoints();
+  for (int i = 0; i < color->GetSize(); ++i)
+  {
+    double n[6];
+    color->GetNodeValue(i, n);
+    to->GetRGBTransferFunction()->AddRGBPoint(move(n[0]), n[1], n[2], n[3], n[4], n[5]);
+  }
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    double n[4];
+    opacity->GetNodeValue(i, n);
+    to->GetScalarOpacity()->AddPoint(move(n[0]), n[1], n[2], n[3]);
+  }
+}
+
+// 64-bit integers past 2^53 must draw what the same integers shifted to [0, 1000] draw,
+// the transfer function over each one's range (its points where the doubles put them).
+Outcome OffsetInteger64(vtkImageData* image)
+{
+  auto shifted = raystage_toolkit::MakeMarschnerLobb(33, VTK_LONG_LONG, 1000, 0);
+  double range[2], to[2];
+  image->GetPointData()->GetScalars()->GetRange(range);
+  shifted->GetPointData()->GetScalars()->GetRange(to);
+  range[1] = range[1] > range[0] ? range[1] : std::nextafter(range[0], 2 * range[0] + 1);
+  Scene scene = MakeScene(image, range[0], range[1]);
+  Scene reference = MakeScene(shifted);
+  MoveNodes(scene.Property, reference.Property, range[0], range[1], to[0], to[1]);
+  const Frame expected = Render(reference);
+  Check check;
+  check.Reference = &expected;
+  check.ReferenceTolerance = 0.5;
+  return Judge(scene, Expect::Image, check);
 }
 } // namespace
 
@@ -355,6 +416,23 @@ STRESS_CASE(offset, int64_1e15_plus_1000)
   Check check;
   check.Reference = &reference;
   return Judge(scene, Expect::Image, check);
+}
+STRESS_CASE(offset, int64_2e18_plus_1000)
+{
+  auto shifted = raystage_toolkit::MakeMarschnerLobb(33, VTK_LONG_LONG, 1000, 0);
+  return OffsetInteger64(OffsetIntegers<vtkLongLongArray>(shifted, 2000000000000000000LL));
+}
+STRESS_CASE(offset, uint64_2e64_minus_1001_plus_1000)
+{
+  auto shifted = raystage_toolkit::MakeMarschnerLobb(33, VTK_LONG_LONG, 1000, 0);
+  return OffsetInteger64(OffsetIntegers<vtkUnsignedLongLongArray>(
+    shifted, std::numeric_limits<unsigned long long>::max() - 1000));
+}
+STRESS_CASE(offset, int64_min_plus_1000)
+{
+  auto shifted = raystage_toolkit::MakeMarschnerLobb(33, VTK_LONG_LONG, 1000, 0);
+  return OffsetInteger64(
+    OffsetIntegers<vtkLongLongArray>(shifted, std::numeric_limits<long long>::lowest()));
 }
 STRESS_CASE(offset, float32_tiny_range_1em30)
 {
