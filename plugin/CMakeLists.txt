@@ -4,7 +4,9 @@ set(raystage_ui_interfaces)
 set(raystage_ui_sources)
 if (PARAVIEW_USE_QT)
   find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
-  # The Raystage Inspector (issue 12): a dock, hidden until opened from the View menu.
+  # The Raystage Inspector (issue 12): a dock, hidden until opened from the View menu;
+  # pqRaystageInspector connects its parts (capture, thumbnails, enlarged stage, ray
+  # trace, shader tab), each a class of its own in qt/.
   paraview_plugin_add_dock_window(
     CLASS_NAME pqRaystageInspector
     DOCK_AREA Right
@@ -15,6 +17,20 @@ if (PARAVIEW_USE_QT)
     ${raystage_dock_sources}
     qt/pqRaystageInspector.cxx
     qt/pqRaystageInspector.h
+    qt/pqRaystageDisplayUtilities.cxx
+    qt/pqRaystageDisplayUtilities.h
+    qt/pqRaystageRayTracer.cxx
+    qt/pqRaystageRayTracer.h
+    qt/pqRaystageShaderView.cxx
+    qt/pqRaystageShaderView.h
+    qt/pqRaystageStageCapture.cxx
+    qt/pqRaystageStageCapture.h
+    qt/pqRaystageStageGrid.cxx
+    qt/pqRaystageStageGrid.h
+    qt/pqRaystageStageImage.cxx
+    qt/pqRaystageStageImage.h
+    qt/pqRaystageStageView.cxx
+    qt/pqRaystageStageView.h
     qt/pqRaystagePanelInterface.cxx
     qt/pqRaystagePanelInterface.h
     qt/pqRaystageHiddenPropertyDecorator.cxx

@@ -31,20 +31,25 @@
  * "//RAYSTAGE::<Slot>: <file>" and "//RAYSTAGE::ResumeSkeleton" that bound
  * each module highlighted) and the last compile error the mapper reported.
  *
+ * The parts: pqRaystageStageCapture (capture, read, gather, write),
+ * pqRaystageStageGrid (the thumbnails), pqRaystageStageView (the enlarged stage,
+ * its legend and readout), pqRaystageRayTracer (Trace pixel) and
+ * pqRaystageShaderView (the Shader tab); this dock follows the active display,
+ * holds the controls and the status line and connects the parts.
+ *
  * Hidden at start (View menu, "Raystage Inspector"), so ParaView's layout is
  * unchanged until the user opens it.
  */
 #ifndef pqRaystageInspector_h
 #define pqRaystageInspector_h
 
+#include "StageView.h"
+
 #include <QDockWidget>
 
 #include <memory>
 
 class pqDataRepresentation;
-class vtkObject;
-class vtkRaystageMapper;
-class vtkSMProxy;
 
 class pqRaystageInspector : public QDockWidget
 {
@@ -63,42 +68,30 @@ public Q_SLOTS:
   /// Saves a picture of the panel as PNG (the path field, else a file dialog).
   void savePanelImage();
 
-protected:
-  bool eventFilter(QObject* object, QEvent* event) override;
-
 private Q_SLOTS:
   void setRepresentation(pqDataRepresentation* display);
   void onEndRender();
   void browseExportFolder();
   void updateImages();
   void selectStage(int stage);
+  /// A click in the enlarged image: traces that pixel when Trace pixel is on.
+  void tracePixel(int x, int y);
 
 private:
   Q_DISABLE_COPY(pqRaystageInspector)
 
   void buildPanel();
   QWidget* buildImagesTab();
-  QWidget* buildShaderTab();
   QWidget* buildControls();
   void connectDisplay();
   void disconnectDisplay();
   /// Enables the actions and says what the panel can do when the display is (no longer) Raystage.
   void updateAvailability();
-  /// Moves the ErrorEvent observer (the compile log) to `mapper` (nullptr: none).
-  void observeMapper(vtkRaystageMapper* mapper);
-  /// Reads the captured images (local mapper, or gathered in client/server); false if none.
-  bool readStages();
-  /// Client/server: gathers the last capture's images from the server (rank 0).
-  bool gatherStages();
-  void updateShaderTab();
-  void updateLegend(int stage);
+  /// Renders the view for the inspector (a render of its own: no auto refresh).
+  void renderView();
+  /// The channel chosen in the Channel box.
+  raystage::StageChannel channel() const;
   void setStatus(const QString& text);
-  /// The stage image pixel under a point of the enlarged image; false outside it.
-  bool enlargedPixel(const QPoint& point, int& x, int& y) const;
-  void showReadout(const QPoint& point);
-  void tracePixel(int x, int y);
-  void copyTraceIntoSource(const QString& text);
-  void onMapperError(vtkObject* caller, unsigned long event, void* data);
 
   struct pqInternals;
   std::unique_ptr<pqInternals> Internals;

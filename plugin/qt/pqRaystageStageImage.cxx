@@ -1,0 +1,45 @@
+#include "pqRaystageStageImage.h"
+
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+
+bool pqRaystageStageImage::copy(vtkImageData* image, const char* name)
+{
+  *this = pqRaystageStageImage();
+  this->Name = name ? name : "";
+  vtkFloatArray* rgba =
+    image ? vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("RGBA")) : nullptr;
+  int dims[3] = { 0, 0, 0 };
+  if (image)
+  {
+    image->GetDimensions(dims);
+  }
+  if (!rgba || rgba->GetNumberOfComponents() != 4 ||
+    rgba->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
+  {
+    return false;
+  }
+  this->Width = dims[0];
+  this->Height = dims[1];
+  this->RGBA.assign(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * rgba->GetNumberOfTuples());
+  return true;
+}
+
+raystage::ChannelRange pqRaystageStageImage::displayRange(raystage::StageChannel resolved) const
+{
+  return raystage::DisplayRange(this->RGBA.data(), this->pixelCount(), resolved);
+}
+
+QImage pqRaystageStageImage::toQImage(raystage::StageChannel channel) const
+{
+  if (this->Width <= 0 || this->Height <= 0)
+  {
+    return QImage();
+  }
+  const raystage::StageChannel resolved = this->resolve(channel);
+  QImage image(this->Width, this->Height, QImage::Format_RGBA8888);
+  raystage::StageToDisplay(this->RGBA.data(), this->Width, this->Height, resolved,
+    this->displayRange(resolved), image.bits());
+  return image;
+}
