@@ -27,6 +27,8 @@
 #include <QPixmap>
 #include <QPointer>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
@@ -49,6 +51,7 @@ struct pqRaystageInspector::pqInternals
   QPushButton* Export = nullptr;
   QLineEdit* ExportFolder = nullptr;
   QLineEdit* PanelImagePath = nullptr;
+  QScrollArea* Images = nullptr;
   pqRaystageStageGrid* Thumbnails = nullptr;
   pqRaystageStageView* StageView = nullptr;
   QLabel* TraceStatus = nullptr;
@@ -150,25 +153,42 @@ QWidget* pqRaystageInspector::buildControls()
 QWidget* pqRaystageInspector::buildImagesTab()
 {
   pqInternals& d = *this->Internals;
-  QWidget* tab = new QWidget(this);
-  tab->setObjectName("ImagesTab");
-  QVBoxLayout* layout = new QVBoxLayout(tab);
-  d.Thumbnails = new pqRaystageStageGrid(tab);
+  // The images scroll where the dock is shorter than they are (issue 24): the dock asks
+  // for little height, so opening it, capturing, enlarging or tracing never makes
+  // ParaView's main window taller; the enlarged image takes the height there is.
+  d.Images = new QScrollArea(this);
+  d.Images->setObjectName("ImagesTab");
+  d.Images->setWidgetResizable(true);
+  d.Images->setFrameShape(QFrame::NoFrame);
+  QWidget* images = new QWidget(d.Images);
+  images->setObjectName("Images");
+  QVBoxLayout* layout = new QVBoxLayout(images);
+  d.Thumbnails = new pqRaystageStageGrid(images);
   d.Thumbnails->setObjectName("Thumbnails");
   layout->addWidget(d.Thumbnails);
-  d.StageView = new pqRaystageStageView(tab);
+  d.StageView = new pqRaystageStageView(images);
   d.StageView->setObjectName("StageView");
-  layout->addWidget(d.StageView);
-  d.TraceStatus = new QLabel(tab);
+  layout->addWidget(d.StageView, 1);
+  d.TraceStatus = new QLabel(images);
   d.TraceStatus->setObjectName("TraceStatus");
   d.TraceStatus->setWordWrap(true);
+  // Room for two lines from the start: a trace does not move the images.
+  d.TraceStatus->setMinimumHeight(2 * d.TraceStatus->fontMetrics().lineSpacing());
+  d.TraceStatus->setAlignment(Qt::AlignLeft | Qt::AlignTop);
   layout->addWidget(d.TraceStatus);
-  layout->addStretch(1);
-  QObject::connect(
-    d.Thumbnails, &pqRaystageStageGrid::stageSelected, this, &pqRaystageInspector::selectStage);
+  d.Images->setWidget(images);
+  // As wide as the images with the vertical scroll bar shown: it never hides a column.
+  d.Images->setMinimumWidth(images->minimumSizeHint().width() +
+    d.Images->verticalScrollBar()->sizeHint().width());
+  QObject::connect(d.Thumbnails, &pqRaystageStageGrid::stageSelected, this,
+    [this](int stage)
+    {
+      this->selectStage(stage);
+      this->scrollToShow(this->Internals->StageView);
+    });
   QObject::connect(
     d.StageView, &pqRaystageStageView::pixelClicked, this, &pqRaystageInspector::tracePixel);
-  return tab;
+  return d.Images;
 }
 
 void pqRaystageInspector::setRepresentation(pqDataRepresentation* display)
@@ -300,6 +320,11 @@ void pqRaystageInspector::selectStage(int stage)
   d.StageView->setStage(stage, &d.Stages.stage(stage), this->channel());
 }
 
+void pqRaystageInspector::scrollToShow(QWidget* widget)
+{
+  this->Internals->Images->ensureWidgetVisible(widget, 0, 0);
+}
+
 void pqRaystageInspector::tracePixel(int x, int y)
 {
   pqInternals& d = *this->Internals;
@@ -314,6 +339,7 @@ void pqRaystageInspector::tracePixel(int x, int y)
   if (d.Tracer->copyTraceIntoSource(d.Display, message))
   {
     d.TraceStatus->setText(message);
+    this->scrollToShow(d.TraceStatus);
   }
   else
   {

@@ -37,6 +37,11 @@
  * pqRaystageShaderView (the Shader tab); this dock follows the active display,
  * holds the controls and the status line and connects the parts.
  *
+ * The images (thumbnails, enlarged stage, trace status) scroll where the dock is
+ * shorter than they are: the dock asks for little height, so it fits a small
+ * screen and never makes ParaView's main window grow (issue 24); the enlarged
+ * image takes the room there is.
+ *
  * Hidden at start (View menu, "Raystage Inspector"), so ParaView's layout is
  * unchanged until the user opens it.
  */
@@ -89,6 +94,8 @@ private:
   void updateAvailability();
   /// Renders the view for the inspector (a render of its own: no auto refresh).
   void renderView();
+  /// Where the images scroll: scrolls them so that `widget` shows.
+  void scrollToShow(QWidget* widget);
   /// The channel chosen in the Channel box.
   raystage::StageChannel channel() const;
   void setStatus(const QString& text);

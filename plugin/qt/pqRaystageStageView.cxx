@@ -1,5 +1,6 @@
 #include "pqRaystageStageView.h"
 
+#include "pqRaystageStageGrid.h"
 #include "pqRaystageStageImage.h"
 
 #include "vtkRaystageMapper.h"
@@ -7,12 +8,14 @@
 #include <QImage>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QPixmap>
 #include <QVBoxLayout>
 
 namespace
 {
-constexpr int EnlargedSize = 288;
+/// The least side of the enlarged image; below it the inspector's images scroll.
+constexpr int MinimumEnlargedSize = 2 * pqRaystageStageGrid::ThumbnailSize;
 
 /// The ramp as a bar 256 x 12.
 QImage RampImage()
@@ -29,13 +32,73 @@ QImage RampImage()
   }
   return ramp;
 }
+
+/**
+ * The enlarged image: as large as the widget allows with its aspect ratio (nearest
+ * pixel, so the stage's pixels show), centred, in a 1-pixel frame. It takes the space
+ * its layout has to give and asks for no more than MinimumEnlargedSize (issue 24:
+ * a fixed size made the dock, and so ParaView's main window, taller than the screen).
+ */
+class EnlargedImage : public QWidget
+{
+public:
+  explicit EnlargedImage(QWidget* parent)
+    : QWidget(parent)
+  {
+    this->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    this->setMouseTracking(true);
+  }
+
+  void setImage(const QImage& image)
+  {
+    this->Image = image;
+    this->update();
+  }
+
+  bool hasImage() const { return !this->Image.isNull(); }
+
+  /// Where the image is drawn (a square where there is none).
+  QRect imageRect() const
+  {
+    const QSize aspect = this->Image.isNull() ? QSize(1, 1) : this->Image.size();
+    const QSize fitted =
+      aspect.scaled(this->width() - 2, this->height() - 2, Qt::KeepAspectRatio);
+    return QRect(QPoint((this->width() - fitted.width()) / 2,
+                   (this->height() - fitted.height()) / 2),
+      fitted);
+  }
+
+  // Preferred and least size alike: in a scroll area (widgetResizable) a word-wrapped
+  // label makes the preferred height of the images the least one.
+  QSize sizeHint() const override { return this->minimumSizeHint(); }
+  QSize minimumSizeHint() const override
+  {
+    return QSize(MinimumEnlargedSize, MinimumEnlargedSize);
+  }
+
+protected:
+  void paintEvent(QPaintEvent*) override
+  {
+    QPainter painter(this);
+    const QRect rect = this->imageRect();
+    painter.setPen(this->palette().color(QPalette::WindowText));
+    painter.drawRect(rect.adjusted(-1, -1, 0, 0));
+    if (!this->Image.isNull())
+    {
+      painter.drawImage(rect, this->Image); // no smooth transform: nearest pixel
+    }
+  }
+
+private:
+  QImage Image;
+};
 } // namespace
 
 struct pqRaystageStageView::pqInternals
 {
   const pqRaystageStageImage* Image = nullptr;
   QLabel* EnlargedName = nullptr;
-  QLabel* Enlarged = nullptr;
+  EnlargedImage* Enlarged = nullptr;
   QLabel* Legend = nullptr;
   QLabel* LegendRange = nullptr;
   QLabel* Readout = nullptr;
@@ -50,24 +113,29 @@ pqRaystageStageView::pqRaystageStageView(QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
   d.EnlargedName = new QLabel(this);
   d.EnlargedName->setObjectName("EnlargedName");
+  d.EnlargedName->setMinimumHeight(d.EnlargedName->fontMetrics().lineSpacing());
   layout->addWidget(d.EnlargedName);
-  d.Enlarged = new QLabel(this);
+  d.Enlarged = new EnlargedImage(this);
   d.Enlarged->setObjectName("Enlarged");
-  d.Enlarged->setFixedSize(EnlargedSize, EnlargedSize);
-  d.Enlarged->setAlignment(Qt::AlignCenter);
-  d.Enlarged->setFrameShape(QFrame::Box);
-  d.Enlarged->setMouseTracking(true);
   d.Enlarged->installEventFilter(this);
-  layout->addWidget(d.Enlarged, 0, Qt::AlignHCenter);
+  layout->addWidget(d.Enlarged, 1);
   d.Legend = new QLabel(this);
   d.Legend->setObjectName("Legend");
   d.Legend->setPixmap(QPixmap::fromImage(RampImage()));
+  // Hidden for RGB, its room kept: the enlarged image keeps its size from stage to stage.
+  QSizePolicy legendPolicy = d.Legend->sizePolicy();
+  legendPolicy.setRetainSizeWhenHidden(true);
+  d.Legend->setSizePolicy(legendPolicy);
   d.LegendRange = new QLabel(this);
   d.LegendRange->setObjectName("LegendRange");
   layout->addWidget(d.Legend, 0, Qt::AlignHCenter);
   layout->addWidget(d.LegendRange, 0, Qt::AlignHCenter);
   d.Readout = new QLabel("Move over an image for its float RGBA.", this);
   d.Readout->setObjectName("Readout");
+  // Two lines, wrapped: a long readout neither widens the dock nor moves the image.
+  d.Readout->setWordWrap(true);
+  d.Readout->setMinimumHeight(2 * d.Readout->fontMetrics().lineSpacing());
+  d.Readout->setAlignment(Qt::AlignLeft | Qt::AlignTop);
   layout->addWidget(d.Readout);
 }
 
@@ -78,11 +146,7 @@ void pqRaystageStageView::setStage(
 {
   pqInternals& d = *this->Internals;
   d.Image = image;
-  const QImage shown = image ? image->toQImage(channel) : QImage();
-  d.Enlarged->setPixmap(shown.isNull()
-      ? QPixmap()
-      : QPixmap::fromImage(shown.scaled(
-          EnlargedSize - 2, EnlargedSize - 2, Qt::KeepAspectRatio, Qt::FastTransformation)));
+  d.Enlarged->setImage(image ? image->toQImage(channel) : QImage());
   d.EnlargedName->setText(
     QString("Enlarged: %1 (%2 x %3)")
       .arg(QString(vtkRaystageMapper::GetStageName(stage)).replace('_', ' '))
@@ -124,21 +188,14 @@ bool pqRaystageStageView::eventFilter(QObject* object, QEvent* event)
 bool pqRaystageStageView::enlargedPixel(const QPoint& point, int& x, int& y) const
 {
   const pqInternals& d = *this->Internals;
-  const QPixmap pixmap = d.Enlarged->pixmap(Qt::ReturnByValue);
-  if (!d.Image || pixmap.isNull() || d.Image->Width <= 0)
+  const QRect shown = d.Enlarged->imageRect();
+  if (!d.Image || !d.Enlarged->hasImage() || d.Image->Width <= 0 || !shown.contains(point))
   {
     return false;
   }
-  // The pixmap is centred in the label.
-  const QPoint corner((d.Enlarged->width() - pixmap.width()) / 2,
-    (d.Enlarged->height() - pixmap.height()) / 2);
-  const QPoint p = point - corner;
-  if (p.x() < 0 || p.y() < 0 || p.x() >= pixmap.width() || p.y() >= pixmap.height())
-  {
-    return false;
-  }
-  x = p.x() * d.Image->Width / pixmap.width();
-  y = d.Image->Height - 1 - p.y() * d.Image->Height / pixmap.height(); // row 0 at the bottom
+  const QPoint p = point - shown.topLeft();
+  x = p.x() * d.Image->Width / shown.width();
+  y = d.Image->Height - 1 - p.y() * d.Image->Height / shown.height(); // row 0 at the bottom
   return true;
 }
 

@@ -4,8 +4,10 @@
  *          the inspector's channel, the ramp's legend and range for scalar
  *          channels, and the float RGBA under the cursor.
  *
- * A click in the image reports the stage image's pixel (pixelClicked, row 0 at
- * the bottom), which the inspector traces when Trace pixel is on.
+ * The image is as large as the view's room allows (at least twice a thumbnail),
+ * nearest pixel, aspect ratio kept. A click in it reports the stage image's
+ * pixel (pixelClicked, row 0 at the bottom), which the inspector traces when
+ * Trace pixel is on.
  */
 #ifndef pqRaystageStageView_h
 #define pqRaystageStageView_h

@@ -128,3 +128,37 @@ if (PVSERVER_EXECUTABLE AND MPIEXEC_EXECUTABLE AND Python3_Interpreter_FOUND AND
       TIMEOUT 300)
   endforeach ()
 endif ()
+
+# The Raystage Inspector fits the screen (issue 24, item 4): on an Xvfb screen of its own
+# (1280x800, 1920x1080) with ParaView's main window as large as the screen, the inspector
+# opened, a capture, the final colour enlarged and a pixel traced; RunInspectorScreenFit.py
+# reads the main window's size all along (xwininfo) and fails the test if it ever grows
+# past the screen (before the fix it grew to 1139 pixels). Per screen: the enlarged
+# image's width and height (it takes the height the dock has: the least, 192, where the
+# images scroll), the click in its middle and the traced ray's samples.
+find_program(XVFB_EXECUTABLE NAMES Xvfb)
+find_program(XWININFO_EXECUTABLE NAMES xwininfo)
+if (XVFB_EXECUTABLE AND XWININFO_EXECUTABLE AND Python3_Interpreter_FOUND)
+  set(fit_1280x800 388 192 194 96 14)
+  set(fit_1920x1080 402 205 201 102 14)
+  foreach (screen IN ITEMS 1280x800 1920x1080)
+    set(FIT_SCREEN ${screen})
+    list(GET fit_${screen} 0 FIT_ENLARGED_WIDTH)
+    list(GET fit_${screen} 1 FIT_ENLARGED_HEIGHT)
+    list(GET fit_${screen} 2 FIT_TRACE_X)
+    list(GET fit_${screen} 3 FIT_TRACE_Y)
+    list(GET fit_${screen} 4 FIT_TRACE_SAMPLES)
+    configure_file(TestRaystageInspectorScreenFitGUI.xml.in
+      "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorScreenFit${screen}GUI.xml" @ONLY)
+    add_test(NAME gui.TestRaystageInspectorScreenFit${screen}
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunInspectorScreenFit.py"
+        --paraview "${PARAVIEW_EXECUTABLE}" --plugin-dir "$<TARGET_FILE_DIR:Raystage>"
+        --xml "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorScreenFit${screen}GUI.xml"
+        --screen ${screen} --out "${gui_output}/inspector-fit-${screen}"
+        --xvfb "${XVFB_EXECUTABLE}" --xwininfo "${XWININFO_EXECUTABLE}")
+    set_tests_properties(gui.TestRaystageInspectorScreenFit${screen} PROPERTIES
+      PASS_REGULAR_EXPRESSION "PASSED"
+      FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError"
+      TIMEOUT 300)
+  endforeach ()
+endif ()
