@@ -121,14 +121,14 @@ def main():
     print(output, flush=True)
     print("screen %dx%d, largest main window %dx%d" % (width, height, largest[0], largest[1]),
           flush=True)
-    failed = [f for f in FAILURES if f in output]
-    if "is finished. Success =  true" not in output or failed:
-        raise RuntimeError("the GUI playback failed: %s" % (", ".join(failed) or "not finished"))
     if largest[1] == 0:
         raise RuntimeError("no ParaView main window was seen")
     if largest[1] > height or largest[0] > width:
         raise RuntimeError("the main window grew past the %dx%d screen: %dx%d"
                            % (width, height, largest[0], largest[1]))
+    failed = [f for f in FAILURES if f in output]
+    if "is finished. Success =  true" not in output or failed:
+        raise RuntimeError("the GUI playback failed: %s" % (", ".join(failed) or "not finished"))
     print("PASSED")
 
 
