@@ -1,5 +1,7 @@
 # The test-only helpers (RaystageTestUtilities, over RaystageToolkit).
 add_subdirectory(common)
+# Plain C++ unit tests of libraries/Core and libraries/Images (no VTK, no GL).
+add_subdirectory(core)
 add_subdirectory(cxx)
 add_subdirectory(python)
 # The hostile-input suite (raystage-stress, run_stress.py).

@@ -1,4 +1,4 @@
-# C++ tests: VTK regression-image tests against committed baselines
+# C++ VTK tests (GL): regression-image tests against committed baselines
 # (testing/baselines/<Test>.png) and plain checks that print their figures.
 set(regression_tests
   TestRaystageBox
@@ -86,24 +86,3 @@ foreach (test IN LISTS plain_tests)
 endforeach ()
 set_tests_properties(cxx.TestRaystageRealData PROPERTIES SKIP_RETURN_CODE 125)
 set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_CODE 125)
-
-# The math core alone: no VTK, no GL.
-add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
-  TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx TestPreIntegration.cxx
-  TestBrickLayout.cxx TestReferenceRayTrace.cxx TestReferenceComponents.cxx TestStageView.cxx
-  TestScreenRectangle.cxx CheckStageExports.cxx)
-target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
-add_test(NAME core.TestConvexProxy COMMAND RaystageCoreTests TestConvexProxy)
-add_test(NAME core.TestBlockGrid COMMAND RaystageCoreTests TestBlockGrid)
-add_test(NAME core.TestPreIntegration COMMAND RaystageCoreTests TestPreIntegration)
-add_test(NAME core.TestBrickLayout COMMAND RaystageCoreTests TestBrickLayout)
-add_test(NAME core.TestReferenceRayTrace COMMAND RaystageCoreTests TestReferenceRayTrace)
-add_test(NAME core.TestReferenceComponents COMMAND RaystageCoreTests TestReferenceComponents)
-add_test(NAME core.TestStageView COMMAND RaystageCoreTests TestStageView)
-add_test(NAME core.TestScreenRectangle COMMAND RaystageCoreTests TestScreenRectangle)
-foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
-    TestReferenceOpacityCrossing
-    TestImageMetrics)
-  add_test(NAME core.${test} COMMAND RaystageCoreTests ${test})
-  set_tests_properties(core.${test} PROPERTIES WORKING_DIRECTORY "${temporary}")
-endforeach ()
