@@ -20,3 +20,8 @@ add_executable(raystage-first-render raystage-first-render.cxx)
 target_link_libraries(raystage-first-render PRIVATE
   RaystageToolkit Raystage::Rendering Raystage::ProxyGeometry Raystage::Volume ${bench_modules})
 vtk_module_autoinit(TARGETS raystage-first-render MODULES ${bench_modules} Raystage::Rendering)
+
+# raystage-block-timings: the empty-space skipping core's times on a 256^3 volume
+# (block grids, classification, distance field, tight proxy); plain C++, no VTK or GL.
+add_executable(raystage-block-timings raystage-block-timings.cxx)
+target_link_libraries(raystage-block-timings PRIVATE RaystageCore)

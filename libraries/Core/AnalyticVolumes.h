@@ -7,6 +7,10 @@
 #ifndef RaystageAnalyticVolumes_h
 #define RaystageAnalyticVolumes_h
 
+#include <glm/glm.hpp>
+
+#include <vector>
+
 namespace raystage
 {
 /**
@@ -14,6 +18,21 @@ namespace raystage
  * [-1,1]^3, with values in [0,1]; fM = 6 and alpha = 0.25 are the standard choice.
  */
 double MarschnerLobb(double x, double y, double z, double fM = 6.0, double alpha = 0.25);
+
+/// A gaussian blob of a sparse volume: centre in voxels, standard deviation in voxels, peak.
+struct GaussianBlob
+{
+  glm::dvec3 Center;
+  double Sigma;
+  double Amplitude;
+};
+
+/**
+ * A dims volume (x fastest), zero but for the blobs: their sum clamped to 1,
+ * each cut off at 5 sigma (below 1e-5). Values in [0,1].
+ */
+std::vector<float> SampleGaussianBlobs(
+  const glm::ivec3& dims, const std::vector<GaussianBlob>& blobs);
 } // namespace raystage
 
 #endif

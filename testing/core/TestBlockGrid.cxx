@@ -1,20 +1,19 @@
 // Empty-space skipping core without VTK or GL: the block min-max grid against brute force,
 // conservative classification (1D, 2D, pre-integrated) against GPU-style lookups at random
-// samples and segments, the Chebyshev distance field, the tight 26-DOP proxy, and timings
-// for a 256^3 volume (printed, not asserted).
+// samples and segments, the Chebyshev distance field and the tight 26-DOP proxy. The
+// timings of a 256^3 volume are bench/raystage-block-timings.
+#include "AnalyticVolumes.h"
 #include "BlockClassification.h"
 #include "BlockMinMaxGrid.h"
 #include "TightProxy.h"
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 namespace
@@ -111,37 +110,12 @@ Volume RandomVolume(const glm::ivec3& dims, std::mt19937& rng)
   return volume;
 }
 
-struct Blob
-{
-  glm::dvec3 Center;
-  double Sigma;
-  double Amplitude;
-};
+using Blob = GaussianBlob;
 
 /// Mostly zero: a few gaussian blobs (values in [0,1]).
 Volume BlobVolume(const glm::ivec3& dims, const std::vector<Blob>& blobs)
 {
-  Volume volume{ dims, std::vector<float>(static_cast<size_t>(dims.x) * dims.y * dims.z, 0.0f) };
-  for (const Blob& blob : blobs)
-  {
-    const int reach = static_cast<int>(std::ceil(5.0 * blob.Sigma)); // exp(-12.5): below 1e-5
-    const glm::ivec3 lo = glm::max(glm::ivec3(blob.Center) - reach, 0);
-    const glm::ivec3 hi = glm::min(glm::ivec3(blob.Center) + reach, dims - 1);
-    for (int z = lo.z; z <= hi.z; ++z)
-    {
-      for (int y = lo.y; y <= hi.y; ++y)
-      {
-        for (int x = lo.x; x <= hi.x; ++x)
-        {
-          const glm::dvec3 d = glm::dvec3(x, y, z) - blob.Center;
-          float& v = volume.Values[(static_cast<size_t>(z) * dims.y + y) * dims.x + x];
-          v = std::min(1.0f,
-            v + static_cast<float>(blob.Amplitude * std::exp(-glm::dot(d, d) / (2 * blob.Sigma * blob.Sigma))));
-        }
-      }
-    }
-  }
-  return volume;
+  return Volume{ dims, SampleGaussianBlobs(dims, blobs) };
 }
 
 /// Every block whose region, grown by (almost) one voxel, contains the voxel position p:
@@ -802,111 +776,6 @@ int CheckTightProxy(const BlockOccupancy& sparse)
   return Report(ok, "tight proxy contains the occupied blocks, smaller than the cube; box; empty");
 }
 
-// ---- timings ----------------------------------------------------------------------------
-
-double MillisecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-int PrintTimings256()
-{
-  using Clock = std::chrono::steady_clock;
-  const glm::ivec3 dims(256);
-  const Volume volume = BlobVolume(dims,
-    { { { 60, 70, 80 }, 12.0, 1.0 }, { { 180, 160, 90 }, 16.0, 0.8 }, { { 128, 200, 190 }, 9.0, 0.9 },
-      { { 200, 60, 200 }, 14.0, 0.6 }, { { 90, 180, 40 }, 7.0, 1.0 } });
-  BlockGridOptions options;
-  auto start = Clock::now();
-  const BlockMinMaxGrid values = BlockMinMaxGrid::Build(volume.Values.data(), dims, options);
-  const double buildMs = MillisecondsSince(start);
-  options.Threads = 1;
-  start = Clock::now();
-  BlockMinMaxGrid::Build(volume.Values.data(), dims, options);
-  const double buildSerialMs = MillisecondsSince(start);
-  options.Threads = 0;
-  options.GradientMagnitude = true;
-  start = Clock::now();
-  const BlockMinMaxGrid withGradient = BlockMinMaxGrid::Build(volume.Values.data(), dims, options);
-  const double buildGradientMs = MillisecondsSince(start);
-  // The same from a slab source that copies slabs (as the VTK side reads its array).
-  const size_t slice = static_cast<size_t>(dims.x) * dims.y;
-  const BlockMinMaxGrid::SlabSource source = [&volume, slice](int zFirst, int zCount, float* out) {
-    std::copy_n(volume.Values.data() + zFirst * slice, zCount * slice, out);
-  };
-  start = Clock::now();
-  BlockMinMaxGrid::Build(source, dims, options);
-  const double slabGradientMs = MillisecondsSince(start);
-  options.GradientMagnitude = false;
-  start = Clock::now();
-  BlockMinMaxGrid::Build(source, dims, options);
-  const double slabMs = MillisecondsSince(start);
-
-  std::vector<float> ramp(256, 0.0f);
-  for (int k = 77; k < 256; ++k) // u >= 0.3
-  {
-    ramp[k] = 0.5f;
-  }
-  const OpacityTable1D table1D(ramp);
-  const int repeats = 20;
-  BlockOccupancy occupancy;
-  start = Clock::now();
-  for (int i = 0; i < repeats; ++i)
-  {
-    occupancy = ClassifyBlocks(values, table1D);
-  }
-  const double classify1DMs = MillisecondsSince(start) / repeats;
-
-  std::vector<float> band(64 * 64, 0.0f);
-  for (int j = 0; j < 64; ++j)
-    for (int i = 20; i < 64; ++i)
-      band[j * 64 + i] = 0.5f;
-  const OpacityTable2D table2D(band, 64, 64, {}, TableMapping::FromRange(0.0, 0.1));
-  BlockOccupancy occupancy2D;
-  start = Clock::now();
-  for (int i = 0; i < repeats; ++i)
-  {
-    occupancy2D = ClassifyBlocks(withGradient, table2D);
-  }
-  const double classify2DMs = MillisecondsSince(start) / repeats;
-
-  BlockOccupancy occupancyPI;
-  start = Clock::now();
-  for (int i = 0; i < repeats; ++i)
-  {
-    occupancyPI = ClassifyBlocksPreIntegrated(values, table1D, 128);
-  }
-  const double classifyPIMs = MillisecondsSince(start) / repeats;
-
-  std::vector<uint8_t> distance;
-  start = Clock::now();
-  for (int i = 0; i < repeats; ++i)
-  {
-    distance = ComputeEmptyBlockDistance(occupancy);
-  }
-  const double distanceMs = MillisecondsSince(start) / repeats;
-  const int farthest = *std::max_element(distance.begin(), distance.end());
-
-  start = Clock::now();
-  const ConvexProxy hull = ComputeTightProxy(occupancy);
-  const double hullMs = MillisecondsSince(start);
-  const double hullVolume = SignedVolume(hull.Triangulate());
-
-  const glm::ivec3 blocks = values.GetLayout().BlockDims;
-  std::printf("256^3 (%dx%dx%d blocks of 8), %u hardware threads:\n", blocks.x, blocks.y, blocks.z,
-    std::thread::hardware_concurrency());
-  std::printf("  build values %.1f ms (1 thread %.1f ms), with gradient magnitude %.1f ms\n", buildMs,
-    buildSerialMs, buildGradientMs);
-  std::printf("  from a slab source (copies): values %.1f ms, with gradient magnitude %.1f ms\n",
-    slabMs, slabGradientMs);
-  std::printf("  classify 1D %.3f ms (%.1f%% empty), 2D %.3f ms (%.1f%% empty), "
-              "pre-integrated %.3f ms (%.1f%% empty)\n",
-    classify1DMs, 100 * occupancy.GetEmptyFraction(), classify2DMs,
-    100 * occupancy2D.GetEmptyFraction(), classifyPIMs, 100 * occupancyPI.GetEmptyFraction());
-  std::printf("  distance field %.3f ms (largest %d blocks), tight proxy %.3f ms (volume %.3f)\n",
-    distanceMs, farthest, hullMs, hullVolume);
-  return 0;
-}
 } // namespace
 
 int TestBlockGrid(int, char*[])
@@ -940,7 +809,6 @@ int TestBlockGrid(int, char*[])
   const BlockOccupancy occupancy = ClassifyBlocks(grid, OpacityTable1D(ramp));
   failures += CheckDistanceField(occupancy);
   failures += CheckTightProxy(occupancy);
-  failures += PrintTimings256();
   std::printf("%s\n", failures == 0 ? "all ok" : "FAILED");
   return failures == 0 ? 0 : 1;
 }
