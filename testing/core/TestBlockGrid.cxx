@@ -147,6 +147,58 @@ std::vector<glm::ivec3> BlocksNear(const BlockLayout& layout, const glm::dvec3& 
 
 // ---- min-max grid ---------------------------------------------------------------------
 
+/// A block's value range and largest gradient length by brute force over its points and a
+/// one-point apron.
+void BruteForceBlockRanges(const Volume& volume, const BlockLayout& layout, const glm::ivec3& block,
+  const glm::dmat3& gradientTransform, double& vmin, double& vmax, double& gmax)
+{
+  const glm::ivec3 lo = glm::max(layout.FirstPoint(block) - 1, 0);
+  const glm::ivec3 hi = glm::min(layout.LastPoint(block) + 1, volume.Dims - 1);
+  vmin = 1e30, vmax = -1e30, gmax = 0.0;
+  for (int z = lo.z; z <= hi.z; ++z)
+    for (int y = lo.y; y <= hi.y; ++y)
+      for (int x = lo.x; x <= hi.x; ++x)
+      {
+        vmin = std::min(vmin, volume.At(x, y, z));
+        vmax = std::max(vmax, volume.At(x, y, z));
+        gmax = std::max(gmax, glm::length(volume.Gradient(glm::dvec3(x, y, z), gradientTransform)));
+      }
+}
+
+/// The worst excesses of random samples over a block's ranges.
+struct SampleExcess
+{
+  double Value = 0.0;
+  double Gradient = 0.0;
+  double SlackLow = 0.0; // how much of the gradient box lower bound is used (tightness)
+};
+
+/// Random samples within one voxel of the block's region stay in its ranges.
+void SampleWithinRanges(const Volume& volume, const BlockLayout& layout, const glm::ivec3& block,
+  const glm::dmat3& gradientTransform, const ValueRange& value, const ValueRange& gradient,
+  std::mt19937& rng, SampleExcess& excess)
+{
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const glm::dvec3 first = glm::max(glm::dvec3(layout.FirstPoint(block)) - 1.0, glm::dvec3(0.0));
+  const glm::dvec3 last =
+    glm::min(glm::dvec3(layout.LastPoint(block)) + 1.0, glm::dvec3(volume.Dims - 1));
+  for (int i = 0; i < 400; ++i)
+  {
+    const glm::dvec3 p = first + (last - first) * glm::dvec3(unit(rng), unit(rng), unit(rng));
+    const double v = volume.Sample(p);
+    const double g = glm::length(volume.Gradient(p, gradientTransform));
+    excess.Value = std::max({ excess.Value, value.Min - v, v - value.Max });
+    excess.Gradient = std::max({ excess.Gradient, gradient.Min - g, g - gradient.Max });
+    excess.SlackLow = std::max(excess.SlackLow, static_cast<double>(gradient.Min));
+  }
+}
+
+/// Whether two ranges are equal bit for bit (no NaN in ranges).
+bool SameRange(const ValueRange& a, const ValueRange& b)
+{
+  return a.Min == b.Min && a.Max == b.Max;
+}
+
 int CheckRangesAgainstBruteForce(
   const glm::ivec3& dims, int blockSize, const glm::mat3& transform, const char* what)
 {
@@ -164,52 +216,26 @@ int CheckRangesAgainstBruteForce(
   bool ok = dims != glm::ivec3(37, 20, 9) || layout.BlockDims == glm::ivec3(5, 3, 1); // ceil(36/8)...
 
   const glm::dmat3 gradientTransform(transform);
-  double worstValue = 0.0;
-  double worstGradient = 0.0;
-  double slackLow = 0.0; // how much of the gradient box lower bound is used (tightness)
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  SampleExcess excess;
   for (size_t index = 0; index < layout.GetNumberOfBlocks(); ++index)
   {
     const glm::ivec3 block = layout.BlockOfIndex(index);
-    // Brute force: points of the block and a one-point apron.
-    const glm::ivec3 lo = glm::max(layout.FirstPoint(block) - 1, 0);
-    const glm::ivec3 hi = glm::min(layout.LastPoint(block) + 1, dims - 1);
-    double vmin = 1e30, vmax = -1e30, gmax = 0.0;
-    for (int z = lo.z; z <= hi.z; ++z)
-      for (int y = lo.y; y <= hi.y; ++y)
-        for (int x = lo.x; x <= hi.x; ++x)
-        {
-          vmin = std::min(vmin, volume.At(x, y, z));
-          vmax = std::max(vmax, volume.At(x, y, z));
-          gmax = std::max(gmax, glm::length(volume.Gradient(glm::dvec3(x, y, z), gradientTransform)));
-        }
+    double vmin, vmax, gmax;
+    BruteForceBlockRanges(volume, layout, block, gradientTransform, vmin, vmax, gmax);
     const ValueRange value = grid.GetValueRanges()[index];
     const ValueRange gradient = grid.GetGradientMagnitudeRanges()[index];
     ok = ok && value.Min == static_cast<float>(vmin) && value.Max == static_cast<float>(vmax);
     ok = ok && std::abs(gradient.Max - gmax) < 1e-5 && gradient.Min >= 0.0f &&
       gradient.Min <= gradient.Max;
-    ok = ok && value.Min == serial.GetValueRanges()[index].Min &&
-      value.Max == serial.GetValueRanges()[index].Max &&
-      gradient.Min == serial.GetGradientMagnitudeRanges()[index].Min &&
-      gradient.Max == serial.GetGradientMagnitudeRanges()[index].Max;
-    // Random samples within one voxel of the block's region stay in its ranges.
-    const glm::dvec3 first = glm::max(glm::dvec3(layout.FirstPoint(block)) - 1.0, glm::dvec3(0.0));
-    const glm::dvec3 last = glm::min(glm::dvec3(layout.LastPoint(block)) + 1.0, glm::dvec3(dims - 1));
-    for (int i = 0; i < 400; ++i)
-    {
-      const glm::dvec3 p = first + (last - first) * glm::dvec3(unit(rng), unit(rng), unit(rng));
-      const double v = volume.Sample(p);
-      const double g = glm::length(volume.Gradient(p, gradientTransform));
-      worstValue = std::max({ worstValue, value.Min - v, v - value.Max });
-      worstGradient = std::max({ worstGradient, gradient.Min - g, g - gradient.Max });
-      slackLow = std::max(slackLow, static_cast<double>(gradient.Min));
-    }
+    ok = ok && SameRange(value, serial.GetValueRanges()[index]) &&
+      SameRange(gradient, serial.GetGradientMagnitudeRanges()[index]);
+    SampleWithinRanges(volume, layout, block, gradientTransform, value, gradient, rng, excess);
   }
-  ok = ok && worstValue <= 1e-6 && worstGradient <= 1e-5;
+  ok = ok && excess.Value <= 1e-6 && excess.Gradient <= 1e-5;
   std::printf("%s: %zu blocks of %d over %dx%dx%d, worst value excess %.2g, worst gradient "
               "excess %.2g, largest gradient lower bound %.3f\n",
-    what, layout.GetNumberOfBlocks(), blockSize, dims.x, dims.y, dims.z, worstValue, worstGradient,
-    slackLow);
+    what, layout.GetNumberOfBlocks(), blockSize, dims.x, dims.y, dims.z, excess.Value,
+    excess.Gradient, excess.SlackLow);
   return Report(ok, what);
 }
 
@@ -243,10 +269,7 @@ void ExactBlockRanges(const Volume& volume, const BlockLayout& layout, const glm
 
 bool SameRanges(const std::vector<ValueRange>& a, const std::vector<ValueRange>& b)
 {
-  return a.size() == b.size() &&
-    std::equal(a.begin(), a.end(), b.begin(), [](const ValueRange& p, const ValueRange& q) {
-      return p.Min == q.Min && p.Max == q.Max; // bit for bit (no NaN in ranges)
-    });
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), SameRange);
 }
 
 /// The grid built from a slab source (several slab depths and thread counts) against the
