@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+class vtkActor;
 class vtkCallbackCommand;
 class vtkImageData;
 class vtkObject;
@@ -92,6 +93,10 @@ struct SharedVolume
  * distance of two of its smallest spacings.
  */
 std::vector<SharedVolume> LoadSharedVolumes(const std::string& directory);
+
+/// An opaque sphere (vtkSphereSource, resolution in theta and phi) as an actor.
+vtkSmartPointer<vtkActor> MakeSphereActor(
+  double x, double y, double z, double radius, int resolution);
 
 /// The text of testing/glsl/<name> (GLSL the tests feed to overrides), or "".
 std::string ReadTestShader(const std::string& name);

@@ -10,7 +10,6 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkImageData.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkRaystageBoxEntryExit.h"
 #include "vtkRaystageEntryExitPoints.h"
 #include "vtkRaystageMapper.h"
@@ -18,7 +17,6 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
-#include "vtkSphereSource.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
 
@@ -27,20 +25,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkActor> MakeSphere()
-{
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetCenter(0.2, 0.1, 0.85);
-  sphere->SetRadius(0.5);
-  sphere->SetThetaResolution(48);
-  sphere->SetPhiResolution(48);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(sphere->GetOutputPort());
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  return actor;
-}
-
 // Median ms per frame over frames that each orbit the camera a little.
 double MovingMilliseconds(vtkRenderWindow* window, vtkRenderer* ren, int frames)
 {
@@ -68,7 +52,7 @@ int TestRaystageEntryExitProviders(int, char*[])
   mapper->SetEmptySpaceSkipping(false); // no tight hull: the box provider applies
   auto window = raystage_test::RenderVolumeScene(mapper, image, 256, 30, 20);
   vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
-  auto sphere = MakeSphere();
+  auto sphere = raystage_test::MakeSphereActor(0.2, 0.1, 0.85, 0.5, 48);
   vtkNew<vtkRaystageEntryExitPoints> rasteriser;
   int failures = 0;
   for (int view = 0; view < 3; ++view)

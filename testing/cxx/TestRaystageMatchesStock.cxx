@@ -7,10 +7,8 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkImageData.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSphereSource.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -36,15 +34,7 @@ int TestRaystageMatchesStock(int, char*[])
 
   vtkRenderer* ren;
   auto window = raystage_test::MakeWindow(512, 512, &ren);
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetCenter(0.2, 0.1, 0.85);
-  sphere->SetRadius(0.5);
-  sphere->SetThetaResolution(48);
-  sphere->SetPhiResolution(48);
-  vtkNew<vtkPolyDataMapper> sphereMapper;
-  sphereMapper->SetInputConnection(sphere->GetOutputPort());
-  vtkNew<vtkActor> sphereActor;
-  sphereActor->SetMapper(sphereMapper);
+  auto sphereActor = raystage_test::MakeSphereActor(0.2, 0.1, 0.85, 0.5, 48);
 
   int failures = 0;
   for (int view = 0; view < 3; ++view)

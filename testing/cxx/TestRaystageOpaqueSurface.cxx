@@ -6,13 +6,11 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkImageData.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSphereSource.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -24,15 +22,7 @@ int TestRaystageOpaqueSurface(int argc, char* argv[])
   auto property = raystage_test::MakeProperty(0.0, 1.0, 0.3);
   auto volume = raystage_test::MakeVolume(mapper, property);
 
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetCenter(0.2, 0.1, -0.65);
-  sphere->SetRadius(0.5);
-  sphere->SetThetaResolution(48);
-  sphere->SetPhiResolution(48);
-  vtkNew<vtkPolyDataMapper> sphereMapper;
-  sphereMapper->SetInputConnection(sphere->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(sphereMapper);
+  auto actor = raystage_test::MakeSphereActor(0.2, 0.1, -0.65, 0.5, 48);
   actor->GetProperty()->SetColor(0.9, 0.9, 0.9);
 
   vtkRenderer* ren;

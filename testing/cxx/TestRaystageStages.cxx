@@ -17,6 +17,7 @@
 //   crossing (raystage::ReferenceOpacityCrossing, as cxx.TestRaystageDepth), and
 //   (WriteDepth on) equals the depth buffer the frame wrote.
 // - WriteStages writes 9 EXR + 9 PNG files; the EXR reads back equal.
+#include "RaystageReferenceView.h"
 #include "RaystageTestUtilities.h"
 #include "vtkRaystageReferenceUtilities.h"
 #include "vtkRaystageStageFiles.h"
@@ -25,7 +26,6 @@
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
 #include "vtkRaystageEntryExitProvider.h"
 #include "vtkRaystageMapper.h"
@@ -249,14 +249,8 @@ int CheckDepthAgainstReference(vtkRaystageMapper* mapper, vtkImageData* image, v
   {
     return Fail(("reference transfer function: " + error).c_str());
   }
-  int dims[3];
-  image->GetDimensions(dims);
-  const raystage::ReferenceVolume values =
-    ref::MakeVolume(dims, image->GetPointData()->GetScalars(), false, 0);
-  vtkNew<vtkMatrix4x4> textureToWorld;
-  vtkRaystageProxyGeometry::ComputeTextureToData(image, textureToWorld);
-  const raystage::ReferenceCamera refCamera = ref::MakeCamera(camera, size, size, textureToWorld);
-  const glm::dvec3 toIndex(dims[0] - 1, dims[1] - 1, dims[2] - 1);
+  const raystage_test::ReferenceView view =
+    raystage_test::MakeReferenceView(image, camera, size, size);
   const double stepVoxels = 1.0 / mapper->GetSamplingRate();
   const float* depth = Texels(mapper, Mapper::STAGE_DEPTH);
   int both = 0, disagree = 0, beyondStep = 0;
@@ -267,16 +261,13 @@ int CheckDepthAgainstReference(vtkRaystageMapper* mapper, vtkImageData* image, v
     {
       const float* d = depth + 4 * (static_cast<size_t>(y) * size + x);
       glm::dvec3 expected;
-      const bool cpu = raystage::ReferenceOpacityCrossing(
-        values, tf, refCamera, x, y, mapper->GetDepthThreshold(), 16.0, expected);
+      const bool cpu = raystage::ReferenceOpacityCrossing(view.Values, tf, view.Camera, x, y,
+        mapper->GetDepthThreshold(), 16.0, expected);
       const bool gpu = d[3] > 0.5f;
       disagree += gpu != cpu ? 1 : 0;
       if (gpu && cpu)
       {
-        const glm::dvec4 ndc((x + 0.5) / size * 2.0 - 1.0, (y + 0.5) / size * 2.0 - 1.0,
-          2.0 * d[0] - 1.0, 1.0);
-        const glm::dvec4 h = refCamera.ClipToTexture * ndc;
-        const double steps = glm::length((glm::dvec3(h) / h.w - expected) * toIndex) / stepVoxels;
+        const double steps = view.Steps(view.DepthToTexture(x, y, d[0]), expected, stepVoxels);
         ++both;
         maxSteps = std::max(maxSteps, steps);
         beyondStep += steps > 1.0 ? 1 : 0;
