@@ -104,20 +104,11 @@ vtkSmartPointer<vtkImageData> MakeVolume(int n)
 /// A 64 x 64 2D transfer function: opaque above a value of 0.2 and a gradient of 0.02.
 vtkSmartPointer<vtkImageData> MakeFunction2D()
 {
-  auto function = vtkSmartPointer<vtkImageData>::New();
-  function->SetDimensions(64, 64, 1);
-  function->AllocateScalars(VTK_FLOAT, 4);
-  vtkDataArray* rgba = function->GetPointData()->GetScalars();
-  for (int j = 0; j < 64; ++j)
-  {
-    for (int i = 0; i < 64; ++i)
-    {
-      const double a = i > 12 && j > 1 ? 0.3 : 0.0;
-      const double tuple[4] = { 1.0, 0.5, 0.2, a };
-      rgba->SetTuple(j * 64 + i, tuple);
-    }
-  }
-  return function;
+  return raystage_toolkit::MakeTransferFunction2D(64, 64, [](int i, int j, float rgba[4]) {
+    const double a = i > 12 && j > 1 ? 0.3 : 0.0;
+    const double tuple[4] = { 1.0, 0.5, 0.2, a };
+    std::copy(tuple, tuple + 4, rgba);
+  });
 }
 
 /// Seconds of the first render; VmRSS/VmHWM read right after it (the scene still alive).

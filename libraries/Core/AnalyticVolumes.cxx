@@ -14,6 +14,20 @@ double MarschnerLobb(double x, double y, double z, double fM, double alpha)
   return (1.0 - std::sin(pi * z / 2.0) + alpha * (1.0 + rhoR)) / (2.0 * (1.0 + alpha));
 }
 
+double ThreeBlobs(const double x[3])
+{
+  const double centres[3][4] = { { -0.5, -0.4, 0.2, 0.18 }, { 0.45, 0.3, -0.3, 0.22 },
+    { 0.1, 0.55, 0.6, 0.12 } };
+  double v = 0.0;
+  for (const auto& c : centres)
+  {
+    const double d2 =
+      std::pow(x[0] - c[0], 2) + std::pow(x[1] - c[1], 2) + std::pow(x[2] - c[2], 2);
+    v += std::exp(-d2 / (2 * c[3] * c[3]));
+  }
+  return std::max(std::min(v, 1.0) - 0.01, 0.0) / 0.99;
+}
+
 std::vector<float> SampleGaussianBlobs(
   const glm::ivec3& dims, const std::vector<GaussianBlob>& blobs)
 {

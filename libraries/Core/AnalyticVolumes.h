@@ -19,6 +19,12 @@ namespace raystage
  */
 double MarschnerLobb(double x, double y, double z, double fM = 6.0, double alpha = 0.25);
 
+/**
+ * Three gaussian blobs at x in [-1,1]^3, cut to exactly zero where they fall
+ * below 1% (values in [0,1]): most 8^3 blocks of a sampling of it are empty.
+ */
+double ThreeBlobs(const double x[3]);
+
 /// A gaussian blob of a sparse volume: centre in voxels, standard deviation in voxels, peak.
 struct GaussianBlob
 {

@@ -2,6 +2,7 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -101,5 +102,24 @@ vtkSmartPointer<vtkVolumeProperty> MakeParaViewLikeProperty(
     *description = s.str();
   }
   return MakeProperty(color, opacity, unitDistance);
+}
+
+vtkSmartPointer<vtkImageData> MakeTransferFunction2D(
+  int width, int height, const TransferFunction2DFill& fill)
+{
+  auto function = vtkSmartPointer<vtkImageData>::New();
+  function->SetDimensions(width, height, 1);
+  function->AllocateScalars(VTK_FLOAT, 4);
+  auto* rgba = vtkFloatArray::SafeDownCast(function->GetPointData()->GetScalars());
+  for (int j = 0; j < height; ++j)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      float c[4] = { 0, 0, 0, 0 };
+      fill(i, j, c);
+      rgba->SetTypedTuple(static_cast<vtkIdType>(j) * width + i, c);
+    }
+  }
+  return function;
 }
 } // namespace raystage_toolkit

@@ -8,6 +8,7 @@
 
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <string>
 
 class vtkColorTransferFunction;
@@ -43,6 +44,17 @@ vtkSmartPointer<vtkVolumeProperty> MakeSparseProperty(int n, double valueScale =
  */
 vtkSmartPointer<vtkVolumeProperty> MakeParaViewLikeProperty(
   vtkImageData* image, std::string* description = nullptr);
+
+/// Sets the RGBA of pixel (i, j) of a 2D transfer function (it comes in as 0, 0, 0, 0).
+using TransferFunction2DFill = std::function<void(int i, int j, float rgba[4])>;
+
+/**
+ * A 2D transfer function (vtkVolumeProperty::SetTransferFunction2D): a
+ * width x height image of float RGBA (value along x, gradient magnitude along
+ * y), origin 0 and spacing 1 (set others on it), each pixel filled by `fill`.
+ */
+vtkSmartPointer<vtkImageData> MakeTransferFunction2D(
+  int width, int height, const TransferFunction2DFill& fill);
 } // namespace raystage_toolkit
 
 #endif

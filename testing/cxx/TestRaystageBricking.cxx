@@ -8,6 +8,7 @@
 // and 1050 x 64 x 64 bricked against its one texture (exact); the blobs as unsigned char
 // bricked (R8 atlas) against their one R8 texture. Prints the
 // RMSE per mode, the resident texture bytes, and ms/frame bricked and not.
+#include "AnalyticVolumes.h"
 #include "RaystageTestUtilities.h"
 
 #include "vtkColorTransferFunction.h"
@@ -25,6 +26,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -32,21 +34,6 @@
 namespace
 {
 using M = vtkRaystageMapper;
-
-// Three Gaussian blobs on [-1,1]^3, exactly zero below 1%: most 8^3 blocks are empty.
-double Blobs(const double x[3])
-{
-  const double centres[3][4] = { { -0.5, -0.4, 0.2, 0.18 }, { 0.45, 0.3, -0.3, 0.22 },
-    { 0.1, 0.55, 0.6, 0.12 } };
-  double v = 0.0;
-  for (const auto& c : centres)
-  {
-    const double d2 =
-      std::pow(x[0] - c[0], 2) + std::pow(x[1] - c[1], 2) + std::pow(x[2] - c[2], 2);
-    v += std::exp(-d2 / (2 * c[3] * c[3]));
-  }
-  return std::max(std::min(v, 1.0) - 0.01, 0.0) / 0.99;
-}
 
 // The functions over [0, top]: top 1 for the float blobs, 255 for their uint8 copy.
 void UseTransferFunction(vtkVolumeProperty* property, double opaqueFrom, double top = 1.0)
@@ -136,21 +123,12 @@ int CompareModes(vtkRenderWindow* window, vtkRaystageMapper* mapper)
 // colour by value, opaque above a value of 0.2 and below 80% of the gradient axis.
 vtkSmartPointer<vtkImageData> MakeFunction2D()
 {
-  auto function = vtkSmartPointer<vtkImageData>::New();
-  function->SetDimensions(64, 64, 1);
-  function->AllocateScalars(VTK_FLOAT, 4);
-  vtkDataArray* rgba = function->GetPointData()->GetScalars();
-  for (int j = 0; j < 64; ++j)
-  {
-    for (int i = 0; i < 64; ++i)
-    {
-      const double value = i / 63.0;
-      const double a = value > 0.2 && j < 51 ? 0.2 + 0.6 * value : 0.0;
-      const double tuple[4] = { value, 1.0 - 0.5 * value, 0.3, a };
-      rgba->SetTuple(j * 64 + i, tuple);
-    }
-  }
-  return function;
+  return raystage_test::MakeTransferFunction2D(64, 64, [](int i, int j, float rgba[4]) {
+    const double value = i / 63.0;
+    const double a = value > 0.2 && j < 51 ? 0.2 + 0.6 * value : 0.0;
+    const double tuple[4] = { value, 1.0 - 0.5 * value, 0.3, a };
+    std::copy(tuple, tuple + 4, rgba);
+  });
 }
 
 // One frame with the one texture and one with bricks of 32 cells: RMSE, and the
@@ -210,7 +188,7 @@ int CheckSparseBricking()
 {
   vtkNew<vtkRaystageMapper> mapper;
   mapper->EmptySpaceSkippingOff();
-  auto image = raystage_test::MakeAnalyticVolume(256, Blobs);
+  auto image = raystage_test::MakeAnalyticVolume(256, raystage::ThreeBlobs);
   auto window = raystage_test::RenderVolumeScene(mapper, image, 160, 30, 20);
   vtkVolume* volume = raystage_test::SceneVolume(window);
   UseTransferFunction(volume->GetProperty(), 0.5);
@@ -287,7 +265,7 @@ vtkSmartPointer<vtkImageData> SampleLong(int nx)
     const int x = static_cast<int>(i % nx), y = static_cast<int>((i / nx) % 64),
               z = static_cast<int>(i / (static_cast<vtkIdType>(nx) * 64));
     const double p[3] = { -1 + 2.0 * x / (nx - 1), -1 + 2.0 * y / 63, -1 + 2.0 * z / 63 };
-    values->SetValue(i, static_cast<float>(Blobs(p)));
+    values->SetValue(i, static_cast<float>(raystage::ThreeBlobs(p)));
   }
   image->GetPointData()->SetScalars(values);
   return image;
@@ -371,7 +349,7 @@ int CompareNative(vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkImageDa
 int TestRaystageBricking(int, char*[])
 {
   vtkNew<vtkRaystageMapper> mapper;
-  auto image = raystage_test::MakeAnalyticVolume(128, Blobs);
+  auto image = raystage_test::MakeAnalyticVolume(128, raystage::ThreeBlobs);
   auto window = raystage_test::RenderVolumeScene(mapper, image, 160, 30, 20);
   vtkVolume* volume = raystage_test::SceneVolume(window);
   UseTransferFunction(volume->GetProperty(), 0.2);

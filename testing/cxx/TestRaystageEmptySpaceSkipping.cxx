@@ -3,13 +3,12 @@
 // gives the same image with skipping on and off (RMSE < 0.5/255), takes at most
 // 1.25 x the samples that fall in non-empty blocks, and far fewer samples than
 // without skipping. The SampleCount view is compared with its baseline.
+#include "AnalyticVolumes.h"
 #include "RaystageTestUtilities.h"
 
 #include "vtkColorTransferFunction.h"
-#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkPiecewiseFunction.h"
-#include "vtkPointData.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -17,28 +16,12 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 namespace
 {
-// n^3 on [-1,1]^3: three Gaussian blobs, cut to exactly zero where they fall below 1%.
-vtkSmartPointer<vtkImageData> MakeBlobs(int n)
-{
-  return raystage_test::MakeAnalyticVolume(n, [](const double x[3]) {
-    const double centres[3][4] = { { -0.5, -0.4, 0.2, 0.18 }, { 0.45, 0.3, -0.3, 0.22 },
-      { 0.1, 0.55, 0.6, 0.12 } };
-    double v = 0.0;
-    for (const auto& c : centres)
-    {
-      const double d2 =
-        std::pow(x[0] - c[0], 2) + std::pow(x[1] - c[1], 2) + std::pow(x[2] - c[2], 2);
-      v += std::exp(-d2 / (2 * c[3] * c[3]));
-    }
-    return std::max(std::min(v, 1.0) - 0.01, 0.0) / 0.99;
-  });
-}
-
 void UseBlobTransferFunction(vtkVolumeProperty* property)
 {
   vtkNew<vtkColorTransferFunction> color;
@@ -60,91 +43,73 @@ void UseBlobTransferFunction(vtkVolumeProperty* property)
 vtkSmartPointer<vtkImageData> MakeBlobTransferFunction2D()
 {
   const int n = 32;
-  auto function = vtkSmartPointer<vtkImageData>::New();
-  function->SetDimensions(n, n, 1);
+  auto function = raystage_test::MakeTransferFunction2D(n, n, [n](int i, int j, float rgba[4]) {
+    const double v = (i + 0.5) / n, g = (j + 0.5) / n;
+    const float core[4] = { 1.0f, 0.5f, 0.1f, 0.6f }, flank[4] = { 0.2f, 0.9f, 0.3f, 0.1f },
+                none[4] = { 0, 0, 0, 0 };
+    const float* c = v < 0.2 ? none : (g < 0.3 ? core : flank);
+    std::copy(c, c + 4, rgba);
+  });
   function->SetSpacing(1.0 / n, 1.0 / n, 1.0);
-  function->AllocateScalars(VTK_FLOAT, 4);
-  auto* rgba = vtkFloatArray::SafeDownCast(function->GetPointData()->GetScalars());
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const double v = (i + 0.5) / n, g = (j + 0.5) / n;
-      const float core[4] = { 1.0f, 0.5f, 0.1f, 0.6f }, flank[4] = { 0.2f, 0.9f, 0.3f, 0.1f },
-                  none[4] = { 0, 0, 0, 0 };
-      rgba->SetTypedTuple(j * n + i, v < 0.2 ? none : (g < 0.3 ? core : flank));
-    }
-  }
   return function;
 }
-} // namespace
 
-int TestRaystageEmptySpaceSkipping(int, char*[])
+struct Mode
 {
-  auto image = MakeBlobs(96);
-  vtkNew<vtkRaystageMapper> mapper;
-  mapper->CollectStatisticsOn();
-  auto window = raystage_test::RenderVolumeScene(mapper, image, 200, 30, 20);
-  vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
-  vtkVolume* volume = raystage_test::SceneVolume(window);
-  UseBlobTransferFunction(volume->GetProperty());
-  volume->GetProperty()->SetAmbient(0.2);
-  volume->GetProperty()->SetDiffuse(0.8);
-  volume->GetProperty()->SetTransferFunction2D(MakeBlobTransferFunction2D());
+  const char* Name;
+  int Classification;
+  int Compositing;
+  int Shading;
+};
+using M = vtkRaystageMapper;
+const Mode Modes[] = {
+  { "DVR 1D", M::TRANSFER_FUNCTION_1D, M::DVR, M::SHADING_NONE },
+  { "DVR 1D Phong", M::TRANSFER_FUNCTION_1D, M::DVR, M::PHONG },
+  { "DVR pre-integrated", M::PRE_INTEGRATED, M::DVR, M::SHADING_NONE },
+  { "DVR intensity", M::INTENSITY, M::DVR, M::SHADING_NONE },
+  { "DVR 2D", M::TRANSFER_FUNCTION_2D, M::DVR, M::SHADING_NONE },
+  { "Additive", M::TRANSFER_FUNCTION_1D, M::ADDITIVE, M::SHADING_NONE },
+  { "First-hit point", M::TRANSFER_FUNCTION_1D, M::FIRST_HIT_POINT, M::SHADING_NONE },
+  { "First-hit normal", M::TRANSFER_FUNCTION_1D, M::FIRST_HIT_NORMAL, M::SHADING_NONE },
+};
 
-  struct Mode
+// A mode with skipping off and on: the same image, at most 1.25 x the samples in
+// non-empty blocks, at most half the samples without skipping.
+int CheckMode(vtkRenderWindow* window, vtkRaystageMapper* mapper, const Mode& m,
+  const double background[3])
+{
+  mapper->SetClassificationMode(m.Classification);
+  mapper->SetCompositingMode(m.Compositing);
+  mapper->SetShadingMode(m.Shading);
+  mapper->EmptySpaceSkippingOff();
+  auto off = raystage_test::Capture(window);
+  const vtkRaystageFrameStatistics statsOff = mapper->GetLastFrameStatistics();
+  mapper->EmptySpaceSkippingOn();
+  auto on = raystage_test::Capture(window);
+  const vtkRaystageFrameStatistics statsOn = mapper->GetLastFrameStatistics();
+  const double rmse = raystage_test::RMSE255(on, off);
+  const double ratio = statsOn.SamplesInNonEmptyBlocks > 0
+    ? static_cast<double>(statsOn.SamplesTaken) / statsOn.SamplesInNonEmptyBlocks
+    : 0.0;
+  const double content = raystage_test::MeanDifferenceFrom(on, background);
+  std::printf("%-20s %8.3f %12lld %12lld %12lld %8.3f %7.1f%% %8.2f\n", m.Name, rmse,
+    static_cast<long long>(statsOff.SamplesTaken), static_cast<long long>(statsOn.SamplesTaken),
+    static_cast<long long>(statsOn.SamplesInNonEmptyBlocks), ratio,
+    100.0 * statsOn.EmptyBlockFraction, content);
+  if (rmse >= 0.5 || content < 1.0 || !statsOn.EmptySpaceSkipped || statsOff.EmptySpaceSkipped ||
+    ratio > 1.25 || statsOn.SamplesTaken * 2 > statsOff.SamplesTaken ||
+    statsOn.EmptyBlockFraction < 0.5)
   {
-    const char* Name;
-    int Classification;
-    int Compositing;
-    int Shading;
-  };
-  using M = vtkRaystageMapper;
-  const Mode modes[] = {
-    { "DVR 1D", M::TRANSFER_FUNCTION_1D, M::DVR, M::SHADING_NONE },
-    { "DVR 1D Phong", M::TRANSFER_FUNCTION_1D, M::DVR, M::PHONG },
-    { "DVR pre-integrated", M::PRE_INTEGRATED, M::DVR, M::SHADING_NONE },
-    { "DVR intensity", M::INTENSITY, M::DVR, M::SHADING_NONE },
-    { "DVR 2D", M::TRANSFER_FUNCTION_2D, M::DVR, M::SHADING_NONE },
-    { "Additive", M::TRANSFER_FUNCTION_1D, M::ADDITIVE, M::SHADING_NONE },
-    { "First-hit point", M::TRANSFER_FUNCTION_1D, M::FIRST_HIT_POINT, M::SHADING_NONE },
-    { "First-hit normal", M::TRANSFER_FUNCTION_1D, M::FIRST_HIT_NORMAL, M::SHADING_NONE },
-  };
-  int failures = 0;
-  double background[3];
-  ren->GetBackground(background);
-  std::printf("%-20s %8s %12s %12s %12s %8s %8s %8s\n", "mode", "RMSE", "samples off",
-    "samples on", "in non-empty", "on/non", "empty", "content");
-  for (const Mode& m : modes)
-  {
-    mapper->SetClassificationMode(m.Classification);
-    mapper->SetCompositingMode(m.Compositing);
-    mapper->SetShadingMode(m.Shading);
-    mapper->EmptySpaceSkippingOff();
-    auto off = raystage_test::Capture(window);
-    const vtkRaystageFrameStatistics statsOff = mapper->GetLastFrameStatistics();
-    mapper->EmptySpaceSkippingOn();
-    auto on = raystage_test::Capture(window);
-    const vtkRaystageFrameStatistics statsOn = mapper->GetLastFrameStatistics();
-    const double rmse = raystage_test::RMSE255(on, off);
-    const double ratio = statsOn.SamplesInNonEmptyBlocks > 0
-      ? static_cast<double>(statsOn.SamplesTaken) / statsOn.SamplesInNonEmptyBlocks
-      : 0.0;
-    const double content = raystage_test::MeanDifferenceFrom(on, background);
-    std::printf("%-20s %8.3f %12lld %12lld %12lld %8.3f %7.1f%% %8.2f\n", m.Name, rmse,
-      static_cast<long long>(statsOff.SamplesTaken), static_cast<long long>(statsOn.SamplesTaken),
-      static_cast<long long>(statsOn.SamplesInNonEmptyBlocks), ratio,
-      100.0 * statsOn.EmptyBlockFraction, content);
-    if (rmse >= 0.5 || content < 1.0 || !statsOn.EmptySpaceSkipped || statsOff.EmptySpaceSkipped ||
-      ratio > 1.25 || statsOn.SamplesTaken * 2 > statsOff.SamplesTaken ||
-      statsOn.EmptyBlockFraction < 0.5)
-    {
-      std::printf("FAILED: %s\n", m.Name);
-      ++failures;
-    }
+    std::printf("FAILED: %s\n", m.Name);
+    return 1;
   }
+  return 0;
+}
 
-  // Modes that read invisible samples never skip.
+// Modes that read invisible samples never skip.
+int CheckModesThatNeverSkip(vtkRenderWindow* window, vtkRaystageMapper* mapper)
+{
+  int failures = 0;
   mapper->SetClassificationMode(M::TRANSFER_FUNCTION_1D);
   for (int compositing : { M::MIP, M::MINIP, M::AVERAGE, M::ISO, M::MIDA })
   {
@@ -156,7 +121,12 @@ int TestRaystageEmptySpaceSkipping(int, char*[])
       ++failures;
     }
   }
+  return failures;
+}
 
+// The SampleCount view against its baseline.
+int CheckSampleCountView(vtkRenderWindow* window, vtkRaystageMapper* mapper)
+{
   mapper->SetCompositingMode(M::DVR);
   mapper->SetDebugOutput(M::SAMPLE_COUNT);
   auto heat = raystage_test::Capture(window);
@@ -165,8 +135,36 @@ int TestRaystageEmptySpaceSkipping(int, char*[])
   if (rmse < 0.0 || rmse > 2.0)
   {
     std::printf("FAILED: the sample-count view differs from its baseline\n");
-    ++failures;
+    return 1;
   }
+  return 0;
+}
+} // namespace
+
+int TestRaystageEmptySpaceSkipping(int, char*[])
+{
+  auto image = raystage_test::MakeAnalyticVolume(96, raystage::ThreeBlobs);
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->CollectStatisticsOn();
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 200, 30, 20);
+  vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
+  vtkVolume* volume = raystage_test::SceneVolume(window);
+  UseBlobTransferFunction(volume->GetProperty());
+  volume->GetProperty()->SetAmbient(0.2);
+  volume->GetProperty()->SetDiffuse(0.8);
+  volume->GetProperty()->SetTransferFunction2D(MakeBlobTransferFunction2D());
+
+  int failures = 0;
+  double background[3];
+  ren->GetBackground(background);
+  std::printf("%-20s %8s %12s %12s %12s %8s %8s %8s\n", "mode", "RMSE", "samples off",
+    "samples on", "in non-empty", "on/non", "empty", "content");
+  for (const Mode& m : Modes)
+  {
+    failures += CheckMode(window, mapper, m, background);
+  }
+  failures += CheckModesThatNeverSkip(window, mapper);
+  failures += CheckSampleCountView(window, mapper);
   std::printf("%s\n", failures ? "FAILED" : "PASSED");
   return failures ? 1 : 0;
 }

@@ -5,12 +5,12 @@
 #include "RaystageTestUtilities.h"
 
 #include "vtkContourValues.h"
+#include "vtkDataArray.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkImageData.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkFloatArray.h"
 #include "vtkRaystageGradient.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
@@ -102,29 +102,18 @@ const std::vector<std::vector<std::string>> Choices = {
 vtkSmartPointer<vtkImageData> MakeTransferFunction2D()
 {
   const int n = 64;
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, 1);
-  image->SetOrigin(0.0, 0.0, 0.0);
-  image->SetSpacing(1.0 / n, 1.0 / n, 1.0);
-  image->AllocateScalars(VTK_FLOAT, 4);
-  auto* rgba = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
+  auto image = raystage_test::MakeTransferFunction2D(n, n, [n](int i, int j, float c[4]) {
+    const double v = (i + 0.5) / n, g = (j + 0.5) / n;
+    if (v > 0.6 && g < 0.3)
     {
-      const double v = (i + 0.5) / n, g = (j + 0.5) / n;
-      float c[4] = { 0, 0, 0, 0 };
-      if (v > 0.6 && g < 0.3)
-      {
-        c[0] = 0.9f, c[1] = 0.15f, c[2] = 0.1f, c[3] = 0.5f;
-      }
-      else if (v > 0.35 && g >= 0.3)
-      {
-        c[0] = 0.95f, c[1] = 0.85f, c[2] = 0.2f, c[3] = 0.15f;
-      }
-      rgba->SetTypedTuple(j * n + i, c);
+      c[0] = 0.9f, c[1] = 0.15f, c[2] = 0.1f, c[3] = 0.5f;
     }
-  }
+    else if (v > 0.35 && g >= 0.3)
+    {
+      c[0] = 0.95f, c[1] = 0.85f, c[2] = 0.2f, c[3] = 0.15f;
+    }
+  });
+  image->SetSpacing(1.0 / n, 1.0 / n, 1.0);
   return image;
 }
 

@@ -115,22 +115,11 @@ template <typename Fill>
 vtkSmartPointer<vtkImageData> MakeEditorFunction(const double range[4], Fill fill)
 {
   const int n = FunctionSize;
-  auto function = vtkSmartPointer<vtkImageData>::New();
-  function->SetDimensions(n, n, 1);
-  function->SetOrigin(range[0], range[2], 0.0);
   const double sx = (range[1] - range[0]) / n, sy = (range[3] - range[2]) / n;
+  auto function = raystage_test::MakeTransferFunction2D(
+    n, n, [&](int i, int j, float c[4]) { fill(range[0] + i * sx, range[2] + j * sy, i, c); });
+  function->SetOrigin(range[0], range[2], 0.0);
   function->SetSpacing(sx, sy, 1.0);
-  function->AllocateScalars(VTK_FLOAT, 4);
-  auto* rgba = vtkFloatArray::SafeDownCast(function->GetPointData()->GetScalars());
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      float c[4] = { 0, 0, 0, 0 };
-      fill(range[0] + i * sx, range[2] + j * sy, i, c);
-      rgba->SetTypedTuple(static_cast<vtkIdType>(j) * n + i, c);
-    }
-  }
   return function;
 }
 

@@ -22,6 +22,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace
@@ -47,23 +48,16 @@ vtkSmartPointer<vtkImageData> MakeRamp()
 vtkSmartPointer<vtkImageData> MakeSplitFunction(double split, bool paraviewGeometry)
 {
   const int n = 100;
-  auto function = vtkSmartPointer<vtkImageData>::New();
-  function->SetDimensions(n, n, 1);
+  auto function = raystage_test::MakeTransferFunction2D(n, n, [n, split](int, int j, float rgba[4]) {
+    const float red[4] = { 1, 0, 0, 0.5f }, green[4] = { 0, 1, 0, 0.5f };
+    const float* c = j / (n - 1.0) < split ? red : green;
+    std::copy(c, c + 4, rgba);
+  });
   if (paraviewGeometry)
   {
     // ParaView's editor: Range [-200, 200, 0, 10] (value, gradient in data units).
     function->SetOrigin(-200, 0, 0);
     function->SetSpacing(400.0 / n, 10.0 / n, 1);
-  }
-  function->AllocateScalars(VTK_FLOAT, 4);
-  auto* rgba = vtkFloatArray::SafeDownCast(function->GetPointData()->GetScalars());
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const float red[4] = { 1, 0, 0, 0.5f }, green[4] = { 0, 1, 0, 0.5f };
-      rgba->SetTypedTuple(j * n + i, j / (n - 1.0) < split ? red : green);
-    }
   }
   return function;
 }
