@@ -5,6 +5,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkRaystageProxyGeometry.h"
+#include "vtkRaystageReferenceRenderer.h"
 #include "vtkRaystageReferenceUtilities.h"
 
 namespace raystage_test
@@ -34,5 +35,17 @@ ReferenceView MakeReferenceView(vtkImageData* image, vtkCamera* camera, int widt
   view.Camera = ref::MakeCamera(camera, width, height, textureToWorld);
   view.ToIndex = glm::dvec3(dims[0] - 1, dims[1] - 1, dims[2] - 1);
   return view;
+}
+
+vtkSmartPointer<vtkRaystageReferenceRenderer> MakeReferenceOfView(
+  vtkImageData* image, vtkVolume* volume, vtkRenderer* renderer, double samplesPerVoxel)
+{
+  auto reference = vtkSmartPointer<vtkRaystageReferenceRenderer>::New();
+  reference->SetInputData(image);
+  reference->SetVolume(volume);
+  reference->SetFromRenderer(renderer);
+  reference->SetSamplesPerVoxel(samplesPerVoxel);
+  reference->AutomaticConvergenceOn();
+  return reference;
 }
 } // namespace raystage_test

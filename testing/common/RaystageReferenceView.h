@@ -1,17 +1,23 @@
 /**
  * @file RaystageReferenceView.h
- * @brief The CPU reference's view of a test scene, for per-pixel comparisons
- * of the mapper's depth with raystage::ReferenceOpacityCrossing.
+ * @brief The CPU reference's view of a test scene: the reference renderer of
+ * a renderer's view, and what per-pixel comparisons of the mapper's depth with
+ * raystage::ReferenceOpacityCrossing need.
  */
 #ifndef RaystageReferenceView_h
 #define RaystageReferenceView_h
 
 #include "ReferenceRenderer.h"
 
+#include "vtkSmartPointer.h"
+
 #include <glm/glm.hpp>
 
 class vtkCamera;
 class vtkImageData;
+class vtkRaystageReferenceRenderer;
+class vtkRenderer;
+class vtkVolume;
 
 namespace raystage_test
 {
@@ -33,6 +39,14 @@ struct ReferenceView
 };
 
 ReferenceView MakeReferenceView(vtkImageData* image, vtkCamera* camera, int width, int height);
+
+/**
+ * The reference renderer of the image and volume as the renderer shows them
+ * (SetFromRenderer), converging automatically from samplesPerVoxel; not
+ * updated yet, so that further settings can be made.
+ */
+vtkSmartPointer<vtkRaystageReferenceRenderer> MakeReferenceOfView(
+  vtkImageData* image, vtkVolume* volume, vtkRenderer* renderer, double samplesPerVoxel);
 } // namespace raystage_test
 
 #endif

@@ -136,6 +136,37 @@ std::string ReadTestShader(const std::string& name)
   return text.str();
 }
 
+vtkSmartPointer<vtkRenderWindow> MakeFloatScene(vtkVolume* volume, int width, int height,
+  double azimuth, double elevation, vtkRenderer** renderer)
+{
+  auto window = MakeWindow(width, height, renderer);
+  UseFloatFramebuffer(*renderer);
+  (*renderer)->AddVolume(volume);
+  FrameCamera(*renderer, azimuth, elevation);
+  return window;
+}
+
+InputScene::InputScene()
+{
+  this->Window = MakeWindow(200, 200, &this->Renderer);
+}
+
+vtkSmartPointer<vtkImageData> InputScene::Render(vtkImageData* image, double lo, double hi)
+{
+  this->Mapper->SetInputData(image);
+  this->Volume = MakeVolume(this->Mapper, MakeProperty(lo, hi, 0.1));
+  this->Renderer->RemoveAllViewProps();
+  this->Renderer->AddVolume(this->Volume);
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  camera->SetPosition(0, 0, 5);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->Azimuth(25);
+  camera->Elevation(15);
+  this->Renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+  return Capture(this->Window);
+}
+
 vtkSmartPointer<vtkActor> MakeSphereActor(
   double x, double y, double z, double radius, int resolution)
 {

@@ -13,6 +13,7 @@
 #include "RaystageToolkit.h"
 
 #include "vtkNew.h"
+#include "vtkRaystageMapper.h" // InputScene::Mapper
 #include "vtkSmartPointer.h"
 
 #include <string>
@@ -72,6 +73,14 @@ vtkSmartPointer<vtkRenderWindow> RenderVolumeScene(
   vtkVolumeMapper* mapper, vtkImageData* image, int size, double azimuth, double elevation);
 
 /**
+ * A width x height window (MakeWindow) reading a float framebuffer
+ * (UseFloatFramebuffer) that shows the volume, the camera framed and orbited
+ * by (azimuth, elevation); its renderer in `renderer`.
+ */
+vtkSmartPointer<vtkRenderWindow> MakeFloatScene(vtkVolume* volume, int width, int height,
+  double azimuth, double elevation, vtkRenderer** renderer);
+
+/**
  * Compares a capture with testing/baselines/<name>.png: returns the RMSE in
  * units of 1/255, or -1 when the baseline is missing or of another size. The
  * capture is always written to <name>.png in the working directory, so a new
@@ -93,6 +102,23 @@ struct SharedVolume
  * distance of two of its smallest spacings.
  */
 std::vector<SharedVolume> LoadSharedVolumes(const std::string& directory);
+
+/**
+ * One Raystage mapper in a 200 x 200 window (MakeWindow's background) that
+ * renders each input it is given alone, with MakeProperty(lo, hi, 0.1), from
+ * one camera (+z at 5, orbited 25 and 15 degrees): the input-type tests' scene.
+ */
+struct InputScene
+{
+  vtkNew<vtkRaystageMapper> Mapper;
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkRenderer* Renderer = nullptr;
+  vtkSmartPointer<vtkVolume> Volume;
+
+  InputScene();
+  /// Renders image with the transfer function over [lo, hi]; the capture.
+  vtkSmartPointer<vtkImageData> Render(vtkImageData* image, double lo, double hi);
+};
 
 /// An opaque sphere (vtkSphereSource, resolution in theta and phi) as an actor.
 vtkSmartPointer<vtkActor> MakeSphereActor(

@@ -28,6 +28,7 @@
 // of a ray (entry to first sample, last sample to exit) are integrated with
 // their own lengths, as dvr.glsl does with rs_classifyStep / rs_classifyTail.
 #include "RaystageFloatFramebuffer.h"
+#include "RaystageReferenceView.h"
 #include "RaystageTestUtilities.h"
 
 #include "ImageMetrics.h"
@@ -78,12 +79,7 @@ struct Sweeps
 bool Reference(vtkImageData* image, vtkVolume* volume, vtkRenderer* renderer,
   raystage::FloatImage& expected)
 {
-  vtkNew<vtkRaystageReferenceRenderer> reference;
-  reference->SetInputData(image);
-  reference->SetVolume(volume);
-  reference->SetFromRenderer(renderer);
-  reference->SetSamplesPerVoxel(8.0);
-  reference->AutomaticConvergenceOn();
+  auto reference = raystage_test::MakeReferenceOfView(image, volume, renderer, 8.0);
   reference->SetConvergenceTolerance(1e-5); // well below the smallest error measured
   reference->SetMaximumSamplesPerVoxel(512.0);
   reference->Update();
@@ -93,62 +89,26 @@ bool Reference(vtkImageData* image, vtkVolume* volume, vtkRenderer* renderer,
     reference->GetLastConverged();
 }
 
-bool Run(const std::string& name, vtkVolumeProperty* property, bool withStock, Sweeps& out)
+// RMSE against `expected` at each rate, set(rate) before each render; false if a render fails.
+bool Sweep(vtkRenderer* renderer, const raystage::FloatImage& expected,
+  const std::function<void(double)>& set, std::vector<double>& rmse)
 {
-  std::printf("== %s transfer function\n", name.c_str());
-  auto image = raystage_test::MakeMarschnerLobb(41);
-  vtkNew<vtkRaystageMapper> mapper;
-  mapper->SetInputData(image);
-  mapper->SetEarlyRayTermination(1.0);
-  mapper->SetJittering(false);
-  mapper->SetEmptySpaceSkipping(false);
-  auto volume = raystage_test::MakeVolume(mapper, property);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
-  stock->SetInputData(image);
-  stock->SetAutoAdjustSampleDistances(0);
-  auto stockVolume = raystage_test::MakeVolume(stock, property);
-  vtkRenderer* renderer;
-  auto window = raystage_test::MakeWindow(128, 128, &renderer);
-  raystage_test::UseFloatFramebuffer(renderer);
-  renderer->AddVolume(volume);
-  raystage_test::FrameCamera(renderer, 30, 20);
-  raystage::FloatImage expected;
-  if (!Reference(image, volume, renderer, expected))
+  for (double rate : Rates)
   {
-    std::printf("FAILED: no converged reference\n");
-    return false;
-  }
-  auto sweep = [&](std::vector<double>& rmse, const std::function<void(double)>& set) {
-    for (double rate : Rates)
+    set(rate);
+    raystage::FloatImage rendered;
+    if (!raystage_test::RenderFloat(renderer, rendered))
     {
-      set(rate);
-      raystage::FloatImage rendered;
-      if (!raystage_test::RenderFloat(renderer, rendered))
-      {
-        return false;
-      }
-      rmse.push_back(raystage::ImageRMSE(rendered, expected));
+      return false;
     }
-    return true;
-  };
-  auto raystageAt = [&](double rate) { mapper->SetSamplingRate(rate); };
-  mapper->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_1D);
-  bool ok = sweep(out.TF1D, raystageAt);
-  mapper->SetClassificationMode(vtkRaystageMapper::PRE_INTEGRATED);
-  ok = ok && sweep(out.Pre, raystageAt);
-  if (withStock && ok)
-  {
-    renderer->RemoveVolume(volume);
-    renderer->AddVolume(stockVolume);
-    const double spacing = image->GetSpacing()[0];
-    ok = sweep(out.Stock,
-      [&](double rate) { stock->SetSampleDistance(static_cast<float>(spacing / rate)); });
+    rmse.push_back(raystage::ImageRMSE(rendered, expected));
   }
-  if (!ok)
-  {
-    std::printf("FAILED: no float image\n");
-    return false;
-  }
+  return true;
+}
+
+// The table of the sweeps and their log-log slopes.
+void PrintSweeps(const Sweeps& out, bool withStock)
+{
   std::printf("| rate | TF1D | PreIntegrated | Pre / TF1D |%s\n", withStock ? " (stock) |" : "");
   std::printf("|---:|---:|---:|---:|%s\n", withStock ? "---:|" : "");
   for (std::size_t i = 0; i < Rates.size(); ++i)
@@ -168,6 +128,50 @@ bool Run(const std::string& name, vtkVolumeProperty* property, bool withStock, S
     std::printf(", stock %.2f", LogLogSlope(Rates, out.Stock));
   }
   std::printf("\n");
+}
+
+bool Run(const std::string& name, vtkVolumeProperty* property, bool withStock, Sweeps& out)
+{
+  std::printf("== %s transfer function\n", name.c_str());
+  auto image = raystage_test::MakeMarschnerLobb(41);
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetEarlyRayTermination(1.0);
+  mapper->SetJittering(false);
+  mapper->SetEmptySpaceSkipping(false);
+  auto volume = raystage_test::MakeVolume(mapper, property);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+  stock->SetInputData(image);
+  stock->SetAutoAdjustSampleDistances(0);
+  auto stockVolume = raystage_test::MakeVolume(stock, property);
+  vtkRenderer* renderer;
+  auto window = raystage_test::MakeFloatScene(volume, 128, 128, 30, 20, &renderer);
+  raystage::FloatImage expected;
+  if (!Reference(image, volume, renderer, expected))
+  {
+    std::printf("FAILED: no converged reference\n");
+    return false;
+  }
+  auto raystageAt = [&](double rate) { mapper->SetSamplingRate(rate); };
+  mapper->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_1D);
+  bool ok = Sweep(renderer, expected, raystageAt, out.TF1D);
+  mapper->SetClassificationMode(vtkRaystageMapper::PRE_INTEGRATED);
+  ok = ok && Sweep(renderer, expected, raystageAt, out.Pre);
+  if (withStock && ok)
+  {
+    renderer->RemoveVolume(volume);
+    renderer->AddVolume(stockVolume);
+    const double spacing = image->GetSpacing()[0];
+    ok = Sweep(renderer, expected,
+      [&](double rate) { stock->SetSampleDistance(static_cast<float>(spacing / rate)); },
+      out.Stock);
+  }
+  if (!ok)
+  {
+    std::printf("FAILED: no float image\n");
+    return false;
+  }
+  PrintSweeps(out, withStock);
   return true;
 }
 

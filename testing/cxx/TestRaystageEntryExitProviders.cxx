@@ -43,17 +43,36 @@ const char* ProviderName(vtkRaystageMapper* mapper)
   return mapper->GetLastEntryExitProvider() ? mapper->GetLastEntryExitProvider()->GetClassName()
                                             : "(none)";
 }
-} // namespace
 
-int TestRaystageEntryExitProviders(int, char*[])
+// The automatic provider (the box) against the rasteriser in the current view.
+int CompareProviders(vtkRenderWindow* window, vtkRaystageMapper* mapper,
+  vtkRaystageEntryExitPoints* rasteriser, const char* name)
 {
-  auto image = raystage_test::MakeMarschnerLobb(64);
-  vtkNew<vtkRaystageMapper> mapper;
-  mapper->SetEmptySpaceSkipping(false); // no tight hull: the box provider applies
-  auto window = raystage_test::RenderVolumeScene(mapper, image, 256, 30, 20);
+  mapper->SetEntryExitProvider(nullptr);
+  auto automatic = raystage_test::Capture(window);
+  const std::string chosen = ProviderName(mapper);
+  mapper->SetEntryExitProvider(rasteriser);
+  auto rasterised = raystage_test::Capture(window);
+  const double rmse = raystage_test::RMSE255(automatic, rasterised);
+  const double background[3] = { 0.1, 0.1, 0.15 };
+  const double content = raystage_test::MeanDifferenceFrom(automatic, background);
+  std::printf("%s: automatic provider %s; RMSE box vs rasterised %.3f/255 (content %.1f/255)\n",
+    name, chosen.c_str(), rmse, content);
+  raystage_test::WritePNG(automatic, std::string("Providers-box-") + name + ".png");
+  if (chosen != "vtkRaystageBoxEntryExit" || !(rmse < 0.5) || content < 2.0)
+  {
+    std::printf("FAILED: %s\n", name);
+    return 1;
+  }
+  return 0;
+}
+
+// Outside, inside and with an opaque sphere in the volume.
+int CompareProvidersInThreeViews(
+  vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkRaystageEntryExitPoints* rasteriser)
+{
   vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
   auto sphere = raystage_test::MakeSphereActor(0.2, 0.1, 0.85, 0.5, 48);
-  vtkNew<vtkRaystageEntryExitPoints> rasteriser;
   int failures = 0;
   for (int view = 0; view < 3; ++view)
   {
@@ -67,34 +86,16 @@ int TestRaystageEntryExitProviders(int, char*[])
       raystage_test::FrameCamera(ren, 30, 20);
       ren->AddActor(sphere);
     }
-    mapper->SetEntryExitProvider(nullptr);
-    auto automatic = raystage_test::Capture(window);
-    const std::string chosen = ProviderName(mapper);
-    mapper->SetEntryExitProvider(rasteriser);
-    auto rasterised = raystage_test::Capture(window);
-    const double rmse = raystage_test::RMSE255(automatic, rasterised);
-    const double background[3] = { 0.1, 0.1, 0.15 };
-    const double content = raystage_test::MeanDifferenceFrom(automatic, background);
-    std::printf("%s: automatic provider %s; RMSE box vs rasterised %.3f/255 (content %.1f/255)\n",
-      names[view], chosen.c_str(), rmse, content);
-    raystage_test::WritePNG(automatic, std::string("Providers-box-") + names[view] + ".png");
-    if (chosen != "vtkRaystageBoxEntryExit" || !(rmse < 0.5) || content < 2.0)
-    {
-      std::printf("FAILED: %s\n", names[view]);
-      ++failures;
-    }
+    failures += CompareProviders(window, mapper, rasteriser, names[view]);
   }
   ren->RemoveActor(sphere);
   raystage_test::FrameCamera(ren, 30, 20);
+  return failures;
+}
 
-  mapper->SetEntryExitProvider(nullptr);
-  const double boxMs = MovingMilliseconds(window, ren, 10);
-  mapper->SetEntryExitProvider(rasteriser);
-  const double rasterMs = MovingMilliseconds(window, ren, 10);
-  std::printf("moving camera, 256x256: box %.1f ms/frame, rasterised %.1f ms/frame\n", boxMs,
-    rasterMs);
-
-  // A connected (clipped) proxy needs the rasteriser.
+// A connected (clipped) proxy needs the rasteriser.
+int CheckCroppedProxy(vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkImageData* image)
+{
   mapper->SetEntryExitProvider(nullptr);
   vtkNew<vtkRaystageProxyGeometry> proxy;
   proxy->SetInputData(image);
@@ -105,8 +106,30 @@ int TestRaystageEntryExitProviders(int, char*[])
   if (std::string(ProviderName(mapper)) != "vtkRaystageEntryExitPoints")
   {
     std::printf("FAILED: a connected proxy must be rasterised\n");
-    ++failures;
+    return 1;
   }
+  return 0;
+}
+} // namespace
+
+int TestRaystageEntryExitProviders(int, char*[])
+{
+  auto image = raystage_test::MakeMarschnerLobb(64);
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->SetEmptySpaceSkipping(false); // no tight hull: the box provider applies
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 256, 30, 20);
+  vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
+  vtkNew<vtkRaystageEntryExitPoints> rasteriser;
+  int failures = CompareProvidersInThreeViews(window, mapper, rasteriser);
+
+  mapper->SetEntryExitProvider(nullptr);
+  const double boxMs = MovingMilliseconds(window, ren, 10);
+  mapper->SetEntryExitProvider(rasteriser);
+  const double rasterMs = MovingMilliseconds(window, ren, 10);
+  std::printf("moving camera, 256x256: box %.1f ms/frame, rasterised %.1f ms/frame\n", boxMs,
+    rasterMs);
+
+  failures += CheckCroppedProxy(window, mapper, image);
   std::printf("%s\n", failures ? "FAILED" : "PASSED");
   return failures ? 1 : 0;
 }

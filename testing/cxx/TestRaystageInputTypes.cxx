@@ -4,7 +4,6 @@
 #include "RaystageTestUtilities.h"
 
 #include "vtkBitArray.h"
-#include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -23,35 +22,11 @@ namespace
 {
 const double Background[3] = { 0.1, 0.1, 0.15 };
 
-struct Scene
+struct Scene : raystage_test::InputScene
 {
-  vtkNew<vtkRaystageMapper> Mapper;
-  vtkSmartPointer<vtkRenderWindow> Window;
-  vtkRenderer* Renderer = nullptr;
-  vtkSmartPointer<vtkVolume> Volume;
   raystage_test::ErrorWatcher Errors;
 
-  Scene()
-  {
-    this->Window = raystage_test::MakeWindow(200, 200, &this->Renderer);
-    this->Errors.Watch(this->Mapper);
-  }
-
-  vtkSmartPointer<vtkImageData> Render(vtkImageData* image, double lo, double hi)
-  {
-    this->Mapper->SetInputData(image);
-    this->Volume = raystage_test::MakeVolume(this->Mapper, raystage_test::MakeProperty(lo, hi, 0.1));
-    this->Renderer->RemoveAllViewProps();
-    this->Renderer->AddVolume(this->Volume);
-    vtkCamera* camera = this->Renderer->GetActiveCamera();
-    camera->SetPosition(0, 0, 5);
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 1, 0);
-    camera->Azimuth(25);
-    camera->Elevation(15);
-    this->Renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
-    return raystage_test::Capture(this->Window);
-  }
+  Scene() { this->Errors.Watch(this->Mapper); }
 };
 
 int ExpectError(Scene& scene, vtkImageData* image, const char* what, const char* expected)
@@ -70,20 +45,10 @@ int ExpectError(Scene& scene, vtkImageData* image, const char* what, const char*
   }
   return 0;
 }
-} // namespace
 
-int TestRaystageInputTypes(int, char*[])
+// uint8, int16, uint16, shifted float32 and float64 render as float32 does.
+int CheckTypes(Scene& scene, vtkImageData* reference)
 {
-  vtkOutputWindow::GetInstance()->SetDisplayModeToNever(); // errors are expected here
-  Scene scene;
-  int failures = 0;
-
-  auto reference = scene.Render(raystage_test::MakeMarschnerLobb(33, VTK_FLOAT), 0.0, 1.0);
-  if (raystage_test::MeanDifferenceFrom(reference, Background) < 5.0)
-  {
-    std::printf("FAILED: the float32 reference image is blank\n");
-    return 1;
-  }
   struct TypeCase
   {
     int Type;
@@ -93,6 +58,7 @@ int TestRaystageInputTypes(int, char*[])
   const TypeCase cases[] = { { VTK_UNSIGNED_CHAR, "uint8", 255, 0 },
     { VTK_SHORT, "int16", 30000, -15000 }, { VTK_UNSIGNED_SHORT, "uint16", 65535, 0 },
     { VTK_FLOAT, "float32 (shifted)", 1000, -400 }, { VTK_DOUBLE, "float64", 1, 0 } };
+  int failures = 0;
   for (const TypeCase& c : cases)
   {
     auto image = raystage_test::MakeMarschnerLobb(33, c.Type, c.Scale, c.Shift);
@@ -105,8 +71,12 @@ int TestRaystageInputTypes(int, char*[])
       ++failures;
     }
   }
+  return failures;
+}
 
-  // A 3-component array renders once a component is chosen, and not before.
+// A 3-component array renders once a component is chosen, and not before.
+int CheckVectors(Scene& scene, vtkImageData* reference)
+{
   auto vectors = raystage_test::MakeMarschnerLobb(33, VTK_FLOAT);
   vtkNew<vtkFloatArray> vec;
   vec->SetName("vectors");
@@ -125,7 +95,7 @@ int TestRaystageInputTypes(int, char*[])
   five->SetNumberOfTuples(vectors->GetNumberOfPoints());
   five->FillValue(0.5f);
   vectors->GetPointData()->SetScalars(five);
-  failures += ExpectError(scene, vectors, "5-component scalars, no vector mode", "components");
+  int failures = ExpectError(scene, vectors, "5-component scalars, no vector mode", "components");
   vectors->GetPointData()->SetScalars(vec);
   scene.Mapper->SetVectorMode(vtkRaystageMapper::COMPONENT);
   scene.Mapper->SetVectorComponent(1);
@@ -133,14 +103,19 @@ int TestRaystageInputTypes(int, char*[])
   std::printf("component 1 of a vector array: RMSE against float32 = %.3f/255\n", vectorRmse);
   failures += vectorRmse < 1.0 ? 0 : 1;
   scene.Mapper->SetVectorMode(vtkRaystageMapper::NO_VECTOR_MODE);
+  return failures;
+}
 
+// Cell scalars, an empty image, a 2D image and a bit array: an error each, nothing drawn.
+int CheckUnsupportedInputs(Scene& scene)
+{
   vtkNew<vtkImageData> cells;
   cells->SetDimensions(10, 10, 10);
   vtkNew<vtkFloatArray> cellScalars;
   cellScalars->SetNumberOfTuples(cells->GetNumberOfCells());
   cellScalars->FillValue(0.8f);
   cells->GetCellData()->SetScalars(cellScalars);
-  failures += ExpectError(scene, cells, "cell scalars", "cell data");
+  int failures = ExpectError(scene, cells, "cell scalars", "cell data");
 
   vtkNew<vtkImageData> empty;
   failures += ExpectError(scene, empty, "empty image", "empty");
@@ -156,13 +131,34 @@ int TestRaystageInputTypes(int, char*[])
   bitScalars->SetNumberOfTuples(bits->GetNumberOfPoints());
   bits->GetPointData()->SetScalars(bitScalars);
   failures += ExpectError(scene, bits, "bit array", "bit arrays");
+  return failures;
+}
 
-  // Absurd property values are clamped, not rendered black or crashed on.
+// Absurd property values are clamped, not rendered black or crashed on.
+int CheckClampedProperties(Scene& scene)
+{
   scene.Mapper->SetSamplingRate(1e9);
   scene.Mapper->SetEarlyRayTermination(5);
   std::printf("clamped: SamplingRate %g, EarlyRayTermination %g\n", scene.Mapper->GetSamplingRate(),
     scene.Mapper->GetEarlyRayTermination());
   auto clamped = scene.Render(raystage_test::MakeMarschnerLobb(33, VTK_FLOAT), 0.0, 1.0);
-  failures += raystage_test::MeanDifferenceFrom(clamped, Background) > 1.0 ? 0 : 1;
+  return raystage_test::MeanDifferenceFrom(clamped, Background) > 1.0 ? 0 : 1;
+}
+} // namespace
+
+int TestRaystageInputTypes(int, char*[])
+{
+  vtkOutputWindow::GetInstance()->SetDisplayModeToNever(); // errors are expected here
+  Scene scene;
+  auto reference = scene.Render(raystage_test::MakeMarschnerLobb(33, VTK_FLOAT), 0.0, 1.0);
+  if (raystage_test::MeanDifferenceFrom(reference, Background) < 5.0)
+  {
+    std::printf("FAILED: the float32 reference image is blank\n");
+    return 1;
+  }
+  int failures = CheckTypes(scene, reference);
+  failures += CheckVectors(scene, reference);
+  failures += CheckUnsupportedInputs(scene);
+  failures += CheckClampedProperties(scene);
   return failures == 0 ? 0 : 1;
 }

@@ -5,6 +5,7 @@
 // without early termination its alpha channel alone too. Prints RMSE, max abs error
 // and PSNR, and writes the reference, the framebuffer and the error map as EXR
 // and PNG into the working directory.
+#include "RaystageReferenceView.h"
 #include "RaystageTestUtilities.h"
 
 #include "ExrImageIO.h"
@@ -112,12 +113,7 @@ void WriteImages(const std::string& name, const raystage::FloatImage& reference,
 bool RenderReference(const std::string& name, vtkRenderer* renderer, vtkImageData* image,
   vtkVolume* volume, raystage::FloatImage& expected)
 {
-  vtkNew<vtkRaystageReferenceRenderer> reference;
-  reference->SetInputData(image);
-  reference->SetVolume(volume);
-  reference->SetFromRenderer(renderer);
-  reference->SetSamplesPerVoxel(4.0);
-  reference->AutomaticConvergenceOn();
+  auto reference = raystage_test::MakeReferenceOfView(image, volume, renderer, 4.0);
   reference->Update();
   if (!ref::ToFloatImage(reference->GetOutput(), expected))
   {

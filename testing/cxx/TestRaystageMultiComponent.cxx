@@ -18,6 +18,7 @@
 // differ there by themselves (fields as the dependent ones, one-hot weights: 2.63/255,
 // equal to Raystage's single-component path against stock on the same field). A single-component scene's
 // source has none of the multi-component code.
+#include "RaystageReferenceView.h"
 #include "RaystageTestUtilities.h"
 
 #include "ImageMetrics.h"
@@ -196,13 +197,8 @@ double CompareWithReference(const Case& c, double samplingRate)
   raystage_test::FrameCameraFromFront(ren, 30, 20);
   window->Render();
   raystage::FloatImage framebuffer, expected;
-  vtkNew<vtkRaystageReferenceRenderer> reference;
-  reference->SetInputData(c.Image);
-  reference->SetVolume(volume);
-  reference->SetFromRenderer(ren);
+  auto reference = raystage_test::MakeReferenceOfView(c.Image, volume, ren, 4.0);
   reference->SetVectorMode(c.VectorMode);
-  reference->SetSamplesPerVoxel(4.0);
-  reference->AutomaticConvergenceOn();
   reference->Update();
   if (!vtkRaystageReferenceUtilities::ReadFramebuffer(window, framebuffer) ||
     !vtkRaystageReferenceUtilities::ToFloatImage(reference->GetOutput(), expected))

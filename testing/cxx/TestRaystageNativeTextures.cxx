@@ -5,7 +5,6 @@
 // plain one; a component of an unsigned char vector array stays 1 byte.
 #include "RaystageTestUtilities.h"
 
-#include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
@@ -25,31 +24,8 @@ namespace
 constexpr int Size = 33;
 const double Background[3] = { 0.1, 0.1, 0.15 }; // raystage_test::MakeWindow's
 
-struct Scene
+struct Scene : raystage_test::InputScene
 {
-  vtkNew<vtkRaystageMapper> Mapper;
-  vtkSmartPointer<vtkRenderWindow> Window;
-  vtkRenderer* Renderer = nullptr;
-  vtkSmartPointer<vtkVolume> Volume;
-
-  Scene() { this->Window = raystage_test::MakeWindow(200, 200, &this->Renderer); }
-
-  vtkSmartPointer<vtkImageData> Render(vtkImageData* image, double lo, double hi)
-  {
-    this->Mapper->SetInputData(image);
-    this->Volume = raystage_test::MakeVolume(this->Mapper, raystage_test::MakeProperty(lo, hi, 0.1));
-    this->Renderer->RemoveAllViewProps();
-    this->Renderer->AddVolume(this->Volume);
-    vtkCamera* camera = this->Renderer->GetActiveCamera();
-    camera->SetPosition(0, 0, 5);
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 1, 0);
-    camera->Azimuth(25);
-    camera->Elevation(15);
-    this->Renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
-    return raystage_test::Capture(this->Window);
-  }
-
   vtkIdType TextureBytes() const
   {
     return this->Mapper->GetLastFrameStatistics().ResidentTextureBytes;

@@ -14,6 +14,7 @@
 // was 1.08 x TF1D on neghip (smooth, rate 1) and 1.48 x on Marschner-Lobb 128^3
 // (smooth, rate 0.25): the estimated middle cuts peaks of the value.
 #include "RaystageFloatFramebuffer.h"
+#include "RaystageReferenceView.h"
 #include "RaystageTestUtilities.h"
 
 #include "ImageMetrics.h"
@@ -50,12 +51,7 @@ struct Case
 bool Reference(const Case& c, vtkVolume* volume, vtkRenderer* renderer,
   raystage::FloatImage& expected)
 {
-  vtkNew<vtkRaystageReferenceRenderer> reference;
-  reference->SetInputData(c.Image);
-  reference->SetVolume(volume);
-  reference->SetFromRenderer(renderer);
-  reference->SetSamplesPerVoxel(8.0);
-  reference->AutomaticConvergenceOn();
+  auto reference = raystage_test::MakeReferenceOfView(c.Image, volume, renderer, 8.0);
   reference->SetConvergenceTolerance(2e-5);
   reference->SetMaximumSamplesPerVoxel(512.0);
   reference->Update();
@@ -90,10 +86,7 @@ int RunCase(const Case& c)
   mapper->SetJittering(false);
   auto volume = raystage_test::MakeVolume(mapper, c.Property);
   vtkRenderer* renderer;
-  auto window = raystage_test::MakeWindow(128, 128, &renderer);
-  raystage_test::UseFloatFramebuffer(renderer);
-  renderer->AddVolume(volume);
-  raystage_test::FrameCamera(renderer, 30, 20);
+  auto window = raystage_test::MakeFloatScene(volume, 128, 128, 30, 20, &renderer);
   raystage::FloatImage expected;
   if (!Reference(c, volume, renderer, expected))
   {

@@ -197,10 +197,7 @@ int CheckSkippingTrace(double earlyTermination)
   mapper->SetEarlyRayTermination(earlyTermination);
   auto volume = raystage_test::MakeVolume(mapper, property);
   vtkRenderer* renderer;
-  auto window = raystage_test::MakeWindow(Size, Size, &renderer);
-  raystage_test::UseFloatFramebuffer(renderer);
-  renderer->AddVolume(volume);
-  raystage_test::FrameCamera(renderer, 30, 20);
+  auto window = raystage_test::MakeFloatScene(volume, Size, Size, 30, 20, &renderer);
   double pixel[4];
   vtkTable* trace = TraceCentre(renderer, mapper, pixel);
   if (!trace)
@@ -217,6 +214,47 @@ int CheckSkippingTrace(double earlyTermination)
   }
   return failures;
 }
+// The row of a trace whose lattice index is `index`, or -1.
+int RowOfLatticeIndex(vtkTable* trace, double index)
+{
+  int row = -1;
+  for (vtkIdType r = 0; row < 0 && r < trace->GetNumberOfRows(); ++r)
+  {
+    row = Column(trace, "Index", r) == index ? static_cast<int>(r) : -1;
+  }
+  return row;
+}
+
+// A classification override that is opaque red above 0.6: its trace matches its pixel, and
+// the reference finds the first differing sample where the ray first passes 0.6. Failures,
+// or -1 when there is no broken trace or the plain ray never passes 0.6 while visible.
+int CheckBrokenTrace(vtkRenderer* renderer, vtkRaystageMapper* mapper, vtkTable* trace,
+  vtkImageData* image, vtkVolumeProperty* property, double earlyTermination)
+{
+  double opacityBefore;
+  const int changed = FirstAbove(trace, 0.6, opacityBefore);
+  std::printf("first sample above 0.6: %d (accumulated opacity before it %.4f)\n", changed,
+    opacityBefore);
+  const std::string broken = BrokenClassification();
+  mapper->SetClassificationShader(broken.c_str());
+  double pixel[4];
+  vtkTable* brokenTrace = TraceCentre(renderer, mapper, pixel);
+  if (!brokenTrace || changed < 0 || opacityBefore > 0.9)
+  {
+    std::printf("FAILED: no broken trace, or the ray never passes 0.6 while visible\n");
+    return -1;
+  }
+  int failures = CheckAgainstPixel(brokenTrace, pixel);
+  // The override keeps the proxy from being cut to the visible blocks: the ray
+  // may start earlier on the lattice, so the sample is found by its lattice index.
+  const double latticeIndex = Column(trace, "Index", changed);
+  const int expected = RowOfLatticeIndex(brokenTrace, latticeIndex);
+  std::printf("the first changed sample is lattice index %g: row %d of the broken trace\n",
+    latticeIndex, expected);
+  failures += CompareWithReference(brokenTrace, image, property, earlyTermination, expected,
+    "broken classification");
+  return failures;
+}
 } // namespace
 
 int TestRaystageRayTrace(int, char*[])
@@ -231,10 +269,7 @@ int TestRaystageRayTrace(int, char*[])
   errors.Watch(mapper);
   auto volume = raystage_test::MakeVolume(mapper, property);
   vtkRenderer* renderer;
-  auto window = raystage_test::MakeWindow(Size, Size, &renderer);
-  raystage_test::UseFloatFramebuffer(renderer);
-  renderer->AddVolume(volume);
-  raystage_test::FrameCamera(renderer, 30, 20);
+  auto window = raystage_test::MakeFloatScene(volume, Size, Size, 30, 20, &renderer);
   raystage::FloatImage plain;
   raystage_test::RenderFloat(renderer, plain);
   const int builds = mapper->GetNumberOfProgramBuilds();
@@ -255,31 +290,12 @@ int TestRaystageRayTrace(int, char*[])
   failures += CheckShadedTrace(renderer, mapper);
   failures += CheckSkippingTrace(earlyTermination);
 
-  double opacityBefore;
-  const int changed = FirstAbove(trace, 0.6, opacityBefore);
-  std::printf("first sample above 0.6: %d (accumulated opacity before it %.4f)\n", changed,
-    opacityBefore);
-  const std::string broken = BrokenClassification();
-  mapper->SetClassificationShader(broken.c_str());
-  vtkTable* brokenTrace = TraceCentre(renderer, mapper, pixel);
-  if (!brokenTrace || changed < 0 || opacityBefore > 0.9)
+  const int broken = CheckBrokenTrace(renderer, mapper, trace, image, property, earlyTermination);
+  if (broken < 0)
   {
-    std::printf("FAILED: no broken trace, or the ray never passes 0.6 while visible\n");
     return 1;
   }
-  failures += CheckAgainstPixel(brokenTrace, pixel);
-  // The override keeps the proxy from being cut to the visible blocks: the ray
-  // may start earlier on the lattice, so the sample is found by its lattice index.
-  const double latticeIndex = Column(trace, "Index", changed);
-  int expected = -1;
-  for (vtkIdType row = 0; expected < 0 && row < brokenTrace->GetNumberOfRows(); ++row)
-  {
-    expected = Column(brokenTrace, "Index", row) == latticeIndex ? static_cast<int>(row) : -1;
-  }
-  std::printf("the first changed sample is lattice index %g: row %d of the broken trace\n",
-    latticeIndex, expected);
-  failures += CompareWithReference(brokenTrace, image, property, earlyTermination, expected,
-    "broken classification");
+  failures += broken;
   std::printf("%s\n", failures ? "FAILED" : "passed");
   return failures ? 1 : 0;
 }

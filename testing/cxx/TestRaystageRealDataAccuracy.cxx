@@ -5,6 +5,7 @@
 // scalar range, unit distance 2 voxels), the float framebuffer over transparent
 // black. RMSE must be below 2/255; prints RMSE, max abs and PSNR of each.
 #include "RaystageFloatFramebuffer.h"
+#include "RaystageReferenceView.h"
 #include "RaystageTestUtilities.h"
 
 #include "ImageMetrics.h"
@@ -44,10 +45,7 @@ int TestRaystageRealDataAccuracy(int, char*[])
     mapper->SetInputData(image);
     auto volume = raystage_test::MakeVolume(mapper, property);
     vtkRenderer* renderer;
-    auto window = raystage_test::MakeWindow(192, 192, &renderer);
-    raystage_test::UseFloatFramebuffer(renderer);
-    renderer->AddVolume(volume);
-    raystage_test::FrameCamera(renderer, 40, 25);
+    auto window = raystage_test::MakeFloatScene(volume, 192, 192, 40, 25, &renderer);
     raystage::FloatImage rendered, expected;
     if (!raystage_test::RenderFloat(renderer, rendered))
     {
@@ -55,12 +53,7 @@ int TestRaystageRealDataAccuracy(int, char*[])
       ++failures;
       continue;
     }
-    vtkNew<vtkRaystageReferenceRenderer> reference;
-    reference->SetInputData(image);
-    reference->SetVolume(volume);
-    reference->SetFromRenderer(renderer);
-    reference->SetSamplesPerVoxel(4.0);
-    reference->AutomaticConvergenceOn();
+    auto reference = raystage_test::MakeReferenceOfView(image, volume, renderer, 4.0);
     reference->Update();
     if (!vtkRaystageReferenceUtilities::ToFloatImage(reference->GetOutput(), expected))
     {

@@ -49,10 +49,7 @@ bool Render(vtkImageData* image, double unitDistance, raystage::FloatImage& out,
   }
   auto volume = raystage_test::MakeVolume(mapper, raystage_test::MakeProperty(0.0, 1.0, unitDistance));
   vtkRenderer* renderer;
-  auto window = raystage_test::MakeWindow(Size, Size, &renderer);
-  raystage_test::UseFloatFramebuffer(renderer);
-  renderer->AddVolume(volume);
-  raystage_test::FrameCamera(renderer, 30, 20);
+  auto window = raystage_test::MakeFloatScene(volume, Size, Size, 30, 20, &renderer);
   return raystage_test::RenderFloat(renderer, out);
 }
 
@@ -65,83 +62,74 @@ double MeanAlpha(const raystage::FloatImage& image)
   }
   return image.Pixels.empty() ? 0.0 : 4.0 * sum / static_cast<double>(image.Pixels.size());
 }
-} // namespace
 
-int TestRaystageStability(int, char*[])
+void Place(vtkImageData* image, double origin, double spacing)
 {
-  auto image = raystage_test::MakeMarschnerLobb(41);
-  int failures = 0;
+  image->SetOrigin(origin, origin, origin);
+  image->SetSpacing(spacing, spacing, spacing);
+}
 
-  raystage::FloatImage base;
-  image->SetOrigin(0, 0, 0);
-  image->SetSpacing(1, 1, 1);
-  if (!Render(image, 2.0, base) || MeanAlpha(base) < 0.1)
+// The image at one origin and spacing against the base: RMSE below 1/255, nothing non-finite.
+int CheckMove(vtkImageData* image, double origin, double spacing, const raystage::FloatImage& base)
+{
+  Place(image, origin, spacing);
+  raystage::FloatImage rendered;
+  if (!Render(image, 2.0 * spacing, rendered))
   {
-    std::printf("FAILED: the base image (origin 0, spacing 1) could not be rendered or is blank\n");
+    std::printf("origin %g, spacing %g: FAILED: no float image\n", origin, spacing);
     return 1;
   }
-  std::printf("origin 0, spacing 1: the base image, mean alpha %.3f\n", MeanAlpha(base));
+  const long long bad = raystage_test::CountNonFinite(rendered);
+  const raystage::ImageComparison cmp = raystage::CompareImages(rendered, base);
+  std::printf("origin %g, spacing %g: RMSE %.4f/255, max abs %.3f/255 against the base; "
+              "%lld non-finite values\n",
+    origin, spacing, 255.0 * cmp.RMSE, 255.0 * cmp.MaxAbsError, bad);
+  int failures = 0;
+  if (!cmp.Valid || !(cmp.RMSE < 1.0 / 255.0))
+  {
+    std::printf("origin %g, spacing %g: FAILED: RMSE must be below 1/255\n", origin, spacing);
+    ++failures;
+  }
+  if (bad)
+  {
+    std::printf("origin %g, spacing %g: FAILED: NaN or Inf in the output\n", origin, spacing);
+    ++failures;
+  }
+  return failures;
+}
 
-  for (double origin : { 0.0, 1e6, -1e7 })
+// For comparison only (not asserted): the stock GPU ray caster under the same
+// moves (ParaView bug 21265: large coordinates).
+void PrintStockMoves(vtkImageData* image)
+{
+  raystage::FloatImage stockBase;
+  Place(image, 0, 1);
+  if (!Render(image, 2.0, stockBase, true))
+  {
+    return;
+  }
+  for (double origin : { 1e6, -1e7 })
   {
     for (double spacing : { 1.0, 1e-4, 1e4 })
     {
-      image->SetOrigin(origin, origin, origin);
-      image->SetSpacing(spacing, spacing, spacing);
+      Place(image, origin, spacing);
       raystage::FloatImage rendered;
-      if (!Render(image, 2.0 * spacing, rendered))
+      if (Render(image, 2.0 * spacing, rendered, true))
       {
-        std::printf("origin %g, spacing %g: FAILED: no float image\n", origin, spacing);
-        ++failures;
-        continue;
-      }
-      const long long bad = raystage_test::CountNonFinite(rendered);
-      const raystage::ImageComparison cmp = raystage::CompareImages(rendered, base);
-      std::printf("origin %g, spacing %g: RMSE %.4f/255, max abs %.3f/255 against the base; "
-                  "%lld non-finite values\n",
-        origin, spacing, 255.0 * cmp.RMSE, 255.0 * cmp.MaxAbsError, bad);
-      if (!cmp.Valid || !(cmp.RMSE < 1.0 / 255.0))
-      {
-        std::printf("origin %g, spacing %g: FAILED: RMSE must be below 1/255\n", origin, spacing);
-        ++failures;
-      }
-      if (bad)
-      {
-        std::printf("origin %g, spacing %g: FAILED: NaN or Inf in the output\n", origin, spacing);
-        ++failures;
+        std::printf("(stock, not asserted) origin %g, spacing %g: RMSE %.3f/255 against its "
+                    "base; %lld non-finite values\n",
+          origin, spacing, 255.0 * raystage::ImageRMSE(rendered, stockBase),
+          raystage_test::CountNonFinite(rendered));
       }
     }
   }
+}
 
-  // For comparison only (not asserted): the stock GPU ray caster under the same
-  // moves (ParaView bug 21265: large coordinates).
-  raystage::FloatImage stockBase;
-  image->SetOrigin(0, 0, 0);
-  image->SetSpacing(1, 1, 1);
-  if (Render(image, 2.0, stockBase, true))
-  {
-    for (double origin : { 1e6, -1e7 })
-    {
-      for (double spacing : { 1.0, 1e-4, 1e4 })
-      {
-        image->SetOrigin(origin, origin, origin);
-        image->SetSpacing(spacing, spacing, spacing);
-        raystage::FloatImage rendered;
-        if (Render(image, 2.0 * spacing, rendered, true))
-        {
-          std::printf("(stock, not asserted) origin %g, spacing %g: RMSE %.3f/255 against its "
-                      "base; %lld non-finite values\n",
-            origin, spacing, 255.0 * raystage::ImageRMSE(rendered, stockBase),
-            raystage_test::CountNonFinite(rendered));
-        }
-      }
-    }
-  }
-
-  // Non-finite voxels: the mapper replaces them (as the reference does); nothing
-  // non-finite may reach the output.
-  image->SetOrigin(0, 0, 0);
-  image->SetSpacing(1, 1, 1);
+// Non-finite voxels: the mapper replaces them (as the reference does); nothing
+// non-finite may reach the output.
+int CheckNonFiniteVoxels(vtkImageData* image)
+{
+  Place(image, 0, 1);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   const double specials[] = { std::numeric_limits<double>::quiet_NaN(),
     std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
@@ -158,7 +146,33 @@ int TestRaystageStability(int, char*[])
   if (!rendered || bad != 0)
   {
     std::printf("FAILED: NaN or Inf voxels reach the output\n");
-    ++failures;
+    return 1;
   }
+  return 0;
+}
+} // namespace
+
+int TestRaystageStability(int, char*[])
+{
+  auto image = raystage_test::MakeMarschnerLobb(41);
+  raystage::FloatImage base;
+  Place(image, 0, 1);
+  if (!Render(image, 2.0, base) || MeanAlpha(base) < 0.1)
+  {
+    std::printf("FAILED: the base image (origin 0, spacing 1) could not be rendered or is blank\n");
+    return 1;
+  }
+  std::printf("origin 0, spacing 1: the base image, mean alpha %.3f\n", MeanAlpha(base));
+
+  int failures = 0;
+  for (double origin : { 0.0, 1e6, -1e7 })
+  {
+    for (double spacing : { 1.0, 1e-4, 1e4 })
+    {
+      failures += CheckMove(image, origin, spacing, base);
+    }
+  }
+  PrintStockMoves(image);
+  failures += CheckNonFiniteVoxels(image);
   return failures == 0 ? 0 : 1;
 }

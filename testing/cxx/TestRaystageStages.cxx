@@ -382,10 +382,7 @@ int CheckDenseScene()
   mapper->CollectStatisticsOn();
   auto volume = raystage_test::MakeVolume(mapper, property);
   vtkRenderer* ren;
-  auto window = raystage_test::MakeWindow(Width, Height, &ren);
-  ren->AddVolume(volume);
-  raystage_test::FrameCamera(ren, 30, 20);
-  raystage_test::UseFloatFramebuffer(ren);
+  auto window = raystage_test::MakeFloatScene(volume, Width, Height, 30, 20, &ren);
   int failures = CheckNamesAndEmpty(mapper);
   raystage::FloatImage frame;
   raystage_test::RenderFloat(ren, frame);
@@ -435,10 +432,7 @@ int CheckSparseScene()
   mapper->CollectStatisticsOn();
   auto volume = raystage_test::MakeVolume(mapper, property);
   vtkRenderer* ren;
-  auto window = raystage_test::MakeWindow(Width, Height, &ren);
-  ren->AddVolume(volume);
-  raystage_test::FrameCamera(ren, 30, 20);
-  raystage_test::UseFloatFramebuffer(ren);
+  auto window = raystage_test::MakeFloatScene(volume, Width, Height, 30, 20, &ren);
   mapper->CaptureStages();
   raystage::FloatImage frame;
   raystage_test::RenderFloat(ren, frame);

@@ -12,6 +12,7 @@
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 #include "vtkVolumeProperty.h"
 
 #include <cstdio>
@@ -38,9 +39,9 @@ int ExpectFailure(const char* what, vtkImageData* image, vtkRaystageReferenceRen
     static_cast<long long>(renderer->GetOutput()->GetNumberOfPoints()), ok ? "ok" : "FAILED");
   return ok ? 0 : 1;
 }
-} // namespace
 
-int TestReferenceRendererInputs(int, char*[])
+// A 16 x 12 reference renderer of a blue-to-red function over [0, 255], errors counted.
+void SetUp(vtkRaystageReferenceRenderer* renderer, vtkCallbackCommand* observer)
 {
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(0, 0, 0, 1);
@@ -55,21 +56,32 @@ int TestReferenceRendererInputs(int, char*[])
   camera->SetPosition(2, 3, 10);
   camera->SetFocalPoint(2, 2, 2);
 
-  vtkNew<vtkRaystageReferenceRenderer> renderer;
   renderer->SetVolumeProperty(property);
   renderer->SetCamera(camera);
   renderer->SetWidth(16);
   renderer->SetHeight(12);
   renderer->SetSamplesPerVoxel(2);
-  vtkNew<vtkCallbackCommand> observer;
   observer->SetCallback(CountError);
   renderer->AddObserver(vtkCommand::ErrorEvent, observer);
   renderer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+}
 
-  int failures = 0;
+// A 5^3 image of `components` double components, all 100.
+vtkSmartPointer<vtkImageData> MakeFilled(int components)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(5, 5, 5);
+  image->AllocateScalars(VTK_DOUBLE, components);
+  image->GetPointData()->GetScalars()->Fill(100.0);
+  return image;
+}
+
+// No scalars, a 2D image, an empty image.
+int CheckBadImages(vtkRaystageReferenceRenderer* renderer)
+{
   vtkNew<vtkImageData> noScalars;
   noScalars->SetDimensions(5, 5, 5);
-  failures += ExpectFailure("no scalars", noScalars, renderer);
+  int failures = ExpectFailure("no scalars", noScalars, renderer);
 
   vtkNew<vtkImageData> flat;
   flat->SetDimensions(5, 5, 1);
@@ -78,23 +90,12 @@ int TestReferenceRendererInputs(int, char*[])
 
   vtkNew<vtkImageData> empty;
   failures += ExpectFailure("empty image", empty, renderer);
+  return failures;
+}
 
-  vtkNew<vtkImageData> vectors;
-  vectors->SetDimensions(5, 5, 5);
-  vectors->AllocateScalars(VTK_DOUBLE, 3);
-  vectors->GetPointData()->GetScalars()->Fill(100.0);
-  // 2 to 4 components without a vector mode are drawn together (independent, as the
-  // mapper draws them: cxx.TestRaystageMultiComponent); more need a vector mode.
-  vtkNew<vtkImageData> five;
-  five->SetDimensions(5, 5, 5);
-  five->AllocateScalars(VTK_DOUBLE, 5);
-  five->GetPointData()->GetScalars()->Fill(100.0);
-  failures += ExpectFailure("5 components, no vector mode", five, renderer);
-  renderer->SetVectorMode(vtkRaystageReferenceRenderer::COMPONENT);
-  renderer->SetVectorComponent(5);
-  failures += ExpectFailure("component 5 of 3", vectors, renderer);
-
-  // The same 3-component image with a valid component renders.
+// Component 1 of a 3-component image renders a 16x12 RGBA image.
+int CheckComponentRenders(vtkRaystageReferenceRenderer* renderer, vtkImageData* vectors)
+{
   renderer->SetVectorComponent(1);
   errors = 0;
   renderer->SetInputData(vectors);
@@ -108,16 +109,39 @@ int TestReferenceRendererInputs(int, char*[])
     out->GetPointData()->GetArray("RGBA") ? out->GetPointData()->GetArray("RGBA")->GetRange(3)[1]
                                           : -1.0,
     rendered ? "ok" : "FAILED");
-  failures += rendered ? 0 : 1;
+  return rendered ? 0 : 1;
+}
 
-  renderer->SetCamera(nullptr);
-  renderer->SetVectorMode(vtkRaystageReferenceRenderer::MAGNITUDE);
-  failures += ExpectFailure("no camera", vectors, renderer);
-
+int CheckPrintSelf(vtkRaystageReferenceRenderer* renderer)
+{
   std::ostringstream print;
   renderer->Print(print);
   const bool printed = print.str().find("SamplesPerVoxel: 2") != std::string::npos;
   std::printf("PrintSelf: %s\n", printed ? "ok" : "FAILED");
-  failures += printed ? 0 : 1;
+  return printed ? 0 : 1;
+}
+} // namespace
+
+int TestReferenceRendererInputs(int, char*[])
+{
+  vtkNew<vtkRaystageReferenceRenderer> renderer;
+  vtkNew<vtkCallbackCommand> observer;
+  SetUp(renderer, observer);
+  int failures = CheckBadImages(renderer);
+
+  auto vectors = MakeFilled(3);
+  // 2 to 4 components without a vector mode are drawn together (independent, as the
+  // mapper draws them: cxx.TestRaystageMultiComponent); more need a vector mode.
+  failures += ExpectFailure("5 components, no vector mode", MakeFilled(5), renderer);
+  renderer->SetVectorMode(vtkRaystageReferenceRenderer::COMPONENT);
+  renderer->SetVectorComponent(5);
+  failures += ExpectFailure("component 5 of 3", vectors, renderer);
+  // The same 3-component image with a valid component renders.
+  failures += CheckComponentRenders(renderer, vectors);
+
+  renderer->SetCamera(nullptr);
+  renderer->SetVectorMode(vtkRaystageReferenceRenderer::MAGNITUDE);
+  failures += ExpectFailure("no camera", vectors, renderer);
+  failures += CheckPrintSelf(renderer);
   return failures == 0 ? 0 : 1;
 }
