@@ -47,8 +47,9 @@ struct ClassifyTimings
 std::vector<float> BlobVolume256()
 {
   return SampleGaussianBlobs(Dims,
-    { { { 60, 70, 80 }, 12.0, 1.0 }, { { 180, 160, 90 }, 16.0, 0.8 }, { { 128, 200, 190 }, 9.0, 0.9 },
-      { { 200, 60, 200 }, 14.0, 0.6 }, { { 90, 180, 40 }, 7.0, 1.0 } });
+    { { { 60, 70, 80 }, 12.0, 1.0 }, { { 180, 160, 90 }, 16.0, 0.8 },
+      { { 128, 200, 190 }, 9.0, 0.9 }, { { 200, 60, 200 }, 14.0, 0.6 },
+      { { 90, 180, 40 }, 7.0, 1.0 } });
 }
 
 /// The time of building the grid from a slab source that copies slabs (as the VTK side reads
@@ -122,7 +123,8 @@ OpacityTable2D BandTable2D()
 }
 
 /// Classification of both grids, the distance field and the tight proxy of the 1D occupancy.
-ClassifyTimings TimeClassification(const BlockMinMaxGrid& values, const BlockMinMaxGrid& withGradient)
+ClassifyTimings TimeClassification(
+  const BlockMinMaxGrid& values, const BlockMinMaxGrid& withGradient)
 {
   ClassifyTimings t;
   const OpacityTable1D table1D = StepTable1D();

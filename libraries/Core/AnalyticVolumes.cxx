@@ -45,8 +45,8 @@ std::vector<float> SampleGaussianBlobs(
         {
           const glm::dvec3 d = glm::dvec3(x, y, z) - blob.Center;
           float& v = values[(static_cast<std::size_t>(z) * dims.y + y) * dims.x + x];
-          v = std::min(1.0f,
-            v + static_cast<float>(blob.Amplitude * std::exp(-glm::dot(d, d) / (2 * blob.Sigma * blob.Sigma))));
+          const double g = std::exp(-glm::dot(d, d) / (2 * blob.Sigma * blob.Sigma));
+          v = std::min(1.0f, v + static_cast<float>(blob.Amplitude * g));
         }
       }
     }

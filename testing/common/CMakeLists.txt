@@ -1,3 +1,8 @@
+# RaystageChecks: how a check is printed and counted (header only, plain C++; the
+# core tests use it too).
+add_library(RaystageChecks INTERFACE)
+target_include_directories(RaystageChecks INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+
 # RaystageTestUtilities: the test-only helpers (error watching, baselines, test
 # shaders, the shared real volumes, the CPU reference's view of a scene) over
 # RaystageToolkit; built with BUILD_TESTING.
@@ -6,5 +11,5 @@ target_include_directories(RaystageTestUtilities PUBLIC "${CMAKE_CURRENT_SOURCE_
 target_compile_definitions(RaystageTestUtilities PRIVATE
   "RAYSTAGE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_link_libraries(RaystageTestUtilities
-  PUBLIC RaystageToolkit
+  PUBLIC RaystageToolkit RaystageChecks
   PRIVATE Raystage::Reference Raystage::ProxyGeometry VTK::FiltersSources VTK::IOImage VTK::vtksys)

@@ -5,7 +5,7 @@ add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
   TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx TestPreIntegration.cxx
   TestBrickLayout.cxx TestReferenceRayTrace.cxx TestReferenceComponents.cxx TestStageView.cxx
   TestScreenRectangle.cxx CheckStageExports.cxx)
-target_link_libraries(RaystageCoreTests PRIVATE RaystageCore)
+target_link_libraries(RaystageCoreTests PRIVATE RaystageCore RaystageChecks)
 
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${temporary}")

@@ -2,6 +2,7 @@
 // conservative classification (1D, 2D, pre-integrated) against GPU-style lookups at random
 // samples and segments, the Chebyshev distance field and the tight 26-DOP proxy. The
 // timings of a 256^3 volume are bench/raystage-block-timings.
+#include "RaystageChecks.h"
 #include "AnalyticVolumes.h"
 #include "BlockClassification.h"
 #include "BlockMinMaxGrid.h"
@@ -20,11 +21,7 @@ namespace
 {
 using namespace raystage;
 
-int Report(bool ok, const char* what)
-{
-  std::printf("%s: %s\n", what, ok ? "ok" : "FAILED");
-  return ok ? 0 : 1;
-}
+using raystage_checks::Check;
 
 /// A float volume with the GPU's view of it: trilinear, clamp-to-edge, non-finite = 0.
 struct Volume
@@ -236,7 +233,7 @@ int CheckRangesAgainstBruteForce(
               "excess %.2g, largest gradient lower bound %.3f\n",
     what, layout.GetNumberOfBlocks(), blockSize, dims.x, dims.y, dims.z, excess.Value,
     excess.Gradient, excess.SlackLow);
-  return Report(ok, what);
+  return Check(ok, what);
 }
 
 /// One block's ranges in the grid's own float arithmetic (min and max are exact in any
@@ -323,7 +320,7 @@ int CheckSlabSource(const glm::ivec3& dims, int blockSize, const glm::mat3& tran
   }
   std::printf("slab source, %dx%dx%d, B = %d: slab depths 1, 2, 3, 7, all; 1-3 threads\n", dims.x,
     dims.y, dims.z, blockSize);
-  return Report(ok, "slab-built grid equals the vector-built one and the exact reference");
+  return Check(ok, "slab-built grid equals the vector-built one and the exact reference");
 }
 
 /// What a slab source throws reaches the caller; bad settings are refused.
@@ -367,7 +364,7 @@ int CheckSlabSourceErrors()
   {
     empty = true;
   }
-  return Report(thrown && refused && empty, "slab source errors (thrown, SlabBlocks 0, empty)");
+  return Check(thrown && refused && empty, "slab source errors (thrown, SlabBlocks 0, empty)");
 }
 
 int CheckLayout()
@@ -379,7 +376,7 @@ int CheckLayout()
   ok = ok && layout.TextureMin(glm::ivec3(1, 1, 0)) == glm::dvec3(0.5, 8.0 / 15.0, 0.0);
   ok = ok && layout.BlockOfTextureCoordinate(glm::dvec3(1.0, 0.5, 0.5)) == glm::ivec3(1, 0, 0);
   ok = ok && layout.BlockOfTextureCoordinate(glm::dvec3(0.5, 0.55, 0.0)) == glm::ivec3(1, 1, 0);
-  return Report(ok, "block layout: dims, last points, texture extents, lookup");
+  return Check(ok, "block layout: dims, last points, texture extents, lookup");
 }
 
 // ---- classification --------------------------------------------------------------------
@@ -549,7 +546,7 @@ int CheckClassification1D(const Volume& volume, const BlockMinMaxGrid& grid)
     100.0 * sparse.GetEmptyFraction());
   const bool ok = violations == 0 && visibleSamples > 1000 && sparse.GetEmptyFraction() > 0.6 &&
     sparse.OccupiedBlocks > 0 && sparse.OccupiedBlocks + sparse.EmptyBlocks == sparse.Occupied.size();
-  return Report(ok, "1D classification conservative and not trivial");
+  return Check(ok, "1D classification conservative and not trivial");
 }
 
 int CheckClassification2D(const Volume& volume, const BlockMinMaxGrid& grid)
@@ -613,7 +610,7 @@ int CheckClassification2D(const Volume& volume, const BlockMinMaxGrid& grid)
               "(largest block gradient %.3f per voxel); value band: %.1f%% blocks empty\n",
     visibleSamples, violations, largestGradient, 100.0 * sparse.GetEmptyFraction());
   const bool ok = violations == 0 && visibleSamples > 1000 && sparse.GetEmptyFraction() > 0.6;
-  return Report(ok, "2D classification conservative and not trivial");
+  return Check(ok, "2D classification conservative and not trivial");
 }
 
 int CheckClassificationPreIntegrated(const Volume& volume, const BlockMinMaxGrid& grid)
@@ -667,7 +664,7 @@ int CheckClassificationPreIntegrated(const Volume& volume, const BlockMinMaxGrid
               "%zu would be by each block's own range; ramp u >= 0.2: %.1f%% blocks empty\n",
     visibleSegments, violations, naiveViolations, 100.0 * sparse.GetEmptyFraction());
   const bool ok = violations == 0 && visibleSegments > 1000 && sparse.GetEmptyFraction() > 0.6;
-  return Report(ok, "pre-integrated classification conservative and not trivial");
+  return Check(ok, "pre-integrated classification conservative and not trivial");
 }
 
 int CheckSpans()
@@ -684,7 +681,7 @@ int CheckSpans()
     flipped.First == 3 && flipped.Last == 4 && texels.First == 0 && texels.Last == 1 &&
     one.IsTransparentOver(0.0, 0.49) && !one.IsTransparentOver(0.0, 0.51) &&
     !one.IsTransparentOver(0.99, 1.5) && one.Sample(0.75) == 1.0;
-  return Report(ok, "table spans: straddling entries, negative scale, texel centres");
+  return Check(ok, "table spans: straddling entries, negative scale, texel centres");
 }
 
 // ---- distance field ---------------------------------------------------------------------
@@ -731,7 +728,7 @@ int CheckDistanceField(const BlockOccupancy& sparse)
   line.Occupied[0] = 1;
   const std::vector<uint8_t> capped = ComputeEmptyBlockDistance(line);
   ok = ok && capped[0] == 0 && capped[17] == 17 && capped[255] == 255 && capped[299] == 255;
-  return Report(ok, "Chebyshev block distance equals brute force (sparse, random, none, capped)");
+  return Check(ok, "Chebyshev block distance equals brute force (sparse, random, none, capped)");
 }
 
 // ---- tight proxy ------------------------------------------------------------------------
@@ -796,7 +793,7 @@ int CheckTightProxy(const BlockOccupancy& sparse)
   ok = ok && std::abs(singleVolume - size.x * size.y * size.z) < 1e-7;
   std::fill(single.Occupied.begin(), single.Occupied.end(), 0);
   ok = ok && ComputeTightProxy(single).IsEmpty() && ComputeTightProxyPlanes(single).empty();
-  return Report(ok, "tight proxy contains the occupied blocks, smaller than the cube; box; empty");
+  return Check(ok, "tight proxy contains the occupied blocks, smaller than the cube; box; empty");
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 // shaders/volume/bricked.glsl against plain trilinear interpolation of the whole volume),
 // residency that covers every gradient tap of a visible sample, incremental atlas updates,
 // and the page table.
+#include "RaystageChecks.h"
 #include "BlockClassification.h"
 #include "BrickLayout.h"
 
@@ -18,11 +19,7 @@ namespace
 {
 using namespace raystage;
 
-int Report(bool ok, const char* what)
-{
-  std::printf("%s: %s\n", what, ok ? "ok" : "FAILED");
-  return ok ? 0 : 1;
-}
+using raystage_checks::Check;
 
 size_t Linear(const glm::ivec3& p, const glm::ivec3& dims)
 {
@@ -62,21 +59,21 @@ int TestChoice()
 {
   BrickLayoutOptions options;
   const BrickLayout fits = BrickLayout::Choose(glm::ivec3(128), options);
-  int failures = Report(fits.IsSingleBrick() && fits.GetSlotTexels() == glm::ivec3(128) &&
+  int failures = Check(fits.IsSingleBrick() && fits.GetSlotTexels() == glm::ivec3(128) &&
       fits.GetNumberOfBricks() == 1,
     "a volume within the limit and budget is one brick, the whole texture");
   const BrickLayout wide = BrickLayout::Choose(glm::ivec3(2100, 64, 64), options);
-  failures += Report(!wide.IsSingleBrick() && wide.GetBrickSize() == glm::ivec3(64, 63, 63) &&
+  failures += Check(!wide.IsSingleBrick() && wide.GetBrickSize() == glm::ivec3(64, 63, 63) &&
       wide.GetBrickDims() == glm::ivec3(33, 1, 1),
     "2100 x 64 x 64 past 2048: 33 bricks of 64 cells along x, one along y and z");
   options.BudgetBytes = 16.0 * 1024 * 1024;
   const BrickLayout budget = BrickLayout::Choose(glm::ivec3(256), options);
-  failures += Report(!budget.IsSingleBrick() && budget.GetBrickDims() == glm::ivec3(4),
+  failures += Check(!budget.IsSingleBrick() && budget.GetBrickDims() == glm::ivec3(4),
     "256^3 float over a 16 MiB budget: bricks of 64 cells");
   options = BrickLayoutOptions();
   options.MaximumBrickSize = 32;
   const BrickLayout forced = BrickLayout::Choose(glm::ivec3(128), options);
-  failures += Report(forced.GetBrickDims() == glm::ivec3(4) &&
+  failures += Check(forced.GetBrickDims() == glm::ivec3(4) &&
       forced.GetSlotTexels() == glm::ivec3(33) &&
       forced.LastPoint(glm::ivec3(3)) == glm::ivec3(127) &&
       forced.BrickOfVoxelPosition(glm::dvec3(127.0)) == glm::ivec3(3) &&
@@ -91,7 +88,7 @@ int TestChoice()
   {
     threw = true;
   }
-  failures += Report(threw, "no points: invalid_argument");
+  failures += Check(threw, "no points: invalid_argument");
   return failures;
 }
 
@@ -170,7 +167,7 @@ int TestSeamless()
       "bricks of %d cells (atlas %d x %d x %d within 256): bricked = whole trilinear, "
       "max |diff| %.2e",
       size, atlas.Dims.x, atlas.Dims.y, atlas.Dims.z, worst);
-    failures += Report(worst < 1e-12 && glm::all(glm::lessThanEqual(atlas.Dims, glm::ivec3(256))),
+    failures += Check(worst < 1e-12 && glm::all(glm::lessThanEqual(atlas.Dims, glm::ivec3(256))),
       what);
   }
   return failures;
@@ -232,16 +229,16 @@ int TestResidency()
     "every gradient tap of a sample in a visible block reads a resident brick (%zu of %zu "
     "bricks resident at 3%% visible blocks)",
     resident, total);
-  int failures = Report(covered && resident < total, what);
+  int failures = Check(covered && resident < total, what);
   BlockOccupancy corner = RandomOccupancy(dims, 0.0, 0);
   corner.Occupied[0] = 1; // points [0, 8]^3: dilated by 2, reaches no brick past 16 + 2
   const std::vector<uint8_t> flags = ComputeResidentBricks(layout, corner);
-  failures += Report(std::count(flags.begin(), flags.end(), 1) == 1 && flags[0] == 1,
+  failures += Check(std::count(flags.begin(), flags.end(), 1) == 1 && flags[0] == 1,
     "one visible corner block: only its brick is resident");
   corner.Occupied[0] = 0;
   corner.Occupied[corner.Layout.Index(glm::ivec3(1, 0, 0))] = 1; // points 8..16 along x
   const std::vector<uint8_t> border = ComputeResidentBricks(layout, corner);
-  failures += Report(border[0] && border[1] && std::count(border.begin(), border.end(), 1) == 2,
+  failures += Check(border[0] && border[1] && std::count(border.begin(), border.end(), 1) == 2,
     "a visible block ending on a brick border makes the neighbour resident too");
   return failures;
 }
@@ -258,7 +255,7 @@ int TestAtlasUpdates()
   }
   BrickAtlas atlas;
   const AtlasChange first = atlas.Update(layout, resident, 2048);
-  int failures = Report(first.Reallocated && first.Uploads.size() == 16 &&
+  int failures = Check(first.Reallocated && first.Uploads.size() == 16 &&
       atlas.GetCapacity() == 16 && atlas.GetNumberOfResidentBricks() == 16 &&
       glm::all(glm::lessThanEqual(atlas.GetAtlasTexels(), glm::ivec3(2048))),
     "16 resident bricks: an atlas of exactly 16 slots, all uploaded");
@@ -271,21 +268,21 @@ int TestAtlasUpdates()
   {
     kept = kept && (i == 4 || i == 5 || atlas.GetSlots()[i] == before[i]);
   }
-  failures += Report(!swap.Reallocated && swap.Uploads == std::vector<size_t>{ 5 } && kept &&
+  failures += Check(!swap.Reallocated && swap.Uploads == std::vector<size_t>{ 5 } && kept &&
       atlas.GetSlots()[5] == before[4] && atlas.GetSlots()[4] == BrickAtlas::NoSlot,
     "one brick out, one in: the new one takes the freed slot, nothing else moves");
   resident[6] = 1;
   const AtlasChange grow = atlas.Update(layout, resident, 2048);
-  failures += Report(grow.Reallocated && grow.Uploads.size() == 17 && atlas.GetCapacity() >= 17,
+  failures += Check(grow.Reallocated && grow.Uploads.size() == 17 && atlas.GetCapacity() >= 17,
     "one more than the atlas holds: repacked, every resident brick uploaded");
   std::fill(resident.begin(), resident.end(), 0);
   resident[63] = 1;
   const AtlasChange shrink = atlas.Update(layout, resident, 2048);
-  failures += Report(shrink.Reallocated && atlas.GetCapacity() == 1,
+  failures += Check(shrink.Reallocated && atlas.GetCapacity() == 1,
     "down to one brick: the atlas shrinks to one slot");
   std::vector<float> constants(resident.size(), 0.25f);
   const std::vector<glm::vec4> table = atlas.PageTable(constants);
-  failures += Report(table[63] == glm::vec4(0.f, 0.f, 0.f, -1.f) && table[0].w == 0.25f,
+  failures += Check(table[63] == glm::vec4(0.f, 0.f, 0.f, -1.f) && table[0].w == 0.25f,
     "page table: offset and -1 for resident bricks, the constant for the others");
   bool threw = false;
   try
@@ -296,7 +293,7 @@ int TestAtlasUpdates()
   {
     threw = true;
   }
-  failures += Report(threw, "64 bricks of 33^3 texels within a limit of 40: length_error");
+  failures += Check(threw, "64 bricks of 33^3 texels within a limit of 40: length_error");
   return failures;
 }
 
@@ -304,10 +301,8 @@ int TestAtlasUpdates()
 
 int TestBrickLayout(int, char*[])
 {
-  int failures = TestChoice();
-  failures += TestSeamless();
-  failures += TestResidency();
-  failures += TestAtlasUpdates();
+  const int failures =
+    raystage_checks::RunChecks({ TestChoice, TestSeamless, TestResidency, TestAtlasUpdates });
   std::printf("%s\n", failures ? "FAILED" : "all ok");
   return failures ? 1 : 0;
 }

@@ -1,5 +1,6 @@
 // Image metrics on images with known answers, and EXR float I/O: exact round
 // trip, clear failures on missing or garbage files.
+#include "RaystageChecks.h"
 #include "ExrImageIO.h"
 #include "ImageMetrics.h"
 
@@ -13,11 +14,7 @@
 
 namespace
 {
-int Expect(bool condition, const char* what)
-{
-  std::printf("%s: %s\n", what, condition ? "ok" : "FAILED");
-  return condition ? 0 : 1;
-}
+using raystage_checks::Check;
 
 bool Near(double a, double b, double tolerance = 1e-9)
 {
@@ -33,7 +30,7 @@ int TestImageMetrics(int, char*[])
   const raystage::ImageComparison c = raystage::CompareImages(a, b);
   std::printf("one channel off by 0.5 in a 2x2 image: RMSE %.6f, max abs %.6f, PSNR %.4f dB\n",
     c.RMSE, c.MaxAbsError, c.PSNR);
-  failures += Expect(c.Valid && Near(c.RMSE, 0.125) && Near(c.MaxAbsError, 0.5) &&
+  failures += Check(c.Valid && Near(c.RMSE, 0.125) && Near(c.MaxAbsError, 0.5) &&
       Near(c.PSNR, 20.0 * std::log10(8.0)),
     "RMSE 0.125, max abs 0.5, PSNR 18.0618");
 
@@ -46,30 +43,30 @@ int TestImageMetrics(int, char*[])
     }
   }
   const raystage::ImageComparison e = raystage::CompareImages(d, raystage::FloatImage(3, 1));
-  failures += Expect(e.Valid && Near(e.RMSE, 0.25) && Near(e.PSNR, 20.0 * std::log10(4.0)),
+  failures += Check(e.Valid && Near(e.RMSE, 0.25) && Near(e.PSNR, 20.0 * std::log10(4.0)),
     "uniform 0.25 error: RMSE 0.25, PSNR 12.04");
 
   const raystage::ImageComparison same = raystage::CompareImages(b, b);
-  failures += Expect(same.Valid && same.RMSE == 0.0 && same.MaxAbsError == 0.0 &&
+  failures += Check(same.Valid && same.RMSE == 0.0 && same.MaxAbsError == 0.0 &&
       same.PSNR == std::numeric_limits<double>::infinity(),
     "identical images: RMSE 0, PSNR infinite");
 
   const raystage::ImageComparison mismatch = raystage::CompareImages(a, d);
   std::printf("size mismatch reports: '%s'\n", mismatch.Error.c_str());
-  failures += Expect(!mismatch.Valid && !mismatch.Error.empty() &&
+  failures += Check(!mismatch.Valid && !mismatch.Error.empty() &&
       std::isinf(raystage::ImageRMSE(a, d)),
     "different sizes are not comparable");
 
   const raystage::FloatImage map = raystage::ErrorMap(a, b);
-  failures += Expect(map.Width == 2 && map.Height == 2 && map.At(1, 0)[0] == 0.5f &&
+  failures += Check(map.Width == 2 && map.Height == 2 && map.At(1, 0)[0] == 0.5f &&
       map.At(0, 0)[0] == 0.0f && map.At(1, 1)[1] == 0.0f && map.At(1, 0)[3] == 1.0f,
     "error map holds the per-pixel max abs error");
   const std::vector<unsigned char> rgb = raystage::ErrorMapToRGB8(map, 0.5);
-  failures += Expect(rgb.size() == 12 && rgb[3] == 255 && rgb[4] == 255 && rgb[5] == 255 &&
+  failures += Check(rgb.size() == 12 && rgb[3] == 255 && rgb[4] == 255 && rgb[5] == 255 &&
       rgb[0] == 0 && rgb[1] == 0 && rgb[2] == 0,
     "error ramp: full scale white, zero black");
   const std::vector<unsigned char> half = raystage::ErrorMapToRGB8(map, 1.0);
-  failures += Expect(half[3] == 255 && half[4] == 0 && half[5] == 0, "error ramp: half scale red");
+  failures += Check(half[3] == 255 && half[4] == 0 && half[5] == 0, "error ramp: half scale red");
   return failures == 0 ? 0 : 1;
 }
 
@@ -91,20 +88,20 @@ int TestExrRoundTrip(int, char*[])
   std::string error;
   const std::string path = "ReferenceRoundTrip.exr";
   const bool written = raystage::WriteExr(path, image, &error);
-  failures += Expect(written, ("write " + path + (error.empty() ? "" : ": " + error)).c_str());
+  failures += Check(written, ("write " + path + (error.empty() ? "" : ": " + error)).c_str());
   raystage::FloatImage read;
   const bool readOk = raystage::ReadExr(path, read, &error);
-  failures += Expect(readOk, ("read back" + (error.empty() ? "" : ": " + error)).c_str());
+  failures += Check(readOk, ("read back" + (error.empty() ? "" : ": " + error)).c_str());
   const bool exact = read.Width == image.Width && read.Height == image.Height &&
     read.Pixels.size() == image.Pixels.size() &&
     std::memcmp(read.Pixels.data(), image.Pixels.data(), image.Pixels.size() * sizeof(float)) == 0;
-  failures += Expect(exact, "round trip is bit exact (7x5, float)");
+  failures += Check(exact, "round trip is bit exact (7x5, float)");
 
   raystage::FloatImage missing;
   error.clear();
   const bool missingOk = raystage::ReadExr("no-such-file.exr", missing, &error);
   std::printf("missing file reports: '%s'\n", error.c_str());
-  failures += Expect(!missingOk && !error.empty() && missing.IsEmpty(), "missing file fails");
+  failures += Check(!missingOk && !error.empty() && missing.IsEmpty(), "missing file fails");
 
   {
     std::ofstream garbage("Garbage.exr", std::ios::binary);
@@ -114,14 +111,14 @@ int TestExrRoundTrip(int, char*[])
   raystage::FloatImage junk;
   const bool junkOk = raystage::ReadExr("Garbage.exr", junk, &error);
   std::printf("garbage file reports: '%s'\n", error.c_str());
-  failures += Expect(!junkOk && !error.empty() && junk.IsEmpty(), "garbage file fails");
+  failures += Check(!junkOk && !error.empty() && junk.IsEmpty(), "garbage file fails");
 
   error.clear();
   const bool emptyOk = raystage::WriteExr("Empty.exr", raystage::FloatImage(), &error);
-  failures += Expect(!emptyOk && !error.empty(), "writing an empty image fails");
+  failures += Check(!emptyOk && !error.empty(), "writing an empty image fails");
   error.clear();
   const bool dirOk = raystage::WriteExr("no-such-directory/x.exr", image, &error);
   std::printf("unwritable path reports: '%s'\n", error.c_str());
-  failures += Expect(!dirOk && !error.empty(), "writing into a missing directory fails");
+  failures += Check(!dirOk && !error.empty(), "writing into a missing directory fails");
   return failures == 0 ? 0 : 1;
 }

@@ -3,6 +3,7 @@
 // opacity ramp against a fine quadrature, the table's (front, back) layout, and
 // a segment equal to its two halves composited (what pre_integrated.glsl's
 // half-step lookups rely on).
+#include "RaystageChecks.h"
 #include "PreIntegration.h"
 
 #include <cmath>
@@ -13,11 +14,7 @@ namespace
 {
 using namespace raystage;
 
-int Check(bool ok, const char* what, double got, double expected)
-{
-  std::printf("%s: %s (got %.9g, expected %.9g)\n", what, ok ? "ok" : "FAILED", got, expected);
-  return ok ? 0 : 1;
-}
+using raystage_checks::Check;
 
 // Colour ramps from blue to red, opacity from 0 to `top` over [0, 1].
 TransferFunctionTable Ramp(int n, double top)

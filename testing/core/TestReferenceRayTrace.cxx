@@ -3,6 +3,7 @@
 // after n samples is 1 - (1 - a_step)^n with a_step = 1 - (1 - a)^(h / u), the
 // colour premultiplied by it; early termination stops at the first sample past
 // the threshold; FirstDifferingSample marks the first departure.
+#include "RaystageChecks.h"
 #include "ReferenceRayTrace.h"
 
 #include <cmath>
@@ -13,11 +14,7 @@ namespace
 {
 using namespace raystage;
 
-int Check(bool ok, const char* what, double got, double expected)
-{
-  std::printf("%s: %s (got %.9g, expected %.9g)\n", what, ok ? "ok" : "FAILED", got, expected);
-  return ok ? 0 : 1;
-}
+using raystage_checks::Check;
 
 RayLattice StraightRay(int samples, double stepWorld)
 {

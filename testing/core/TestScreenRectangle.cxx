@@ -3,6 +3,7 @@
 // clamped to the viewport and offset by its origin; a box outside the viewport
 // an empty rectangle; a box around or behind the camera (a corner at w <= 0)
 // no rectangle. Every pixel a ray through the box can reach lies inside.
+#include "RaystageChecks.h"
 #include "ScreenRectangle.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -13,11 +14,7 @@ namespace
 {
 using namespace raystage;
 
-int Check(bool ok, const char* what)
-{
-  std::printf("%s: %s\n", what, ok ? "ok" : "FAILED");
-  return ok ? 0 : 1;
-}
+using raystage_checks::Check;
 
 // A camera at (0, 0, 5) looking down -z, 30 degrees, square viewport.
 glm::dmat4 Camera(double x = 0.0)

@@ -2,6 +2,7 @@
 // finite range over written pixels (NaN, Inf and unwritten pixels left out), the
 // ramp's ends, Auto resolved per stage, rows flipped to top-down, unwritten
 // pixels dark grey and scalar channels ramped over their range.
+#include "RaystageChecks.h"
 #include "StageView.h"
 
 #include <cmath>
@@ -13,11 +14,7 @@ namespace
 {
 using namespace raystage;
 
-int Check(bool ok, const char* what)
-{
-  std::printf("%s: %s\n", what, ok ? "ok" : "FAILED");
-  return ok ? 0 : 1;
-}
+using raystage_checks::Check;
 
 // A 2 x 2 image: bottom row written (R = 2 and 6), top row one NaN and one unwritten pixel.
 std::vector<float> SmallImage()

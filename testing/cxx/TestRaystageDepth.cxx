@@ -229,7 +229,8 @@ int CompareHits(vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkImageData
   {
     return 1;
   }
-  const std::vector<float> firstHit = RenderDepth(window, mapper, vtkRaystageMapper::FIRST_HIT_POINT);
+  const std::vector<float> firstHit =
+    RenderDepth(window, mapper, vtkRaystageMapper::FIRST_HIT_POINT);
   const std::vector<float> iso = RenderDepth(window, mapper, vtkRaystageMapper::ISO);
   mapper->SetCompositingMode(vtkRaystageMapper::DVR);
   property->GetScalarOpacity()->DeepCopy(saveAll);

@@ -4,6 +4,7 @@
 // NaN/Inf, the error messages of bad input, RaystageProxyGeometry's Tight
 // giving exactly the planes of the shared visible-blocks path, and its block
 // grids read from slabs of the array equal to those of the normalised copy.
+#include "RaystageChecks.h"
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRaystageScalars.h"
 #include "vtkRaystageVisibleBlocks.h"
@@ -32,11 +33,7 @@
 
 namespace
 {
-int Check(bool ok, const std::string& what)
-{
-  std::printf("%s: %s\n", what.c_str(), ok ? "ok" : "FAILED");
-  return ok ? 0 : 1;
-}
+using raystage_checks::Check;
 
 // What vtkRaystageMapper::UploadVolume computed before vtkRaystageScalars:
 // GetComponent per tuple, floats (doubles for the types float cannot hold: double,
@@ -408,11 +405,8 @@ int TestTightPlanes()
 
 int TestRaystageScalars(int, char*[])
 {
-  int failures = TestTypes();
-  failures += TestNonFinite();
-  failures += TestErrors();
-  failures += TestTightPlanes();
-  failures += TestGridsFromArray();
+  const int failures = raystage_checks::RunChecks(
+    { TestTypes, TestNonFinite, TestErrors, TestTightPlanes, TestGridsFromArray });
   std::printf("%s\n", failures == 0 ? "PASSED" : "FAILED");
   return failures == 0 ? 0 : 1;
 }

@@ -17,6 +17,7 @@
 //   crossing (raystage::ReferenceOpacityCrossing, as cxx.TestRaystageDepth), and
 //   (WriteDepth on) equals the depth buffer the frame wrote.
 // - WriteStages writes 9 EXR + 9 PNG files; the EXR reads back equal.
+#include "RaystageChecks.h"
 #include "RaystageReferenceView.h"
 #include "RaystageTestUtilities.h"
 #include "vtkRaystageReferenceUtilities.h"
@@ -464,9 +465,8 @@ int CheckSparseScene()
 
 int TestRaystageStages(int, char*[])
 {
-  int failures = CheckDenseScene();
-  failures += CheckSparseScene();
-  failures += CheckDepth();
+  const int failures =
+    raystage_checks::RunChecks({ CheckDenseScene, CheckSparseScene, CheckDepth });
   std::printf("%s\n", failures ? "FAILED" : "all stage checks passed");
   return failures ? 1 : 0;
 }

@@ -48,11 +48,12 @@ vtkSmartPointer<vtkImageData> MakeRamp()
 vtkSmartPointer<vtkImageData> MakeSplitFunction(double split, bool paraviewGeometry)
 {
   const int n = 100;
-  auto function = raystage_test::MakeTransferFunction2D(n, n, [n, split](int, int j, float rgba[4]) {
+  const auto fill = [n, split](int, int j, float rgba[4]) {
     const float red[4] = { 1, 0, 0, 0.5f }, green[4] = { 0, 1, 0, 0.5f };
     const float* c = j / (n - 1.0) < split ? red : green;
     std::copy(c, c + 4, rgba);
-  });
+  };
+  auto function = raystage_test::MakeTransferFunction2D(n, n, fill);
   if (paraviewGeometry)
   {
     // ParaView's editor: Range [-200, 200, 0, 10] (value, gradient in data units).
