@@ -4,6 +4,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
@@ -28,6 +29,12 @@ ErrorWatcher::ErrorWatcher()
 {
   this->Callback->SetCallback(&ErrorWatcher::OnError);
   this->Callback->SetClientData(this);
+}
+
+ErrorWatcher::ErrorWatcher(vtkObject* object)
+  : ErrorWatcher()
+{
+  this->Watch(object);
 }
 
 ErrorWatcher::~ErrorWatcher() = default;
@@ -136,6 +143,17 @@ std::string ReadTestShader(const std::string& name)
   return text.str();
 }
 
+RaystageVolume MakeMarschnerLobbVolume(int n, double unitDistance)
+{
+  RaystageVolume v;
+  v.Image = MakeMarschnerLobb(n);
+  v.Property = MakeProperty(0.0, 1.0, unitDistance);
+  v.Mapper = vtkSmartPointer<vtkRaystageMapper>::New();
+  v.Mapper->SetInputData(v.Image);
+  v.Volume = MakeVolume(v.Mapper, v.Property);
+  return v;
+}
+
 vtkSmartPointer<vtkRenderWindow> MakeFloatScene(vtkVolume* volume, int width, int height,
   double azimuth, double elevation, vtkRenderer** renderer)
 {
@@ -144,6 +162,33 @@ vtkSmartPointer<vtkRenderWindow> MakeFloatScene(vtkVolume* volume, int width, in
   (*renderer)->AddVolume(volume);
   FrameCamera(*renderer, azimuth, elevation);
   return window;
+}
+
+vtkSmartPointer<vtkImageData> CaptureAlone(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume)
+{
+  renderer->RemoveAllViewProps();
+  renderer->AddVolume(volume);
+  FrameCameraFromFront(renderer, 30, 20);
+  return Capture(window);
+}
+
+SkippingOffAndOn CaptureSkippingOffAndOn(vtkRenderWindow* window, vtkRaystageMapper* mapper)
+{
+  SkippingOffAndOn frames;
+  mapper->EmptySpaceSkippingOff();
+  frames.Off = Capture(window);
+  frames.StatisticsOff = mapper->GetLastFrameStatistics();
+  mapper->EmptySpaceSkippingOn();
+  frames.On = Capture(window);
+  frames.StatisticsOn = mapper->GetLastFrameStatistics();
+  return frames;
+}
+
+WatchedScene::WatchedScene(int n, int size)
+  : Errors(this->Mapper)
+{
+  this->Window = RenderVolumeScene(this->Mapper, MakeMarschnerLobb(n), size, 30, 20);
 }
 
 InputScene::InputScene()
@@ -165,6 +210,17 @@ vtkSmartPointer<vtkImageData> InputScene::Render(vtkImageData* image, double lo,
   camera->Elevation(15);
   this->Renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
   return Capture(this->Window);
+}
+
+vtkSmartPointer<vtkFloatArray> MakeConstantArray(
+  const char* name, int components, vtkIdType tuples, float value)
+{
+  auto values = vtkSmartPointer<vtkFloatArray>::New();
+  values->SetName(name);
+  values->SetNumberOfComponents(components);
+  values->SetNumberOfTuples(tuples);
+  values->FillValue(value);
+  return values;
 }
 
 vtkSmartPointer<vtkActor> MakeSphereActor(

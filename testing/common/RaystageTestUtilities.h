@@ -21,6 +21,7 @@
 
 class vtkActor;
 class vtkCallbackCommand;
+class vtkFloatArray;
 class vtkImageData;
 class vtkObject;
 class vtkRenderWindow;
@@ -41,6 +42,8 @@ class ErrorWatcher
 {
 public:
   ErrorWatcher();
+  /// Watches `object` from the start.
+  explicit ErrorWatcher(vtkObject* object);
   ~ErrorWatcher();
   ErrorWatcher(const ErrorWatcher&) = delete;
   void operator=(const ErrorWatcher&) = delete;
@@ -59,6 +62,39 @@ private:
   vtkNew<vtkCallbackCommand> Callback;
 };
 
+/**
+ * A Raystage mapper over Marschner-Lobb n^3 in RenderVolumeScene (size x size,
+ * orbited 30 and 20 degrees), its errors watched: the scene of the tests that
+ * give the mapper shaders of their own, broken ones too.
+ */
+struct WatchedScene
+{
+  vtkNew<vtkRaystageMapper> Mapper;
+  ErrorWatcher Errors;
+  vtkSmartPointer<vtkRenderWindow> Window;
+
+  WatchedScene(int n, int size);
+};
+
+/**
+ * The renderer showing only the volume, the camera in front of it
+ * (FrameCameraFromFront, orbited 30 and 20 degrees): the window's capture.
+ */
+vtkSmartPointer<vtkImageData> CaptureAlone(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume);
+
+/// Captures of one view with empty-space skipping off and on, and each frame's statistics.
+struct SkippingOffAndOn
+{
+  vtkSmartPointer<vtkImageData> Off;
+  vtkSmartPointer<vtkImageData> On;
+  vtkRaystageFrameStatistics StatisticsOff;
+  vtkRaystageFrameStatistics StatisticsOn;
+};
+
+/// Captures the window with the mapper's empty-space skipping off, then on (left on).
+SkippingOffAndOn CaptureSkippingOffAndOn(vtkRenderWindow* window, vtkRaystageMapper* mapper);
+
 /// The volume a scene of RenderVolumeScene (or any one-volume window) shows.
 vtkVolume* SceneVolume(vtkRenderWindow* window);
 
@@ -71,6 +107,18 @@ void PlaceCameraInside(vtkRenderer* renderer);
  */
 vtkSmartPointer<vtkRenderWindow> RenderVolumeScene(
   vtkVolumeMapper* mapper, vtkImageData* image, int size, double azimuth, double elevation);
+
+/// Raystage drawing an image with a property, as a volume prop.
+struct RaystageVolume
+{
+  vtkSmartPointer<vtkImageData> Image;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+  vtkSmartPointer<vtkRaystageMapper> Mapper;
+  vtkSmartPointer<vtkVolume> Volume;
+};
+
+/// Marschner-Lobb n^3 (float, MakeMarschnerLobb) with MakeProperty(0, 1, unitDistance).
+RaystageVolume MakeMarschnerLobbVolume(int n, double unitDistance);
 
 /**
  * A width x height window (MakeWindow) reading a float framebuffer
@@ -119,6 +167,10 @@ struct InputScene
   /// Renders image with the transfer function over [lo, hi]; the capture.
   vtkSmartPointer<vtkImageData> Render(vtkImageData* image, double lo, double hi);
 };
+
+/// A float array (name may be null) of tuples x components values, all `value`.
+vtkSmartPointer<vtkFloatArray> MakeConstantArray(
+  const char* name, int components, vtkIdType tuples, float value);
 
 /// An opaque sphere (vtkSphereSource, resolution in theta and phi) as an actor.
 vtkSmartPointer<vtkActor> MakeSphereActor(

@@ -93,7 +93,8 @@ int TableLayoutAndHalves()
 
 int TestPreIntegration(int, char*[])
 {
-  const int failures = ConstantFunction() + RampOpticalDepth() + TableLayoutAndHalves();
+  const int failures =
+    raystage_checks::RunChecks({ ConstantFunction, RampOpticalDepth, TableLayoutAndHalves });
   std::printf("%s\n", failures ? "FAILED" : "PASSED");
   return failures ? 1 : 0;
 }

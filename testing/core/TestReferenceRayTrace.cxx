@@ -81,7 +81,8 @@ int FirstDifference()
 
 int TestReferenceRayTrace(int, char*[])
 {
-  const int failures = ConstantRay() + EarlyTermination() + FirstDifference();
+  const int failures =
+    raystage_checks::RunChecks({ ConstantRay, EarlyTermination, FirstDifference });
   std::printf("%s\n", failures ? "FAILED" : "passed");
   return failures ? 1 : 0;
 }

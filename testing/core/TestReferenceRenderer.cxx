@@ -228,6 +228,18 @@ raystage::ReferenceVolume MarschnerLobbVolume(int n)
   }
   return raystage::ReferenceVolume(glm::ivec3(n), std::move(values));
 }
+
+/// A 64 x 48 perspective view (30 degrees) of the rotated box from (1.5, 1.2, 3).
+TestCamera PerspectiveCamera()
+{
+  TestCamera camera = TestCamera::LookAt({ 1.5, 1.2, 3.0 }, { 0, 0, 0 }, { 0, 1, 0 });
+  camera.Width = 64;
+  camera.Height = 48;
+  camera.HalfHeight = std::tan(glm::radians(15.0));
+  camera.Near = 0.5;
+  camera.Far = 8.0;
+  return camera;
+}
 } // namespace
 
 int TestReferenceAnalytic(int, char*[])
@@ -235,12 +247,7 @@ int TestReferenceAnalytic(int, char*[])
   int failures = 0;
   const TestBox box = RotatedBox();
 
-  TestCamera perspective = TestCamera::LookAt({ 1.5, 1.2, 3.0 }, { 0, 0, 0 }, { 0, 1, 0 });
-  perspective.Width = 64;
-  perspective.Height = 48;
-  perspective.HalfHeight = std::tan(glm::radians(15.0));
-  perspective.Near = 0.5;
-  perspective.Far = 8.0;
+  const TestCamera perspective = PerspectiveCamera();
   failures += CheckHomogeneousBox("perspective", perspective, box);
 
   TestCamera parallel = perspective;
@@ -265,12 +272,7 @@ int TestReferenceAnalytic(int, char*[])
 int TestReferenceOpacityCrossing(int, char*[])
 {
   const TestBox box = RotatedBox();
-  TestCamera camera = TestCamera::LookAt({ 1.5, 1.2, 3.0 }, { 0, 0, 0 }, { 0, 1, 0 });
-  camera.Width = 64;
-  camera.Height = 48;
-  camera.HalfHeight = std::tan(glm::radians(15.0));
-  camera.Near = 0.5;
-  camera.Far = 8.0;
+  const TestCamera camera = PerspectiveCamera();
   const double opacity = 0.6, unitDistance = 0.5, threshold = 0.7;
   const raystage::ReferenceVolume volume(glm::ivec3(5, 4, 3), std::vector<double>(60, 0.5));
   const auto tf = raystage::ReferenceTransferFunction::Constant({ 1, 1, 1 }, opacity, unitDistance);

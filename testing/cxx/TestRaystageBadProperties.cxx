@@ -38,8 +38,7 @@ bool Says(const raystage_test::ErrorWatcher& watcher, const char* words)
 void CheckNumbers()
 {
   vtkNew<vtkRaystageMapper> mapper;
-  raystage_test::ErrorWatcher errors;
-  errors.Watch(mapper);
+  raystage_test::ErrorWatcher errors(mapper);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   mapper->SetSamplingRate(nan);
   mapper->SetEarlyRayTermination(nan);
@@ -81,8 +80,7 @@ void CheckUnitDistance(vtkImageData* image)
 void CheckGeometry(const char* what, vtkImageData* image, const char* words)
 {
   vtkNew<vtkRaystageMapper> mapper;
-  raystage_test::ErrorWatcher errors;
-  errors.Watch(mapper);
+  raystage_test::ErrorWatcher errors(mapper);
   auto window = raystage_test::RenderVolumeScene(mapper, image, 64, 30, 20);
   window->Render();
   Expect(errors.Count == 1 && Says(errors, words),
@@ -114,8 +112,7 @@ int TestRaystageBadProperties(int, char*[])
     vtkNew<vtkRaystageMapper> mapper;
     mapper->SetScalarModeToUsePointFieldData();
     mapper->SelectScalarArray("names");
-    raystage_test::ErrorWatcher errors;
-    errors.Watch(mapper);
+    raystage_test::ErrorWatcher errors(mapper);
     raystage_test::RenderVolumeScene(mapper, named, 64, 30, 20);
     Expect(errors.Count == 1 && Says(errors, "vtkStringArray"), "string array: " + errors.Last);
   }

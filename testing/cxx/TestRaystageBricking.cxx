@@ -192,12 +192,10 @@ int CheckSparseBricking()
   auto window = raystage_test::RenderVolumeScene(mapper, image, 160, 30, 20);
   vtkVolume* volume = raystage_test::SceneVolume(window);
   UseTransferFunction(volume->GetProperty(), 0.5);
-  auto whole = raystage_test::Capture(window);
-  const vtkRaystageFrameStatistics one = mapper->GetLastFrameStatistics();
-  mapper->EmptySpaceSkippingOn();
-  auto sparse = raystage_test::Capture(window);
-  const vtkRaystageFrameStatistics cut = mapper->GetLastFrameStatistics();
-  const double rmse = raystage_test::RMSE255(sparse, whole);
+  const auto frames = raystage_test::CaptureSkippingOffAndOn(window, mapper);
+  const vtkRaystageFrameStatistics& one = frames.StatisticsOff;
+  const vtkRaystageFrameStatistics& cut = frames.StatisticsOn;
+  const double rmse = raystage_test::RMSE255(frames.On, frames.Off);
   std::printf("sparse 256^3 float: skipping off %d brick(s), %.2f MiB; on %d/%d bricks resident, "
               "%.2f MiB; RMSE %.4f/255\n",
     one.Bricks, one.ResidentTextureBytes / 1048576.0, cut.ResidentBricks, cut.Bricks,

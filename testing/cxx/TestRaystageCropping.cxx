@@ -31,13 +31,7 @@ int TestRaystageCropping(int, char*[])
   auto volumes = raystage_test::MakeComparedVolumes(image, property, 2.0);
   vtkRenderer* ren;
   auto window = raystage_test::MakeWindow(256, 256, &ren);
-  auto render = [&](vtkVolume* volume) {
-    ren->RemoveAllViewProps();
-    ren->AddVolume(volume);
-    raystage_test::FrameCameraFromFront(ren, 30, 20);
-    return raystage_test::Capture(window);
-  };
-  auto whole = render(volumes.RaystageVolume);
+  auto whole = raystage_test::CaptureAlone(window, ren, volumes.RaystageVolume);
   for (vtkVolumeMapper* mapper : { static_cast<vtkVolumeMapper*>(volumes.Raystage),
          static_cast<vtkVolumeMapper*>(volumes.Stock) })
   {
@@ -45,8 +39,8 @@ int TestRaystageCropping(int, char*[])
     mapper->SetCroppingRegionPlanes(planes);
     mapper->SetCroppingRegionFlagsToSubVolume();
   }
-  auto cropped = render(volumes.RaystageVolume);
-  auto stock = render(volumes.StockVolume);
+  auto cropped = raystage_test::CaptureAlone(window, ren, volumes.RaystageVolume);
+  auto stock = raystage_test::CaptureAlone(window, ren, volumes.StockVolume);
   const double rmse = raystage_test::RMSE255(cropped, stock);
   const double change = raystage_test::RMSE255(cropped, whole);
   raystage_test::WritePNG(cropped, "Cropping-raystage.png");
@@ -58,7 +52,7 @@ int TestRaystageCropping(int, char*[])
   raystage_test::ErrorWatcher warnings;
   warnings.WatchWarnings(volumes.Raystage);
   volumes.Raystage->SetCroppingRegionFlagsToFence();
-  auto fence = render(volumes.RaystageVolume);
+  auto fence = raystage_test::CaptureAlone(window, ren, volumes.RaystageVolume);
   window->Render();
   const double fenceToWhole = raystage_test::RMSE255(fence, whole);
   std::printf("fence flags: %d warning(s), drawn whole (RMSE %.3f/255)\n", warnings.Count,

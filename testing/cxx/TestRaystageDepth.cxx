@@ -382,18 +382,14 @@ int CheckSphere(vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkVolume* v
 
 int TestRaystageDepth(int, char*[])
 {
-  auto image = raystage_test::MakeMarschnerLobb(41);
-  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.3);
-  vtkNew<vtkRaystageMapper> mapper;
-  mapper->SetInputData(image);
-  auto volume = raystage_test::MakeVolume(mapper, property);
-
+  const auto ml = raystage_test::MakeMarschnerLobbVolume(41, 0.3);
+  vtkRaystageMapper* mapper = ml.Mapper;
   vtkRenderer* ren;
   auto window = raystage_test::MakeWindow(Size, Size, &ren);
   window->SetAlphaBitPlanes(1);
   ren->SetBackground(0, 0, 0);
   ren->SetBackgroundAlpha(0.0);
-  ren->AddVolume(volume);
+  ren->AddVolume(ml.Volume);
   raystage_test::FrameCamera(ren, 30, 20);
   vtkCamera* camera = ren->GetActiveCamera();
   auto actor = MakeSphereBehind(camera);
@@ -408,13 +404,13 @@ int TestRaystageDepth(int, char*[])
   const std::vector<float> volumeDepth = ReadDepth(window);
   const std::vector<float> volumeColor = ReadColor(window);
   failures +=
-    CompareDepth("TF1D", volumeDepth, image, volume, camera, mapper->GetSamplingRate());
+    CompareDepth("TF1D", volumeDepth, ml.Image, ml.Volume, camera, mapper->GetSamplingRate());
   mapper->SetClassificationMode(vtkRaystageMapper::PRE_INTEGRATED);
   window->Render();
   failures += CompareDepth(
-    "PreIntegrated", ReadDepth(window), image, volume, camera, mapper->GetSamplingRate());
+    "PreIntegrated", ReadDepth(window), ml.Image, ml.Volume, camera, mapper->GetSamplingRate());
   mapper->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_1D);
-  failures += CompareHits(window, mapper, image, volume, camera);
-  failures += CheckSphere(window, mapper, volume, actor, volumeDepth, volumeColor);
+  failures += CompareHits(window, mapper, ml.Image, ml.Volume, camera);
+  failures += CheckSphere(window, mapper, ml.Volume, actor, volumeDepth, volumeColor);
   return failures == 0 ? 0 : 1;
 }

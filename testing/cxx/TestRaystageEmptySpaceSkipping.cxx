@@ -81,17 +81,14 @@ int CheckMode(vtkRenderWindow* window, vtkRaystageMapper* mapper, const Mode& m,
   mapper->SetClassificationMode(m.Classification);
   mapper->SetCompositingMode(m.Compositing);
   mapper->SetShadingMode(m.Shading);
-  mapper->EmptySpaceSkippingOff();
-  auto off = raystage_test::Capture(window);
-  const vtkRaystageFrameStatistics statsOff = mapper->GetLastFrameStatistics();
-  mapper->EmptySpaceSkippingOn();
-  auto on = raystage_test::Capture(window);
-  const vtkRaystageFrameStatistics statsOn = mapper->GetLastFrameStatistics();
-  const double rmse = raystage_test::RMSE255(on, off);
+  const auto frames = raystage_test::CaptureSkippingOffAndOn(window, mapper);
+  const vtkRaystageFrameStatistics& statsOff = frames.StatisticsOff;
+  const vtkRaystageFrameStatistics& statsOn = frames.StatisticsOn;
+  const double rmse = raystage_test::RMSE255(frames.On, frames.Off);
   const double ratio = statsOn.SamplesInNonEmptyBlocks > 0
     ? static_cast<double>(statsOn.SamplesTaken) / statsOn.SamplesInNonEmptyBlocks
     : 0.0;
-  const double content = raystage_test::MeanDifferenceFrom(on, background);
+  const double content = raystage_test::MeanDifferenceFrom(frames.On, background);
   std::printf("%-20s %8.3f %12lld %12lld %12lld %8.3f %7.1f%% %8.2f\n", m.Name, rmse,
     static_cast<long long>(statsOff.SamplesTaken), static_cast<long long>(statsOn.SamplesTaken),
     static_cast<long long>(statsOn.SamplesInNonEmptyBlocks), ratio,

@@ -382,12 +382,8 @@ vtkSmartPointer<vtkImageData> MakeImage4()
 void CheckBadInputs()
 {
   auto vectorImage = MakeImage4();
-  vtkNew<vtkFloatArray> vectors;
-  vectors->SetName("v");
-  vectors->SetNumberOfComponents(3);
-  vectors->SetNumberOfTuples(vectorImage->GetNumberOfPoints());
-  vectors->Fill(1.0);
-  vectorImage->GetPointData()->SetScalars(vectors);
+  vectorImage->GetPointData()->SetScalars(
+    raystage_test::MakeConstantArray("v", 3, vectorImage->GetNumberOfPoints(), 1.0f));
   ExpectError(vectorImage, "3-component scalars");
 
   vtkNew<vtkImageData> empty;
@@ -395,11 +391,8 @@ void CheckBadInputs()
   ExpectError(MakeImage4(), "no scalars");
 
   auto cellImage = MakeImage4();
-  vtkNew<vtkFloatArray> cells;
-  cells->SetName("c");
-  cells->SetNumberOfTuples(cellImage->GetNumberOfCells());
-  cells->Fill(2.0);
-  cellImage->GetCellData()->SetScalars(cells);
+  cellImage->GetCellData()->SetScalars(
+    raystage_test::MakeConstantArray("c", 1, cellImage->GetNumberOfCells(), 2.0f));
   ExpectError(cellImage, "cell data only");
 
   auto bitImage = MakeImage4();

@@ -89,12 +89,8 @@ int CheckVectors(Scene& scene, vtkImageData* reference)
   }
   // 2 to 4 components without a vector mode are drawn together as independent
   // components (cxx.TestRaystageMultiComponent); more need a vector mode.
-  vtkNew<vtkFloatArray> five;
-  five->SetName("five");
-  five->SetNumberOfComponents(5);
-  five->SetNumberOfTuples(vectors->GetNumberOfPoints());
-  five->FillValue(0.5f);
-  vectors->GetPointData()->SetScalars(five);
+  vectors->GetPointData()->SetScalars(
+    raystage_test::MakeConstantArray("five", 5, vectors->GetNumberOfPoints(), 0.5f));
   int failures = ExpectError(scene, vectors, "5-component scalars, no vector mode", "components");
   vectors->GetPointData()->SetScalars(vec);
   scene.Mapper->SetVectorMode(vtkRaystageMapper::COMPONENT);
@@ -111,10 +107,8 @@ int CheckUnsupportedInputs(Scene& scene)
 {
   vtkNew<vtkImageData> cells;
   cells->SetDimensions(10, 10, 10);
-  vtkNew<vtkFloatArray> cellScalars;
-  cellScalars->SetNumberOfTuples(cells->GetNumberOfCells());
-  cellScalars->FillValue(0.8f);
-  cells->GetCellData()->SetScalars(cellScalars);
+  cells->GetCellData()->SetScalars(
+    raystage_test::MakeConstantArray(nullptr, 1, cells->GetNumberOfCells(), 0.8f));
   int failures = ExpectError(scene, cells, "cell scalars", "cell data");
 
   vtkNew<vtkImageData> empty;

@@ -163,15 +163,9 @@ double Compare(const Case& c, vtkRenderer* ren, vtkRenderWindow* window, std::st
   volumes.Raystage->SetVectorMode(c.VectorMode);
   volumes.Raystage->SetEarlyRayTermination(1.0 - 1.0 / 255.0); // the stock mapper's
   volumes.Raystage->SetShadingMode(c.Lit ? vtkRaystageMapper::PHONG : vtkRaystageMapper::SHADING_NONE);
-  auto render = [&](vtkVolume* volume) {
-    ren->RemoveAllViewProps();
-    ren->AddVolume(volume);
-    raystage_test::FrameCameraFromFront(ren, 30, 20);
-    return raystage_test::Capture(window);
-  };
-  auto raystage = render(volumes.RaystageVolume);
+  auto raystage = raystage_test::CaptureAlone(window, ren, volumes.RaystageVolume);
   source = volumes.Raystage->GetFragmentShaderSource();
-  auto stock = render(volumes.StockVolume);
+  auto stock = raystage_test::CaptureAlone(window, ren, volumes.StockVolume);
   raystage_test::WritePNG(raystage, "MultiComponent-" + c.Name + "-raystage.png");
   raystage_test::WritePNG(stock, "MultiComponent-" + c.Name + "-stock.png");
   return raystage_test::RMSE255(raystage, stock);
@@ -229,14 +223,8 @@ double CompareOneHotWithSingle(vtkRenderer* ren, vtkRenderWindow* window)
   single->SetVectorMode(vtkRaystageMapper::COMPONENT);
   single->SetVectorComponent(0);
   auto singleVolume = raystage_test::MakeVolume(single, property);
-  auto render = [&](vtkVolume* volume) {
-    ren->RemoveAllViewProps();
-    ren->AddVolume(volume);
-    raystage_test::FrameCameraFromFront(ren, 30, 20);
-    return raystage_test::Capture(window);
-  };
-  auto mixed = render(volumes.RaystageVolume);
-  return raystage_test::RMSE255(mixed, render(singleVolume));
+  auto mixed = raystage_test::CaptureAlone(window, ren, volumes.RaystageVolume);
+  return raystage_test::RMSE255(mixed, raystage_test::CaptureAlone(window, ren, singleVolume));
 }
 
 // The source of a single-component scene holds none of the multi-component code.

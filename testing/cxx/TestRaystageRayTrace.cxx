@@ -259,17 +259,13 @@ int CheckBrokenTrace(vtkRenderer* renderer, vtkRaystageMapper* mapper, vtkTable*
 
 int TestRaystageRayTrace(int, char*[])
 {
-  auto image = raystage_test::MakeMarschnerLobb(41);
-  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
-  vtkNew<vtkRaystageMapper> mapper;
-  mapper->SetInputData(image);
+  const auto ml = raystage_test::MakeMarschnerLobbVolume(41, 0.1);
+  vtkRaystageMapper* mapper = ml.Mapper;
   const double earlyTermination = 1.0 - 1.0 / 255.0;
   mapper->SetEarlyRayTermination(earlyTermination);
-  raystage_test::ErrorWatcher errors;
-  errors.Watch(mapper);
-  auto volume = raystage_test::MakeVolume(mapper, property);
+  raystage_test::ErrorWatcher errors(mapper);
   vtkRenderer* renderer;
-  auto window = raystage_test::MakeFloatScene(volume, Size, Size, 30, 20, &renderer);
+  auto window = raystage_test::MakeFloatScene(ml.Volume, Size, Size, 30, 20, &renderer);
   raystage::FloatImage plain;
   raystage_test::RenderFloat(renderer, plain);
   const int builds = mapper->GetNumberOfProgramBuilds();
@@ -286,11 +282,13 @@ int TestRaystageRayTrace(int, char*[])
     return 1;
   }
   int failures = CheckAgainstPixel(trace, pixel);
-  failures += CompareWithReference(trace, image, property, earlyTermination, -1, "reference");
+  failures += CompareWithReference(
+    trace, ml.Image, ml.Property, earlyTermination, -1, "reference");
   failures += CheckShadedTrace(renderer, mapper);
   failures += CheckSkippingTrace(earlyTermination);
 
-  const int broken = CheckBrokenTrace(renderer, mapper, trace, image, property, earlyTermination);
+  const int broken = CheckBrokenTrace(
+    renderer, mapper, trace, ml.Image, ml.Property, earlyTermination);
   if (broken < 0)
   {
     return 1;

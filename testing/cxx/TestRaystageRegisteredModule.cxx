@@ -86,8 +86,7 @@ int TestRaystageRegisteredModule(int, char*[])
     ++failures;
   }
 
-  raystage_test::ErrorWatcher errors;
-  errors.Watch(mapper);
+  raystage_test::ErrorWatcher errors(mapper);
   mapper->SetClassificationMode(12345);
   std::printf("unknown mode: %d error(s), mode stays %d: %s\n", errors.Count,
     mapper->GetClassificationMode(), errors.Last.c_str());

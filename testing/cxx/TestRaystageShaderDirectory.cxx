@@ -51,22 +51,18 @@ int TestRaystageShaderDirectory(int, char*[])
   const auto folder = std::filesystem::temp_directory_path() /
     ("raystage-shader-folder-" + std::to_string(reinterpret_cast<uintptr_t>(&embedded)));
   std::filesystem::remove_all(folder);
-  auto image = raystage_test::MakeMarschnerLobb(33);
-  vtkNew<vtkRaystageMapper> mapper;
-  raystage_test::ErrorWatcher errors;
-  errors.Watch(mapper);
-  auto window = raystage_test::RenderVolumeScene(mapper, image, 200, 30, 20);
-  auto plain = raystage_test::Capture(window);
+  raystage_test::WatchedScene scene(33, 200);
+  auto plain = raystage_test::Capture(scene.Window);
   int failures = red.empty() ? 1 : 0;
 
   WriteModule(folder, embedded);
   vtkRaystageModules::SetShaderDirectory(folder.string());
-  const double same = raystage_test::RMSE255(raystage_test::Capture(window), plain);
+  const double same = raystage_test::RMSE255(raystage_test::Capture(scene.Window), plain);
   std::printf("folder with the embedded text: RMSE to the embedded image %.3f/255\n", same);
   failures += same < 0.01 ? 0 : 1;
 
   WriteModule(folder, red);
-  auto edited = raystage_test::Capture(window);
+  auto edited = raystage_test::Capture(scene.Window);
   double rgb[3];
   raystage_test::CenterPixel(edited, rgb);
   const double changed = raystage_test::RMSE255(edited, plain);
@@ -74,18 +70,18 @@ int TestRaystageShaderDirectory(int, char*[])
     rgb[2], changed);
   failures += (rgb[0] > 2 * rgb[1] && rgb[0] > 2 * rgb[2] && changed > 5.0) ? 0 : 1;
 
-  const int before = errors.Count;
+  const int before = scene.Errors.Count;
   WriteModule(folder, red + "\nvec4 broken(float v) { return v +; }\n");
-  const double kept = raystage_test::RMSE255(raystage_test::Capture(window), edited);
+  const double kept = raystage_test::RMSE255(raystage_test::Capture(scene.Window), edited);
   // The message names the edited file (its folder is the slot) and the line.
   const bool named =
-    errors.Last.find(folder.string() + "/" + Module + ".glsl, line") != std::string::npos;
+    scene.Errors.Last.find(folder.string() + "/" + Module + ".glsl, line") != std::string::npos;
   std::printf("typo: %d error(s), slot and line named %d, RMSE to the last good image %.3f/255\n",
-    errors.Count - before, named, kept);
-  failures += (errors.Count > before && named && kept < 0.5) ? 0 : 1;
+    scene.Errors.Count - before, named, kept);
+  failures += (scene.Errors.Count > before && named && kept < 0.5) ? 0 : 1;
 
   vtkRaystageModules::SetShaderDirectory("");
-  const double restored = raystage_test::RMSE255(raystage_test::Capture(window), plain);
+  const double restored = raystage_test::RMSE255(raystage_test::Capture(scene.Window), plain);
   std::printf("folder unset: RMSE to the embedded image %.3f/255\n", restored);
   failures += restored < 0.01 ? 0 : 1;
   std::filesystem::remove_all(folder);

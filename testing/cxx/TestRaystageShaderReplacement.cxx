@@ -22,22 +22,18 @@
 int TestRaystageShaderReplacement(int, char*[])
 {
   vtkOutputWindow::GetInstance()->SetDisplayModeToNever(); // a compile error is expected
-  auto image = raystage_test::MakeMarschnerLobb(33);
-  vtkNew<vtkRaystageMapper> mapper;
-  raystage_test::ErrorWatcher errors;
-  errors.Watch(mapper);
-  auto window = raystage_test::RenderVolumeScene(mapper, image, 200, 30, 20);
-  vtkVolume* volume = raystage_test::SceneVolume(window);
+  raystage_test::WatchedScene scene(33, 200);
+  vtkVolume* volume = raystage_test::SceneVolume(scene.Window);
   auto* shaderProperty = vtkOpenGLShaderProperty::SafeDownCast(volume->GetShaderProperty());
   int failures = 0;
 
-  auto plain = raystage_test::Capture(window);
+  auto plain = raystage_test::Capture(scene.Window);
   const std::string red = raystage_test::ReadTestShader("red_output.glsl");
   shaderProperty->AddFragmentShaderReplacement("fragOutput0 = rs_output(ray);", true, red, false);
-  auto replaced = raystage_test::Capture(window);
+  auto replaced = raystage_test::Capture(scene.Window);
   double rgb[3];
   raystage_test::CenterPixel(replaced, rgb);
-  const bool inSource = mapper->GetFragmentShaderSource().find(red) != std::string::npos;
+  const bool inSource = scene.Mapper->GetFragmentShaderSource().find(red) != std::string::npos;
   std::printf("valid replacement: centre pixel (%g, %g, %g), in source %d\n", rgb[0], rgb[1], rgb[2],
     inSource);
   if (!(rgb[0] > 250 && rgb[1] < 5 && rgb[2] < 5) || !inSource)
@@ -49,19 +45,19 @@ int TestRaystageShaderReplacement(int, char*[])
   shaderProperty->ClearAllFragmentShaderReplacements();
   shaderProperty->AddFragmentShaderReplacement(
     "fragOutput0 = rs_output(ray);", true, "fragOutput0 = rs_output(ray) +;", false);
-  const int before = errors.Count;
-  auto broken = raystage_test::Capture(window);
+  const int before = scene.Errors.Count;
+  auto broken = raystage_test::Capture(scene.Window);
   const double kept = raystage_test::RMSE255(broken, replaced);
   std::printf("broken replacement: %d error(s) reported, RMSE to the last good image %.3f/255\n",
-    errors.Count - before, kept);
-  if (errors.Count == before || kept > 0.5)
+    scene.Errors.Count - before, kept);
+  if (scene.Errors.Count == before || kept > 0.5)
   {
     std::printf("FAILED: a broken replacement must be reported and keep the last good image\n");
     ++failures;
   }
 
   shaderProperty->ClearAllFragmentShaderReplacements();
-  const double restored = raystage_test::RMSE255(raystage_test::Capture(window), plain);
+  const double restored = raystage_test::RMSE255(raystage_test::Capture(scene.Window), plain);
   std::printf("replacements cleared: RMSE to the original %.3f/255\n", restored);
   failures += restored < 0.5 ? 0 : 1;
   return failures == 0 ? 0 : 1;

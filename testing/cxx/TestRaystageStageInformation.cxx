@@ -64,6 +64,14 @@ bool SameImage(vtkImageData* a, vtkImageData* b)
     0;
 }
 
+/// The stage information gathered from a mapper or representation.
+vtkSmartPointer<Info> Gather(vtkObject* object)
+{
+  auto info = vtkSmartPointer<Info>::New();
+  info->CopyFromObject(object);
+  return info;
+}
+
 /// The information after a trip through a client/server stream.
 vtkSmartPointer<Info> RoundTrip(Info* info)
 {
@@ -133,8 +141,7 @@ int CheckBadInput()
 
 int CheckCapture(vtkRaystageMapper* mapper)
 {
-  vtkNew<Info> info;
-  info->CopyFromObject(mapper);
+  auto info = Gather(mapper);
   auto copy = RoundTrip(info);
   int same = 0;
   for (int stage = 0; stage < Info::NumberOfStages; ++stage)
@@ -174,9 +181,7 @@ int CheckEmptyStageAndMerge(vtkRaystageMapper* mapper)
     : Fail("an empty stage must travel as empty, the others unchanged");
   vtkNew<Info> merged; // capture 0: AddInformation takes the newer capture, and its empty stage stays empty
   merged->AddInformation(copy);
-  vtkNew<Info> full;
-  full->CopyFromObject(mapper);
-  merged->AddInformation(full); // same capture: fills the missing stage
+  merged->AddInformation(Gather(mapper)); // same capture: fills the missing stage
   std::printf("an empty stage: %d images after the stream, depth %s; merged %d images, count %d\n",
     copy->GetNumberOfStageImages(),
     copy->GetStageImage(vtkRaystageMapper::STAGE_DEPTH) ? "present" : "empty",
@@ -189,8 +194,7 @@ int CheckEmptyStageAndMerge(vtkRaystageMapper* mapper)
 
 int CheckWriteStageImages(vtkRaystageMapper* mapper)
 {
-  vtkNew<Info> info;
-  info->CopyFromObject(mapper);
+  auto info = Gather(mapper);
   auto copy = RoundTrip(info);
   const std::string folder = vtksys::SystemTools::GetCurrentWorkingDirectory() +
     "/TestRaystageStageInformation";
@@ -248,14 +252,11 @@ int CheckTooLarge(vtkRaystageMapper* mapper, vtkRenderWindow* window)
 
 int TestRaystageStageInformation(int, char*[])
 {
-  auto image = raystage_test::MakeMarschnerLobb(33);
-  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
-  vtkNew<vtkRaystageMapper> mapper;
-  mapper->SetInputData(image);
-  auto volume = raystage_test::MakeVolume(mapper, property);
+  const auto ml = raystage_test::MakeMarschnerLobbVolume(33, 0.1);
+  vtkRaystageMapper* mapper = ml.Mapper;
   vtkRenderer* ren;
   auto window = raystage_test::MakeWindow(Width, Height, &ren);
-  ren->AddVolume(volume);
+  ren->AddVolume(ml.Volume);
   raystage_test::FrameCamera(ren, 30, 20);
   int failures = CheckBeforeCapture(mapper);
   failures += CheckBadInput();

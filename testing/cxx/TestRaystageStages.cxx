@@ -310,19 +310,17 @@ int CheckDepthAgainstBuffer(vtkRaystageMapper* mapper, vtkRenderWindow* window, 
 int CheckDepth()
 {
   constexpr int size = 200;
-  auto image = raystage_test::MakeMarschnerLobb(41);
-  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.3);
-  vtkNew<vtkRaystageMapper> mapper;
-  mapper->SetInputData(image);
-  auto volume = raystage_test::MakeVolume(mapper, property);
+  const auto ml = raystage_test::MakeMarschnerLobbVolume(41, 0.3);
+  vtkRaystageMapper* mapper = ml.Mapper;
   vtkRenderer* ren;
   auto window = raystage_test::MakeWindow(size, size, &ren);
   ren->SetBackground(0, 0, 0);
-  ren->AddVolume(volume);
+  ren->AddVolume(ml.Volume);
   raystage_test::FrameCamera(ren, 30, 20);
   mapper->CaptureStages();
   window->Render();
-  int failures = CheckDepthAgainstReference(mapper, image, volume, ren->GetActiveCamera(), size);
+  int failures = CheckDepthAgainstReference(
+    mapper, ml.Image, ml.Volume, ren->GetActiveCamera(), size);
   mapper->WriteDepthOn();
   mapper->CaptureStages();
   window->Render();
