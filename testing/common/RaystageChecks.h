@@ -20,6 +20,13 @@ inline int Check(bool ok, const std::string& what)
   return ok ? 0 : 1;
 }
 
+/// Prints "FAILED: <what>"; 1 (one failure).
+inline int Fail(const std::string& what)
+{
+  std::printf("FAILED: %s\n", what.c_str());
+  return 1;
+}
+
 /// As above, with " (got <got>, expected <expected>)" (9 significant digits).
 inline int Check(bool ok, const char* what, double got, double expected)
 {
@@ -36,6 +43,17 @@ inline int RunChecks(std::initializer_list<int (*)()> checks)
     failures += check();
   }
   return failures;
+}
+
+/**
+ * A test's main of checks: runs them in order, prints `passed` or "FAILED" on
+ * the last line; the exit code, 0 when no check failed, else 1.
+ */
+inline int RunTest(std::initializer_list<int (*)()> checks, const char* passed)
+{
+  const int failures = RunChecks(checks);
+  std::printf("%s\n", failures ? "FAILED" : passed);
+  return failures ? 1 : 0;
 }
 } // namespace raystage_checks
 

@@ -301,8 +301,6 @@ int TestAtlasUpdates()
 
 int TestBrickLayout(int, char*[])
 {
-  const int failures =
-    raystage_checks::RunChecks({ TestChoice, TestSeamless, TestResidency, TestAtlasUpdates });
-  std::printf("%s\n", failures ? "FAILED" : "all ok");
-  return failures ? 1 : 0;
+  return raystage_checks::RunTest(
+    { TestChoice, TestSeamless, TestResidency, TestAtlasUpdates }, "all ok");
 }

@@ -93,8 +93,6 @@ int TableLayoutAndHalves()
 
 int TestPreIntegration(int, char*[])
 {
-  const int failures =
-    raystage_checks::RunChecks({ ConstantFunction, RampOpticalDepth, TableLayoutAndHalves });
-  std::printf("%s\n", failures ? "FAILED" : "PASSED");
-  return failures ? 1 : 0;
+  return raystage_checks::RunTest(
+    { ConstantFunction, RampOpticalDepth, TableLayoutAndHalves }, "PASSED");
 }

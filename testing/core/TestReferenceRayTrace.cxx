@@ -81,8 +81,5 @@ int FirstDifference()
 
 int TestReferenceRayTrace(int, char*[])
 {
-  const int failures =
-    raystage_checks::RunChecks({ ConstantRay, EarlyTermination, FirstDifference });
-  std::printf("%s\n", failures ? "FAILED" : "passed");
-  return failures ? 1 : 0;
+  return raystage_checks::RunTest({ ConstantRay, EarlyTermination, FirstDifference }, "passed");
 }

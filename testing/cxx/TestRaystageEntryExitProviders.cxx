@@ -5,6 +5,7 @@
 // hull applies and the rasteriser otherwise; a provider set by the user is used
 // as it is. Prints the Raystage ms/frame with each provider while the camera moves
 // (every frame redraws the rasteriser's passes).
+#include "RaystageChecks.h"
 #include "RaystageTestUtilities.h"
 
 #include "vtkActor.h"
@@ -103,12 +104,9 @@ int CheckCroppedProxy(vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkIma
   mapper->SetProxyGeometryConnection(proxy->GetOutputPort());
   window->Render();
   std::printf("with a cropped proxy: %s\n", ProviderName(mapper));
-  if (std::string(ProviderName(mapper)) != "vtkRaystageEntryExitPoints")
-  {
-    std::printf("FAILED: a connected proxy must be rasterised\n");
-    return 1;
-  }
-  return 0;
+  return std::string(ProviderName(mapper)) == "vtkRaystageEntryExitPoints"
+    ? 0
+    : raystage_checks::Fail("a connected proxy must be rasterised");
 }
 } // namespace
 

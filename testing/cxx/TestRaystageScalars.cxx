@@ -405,8 +405,6 @@ int TestTightPlanes()
 
 int TestRaystageScalars(int, char*[])
 {
-  const int failures = raystage_checks::RunChecks(
-    { TestTypes, TestNonFinite, TestErrors, TestTightPlanes, TestGridsFromArray });
-  std::printf("%s\n", failures == 0 ? "PASSED" : "FAILED");
-  return failures == 0 ? 0 : 1;
+  return raystage_checks::RunTest(
+    { TestTypes, TestNonFinite, TestErrors, TestTightPlanes, TestGridsFromArray }, "PASSED");
 }

@@ -9,6 +9,7 @@
 // -Inf voxels into the volume: the output must still be finite everywhere.
 // Prints every RMSE, and for comparison (not asserted) the stock GPU ray
 // caster's RMSE under the same moves.
+#include "RaystageChecks.h"
 #include "RaystageFloatFramebuffer.h"
 #include "RaystageTestUtilities.h"
 
@@ -143,12 +144,7 @@ int CheckNonFiniteVoxels(vtkImageData* image)
   const long long bad = rendered ? raystage_test::CountNonFinite(withSpecials) : -1;
   std::printf("NaN/Inf voxels (every 97th point): %lld non-finite output values, mean alpha %.3f\n",
     bad, rendered ? MeanAlpha(withSpecials) : 0.0);
-  if (!rendered || bad != 0)
-  {
-    std::printf("FAILED: NaN or Inf voxels reach the output\n");
-    return 1;
-  }
-  return 0;
+  return rendered && bad == 0 ? 0 : raystage_checks::Fail("NaN or Inf voxels reach the output");
 }
 } // namespace
 

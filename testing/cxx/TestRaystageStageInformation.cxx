@@ -12,6 +12,7 @@
 //   naming the limit and StageExportDirectory, 0 images, the capture still counted.
 // - raystage_toolkit::WriteStageImages from the gathered images writes the same EXR as
 //   WriteStages from the mapper; a list with a missing stage is an error.
+#include "RaystageChecks.h"
 #include "RaystageTestUtilities.h"
 #include "vtkPVRaystageStageInformation.h"
 #include "vtkRaystageStageFiles.h"
@@ -40,11 +41,7 @@ using Info = vtkPVRaystageStageInformation;
 constexpr int Width = 120;
 constexpr int Height = 96;
 
-int Fail(const char* what)
-{
-  std::printf("FAILED: %s\n", what);
-  return 1;
-}
+using raystage_checks::Fail;
 
 /// Whether two stage images hold the same dimensions and the same floats.
 bool SameImage(vtkImageData* a, vtkImageData* b)
@@ -194,8 +191,7 @@ int CheckEmptyStageAndMerge(vtkRaystageMapper* mapper)
 
 int CheckWriteStageImages(vtkRaystageMapper* mapper)
 {
-  auto info = Gather(mapper);
-  auto copy = RoundTrip(info);
+  auto copy = RoundTrip(Gather(mapper));
   const std::string folder = vtksys::SystemTools::GetCurrentWorkingDirectory() +
     "/TestRaystageStageInformation";
   vtksys::SystemTools::RemoveADirectory(folder);

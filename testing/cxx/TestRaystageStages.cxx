@@ -65,11 +65,7 @@ size_t Pixels(vtkRaystageMapper* mapper)
   return static_cast<size_t>(dims[0]) * dims[1];
 }
 
-int Fail(const char* what)
-{
-  std::printf("FAILED: %s\n", what);
-  return 1;
-}
+using raystage_checks::Fail;
 
 int CheckNamesAndEmpty(vtkRaystageMapper* mapper)
 {
@@ -463,8 +459,6 @@ int CheckSparseScene()
 
 int TestRaystageStages(int, char*[])
 {
-  const int failures =
-    raystage_checks::RunChecks({ CheckDenseScene, CheckSparseScene, CheckDepth });
-  std::printf("%s\n", failures ? "FAILED" : "all stage checks passed");
-  return failures ? 1 : 0;
+  return raystage_checks::RunTest(
+    { CheckDenseScene, CheckSparseScene, CheckDepth }, "all stage checks passed");
 }
