@@ -24,13 +24,7 @@ Dataset MakeDataset(const std::string& name, const std::string& description,
   vtkSmartPointer<vtkImageData> image, vtkSmartPointer<vtkVolumeProperty> property,
   const std::string& transferFunction)
 {
-  Dataset d;
-  d.Name = name;
-  d.Description = description;
-  d.Image = image;
-  d.Property = property;
-  d.TransferFunction = transferFunction;
-  return d;
+  return Dataset{ name, description, image, property, transferFunction };
 }
 
 Dataset MakeMarschnerLobbDataset(int n)

@@ -256,6 +256,20 @@ void AddDatasetPlots(vtkChartXY* chart, const std::string& name, const std::vect
 }
 
 // A log-log chart of RMSE against ms per frame, titled by the dataset.
+// A CSV file: the header line, then a line per row (writeRow writes it with its newline).
+template <typename RowType, typename WriteRow>
+bool WriteCsvFile(const std::string& path, const char* header, const std::vector<RowType>& rows,
+  WriteRow writeRow)
+{
+  std::ofstream out(path);
+  out << header;
+  for (const RowType& r : rows)
+  {
+    writeRow(out, r);
+  }
+  return static_cast<bool>(out);
+}
+
 void SetUpChart(vtkChartXY* chart, const std::string& name)
 {
   chart->SetTitle(name);
@@ -289,18 +303,15 @@ bool WriteJson(const std::string& path, const std::vector<Row>& rows)
 
 bool WriteCsv(const std::string& path, const std::vector<Row>& rows)
 {
-  std::ofstream out(path);
-  out << "renderer,dataset,width,height,sampling_rate,classification,ess,ms_per_frame,rmse,"
-         "max_abs,psnr,samples_per_pixel\n";
-  for (const Row& r : rows)
-  {
+  const char* header = "renderer,dataset,width,height,sampling_rate,classification,ess,"
+                       "ms_per_frame,rmse,max_abs,psnr,samples_per_pixel\n";
+  return WriteCsvFile(path, header, rows, [](std::ostream& out, const Row& r) {
     out << r.Renderer << "," << r.Dataset << "," << r.Width << "," << r.Height << ","
         << JsonNumber(r.SamplingRate) << "," << r.Classification << ","
         << (r.Ess ? "true" : "false") << "," << JsonNumber(r.MsPerFrame) << ","
         << JsonNumber(r.RMSE) << "," << JsonNumber(r.MaxAbs) << "," << JsonNumber(r.PSNR) << ","
         << JsonNumber(r.SamplesPerPixel) << "\n";
-  }
-  return static_cast<bool>(out);
+  });
 }
 
 bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
@@ -331,11 +342,9 @@ bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
 
 bool WriteSizesCsv(const std::string& path, const std::vector<SizeRow>& sizes)
 {
-  std::ofstream out(path);
-  out << "dataset,voxels,type,mapper,status,host_growth_mib,peak_mib,texture_mib,texture_note,"
-         "first_image_s,ms_per_frame,frames,rmse,rmse_against,message\n";
-  for (const SizeRow& r : sizes)
-  {
+  const char* header = "dataset,voxels,type,mapper,status,host_growth_mib,peak_mib,texture_mib,"
+                       "texture_note,first_image_s,ms_per_frame,frames,rmse,rmse_against,message\n";
+  return WriteCsvFile(path, header, sizes, [](std::ostream& out, const SizeRow& r) {
     std::string message = r.Message;
     std::replace(message.begin(), message.end(), '"', '\'');
     out << r.Dataset << "," << r.Voxels << "," << r.Type << "," << r.Mapper << "," << r.Status
@@ -344,8 +353,7 @@ bool WriteSizesCsv(const std::string& path, const std::vector<SizeRow>& sizes)
         << r.TextureNote << "," << JsonNumber(r.FirstImageSeconds) << ","
         << JsonNumber(r.MsPerFrame) << "," << r.Frames << "," << JsonNumber(r.RMSE) << ","
         << r.RMSEAgainst << ",\"" << message << "\"\n";
-  }
-  return static_cast<bool>(out);
+  });
 }
 
 bool WritePlot(const std::string& path, const std::vector<Row>& rows,

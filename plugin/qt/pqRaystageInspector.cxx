@@ -51,6 +51,7 @@
 #include <QTextCharFormat>
 #include <QVBoxLayout>
 
+#include <utility>
 #include <vector>
 
 namespace
@@ -150,15 +151,9 @@ bool CopyStageImage(vtkImageData* image, const char* name, StageImage& target)
 {
   target = StageImage();
   target.Name = name ? name : "";
-  vtkFloatArray* rgba =
-    image ? vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("RGBA")) : nullptr;
-  int dims[3] = { 0, 0, 0 };
-  if (image)
-  {
-    image->GetDimensions(dims);
-  }
-  if (!rgba || rgba->GetNumberOfComponents() != 4 ||
-    rgba->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
+  int dims[3];
+  vtkFloatArray* rgba = raystage_toolkit::GetStageRGBA(image, dims);
+  if (!rgba)
   {
     return false;
   }
@@ -183,6 +178,38 @@ QImage ToQImage(const StageImage& stage, raystage::StageChannel channel)
   raystage::StageToDisplay(
     stage.RGBA.data(), stage.Width, stage.Height, resolved, range, image.bits());
   return image;
+}
+
+/**
+ * A widget of type T made with `args` (its parent last, as Qt's constructors
+ * take it), with the object name the GUI tests find it by.
+ */
+template <typename T, typename... Args>
+T* NewNamed(const QString& name, Args&&... args)
+{
+  T* widget = new T(std::forward<Args>(args)...);
+  widget->setObjectName(name);
+  return widget;
+}
+
+/// A tab page named `name` and its vertical layout.
+QWidget* NewTab(const char* name, QWidget* parent, QVBoxLayout*& layout)
+{
+  QWidget* tab = NewNamed<QWidget>(name, parent);
+  layout = new QVBoxLayout(tab);
+  return tab;
+}
+
+/// A square, framed image label of `size` pixels whose mouse events go to `filter`.
+QLabel* NewImageLabel(const QString& name, int size, QWidget* parent, QObject* filter)
+{
+  QLabel* label = NewNamed<QLabel>(name, parent);
+  label->setFixedSize(size, size);
+  label->setAlignment(Qt::AlignCenter);
+  label->setFrameShape(QFrame::Box);
+  label->setMouseTracking(true);
+  label->installEventFilter(filter);
+  return label;
 }
 
 /// The ramp as a bar 256 x 12.
@@ -259,18 +286,15 @@ pqRaystageInspector::~pqRaystageInspector()
 
 void pqRaystageInspector::buildPanel()
 {
-  QWidget* panel = new QWidget(this);
-  panel->setObjectName("Panel");
+  QWidget* panel = NewNamed<QWidget>("Panel", this);
   QVBoxLayout* layout = new QVBoxLayout(panel);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(this->buildControls());
-  QTabWidget* tabs = new QTabWidget(panel);
-  tabs->setObjectName("Tabs");
+  QTabWidget* tabs = NewNamed<QTabWidget>("Tabs", panel);
   tabs->addTab(this->buildImagesTab(), "Images");
   tabs->addTab(this->buildShaderTab(), "Shader");
   layout->addWidget(tabs, 1);
-  this->Internals->Status = new QLabel(panel);
-  this->Internals->Status->setObjectName("Status");
+  this->Internals->Status = NewNamed<QLabel>("Status", panel);
   this->Internals->Status->setWordWrap(true);
   layout->addWidget(this->Internals->Status);
   this->setWidget(panel);
@@ -279,29 +303,21 @@ void pqRaystageInspector::buildPanel()
 QWidget* pqRaystageInspector::buildControls()
 {
   pqInternals& d = *this->Internals;
-  QWidget* controls = new QWidget(this);
-  controls->setObjectName("Controls");
+  QWidget* controls = NewNamed<QWidget>("Controls", this);
   QGridLayout* grid = new QGridLayout(controls);
   grid->setContentsMargins(0, 0, 0, 0);
-  d.Capture = new QPushButton("Capture", controls);
-  d.Capture->setObjectName("Capture");
-  d.AutoRefresh = new QCheckBox("Auto refresh", controls);
-  d.AutoRefresh->setObjectName("AutoRefresh");
+  d.Capture = NewNamed<QPushButton>("Capture", "Capture", controls);
+  d.AutoRefresh = NewNamed<QCheckBox>("AutoRefresh", "Auto refresh", controls);
   d.AutoRefresh->setChecked(true);
-  d.Channel = new QComboBox(controls);
-  d.Channel->setObjectName("Channel");
+  d.Channel = NewNamed<QComboBox>("Channel", controls);
   d.Channel->addItems({ "Auto", "RGB", "R", "G", "B", "A", "Depth" });
-  d.Trace = new QPushButton("Trace pixel", controls);
-  d.Trace->setObjectName("TracePixel");
+  d.Trace = NewNamed<QPushButton>("TracePixel", "Trace pixel", controls);
   d.Trace->setCheckable(true);
   d.Trace->setToolTip("Click a pixel of the enlarged image to trace its ray");
-  d.ExportFolder = new QLineEdit(controls);
-  d.ExportFolder->setObjectName("ExportFolder");
+  d.ExportFolder = NewNamed<QLineEdit>("ExportFolder", controls);
   d.ExportFolder->setPlaceholderText("export folder");
-  QPushButton* browse = new QPushButton("...", controls);
-  browse->setObjectName("BrowseExportFolder");
-  QPushButton* exportButton = new QPushButton("Export", controls);
-  exportButton->setObjectName("Export");
+  QPushButton* browse = NewNamed<QPushButton>("BrowseExportFolder", "...", controls);
+  QPushButton* exportButton = NewNamed<QPushButton>("Export", "Export", controls);
   d.Export = exportButton;
   grid->addWidget(d.Capture, 0, 0);
   grid->addWidget(d.AutoRefresh, 0, 1);
@@ -311,11 +327,9 @@ QWidget* pqRaystageInspector::buildControls()
   grid->addWidget(d.ExportFolder, 1, 0, 1, 3);
   grid->addWidget(browse, 1, 3);
   grid->addWidget(exportButton, 1, 4);
-  d.PanelImagePath = new QLineEdit(controls);
-  d.PanelImagePath->setObjectName("PanelImagePath");
+  d.PanelImagePath = NewNamed<QLineEdit>("PanelImagePath", controls);
   d.PanelImagePath->setPlaceholderText("panel picture (.png)");
-  QPushButton* savePanel = new QPushButton("Save panel", controls);
-  savePanel->setObjectName("SavePanelImage");
+  QPushButton* savePanel = NewNamed<QPushButton>("SavePanelImage", "Save panel", controls);
   savePanel->setToolTip("Save a picture of this panel (for a bug report)");
   grid->addWidget(d.PanelImagePath, 2, 0, 1, 4);
   grid->addWidget(savePanel, 2, 4);
@@ -331,20 +345,14 @@ QWidget* pqRaystageInspector::buildControls()
 QWidget* pqRaystageInspector::buildImagesTab()
 {
   pqInternals& d = *this->Internals;
-  QWidget* tab = new QWidget(this);
-  tab->setObjectName("ImagesTab");
-  QVBoxLayout* layout = new QVBoxLayout(tab);
+  QVBoxLayout* layout = nullptr;
+  QWidget* tab = NewTab("ImagesTab", this, layout);
   QGridLayout* grid = new QGridLayout();
   for (int stage = 0; stage < StageCount; ++stage)
   {
-    QLabel* thumbnail = new QLabel(tab);
-    thumbnail->setObjectName(QString("Stage_") + vtkRaystageMapper::GetStageName(stage));
-    thumbnail->setFixedSize(ThumbnailSize, ThumbnailSize);
-    thumbnail->setAlignment(Qt::AlignCenter);
-    thumbnail->setFrameShape(QFrame::Box);
+    QLabel* thumbnail = NewImageLabel(
+      QString("Stage_") + vtkRaystageMapper::GetStageName(stage), ThumbnailSize, tab, this);
     thumbnail->setToolTip(vtkRaystageMapper::GetStageName(stage));
-    thumbnail->installEventFilter(this);
-    thumbnail->setMouseTracking(true);
     d.Thumbnails[stage] = thumbnail;
     QLabel* caption = new QLabel(QString(vtkRaystageMapper::GetStageName(stage)).replace('_', ' '), tab);
     caption->setAlignment(Qt::AlignCenter);
@@ -352,29 +360,18 @@ QWidget* pqRaystageInspector::buildImagesTab()
     grid->addWidget(caption, 2 * (stage / 3) + 1, stage % 3, Qt::AlignCenter);
   }
   layout->addLayout(grid);
-  d.EnlargedName = new QLabel(tab);
-  d.EnlargedName->setObjectName("EnlargedName");
+  d.EnlargedName = NewNamed<QLabel>("EnlargedName", tab);
   layout->addWidget(d.EnlargedName);
-  d.Enlarged = new QLabel(tab);
-  d.Enlarged->setObjectName("Enlarged");
-  d.Enlarged->setFixedSize(EnlargedSize, EnlargedSize);
-  d.Enlarged->setAlignment(Qt::AlignCenter);
-  d.Enlarged->setFrameShape(QFrame::Box);
-  d.Enlarged->setMouseTracking(true);
-  d.Enlarged->installEventFilter(this);
+  d.Enlarged = NewImageLabel("Enlarged", EnlargedSize, tab, this);
   layout->addWidget(d.Enlarged, 0, Qt::AlignHCenter);
-  d.Legend = new QLabel(tab);
-  d.Legend->setObjectName("Legend");
+  d.Legend = NewNamed<QLabel>("Legend", tab);
   d.Legend->setPixmap(QPixmap::fromImage(RampImage()));
-  d.LegendRange = new QLabel(tab);
-  d.LegendRange->setObjectName("LegendRange");
+  d.LegendRange = NewNamed<QLabel>("LegendRange", tab);
   layout->addWidget(d.Legend, 0, Qt::AlignHCenter);
   layout->addWidget(d.LegendRange, 0, Qt::AlignHCenter);
-  d.Readout = new QLabel("Move over an image for its float RGBA.", tab);
-  d.Readout->setObjectName("Readout");
+  d.Readout = NewNamed<QLabel>("Readout", "Move over an image for its float RGBA.", tab);
   layout->addWidget(d.Readout);
-  d.TraceStatus = new QLabel(tab);
-  d.TraceStatus->setObjectName("TraceStatus");
+  d.TraceStatus = NewNamed<QLabel>("TraceStatus", tab);
   d.TraceStatus->setWordWrap(true);
   layout->addWidget(d.TraceStatus);
   layout->addStretch(1);
@@ -384,20 +381,17 @@ QWidget* pqRaystageInspector::buildImagesTab()
 QWidget* pqRaystageInspector::buildShaderTab()
 {
   pqInternals& d = *this->Internals;
-  QWidget* tab = new QWidget(this);
-  tab->setObjectName("ShaderTab");
-  QVBoxLayout* layout = new QVBoxLayout(tab);
+  QVBoxLayout* layout = nullptr;
+  QWidget* tab = NewTab("ShaderTab", this, layout);
   layout->addWidget(new QLabel("Assembled fragment shader (module boundaries highlighted)", tab));
-  d.ShaderSource = new QPlainTextEdit(tab);
-  d.ShaderSource->setObjectName("ShaderSource");
+  d.ShaderSource = NewNamed<QPlainTextEdit>("ShaderSource", tab);
   d.ShaderSource->setReadOnly(true);
   d.ShaderSource->setLineWrapMode(QPlainTextEdit::NoWrap);
   d.ShaderSource->setFont(QFont("Monospace", 8));
   new ModuleBoundaryHighlighter(d.ShaderSource->document());
   layout->addWidget(d.ShaderSource, 3);
   layout->addWidget(new QLabel("Last compile error", tab));
-  d.CompileLog = new QPlainTextEdit(tab);
-  d.CompileLog->setObjectName("CompileLog");
+  d.CompileLog = NewNamed<QPlainTextEdit>("CompileLog", tab);
   d.CompileLog->setReadOnly(true);
   d.CompileLog->setPlainText("(none)");
   layout->addWidget(d.CompileLog, 1);

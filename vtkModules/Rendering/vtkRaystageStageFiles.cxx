@@ -45,17 +45,25 @@ bool IsColourStage(int stage)
   return name && raystage::IsColourStage(name); // the inspector's rule (StageView.h)
 }
 
-vtkImageData* NewStagePicture(vtkImageData* stage, bool colour)
+vtkFloatArray* GetStageRGBA(vtkImageData* stage, int dims[3])
 {
   vtkFloatArray* rgba =
     stage ? vtkFloatArray::SafeDownCast(stage->GetPointData()->GetArray("RGBA")) : nullptr;
-  int dims[3] = { 0, 0, 0 };
+  dims[0] = dims[1] = dims[2] = 0;
   if (stage)
   {
     stage->GetDimensions(dims);
   }
-  if (!rgba || rgba->GetNumberOfComponents() != 4 ||
-    rgba->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
+  const bool fits = rgba && rgba->GetNumberOfComponents() == 4 &&
+    rgba->GetNumberOfTuples() == static_cast<vtkIdType>(dims[0]) * dims[1];
+  return fits ? rgba : nullptr;
+}
+
+vtkImageData* NewStagePicture(vtkImageData* stage, bool colour)
+{
+  int dims[3];
+  vtkFloatArray* rgba = GetStageRGBA(stage, dims);
+  if (!rgba)
   {
     return nullptr;
   }

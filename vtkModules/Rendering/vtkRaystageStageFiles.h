@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+class vtkFloatArray;
 class vtkImageData;
 class vtkRaystageMapper;
 
@@ -46,6 +47,13 @@ RAYSTAGERENDERING_EXPORT bool WriteStages(
  */
 RAYSTAGERENDERING_EXPORT bool WriteStageImages(
   const std::vector<vtkImageData*>& stages, const std::string& folder, std::string& error);
+
+/**
+ * The point array "RGBA" of a stage image, 4 floats per pixel of its 2D
+ * extent, with the image's dimensions in `dims` (0 without an image); nullptr
+ * when there is no such array or it does not fit the image.
+ */
+RAYSTAGERENDERING_EXPORT vtkFloatArray* GetStageRGBA(vtkImageData* stage, int dims[3]);
 
 /// Whether a stage is shown as its RGB (colour) rather than R through the ramp (scalar).
 RAYSTAGERENDERING_EXPORT bool IsColourStage(int stage);
