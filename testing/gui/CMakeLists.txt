@@ -12,18 +12,46 @@ configure_file(TestRaystagePanelGUI.xml.in
   "${CMAKE_CURRENT_BINARY_DIR}/TestRaystagePanelGUI.xml" @ONLY)
 set(gui_output "${CMAKE_BINARY_DIR}/Testing/Temporary/gui")
 file(MAKE_DIRECTORY "${gui_output}")
+# Playback reports a failed event or comparison and goes on ("Success = true"
+# regardless), so failures are recognised in its output.
+set(playback_failures "event FAILED;Couldn't find object;Unhandled error;ImageNotFound;Failed Image Test;Success =  false")
 add_test(NAME gui.TestRaystagePanel
   COMMAND "${PARAVIEW_EXECUTABLE}" --dr --plugins=Raystage
     "--test-directory=${gui_output}"
     "--test-script=${CMAKE_CURRENT_BINARY_DIR}/TestRaystagePanelGUI.xml"
     --exit)
-# Playback reports a failed event or comparison and goes on ("Success = true"
-# regardless), so failures are recognised in its output.
 set_tests_properties(gui.TestRaystagePanel PROPERTIES
   ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:Raystage>"
   PASS_REGULAR_EXPRESSION "is finished. Success =  true"
-  FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;Unhandled error;ImageNotFound;Failed Image Test;Success =  false"
+  FAIL_REGULAR_EXPRESSION "${playback_failures}"
   TIMEOUT 300)
+
+# An inspector playback: <name>Clean empties the export folder, <name> plays the
+# events of `xml` in paraview (ARGS: more of its arguments, ENV: more environment,
+# FAIL: more failure patterns) in ${gui_output}, and <name>Export checks what it
+# exported (RaystageCoreTests CheckStageExports).
+function (raystage_add_inspector_test name xml export)
+  cmake_parse_arguments(PARSE_ARGV 3 extra "" "" "ARGS;ENV;FAIL")
+  add_test(NAME ${name}Clean COMMAND "${CMAKE_COMMAND}" -E rm -rf "${export}")
+  set_tests_properties(${name}Clean PROPERTIES FIXTURES_SETUP ${name}_clean)
+  add_test(NAME ${name}
+    COMMAND "${PARAVIEW_EXECUTABLE}" --dr --plugins=Raystage ${extra_ARGS}
+      "--test-directory=${gui_output}" "--test-script=${xml}" --exit)
+  set(environment "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:Raystage>" ${extra_ENV})
+  set(failures ${playback_failures} ${extra_FAIL})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "${environment}"
+    WORKING_DIRECTORY "${gui_output}"
+    FIXTURES_REQUIRED ${name}_clean
+    FIXTURES_SETUP ${name}_export
+    PASS_REGULAR_EXPRESSION "is finished. Success =  true"
+    FAIL_REGULAR_EXPRESSION "${failures}"
+    TIMEOUT 300)
+  if (TARGET RaystageCoreTests)
+    add_test(NAME ${name}Export COMMAND RaystageCoreTests CheckStageExports "${export}")
+    set_tests_properties(${name}Export PROPERTIES FIXTURES_REQUIRED ${name}_export)
+  endif ()
+endfunction ()
 
 # The Raystage Inspector (issue 12): opened from the View menu on a Wavelet shown
 # as Raystage, a capture, two thumbnails enlarged, Export into a fresh folder (its
@@ -33,29 +61,8 @@ set(GUI_OUTPUT "${gui_output}")
 set(INSPECTOR_EXPORT "${gui_output}/inspector-export")
 configure_file(TestRaystageInspectorGUI.xml.in
   "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorGUI.xml" @ONLY)
-add_test(NAME gui.TestRaystageInspectorClean
-  COMMAND "${CMAKE_COMMAND}" -E rm -rf "${INSPECTOR_EXPORT}")
-set_tests_properties(gui.TestRaystageInspectorClean PROPERTIES
-  FIXTURES_SETUP raystage_inspector_clean)
-add_test(NAME gui.TestRaystageInspector
-  COMMAND "${PARAVIEW_EXECUTABLE}" --dr --plugins=Raystage
-    "--test-directory=${gui_output}"
-    "--test-script=${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorGUI.xml"
-    --exit)
-set_tests_properties(gui.TestRaystageInspector PROPERTIES
-  ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:Raystage>"
-  WORKING_DIRECTORY "${gui_output}"
-  FIXTURES_REQUIRED raystage_inspector_clean
-  FIXTURES_SETUP raystage_inspector_export
-  PASS_REGULAR_EXPRESSION "is finished. Success =  true"
-  FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;Unhandled error;ImageNotFound;Failed Image Test;Success =  false"
-  TIMEOUT 300)
-if (TARGET RaystageCoreTests)
-  add_test(NAME gui.TestRaystageInspectorExport
-    COMMAND RaystageCoreTests CheckStageExports "${INSPECTOR_EXPORT}")
-  set_tests_properties(gui.TestRaystageInspectorExport PROPERTIES
-    FIXTURES_REQUIRED raystage_inspector_export)
-endif ()
+raystage_add_inspector_test(gui.TestRaystageInspector
+  "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorGUI.xml" "${INSPECTOR_EXPORT}")
 
 # The Raystage Inspector on a real volume (issue 12): neghip.vti of ../shared/data loaded
 # and shown as Raystage by InspectorRealDataScene.py; every stage captured, three enlarged
@@ -66,30 +73,11 @@ if (EXISTS "${real_volume}")
   set(REAL_EXPORT "${gui_output}/inspector-real-export")
   configure_file(TestRaystageInspectorRealDataGUI.xml.in
     "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorRealDataGUI.xml" @ONLY)
-  add_test(NAME gui.TestRaystageInspectorRealDataClean
-    COMMAND "${CMAKE_COMMAND}" -E rm -rf "${REAL_EXPORT}")
-  set_tests_properties(gui.TestRaystageInspectorRealDataClean PROPERTIES
-    FIXTURES_SETUP raystage_inspector_real_clean)
-  add_test(NAME gui.TestRaystageInspectorRealData
-    COMMAND "${PARAVIEW_EXECUTABLE}" --dr --plugins=Raystage
-      "--script=${CMAKE_CURRENT_SOURCE_DIR}/InspectorRealDataScene.py"
-      "--test-directory=${gui_output}"
-      "--test-script=${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorRealDataGUI.xml"
-      --exit)
-  set_tests_properties(gui.TestRaystageInspectorRealData PROPERTIES
-    ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:Raystage>;RAYSTAGE_REAL_VOLUME=${real_volume}"
-    WORKING_DIRECTORY "${gui_output}"
-    FIXTURES_REQUIRED raystage_inspector_real_clean
-    FIXTURES_SETUP raystage_inspector_real_export
-    PASS_REGULAR_EXPRESSION "is finished. Success =  true"
-    FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;Unhandled error;ImageNotFound;Failed Image Test;Success =  false;Traceback"
-    TIMEOUT 300)
-  if (TARGET RaystageCoreTests)
-    add_test(NAME gui.TestRaystageInspectorRealDataExport
-      COMMAND RaystageCoreTests CheckStageExports "${REAL_EXPORT}")
-    set_tests_properties(gui.TestRaystageInspectorRealDataExport PROPERTIES
-      FIXTURES_REQUIRED raystage_inspector_real_export)
-  endif ()
+  raystage_add_inspector_test(gui.TestRaystageInspectorRealData
+    "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorRealDataGUI.xml" "${REAL_EXPORT}"
+    ARGS "--script=${CMAKE_CURRENT_SOURCE_DIR}/InspectorRealDataScene.py"
+    ENV "RAYSTAGE_REAL_VOLUME=${real_volume}"
+    FAIL "Traceback")
 else ()
   message(STATUS "gui.TestRaystageInspectorRealData: skipped (${real_volume} is absent)")
 endif ()

@@ -18,11 +18,11 @@ Prints PASSED when all three hold.
 import argparse
 import os
 import shutil
-import signal
-import socket
 import subprocess
 import sys
-import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import raystage_processes as rp  # noqa: E402 (testing/python, plain Python)
 
 STARTUP_SECONDS = 90
 CLIENT_SECONDS = 200
@@ -40,16 +40,8 @@ def parse():
     return parser.parse_args()
 
 
-def free_port():
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 def environment(args):
-    # A child mpiexec must not inherit an MPI singleton's settings.
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PMI_"))}
+    env = rp.child_environment()
     env.update(PV_PLUGIN_PATH=args.plugin_dir, RAYSTAGE_PLUGIN=args.plugin,
                RAYSTAGE_SERVER_EXPORT=os.path.join(args.out, "server-export"))
     return env
@@ -57,38 +49,13 @@ def environment(args):
 
 def start_server(args, port):
     log_path = os.path.join(args.out, "pvserver.log")
-    log = open(log_path, "w")
-    command = ["timeout", "--kill-after=10", str(SERVER_LIFETIME_SECONDS), args.mpiexec,
-               "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks), args.pvserver,
-               "--force-offscreen-rendering", "--server-port=%d" % port]
-    print("starting: " + " ".join(command), flush=True)
-    server = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT,
-                              env=environment(args), start_new_session=True)
-    deadline = time.time() + STARTUP_SECONDS
-    while time.time() < deadline:
-        with open(log_path) as text:
-            if "Accepting connection" in text.read():
-                return server, log
-        if server.poll() is not None:
-            break
-        time.sleep(0.25)
-    stop_server(server, log)
+    command = rp.pvserver_command(args.mpiexec, args.pvserver, args.ranks, port,
+                                  SERVER_LIFETIME_SECONDS)
+    server, log = rp.start_logged(command, log_path, environment(args))
+    if rp.wait_until_listening(server, log_path, STARTUP_SECONDS):
+        return server, log
+    rp.stop_server(server, log)
     raise RuntimeError("pvserver did not listen (see %s)" % log_path)
-
-
-def stop_server(server, log):
-    try:
-        server.wait(timeout=5)
-    except subprocess.TimeoutExpired:
-        for sig, wait in ((signal.SIGTERM, 10), (signal.SIGKILL, 10)):
-            try:
-                os.killpg(server.pid, sig)
-                server.wait(timeout=wait)
-                break
-            except (ProcessLookupError, subprocess.TimeoutExpired):
-                pass
-    log.close()
-    print("server stopped (exit code %s)" % server.returncode, flush=True)
 
 
 def run_client(args, port):
@@ -110,12 +77,12 @@ def main():
     args = parse()
     shutil.rmtree(args.out, ignore_errors=True)
     os.makedirs(args.out)
-    port = free_port()
+    port = rp.free_port()
     server, log = start_server(args, port)
     try:
         run_client(args, port)
     finally:
-        stop_server(server, log)
+        rp.stop_server(server, log)
     check = subprocess.run([args.checker, "CheckStageExports",
                             os.path.join(args.out, "client-export"),
                             os.path.join(args.out, "server-export")],

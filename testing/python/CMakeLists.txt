@@ -19,6 +19,17 @@ set(python_tests
   TestRaystagePythonModule)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
+
+# What the tests of this folder share: raystage_testing.py on the Python path,
+# PASSED printed at the end and no traceback or error; further properties in ARGN.
+function (raystage_python_test_properties test)
+  set_tests_properties(${test} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+    PASS_REGULAR_EXPRESSION "PASSED"
+    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
+    ${ARGN})
+endfunction ()
+
 foreach (test IN LISTS python_tests)
   add_test(NAME python.${test}
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
@@ -26,10 +37,7 @@ foreach (test IN LISTS python_tests)
       --plugin "$<TARGET_FILE:Raystage>"
       --baselines "${PROJECT_SOURCE_DIR}/testing/baselines"
       --temp "${temporary}")
-  set_tests_properties(python.${test} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
-    PASS_REGULAR_EXPRESSION "PASSED"
-    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError")
+  raystage_python_test_properties(python.${test})
 endforeach ()
 
 # The same plugin under MPI: pvbatch on 2 ranks against the one-process baseline.
@@ -43,42 +51,30 @@ if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
       --plugin "$<TARGET_FILE:Raystage>"
       --baselines "${PROJECT_SOURCE_DIR}/testing/baselines"
       --temp "${temporary}" --ranks 2)
-  set_tests_properties(python.TestRaystageMPI PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
-    PASS_REGULAR_EXPRESSION "PASSED"
-    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
-    TIMEOUT 300)
+  raystage_python_test_properties(python.TestRaystageMPI TIMEOUT 300)
 endif ()
+
+# A pvpython test that renders its scene under pvbatch serially and on several
+# ranks (mpiexec) and compares the images; its files go to ${temporary}/<folder>.
+function (raystage_add_ranks_test test folder timeout)
+  add_test(NAME python.${test}
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py"
+      --plugin "$<TARGET_FILE:Raystage>"
+      --temp "${temporary}/${folder}"
+      --pvbatch "${PVBATCH_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}")
+  raystage_python_test_properties(python.${test} TIMEOUT ${timeout})
+endfunction ()
 
 # Every compositing mode on 1, 2 and 3 ranks (pvbatch under mpiexec): equal images.
 if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
-  add_test(NAME python.TestRaystageMPIModes
-    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageMPIModes.py"
-      --plugin "$<TARGET_FILE:Raystage>"
-      --temp "${temporary}/mpi-modes"
-      --pvbatch "${PVBATCH_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}")
-  set_tests_properties(python.TestRaystageMPIModes PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
-    PASS_REGULAR_EXPRESSION "PASSED"
-    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
-    TIMEOUT 900)
+  raystage_add_ranks_test(TestRaystageMPIModes mpi-modes 900)
 endif ()
 
 # Multi-component volumes (direct RGBA, luminance-alpha, independent components,
 # a separate opacity array) on 1, 2 and 3 ranks: equal images.
 if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
-  add_test(NAME python.TestRaystageMPIComponents
-    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageMPIComponents.py"
-      --plugin "$<TARGET_FILE:Raystage>"
-      --temp "${temporary}/mpi-components"
-      --pvbatch "${PVBATCH_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}")
-  set_tests_properties(python.TestRaystageMPIComponents PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
-    PASS_REGULAR_EXPRESSION "PASSED"
-    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
-    TIMEOUT 600)
+  raystage_add_ranks_test(TestRaystageMPIComponents mpi-components 600)
 endif ()
 
 # Client/server: a pvpython client against `mpiexec -np 2 pvserver`, which the
@@ -94,11 +90,7 @@ if (MPIEXEC_EXECUTABLE AND PVSERVER_EXECUTABLE)
       --temp "${temporary}" --ranks 2
       --pvpython "${PVPYTHON_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}"
       --pvserver "${PVSERVER_EXECUTABLE}")
-  set_tests_properties(python.TestRaystageClientServer PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
-    PASS_REGULAR_EXPRESSION "PASSED"
-    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
-    TIMEOUT 240)
+  raystage_python_test_properties(python.TestRaystageClientServer TIMEOUT 240)
 endif ()
 
 # The GUI itself: paraview runs a script and exits (the plugin, its panel and a render).

@@ -19,15 +19,13 @@ the loopback interface only; it lives as long as this test.)
 import argparse
 import os
 import shutil
-import signal
-import socket
 import subprocess
 import sys
-import time
 
 from paraview.simple import *
 from paraview import servermanager
 
+import raystage_processes as rp
 import raystage_testing as rt
 
 SIZE = (256, 256)
@@ -92,70 +90,20 @@ def render_information(display):
     return rays, len(display.GetPropertyValue("FragmentShaderSource"))
 
 
-def free_port():
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def child_environment():
-    # A child mpiexec must not inherit an MPI singleton's settings.
-    return {k: v for k, v in os.environ.items()
-            if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PMI_"))}
-
-
-def start(command, log_path):
-    log = open(log_path, "w")
-    print("starting: " + " ".join(command))
-    process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT,
-                               env=child_environment(), start_new_session=True)
-    return process, log
-
-
-def wait_until_listening(process, log_path):
-    """Waits for the 'Accepting connection' line in the server's log."""
-    deadline = time.time() + STARTUP_SECONDS
-    while time.time() < deadline:
-        with open(log_path) as log:
-            if "Accepting connection" in log.read():
-                return
-        if process.poll() is not None:
-            raise RuntimeError("server exited early (see %s)" % log_path)
-        time.sleep(0.25)
-    raise RuntimeError("server did not listen within %d s (see %s)" % (STARTUP_SECONDS, log_path))
-
-
-def stop(process, log):
-    """Stops the server's process group. pvserver may outlive Disconnect() (the
-    client process keeps the session until it exits), so after a short wait it
-    gets SIGTERM, then SIGKILL."""
-    try:
-        process.wait(timeout=5)
-    except subprocess.TimeoutExpired:
-        for sig, wait in ((signal.SIGTERM, 10), (signal.SIGKILL, 10)):
-            try:
-                os.killpg(process.pid, sig)
-                process.wait(timeout=wait)
-                break
-            except (ProcessLookupError, subprocess.TimeoutExpired):
-                pass
-    log.close()
-    print("server stopped (exit code %s)" % process.returncode)
-
-
 def start_server(args, temp):
     """Starts pvserver on args.ranks ranks; returns it (process, log) and its port."""
-    port = free_port()
+    port = rp.free_port()
     log_path = "%s/ClientServer-pvserver.log" % temp
-    server = start(["timeout", "--kill-after=10", str(SERVER_LIFETIME_SECONDS),
-                    args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks),
-                    args.pvserver, "--force-offscreen-rendering", "--server-port=%d" % port],
-                   log_path)
-    try:
-        wait_until_listening(server[0], log_path)
-    except Exception:
-        stop(*server)
-        raise
+    server = rp.start_logged(
+        rp.pvserver_command(args.mpiexec, args.pvserver, args.ranks, port,
+                            SERVER_LIFETIME_SECONDS),
+        log_path, rp.child_environment())
+    if not rp.wait_until_listening(server[0], log_path, STARTUP_SECONDS):
+        exited = server[0].poll() is not None
+        rp.stop_server(*server)
+        raise RuntimeError("server exited early (see %s)" % log_path if exited else
+                           "server did not listen within %d s (see %s)"
+                           % (STARTUP_SECONDS, log_path))
     return server, port
 
 
@@ -164,7 +112,7 @@ def reference_images(args, options, temp):
     prefix = "%s/ClientServer-builtin" % temp
     command = [args.pvpython, "--force-offscreen-rendering", os.path.abspath(__file__),
                "--reference", "--plugin", options.plugin, "--temp", temp]
-    subprocess.run(command, check=True, timeout=120, env=child_environment())
+    subprocess.run(command, check=True, timeout=120, env=rp.child_environment())
     return rt.read_png(prefix + "-whole.png"), rt.read_png(prefix + "-clipped.png"), None
 
 
@@ -184,7 +132,7 @@ def remote_images(args, options, temp):
         print("disconnected")
         return images
     finally:
-        stop(*server)
+        rp.stop_server(*server)
 
 
 def main():

@@ -23,32 +23,20 @@ def render(args, ranks):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--temp", required=True)
-    parser.add_argument("--pvbatch", required=True)
-    parser.add_argument("--mpiexec", required=True)
-    args, _ = parser.parse_known_args()
-    os.makedirs(args.temp, exist_ok=True)
+    args = rt.parse_mpi_args()
     for ranks in (1,) + RANKS:
         render(args, ranks)
     failed = []
     worst = 0.0
     for name in [case[0] for case in CASES]:
-        serial = rt.read_png("%s/%s-1.png" % (args.temp, name))
+        serial, errors = rt.rank_errors(args.temp, name, RANKS)
         content = float(abs(serial - [25.5, 25.5, 38.25]).mean())
-        errors = [rt.rmse(serial, rt.read_png("%s/%s-%d.png" % (args.temp, name, ranks)))
-                  for ranks in RANKS]
         worst = max([worst] + errors)
         print("%-18s serial vs %s ranks: %s /255 (content %.1f/255)" % (
             name, "/".join(str(r) for r in RANKS), " ".join("%.2f" % e for e in errors), content))
         if max(errors) > TOLERANCE or content < 2.0:
             failed.append(name)
-    print("worst %.2f/255 (tolerance %.1f)" % (worst, TOLERANCE))
-    if failed:
-        raise RuntimeError("on several ranks these differ from the serial image: " +
-                           ", ".join(failed))
-    print("PASSED")
+    rt.report_ranks(worst, TOLERANCE, failed)
 
 
 if __name__ == "__main__":

@@ -44,30 +44,18 @@ def check_texture_shares(textures):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--temp", required=True)
-    parser.add_argument("--pvbatch", required=True)
-    parser.add_argument("--mpiexec", required=True)
-    args, _ = parser.parse_known_args()
-    os.makedirs(args.temp, exist_ok=True)
+    args = rt.parse_mpi_args()
     textures = {ranks: render(args, ranks) for ranks in (1,) + RANKS}
     failed = check_texture_shares(textures)
     worst = 0.0
     for name in [case[0] for case in CASES] + [case[0] for case in READER_CASES]:
-        serial = rt.read_png("%s/%s-1.png" % (args.temp, name))
-        errors = [rt.rmse(serial, rt.read_png("%s/%s-%d.png" % (args.temp, name, ranks)))
-                  for ranks in RANKS]
+        errors = rt.rank_errors(args.temp, name, RANKS)[1]
         worst = max([worst] + errors)
         print("%-18s serial vs %s ranks: %s /255" % (
             name, "/".join(str(r) for r in RANKS), " ".join("%.2f" % e for e in errors)))
         if max(errors) > TOLERANCE:
             failed.append(name)
-    print("worst %.2f/255 (tolerance %.1f)" % (worst, TOLERANCE))
-    if failed:
-        raise RuntimeError("on several ranks these differ from the serial image: " +
-                           ", ".join(failed))
-    print("PASSED")
+    rt.report_ranks(worst, TOLERANCE, failed)
 
 
 if __name__ == "__main__":

@@ -38,13 +38,7 @@ default_unit_distance = display.ScalarOpacityUnitDistance
 
 
 def configure(array, map_scalars, multi_mapping, component=None, unit_distance=None):
-    ColorBy(display, ("POINTS", array))
-    lut = GetColorTransferFunction(array)
-    if component is None:
-        lut.VectorMode = "Magnitude"
-    else:
-        lut.VectorMode = "Component"
-        lut.VectorComponent = component
+    lut = rt.color_by(display, array, component)
     display.RescaleTransferFunctionToDataRange(False, True)
     lut.ApplyPreset("Cool to Warm", True)
     lo, hi = lut.RGBPoints[0], lut.RGBPoints[-4]

@@ -17,13 +17,7 @@ rt.load_raystage(args, globals())
 import raystage  # only importable once the plugin is loaded
 
 SIZE = (180, 150)
-wavelet = Wavelet(WholeExtent=[-20, 20, -20, 20, -20, 20])
-view = rt.make_view(SIZE)
-display = Show(wavelet, view)
-display.SetRepresentationType("Raystage")
-ColorBy(display, ("POINTS", "RTData"))
-GetOpacityTransferFunction("RTData").Points = [37.35, 0.0, 0.5, 0.0, 150.0, 0.05, 0.5, 0.0,
-                                              276.8, 0.8, 0.5, 0.0]
+wavelet, view, display = rt.show_small_wavelet(SIZE)
 Render(view)
 
 folder = os.path.join(args.temp, "module-stages")

@@ -60,13 +60,7 @@ def set_opacity_array(separate, opacity, opacity_component, prefix):
 
 
 def configure(colour, colour_component, opacity, opacity_component, separate, prefix=""):
-    ColorBy(display, ("POINTS", colour))
-    lut = GetColorTransferFunction(colour)
-    if colour_component is None:
-        lut.VectorMode = "Magnitude"
-    else:
-        lut.VectorMode = "Component"
-        lut.VectorComponent = colour_component
+    lut = rt.color_by(display, colour, colour_component)
     set_opacity_array(separate, opacity, opacity_component, prefix)
     display.RescaleTransferFunctionToDataRange(False, True)
     lut.ApplyPreset("Cool to Warm", True)

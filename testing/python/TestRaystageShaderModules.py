@@ -30,58 +30,42 @@ DEFAULTS = {"GradientMode": "CentralDifference", "ClassificationMode": "Transfer
             "ShadingMode": "None", "CompositingMode": "DVR"}
 COARSE = {"SamplingRate": 0.25}  # pre-integration differs from DVR only between far samples
 
+
+def files(gradient="none", classification="transfer_function_1d", shading="none",
+          compositing="dvr"):
+    """The file expected in each slot (the plain DVR's unless named)."""
+    return dict(Gradient=gradient, Classification=classification, Shading=shading,
+                Compositing=compositing)
+
+
 # name: (property values on top of DEFAULTS, expected file per slot)
 CONFIGURATIONS = [
-    ("DVR", {}, dict(Gradient="none", Classification="transfer_function_1d",
-                     Shading="none", Compositing="dvr")),
-    ("PhongDVR", {"ShadingMode": "Phong"},
-     dict(Gradient="central_difference", Classification="transfer_function_1d",
-          Shading="phong", Compositing="dvr")),
+    ("DVR", {}, files()),
+    ("PhongDVR", {"ShadingMode": "Phong"}, files("central_difference", shading="phong")),
     ("LambertForward", {"ShadingMode": "Lambert", "GradientMode": "ForwardDifference"},
-     dict(Gradient="forward_difference", Classification="transfer_function_1d",
-          Shading="lambert", Compositing="dvr")),
+     files("forward_difference", shading="lambert")),
     ("BlinnPhongSobel", {"ShadingMode": "BlinnPhong", "GradientMode": "Sobel"},
-     dict(Gradient="sobel", Classification="transfer_function_1d",
-          Shading="blinn_phong", Compositing="dvr")),
+     files("sobel", shading="blinn_phong")),
     ("PhongPrecomputed", {"ShadingMode": "Phong", "GradientMode": "Precomputed"},
-     dict(Gradient="precomputed", Classification="transfer_function_1d",
-          Shading="phong", Compositing="dvr")),
+     files("precomputed", shading="phong")),
     # MIP does not shade: the Phong choice must not pull in shading or a gradient.
-    ("MIP", {"CompositingMode": "MIP", "ShadingMode": "Phong"},
-     dict(Gradient="none", Classification="transfer_function_1d",
-          Shading="none", Compositing="mip")),
-    ("MinIP", {"CompositingMode": "MinIP"},
-     dict(Gradient="none", Classification="transfer_function_1d",
-          Shading="none", Compositing="minip")),
-    ("Average", {"CompositingMode": "Average"},
-     dict(Gradient="none", Classification="transfer_function_1d",
-          Shading="none", Compositing="average")),
-    ("Additive", {"CompositingMode": "Additive"},
-     dict(Gradient="none", Classification="transfer_function_1d",
-          Shading="none", Compositing="additive")),
+    ("MIP", {"CompositingMode": "MIP", "ShadingMode": "Phong"}, files(compositing="mip")),
+    ("MinIP", {"CompositingMode": "MinIP"}, files(compositing="minip")),
+    ("Average", {"CompositingMode": "Average"}, files(compositing="average")),
+    ("Additive", {"CompositingMode": "Additive"}, files(compositing="additive")),
     ("ISO", {"CompositingMode": "ISO", "ShadingMode": "Phong",
              "RaystageIsosurfaceValues": [130.0, 210.0]},
-     dict(Gradient="central_difference", Classification="transfer_function_1d",
-          Shading="phong", Compositing="iso")),
-    ("FirstHitPoint", {"CompositingMode": "FirstHitPoint"},
-     dict(Gradient="none", Classification="transfer_function_1d",
-          Shading="none", Compositing="first_hit_point")),
+     files("central_difference", shading="phong", compositing="iso")),
+    ("FirstHitPoint", {"CompositingMode": "FirstHitPoint"}, files(compositing="first_hit_point")),
     ("FirstHitNormal", {"CompositingMode": "FirstHitNormal"},
-     dict(Gradient="central_difference", Classification="transfer_function_1d",
-          Shading="none", Compositing="first_hit_normal")),
-    ("MIDA", {"CompositingMode": "MIDA"},
-     dict(Gradient="none", Classification="transfer_function_1d",
-          Shading="none", Compositing="mida")),
-    ("Intensity", {"ClassificationMode": "Intensity"},
-     dict(Gradient="none", Classification="intensity", Shading="none", Compositing="dvr")),
-    ("DVRCoarse", COARSE, dict(Gradient="none", Classification="transfer_function_1d",
-                               Shading="none", Compositing="dvr")),
+     files("central_difference", compositing="first_hit_normal")),
+    ("MIDA", {"CompositingMode": "MIDA"}, files(compositing="mida")),
+    ("Intensity", {"ClassificationMode": "Intensity"}, files(classification="intensity")),
+    ("DVRCoarse", COARSE, files()),
     ("PreIntegrated", dict(COARSE, ClassificationMode="PreIntegrated"),
-     dict(Gradient="none", Classification="pre_integrated", Shading="none",
-          Compositing="dvr")),
+     files(classification="pre_integrated")),
     ("TransferFunction2D", {"ClassificationMode": "TransferFunction2D"},
-     dict(Gradient="central_difference", Classification="transfer_function_2d",
-          Shading="none", Compositing="dvr")),
+     files("central_difference", classification="transfer_function_2d")),
 ]
 
 
@@ -132,13 +116,7 @@ def fragment_source(display, view):
 wavelet = Wavelet(WholeExtent=[-20, 20, -20, 20, -20, 20])
 image = RaystageGradient(Input=wavelet)
 view = rt.make_view((256, 256))
-display = Show(image, view)
-display.SetRepresentationType("Raystage")
-ColorBy(display, ("POINTS", "RTData"))
-display.RescaleTransferFunctionToDataRange(True)
-GetColorTransferFunction("RTData").ApplyPreset("Cool to Warm", True)
-GetOpacityTransferFunction("RTData").Points = [37.35, 0.0, 0.5, 0.0, 150.0, 0.05, 0.5, 0.0,
-                                              276.8, 0.8, 0.5, 0.0]
+display = rt.show_raystage(image, view, rescale=True, preset="Cool to Warm")
 display.Specular = 0.4
 Render(view)  # paraview.simple resets the camera at the first render
 rt.set_camera(view, [60, 45, 80], angle=30)

@@ -59,15 +59,7 @@ def setup_camera(view):
     rt.set_camera(view, [60, 45, 80], angle=30)
 
 
-wavelet = Wavelet(WholeExtent=[-20, 20, -20, 20, -20, 20])
-view = rt.make_view(SIZE)
-display = Show(wavelet, view)
-display.SetRepresentationType("Raystage")
-ColorBy(display, ("POINTS", "RTData"))
-display.RescaleTransferFunctionToDataRange(True)
-GetColorTransferFunction("RTData").ApplyPreset("Cool to Warm", True)
-GetOpacityTransferFunction("RTData").Points = [37.35, 0.0, 0.5, 0.0, 150.0, 0.05, 0.5, 0.0,
-                                              276.8, 0.8, 0.5, 0.0]
+wavelet, view, display = rt.show_small_wavelet(SIZE, rescale=True, preset="Cool to Warm")
 Render(view)  # paraview.simple resets the camera at the first render
 setup_camera(view)
 # Settings that do not change the DVR image but must survive the state file.

@@ -18,14 +18,7 @@ SIZE = (200, 160)
 NAMES = ["proxy_geometry", "entry_points", "exit_points", "ray_length", "sample_count",
          "skipped_fraction", "accumulated_opacity", "depth", "final_colour"]
 
-wavelet = Wavelet(WholeExtent=[-20, 20, -20, 20, -20, 20])
-view = rt.make_view(SIZE)
-display = Show(wavelet, view)
-display.SetRepresentationType("Raystage")
-ColorBy(display, ("POINTS", "RTData"))
-display.RescaleTransferFunctionToDataRange(True)
-GetOpacityTransferFunction("RTData").Points = [37.35, 0.0, 0.5, 0.0, 150.0, 0.05, 0.5, 0.0,
-                                              276.8, 0.8, 0.5, 0.0]
+wavelet, view, display = rt.show_small_wavelet(SIZE, rescale=True)
 Render(view)
 
 

@@ -64,11 +64,7 @@ CASES = [
 def configure(source, display, case):
     name, array, map_scalars, multi_mapping, component, opacity, shading = case
     display.ShadingMode = shading
-    ColorBy(display, ("POINTS", array))
-    lut = GetColorTransferFunction(array)
-    lut.VectorMode = "Magnitude" if component is None else "Component"
-    if component is not None:
-        lut.VectorComponent = component
+    lut = rt.color_by(display, array, component)
     display.MapScalars = map_scalars
     display.MultiComponentsMapping = multi_mapping
     display.UseSeparateOpacityArray = 1 if opacity else 0
@@ -93,12 +89,7 @@ def configure(source, display, case):
 
 
 def main():
-    args = rt.parse_args()
-    out = sys.argv[sys.argv.index("--out") + 1]
-    rt.load_raystage(args, globals())
-    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-    view = rt.make_view((256, 256))
-    view.UseFXAA = 0  # FXAA runs per rank before compositing (see raystage_modes_scene)
+    args, out, ranks, view = rt.start_scene(globals())
     wavelet = Wavelet(WholeExtent=[-30, 33, -27, 31, -29, 32])
     source = ProgrammableFilter(Input=wavelet, Script=SCRIPT)
     source.UpdatePipeline()

@@ -22,14 +22,7 @@ READER_CASES = [("SerialReader-DVR", 0), ("SerialReader-MIP", 1), ("SerialReader
 
 
 def main():
-    args = rt.parse_args()
-    out = sys.argv[sys.argv.index("--out") + 1]
-    rt.load_raystage(args, globals())
-    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-    view = rt.make_view((256, 256))
-    # FXAA smooths each rank's image before compositing but the serial image
-    # after: silhouettes differ by ParaView's doing, not the mapper's.
-    view.UseFXAA = 0
+    args, out, ranks, view = rt.start_scene(globals())
     wavelet = Wavelet(WholeExtent=[-30, 33, -27, 31, -29, 32])
     display = Show(wavelet, view)
     display.SetRepresentationType("Raystage")

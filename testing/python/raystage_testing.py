@@ -3,13 +3,18 @@ import argparse
 import os
 import statistics
 import subprocess
+import sys
 import time
 
-from paraview.simple import (ColorBy, CreateView, GetOpacityTransferFunction, LoadPlugin,
-                             ProgrammableSource, Render, SaveScreenshot, Show, Wavelet)
+from paraview import servermanager
+from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction,
+                             GetOpacityTransferFunction, LoadPlugin, ProgrammableSource, Render,
+                             SaveScreenshot, Show, Wavelet)
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 import numpy
+
+import raystage_processes
 
 
 def parse_args():
@@ -44,14 +49,48 @@ def set_camera(view, position, focal=(0, 0, 0), up=(0, 1, 0), angle=None):
         view.CameraViewAngle = angle
 
 
+# The tests' opacity over a Wavelet's RTData: faint up to 150, 0.8 at its top.
+WAVELET_OPACITY = [37.35, 0.0, 0.5, 0.0, 150.0, 0.05, 0.5, 0.0, 276.8, 0.8, 0.5, 0.0]
+
+
+def show_raystage(source, view, opacity_points=WAVELET_OPACITY, rescale=False, preset=None):
+    """source shown as Raystage in view, coloured by RTData (the colours rescaled to
+    the data range and given a colour preset if asked) with the given opacity points."""
+    display = Show(source, view)
+    display.SetRepresentationType("Raystage")
+    ColorBy(display, ("POINTS", "RTData"))
+    if rescale:
+        display.RescaleTransferFunctionToDataRange(True)
+    if preset:
+        GetColorTransferFunction("RTData").ApplyPreset(preset, True)
+    GetOpacityTransferFunction("RTData").Points = list(opacity_points)
+    return display
+
+
 def show_raystage_wavelet(view, opacity_points):
     """A 64^3 Wavelet shown as Raystage, coloured by RTData with the given opacity points."""
     wavelet = Wavelet(WholeExtent=[-31, 32, -31, 32, -31, 32])
-    display = Show(wavelet, view)
-    display.SetRepresentationType("Raystage")
-    ColorBy(display, ("POINTS", "RTData"))
-    GetOpacityTransferFunction("RTData").Points = list(opacity_points)
-    return wavelet, display
+    return wavelet, show_raystage(wavelet, view, opacity_points)
+
+
+def show_small_wavelet(size, rescale=False, preset=None):
+    """A view of `size` showing a 41^3 Wavelet as Raystage with WAVELET_OPACITY (see
+    show_raystage); returns the wavelet, the view and the display."""
+    wavelet = Wavelet(WholeExtent=[-20, 20, -20, 20, -20, 20])
+    view = make_view(size)
+    return wavelet, view, show_raystage(wavelet, view, rescale=rescale, preset=preset)
+
+
+def color_by(display, array, component=None):
+    """Colours by a point array: its magnitude, or one component; returns the colour map."""
+    ColorBy(display, ("POINTS", array))
+    lut = GetColorTransferFunction(array)
+    if component is None:
+        lut.VectorMode = "Magnitude"
+    else:
+        lut.VectorMode = "Component"
+        lut.VectorComponent = component
+    return lut
 
 
 def screenshot(view, path, size=(512, 512)):
@@ -105,6 +144,8 @@ def compare_to_baseline(image_path, args, name, tolerance=2.0):
 # columns, dtype) appending a point array of those columns.
 _VOLUME_HEAD = """
 import numpy
+
+import raystage_processes
 from vtkmodules.util.numpy_support import numpy_to_vtk
 n = %d
 out = self.GetOutput()
@@ -146,8 +187,7 @@ def run_pvbatch(args, scene, ranks):
         command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + \
             command
     # Without this process's MPI singleton variables (pvpython initialised MPI).
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PMI_"))}
+    env = raystage_processes.child_environment()
     env["PYTHONPATH"] = here
     result = subprocess.run(command, env=env, timeout=240, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, universal_newlines=True)
@@ -156,3 +196,43 @@ def run_pvbatch(args, scene, ranks):
         raise RuntimeError("pvbatch on %d ranks failed (%d)" % (ranks, result.returncode))
     return result.stdout
 
+
+
+def start_scene(namespace, size=(256, 256)):
+    """The start of a pvbatch scene script (run_pvbatch): its arguments, the --out folder,
+    the number of ranks and a view of `size` without FXAA (FXAA smooths each rank's
+    image before compositing but the serial image after: silhouettes would differ by
+    ParaView's doing, not the mapper's). The plugin is loaded into `namespace`."""
+    args = parse_args()
+    out = sys.argv[sys.argv.index("--out") + 1]
+    load_raystage(args, namespace)
+    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+    view = make_view(size)
+    view.UseFXAA = 0
+    return args, out, ranks, view
+
+
+def parse_mpi_args():
+    """The arguments of a test that runs scenes under pvbatch on several ranks."""
+    parser = argparse.ArgumentParser()
+    for name in ("plugin", "temp", "pvbatch", "mpiexec"):
+        parser.add_argument("--" + name, required=True)
+    args, _ = parser.parse_known_args()
+    os.makedirs(args.temp, exist_ok=True)
+    return args
+
+
+def rank_errors(temp, name, ranks):
+    """The serial image <temp>/<name>-1.png and the RMSE (1/255) against it of
+    <name>-<r>.png for each r in ranks."""
+    serial = read_png("%s/%s-1.png" % (temp, name))
+    return serial, [rmse(serial, read_png("%s/%s-%d.png" % (temp, name, r))) for r in ranks]
+
+
+def report_ranks(worst, tolerance, failed):
+    """The last lines of a comparison of ranks: PASSED, or RuntimeError naming the failures."""
+    print("worst %.2f/255 (tolerance %.1f)" % (worst, tolerance))
+    if failed:
+        raise RuntimeError("on several ranks these differ from the serial image: " +
+                           ", ".join(failed))
+    print("PASSED")

@@ -21,6 +21,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -134,6 +135,21 @@ Outcome WithProxy(const std::function<vtkSmartPointer<vtkPolyData>(vtkImageData*
   check.MinCoverage = minCoverage;
   return Judge(scene, expect, check);
 }
+
+// Two proxy boxes (texture-space bounds x0 x1 y0 y1 z0 z1) appended as one proxy.
+Outcome WithTwoBoxes(std::array<double, 6> a, std::array<double, 6> b)
+{
+  return WithProxy(
+    [a, b](vtkImageData* image) {
+      vtkNew<vtkAppendPolyData> append;
+      append->AddInputData(ProxyBox(image, a[0], a[1], a[2], a[3], a[4], a[5]));
+      append->AddInputData(ProxyBox(image, b[0], b[1], b[2], b[3], b[4], b[5]));
+      append->Update();
+      vtkSmartPointer<vtkPolyData> out = append->GetOutput();
+      return out;
+    },
+    Expect::ImageOrError);
+}
 } // namespace
 
 // Spacing and origin.
@@ -163,9 +179,7 @@ STRESS_CASE(spacing, negative)
   image->SetSpacing(-0.0625, -0.0625, -0.0625);
   image->SetOrigin(1, 1, 1);
   Scene scene = MakeScene(image);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::ImageOrError, check);
+  return Judge(scene, Expect::ImageOrError, AgainstStock());
 }
 STRESS_CASE(spacing, tiny_1em12) { return Scaled(1e-12, 0); }
 STRESS_CASE(spacing, huge_1e12) { return Scaled(1e12, 0); }
@@ -175,9 +189,7 @@ STRESS_CASE(spacing, anisotropic_1_1_10)
   image->SetSpacing(0.0625, 0.0625, 0.625);
   Scene scene = MakeScene(image);
   scene.Property->SetScalarOpacityUnitDistance(1.0);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_CASE(origin, huge_1e12) { return Scaled(0.0625, 1e12, 2.0); }
 STRESS_CASE(origin, negative_huge_minus_1e9) { return Scaled(0.0625, -1e9, 2.0); }
@@ -250,9 +262,7 @@ STRESS_CASE(transform, volume_rotated_and_scaled)
   scene.Volume->SetScale(2, 0.5, 1);
   scene.Volume->RotateWXYZ(30, 1, 1, 0);
   scene.Renderer->ResetCamera();
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 
 // Window sizes.
@@ -389,29 +399,11 @@ STRESS_CASE(proxy, open_box)
 }
 STRESS_CASE(proxy, non_convex_l_shape)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      vtkNew<vtkAppendPolyData> append;
-      append->AddInputData(ProxyBox(image, 0, 1, 0, 0.5, 0, 1));
-      append->AddInputData(ProxyBox(image, 0, 0.5, 0.5, 1, 0, 1));
-      append->Update();
-      vtkSmartPointer<vtkPolyData> out = append->GetOutput();
-      return out;
-    },
-    Expect::ImageOrError);
+  return WithTwoBoxes({ 0, 1, 0, 0.5, 0, 1 }, { 0, 0.5, 0.5, 1, 0, 1 });
 }
 STRESS_CASE(proxy, two_disjoint_boxes)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      vtkNew<vtkAppendPolyData> append;
-      append->AddInputData(ProxyBox(image, 0, 0.3, 0, 1, 0, 1));
-      append->AddInputData(ProxyBox(image, 0.7, 1, 0, 1, 0, 1));
-      append->Update();
-      vtkSmartPointer<vtkPolyData> out = append->GetOutput();
-      return out;
-    },
-    Expect::ImageOrError);
+  return WithTwoBoxes({ 0, 0.3, 0, 1, 0, 1 }, { 0.7, 1, 0, 1, 0, 1 });
 }
 STRESS_CASE(proxy, no_texture_coordinates)
 {

@@ -73,6 +73,16 @@ Frame ReferenceFrame()
   return Render(reference);
 }
 
+// Marschner-Lobb times `scale` plus `shift` in a scalar type, the transfer function over
+// [shift, shift + scale]: the image of the data in [0,1].
+Outcome Offset(int type, double scale, double shift)
+{
+  const Frame reference = ReferenceFrame();
+  auto image = raystage_toolkit::MakeMarschnerLobb(33, type, scale, shift);
+  Scene scene = MakeScene(image, shift, shift + scale);
+  return Judge(scene, Expect::Image, AgainstReference(reference));
+}
+
 // Rendered once, `change` applied, rendered again: must equal a fresh scene of the result.
 Outcome AfterChange(vtkImageData* image, const std::function<vtkImageData*(Scene&)>& change,
   double lo = 0.0, double hi = 1.0)
@@ -114,17 +124,13 @@ STRESS_CASE(dims, 2x2x2000_square_box)
   image->SetSpacing(1000, 1000, 1);
   Scene scene = MakeScene(image);
   scene.Property->SetScalarOpacityUnitDistance(100);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::ImageOrError, check);
+  return Judge(scene, Expect::ImageOrError, AgainstStock());
 }
 STRESS_CASE(dims, 96x3x64_thin)
 {
   auto image = MakeBlob(96, 3, 64);
   Scene scene = MakeScene(image);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_CASE(dims, empty_image)
 {
@@ -147,9 +153,7 @@ STRESS_CASE(dims, negative_extent)
   auto image = MakeVolume();
   image->SetExtent(-16, 16, -20, 12, 100, 132);
   Scene scene = MakeScene(image);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_SLOW_CASE(dims, 256_cubed)
 {
@@ -167,9 +171,7 @@ STRESS_SLOW_CASE(dims, 256_cubed)
   // every sample would be opaque and the image a thresholded first hit, where
   // the two mappers' sample phases alone differ by 12.8/255.
   scene.Property->SetScalarOpacityUnitDistance(25.6);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 
 // Every scalar type, against stock.
@@ -315,43 +317,11 @@ STRESS_CASE(nan, constant_volume)
 }
 
 // Large offsets, tiny ranges: must look like the same data in [0,1].
-STRESS_CASE(offset, float64_1e6_plus_1em3)
-{
-  const Frame reference = ReferenceFrame();
-  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_DOUBLE, 1e-3, 1e6);
-  Scene scene = MakeScene(image, 1e6, 1e6 + 1e-3);
-  Check check;
-  check.Reference = &reference;
-  return Judge(scene, Expect::Image, check);
-}
-STRESS_CASE(offset, int64_1e15_plus_1000)
-{
-  const Frame reference = ReferenceFrame();
-  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_LONG_LONG, 1000, 1e15);
-  Scene scene = MakeScene(image, 1e15, 1e15 + 1000);
-  Check check;
-  check.Reference = &reference;
-  return Judge(scene, Expect::Image, check);
-}
-STRESS_CASE(offset, float32_tiny_range_1em30)
-{
-  const Frame reference = ReferenceFrame();
-  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_FLOAT, 1e-30, 0);
-  Scene scene = MakeScene(image, 0, 1e-30);
-  Check check;
-  check.Reference = &reference;
-  return Judge(scene, Expect::Image, check);
-}
-STRESS_CASE(offset, float32_1e4_plus_1)
-{
-  // float32 holds 1e4 + [0,1] to about 1e-3: the image must stay close to [0,1]'s.
-  const Frame reference = ReferenceFrame();
-  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_FLOAT, 1, 1e4);
-  Scene scene = MakeScene(image, 1e4, 1e4 + 1);
-  Check check;
-  check.Reference = &reference;
-  return Judge(scene, Expect::Image, check);
-}
+STRESS_CASE(offset, float64_1e6_plus_1em3) { return Offset(VTK_DOUBLE, 1e-3, 1e6); }
+STRESS_CASE(offset, int64_1e15_plus_1000) { return Offset(VTK_LONG_LONG, 1000, 1e15); }
+STRESS_CASE(offset, float32_tiny_range_1em30) { return Offset(VTK_FLOAT, 1e-30, 0); }
+// float32 holds 1e4 + [0,1] to about 1e-3: the image must stay close to [0,1]'s.
+STRESS_CASE(offset, float32_1e4_plus_1) { return Offset(VTK_FLOAT, 1, 1e4); }
 
 // Changes between renders.
 STRESS_CASE(change, dimensions)

@@ -124,18 +124,14 @@ STRESS_CASE(tf, one_opacity_point)
 {
   Scene scene = MakeScene(MakeVolume());
   SetOpacity(scene, { { 0.5, 0.3 } });
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_CASE(tf, one_colour_point)
 {
   Scene scene = MakeScene(MakeVolume());
   scene.Property->GetRGBTransferFunction()->RemoveAllPoints();
   scene.Property->GetRGBTransferFunction()->AddRGBPoint(0.5, 1, 0.5, 0);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_CASE(tf, all_zero_opacity)
 {
@@ -155,9 +151,7 @@ STRESS_CASE(tf, all_one_opacity)
 {
   Scene scene = MakeScene(MakeVolume());
   SetOpacity(scene, { { 0, 1 }, { 1, 1 } });
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_CASE(tf, empty_colour_function)
 {

@@ -277,6 +277,20 @@ Outcome JudgeFrame(Scene& scene, const Frame& frame, Expect expect, const Check&
   return Fail("WRONG", "unknown expectation");
 }
 
+Check AgainstStock()
+{
+  Check check;
+  check.CompareStock = true;
+  return check;
+}
+
+Check AgainstReference(const Frame& reference)
+{
+  Check check;
+  check.Reference = &reference;
+  return check;
+}
+
 Outcome Judge(Scene& scene, Expect expect, const Check& check)
 {
   const Frame frame = Render(scene);

@@ -120,6 +120,12 @@ struct Check
   std::string MustSay;             ///< Error/Message: words the message must hold
 };
 
+/// A check that also holds the image against the stock GPU ray caster's.
+Check AgainstStock();
+
+/// A check that holds the image against `reference` (which must outlive the check).
+Check AgainstReference(const Frame& reference);
+
 /// Renders and judges the scene as the expectation says.
 Outcome Judge(Scene& scene, Expect expect, const Check& check = Check());
 
