@@ -60,14 +60,18 @@ Outcome BadGeometry(const double spacing[3], const double origin[3])
 }
 
 // A direction matrix (rows), against stock (or an error where it is singular).
-Outcome Direction(const double m[9], Expect expect)
+Outcome Direction(const std::array<double, 9>& m, Expect expect = Expect::Image)
 {
   auto image = MakeVolume();
-  image->SetDirectionMatrix(m);
+  image->SetDirectionMatrix(m.data());
   Scene scene = MakeScene(image);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, expect, check);
+  return Judge(scene, expect, AgainstStock());
+}
+
+// A direction matrix that is not invertible: one clear error.
+Outcome NotInvertible(const std::array<double, 9>& m)
+{
+  return Direction(m, Expect::Error);
 }
 
 // A direction matrix of axis flips must draw what the data reversed along those axes
@@ -209,47 +213,30 @@ STRESS_CASE(origin, inf)
 STRESS_CASE(direction, rotated_45_about_z)
 {
   const double c = std::sqrt(0.5);
-  const double m[9] = { c, -c, 0, c, c, 0, 0, 0, 1 };
-  return Direction(m, Expect::Image);
+  const std::array<double, 9> m = { c, -c, 0, c, c, 0, 0, 0, 1 };
+  return Direction(m);
 }
 STRESS_CASE(direction, rotated_oblique)
 {
   // Rotation by 40 degrees about (1, 2, 3) / |(1, 2, 3)|.
   const double a = 40.0 * std::acos(-1.0) / 180.0, n = std::sqrt(14.0);
   const double x = 1 / n, y = 2 / n, z = 3 / n, c = std::cos(a), s = std::sin(a), t = 1 - c;
-  const double m[9] = { t * x * x + c, t * x * y - s * z, t * x * z + s * y,
+  const std::array<double, 9> m = { t * x * x + c, t * x * y - s * z, t * x * z + s * y,
     t * x * y + s * z, t * y * y + c, t * y * z - s * x, t * x * z - s * y, t * y * z + s * x,
     t * z * z + c };
-  return Direction(m, Expect::Image);
+  return Direction(m);
 }
 STRESS_CASE(direction, flipped_x) { return Flipped(true, false, false); }
 STRESS_CASE(direction, flipped_y_z) { return Flipped(false, true, true); }
 STRESS_CASE(direction, flipped_all) { return Flipped(true, true, true); }
-STRESS_CASE(direction, axes_permuted)
-{
-  const double m[9] = { 0, 0, 1, 1, 0, 0, 0, 1, 0 };
-  return Direction(m, Expect::Image);
-}
+STRESS_CASE(direction, axes_permuted) { return Direction({ 0, 0, 1, 1, 0, 0, 0, 1, 0 }); }
 STRESS_CASE(direction, sheared)
 {
-  const double m[9] = { 1, 0.5, 0, 0, 1, 0, 0, 0, 1 };
-  return Direction(m, Expect::ImageOrError);
+  return Direction({ 1, 0.5, 0, 0, 1, 0, 0, 0, 1 }, Expect::ImageOrError);
 }
-STRESS_CASE(direction, singular_rank_2)
-{
-  const double m[9] = { 1, 0, 0, 0, 1, 0, 1, 1, 0 };
-  return Direction(m, Expect::Error);
-}
-STRESS_CASE(direction, all_zero)
-{
-  const double m[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
-  return Direction(m, Expect::Error);
-}
-STRESS_CASE(direction, nan)
-{
-  const double m[9] = { kNaN, 0, 0, 0, 1, 0, 0, 0, 1 };
-  return Direction(m, Expect::Error);
-}
+STRESS_CASE(direction, singular_rank_2) { return NotInvertible({ 1, 0, 0, 0, 1, 0, 1, 1, 0 }); }
+STRESS_CASE(direction, all_zero) { return NotInvertible({ 0, 0, 0, 0, 0, 0, 0, 0, 0 }); }
+STRESS_CASE(direction, nan) { return NotInvertible({ kNaN, 0, 0, 0, 1, 0, 0, 0, 1 }); }
 STRESS_CASE(transform, volume_scale_zero)
 {
   Scene scene = MakeScene(MakeVolume());
@@ -283,12 +270,7 @@ STRESS_CASE(window, grow_and_shrink)
   scene.Window->SetSize(90, 150);
   const Frame frame = Render(scene);
   Scene fresh = MakeScene(MakeVolume(), 0, 1, 90, 150);
-  fresh.Renderer->SetActiveCamera(scene.Renderer->GetActiveCamera());
-  const Frame expected = Render(fresh);
-  Check check;
-  check.Reference = &expected;
-  check.ReferenceTolerance = 0.5;
-  return JudgeFrame(scene, frame, Expect::Image, check);
+  return JudgeAgainstFresh(scene, frame, fresh);
 }
 
 // Overlapping volumes in one renderer.

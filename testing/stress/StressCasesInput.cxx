@@ -83,6 +83,18 @@ Outcome Offset(int type, double scale, double shift)
   return Judge(scene, Expect::Image, AgainstReference(reference));
 }
 
+// An empty 16^3 image, with `components` float components (not filled) if any.
+vtkSmartPointer<vtkImageData> Cube16(int components)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(16, 16, 16);
+  if (components > 0)
+  {
+    image->AllocateScalars(VTK_FLOAT, components);
+  }
+  return image;
+}
+
 // Rendered once, `change` applied, rendered again: must equal a fresh scene of the result.
 Outcome AfterChange(vtkImageData* image, const std::function<vtkImageData*(Scene&)>& change,
   double lo = 0.0, double hi = 1.0)
@@ -92,12 +104,7 @@ Outcome AfterChange(vtkImageData* image, const std::function<vtkImageData*(Scene
   vtkImageData* changed = change(scene);
   const Frame frame = Render(scene);
   Scene fresh = MakeScene(changed, lo, hi);
-  fresh.Renderer->SetActiveCamera(scene.Renderer->GetActiveCamera());
-  const Frame expected = Render(fresh);
-  Check check;
-  check.Reference = &expected;
-  check.ReferenceTolerance = 0.5;
-  return JudgeFrame(scene, frame, Expect::Image, check);
+  return JudgeAgainstFresh(scene, frame, fresh);
 }
 } // namespace
 
@@ -202,8 +209,7 @@ STRESS_CASE(type, string_array)
 }
 STRESS_CASE(type, bit_array)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
+  auto image = Cube16(0);
   vtkNew<vtkBitArray> bits;
   bits->SetName("bits");
   bits->SetNumberOfValues(image->GetNumberOfPoints());
@@ -213,8 +219,7 @@ STRESS_CASE(type, bit_array)
 }
 STRESS_CASE(type, cell_data_only)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
+  auto image = Cube16(0);
   vtkNew<vtkFloatArray> values;
   values->SetName("cells");
   values->SetNumberOfValues(image->GetNumberOfCells());
@@ -225,34 +230,27 @@ STRESS_CASE(type, cell_data_only)
 }
 STRESS_CASE(type, no_scalars)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
+  auto image = Cube16(0);
   Scene scene = MakeScene(image);
   return Judge(scene, Expect::Error);
 }
 // 2 to 4 components without a vector mode are drawn as independent components.
 STRESS_CASE(type, three_components_without_mode)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
-  image->AllocateScalars(VTK_FLOAT, 3);
+  auto image = Cube16(3);
   image->GetPointData()->GetScalars()->Fill(0.8);
   Scene scene = MakeScene(image);
   return Judge(scene, Expect::ImageOrError);
 }
 STRESS_CASE(type, five_components_without_mode)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
-  image->AllocateScalars(VTK_FLOAT, 5);
+  auto image = Cube16(5);
   Scene scene = MakeScene(image);
   return Judge(scene, Expect::Error);
 }
 STRESS_CASE(type, vector_component_past_end)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
-  image->AllocateScalars(VTK_FLOAT, 2);
+  auto image = Cube16(2);
   image->GetPointData()->GetScalars()->Fill(0.8);
   Scene scene = MakeScene(image);
   scene.Mapper->SetVectorMode(vtkRaystageMapper::COMPONENT);

@@ -179,9 +179,7 @@ STRESS_CASE(tf, huge_range)
     s->Property->GetRGBTransferFunction()->AddRGBPoint(0, 1, 0.8, 0.3);
   }
   const Frame expected = Render(constant);
-  Check check;
-  check.Reference = &expected;
-  return Judge(scene, Expect::ImageOrError, check);
+  return Judge(scene, Expect::ImageOrError, AgainstReference(expected));
 }
 STRESS_CASE(tf, nan_point)
 {
@@ -197,9 +195,7 @@ STRESS_CASE(tf, opacity_above_one_and_negative)
   Scene clamped = MakeScene(MakeVolume());
   SetOpacity(clamped, { { 0, 0 }, { 0.4 + 0.2 / 6, 0 }, { 0.4 + 0.4 / 6, 1 }, { 1, 1 } });
   const Frame expected = Render(clamped);
-  Check check;
-  check.Reference = &expected;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstReference(expected));
 }
 STRESS_CASE(tf, step_function)
 {

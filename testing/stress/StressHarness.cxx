@@ -284,11 +284,19 @@ Check AgainstStock()
   return check;
 }
 
-Check AgainstReference(const Frame& reference)
+Check AgainstReference(const Frame& reference, double tolerance)
 {
   Check check;
   check.Reference = &reference;
+  check.ReferenceTolerance = tolerance;
   return check;
+}
+
+Outcome JudgeAgainstFresh(Scene& scene, const Frame& frame, Scene& fresh)
+{
+  fresh.Renderer->SetActiveCamera(scene.Renderer->GetActiveCamera());
+  const Frame expected = Render(fresh);
+  return JudgeFrame(scene, frame, Expect::Image, AgainstReference(expected, 0.5));
 }
 
 Outcome Judge(Scene& scene, Expect expect, const Check& check)

@@ -124,13 +124,20 @@ struct Check
 Check AgainstStock();
 
 /// A check that holds the image against `reference` (which must outlive the check).
-Check AgainstReference(const Frame& reference);
+Check AgainstReference(
+  const Frame& reference, double tolerance = Check().ReferenceTolerance);
 
 /// Renders and judges the scene as the expectation says.
 Outcome Judge(Scene& scene, Expect expect, const Check& check = Check());
 
 /// Judges a frame already rendered (messages as recorded so far).
 Outcome JudgeFrame(Scene& scene, const Frame& frame, Expect expect, const Check& check);
+
+/**
+ * Judges a frame of the scene (after changes) against a fresh scene of what it
+ * now shows, rendered from the same camera: an Image within 0.5/255 of it.
+ */
+Outcome JudgeAgainstFresh(Scene& scene, const Frame& frame, Scene& fresh);
 
 /// The first error, else the first warning, else "".
 std::string FirstMessage();
