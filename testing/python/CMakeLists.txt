@@ -30,14 +30,19 @@ function (raystage_python_test_properties test)
     ${ARGN})
 endfunction ()
 
-foreach (test IN LISTS python_tests)
+# python.<test>: pvpython runs <test>.py with the plugin and the arguments after
+# ARGS, the test's further properties (as TIMEOUT 300) before them.
+function (raystage_add_pvpython_test test)
+  cmake_parse_arguments(PARSE_ARGV 1 test "" "" "ARGS")
   add_test(NAME python.${test}
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py"
-      --plugin "$<TARGET_FILE:Raystage>"
-      --baselines "${PROJECT_SOURCE_DIR}/testing/baselines"
-      --temp "${temporary}")
-  raystage_python_test_properties(python.${test})
+      "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py" --plugin "$<TARGET_FILE:Raystage>" ${test_ARGS})
+  raystage_python_test_properties(python.${test} ${test_UNPARSED_ARGUMENTS})
+endfunction ()
+
+foreach (test IN LISTS python_tests)
+  raystage_add_pvpython_test(${test}
+    ARGS --baselines "${PROJECT_SOURCE_DIR}/testing/baselines" --temp "${temporary}")
 endforeach ()
 
 # The same plugin under MPI: pvbatch on 2 ranks against the one-process baseline.
@@ -57,13 +62,9 @@ endif ()
 # A pvpython test that renders its scene under pvbatch serially and on several
 # ranks (mpiexec) and compares the images; its files go to ${temporary}/<folder>.
 function (raystage_add_ranks_test test folder timeout)
-  add_test(NAME python.${test}
-    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py"
-      --plugin "$<TARGET_FILE:Raystage>"
-      --temp "${temporary}/${folder}"
+  raystage_add_pvpython_test(${test} TIMEOUT ${timeout}
+    ARGS --temp "${temporary}/${folder}"
       --pvbatch "${PVBATCH_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}")
-  raystage_python_test_properties(python.${test} TIMEOUT ${timeout})
 endfunction ()
 
 # Every compositing mode on 1, 2 and 3 ranks (pvbatch under mpiexec): equal images.
@@ -83,14 +84,10 @@ endif ()
 # does not deliver image data to a render server, even for its own Volume.)
 find_program(PVSERVER_EXECUTABLE NAMES pvserver)
 if (MPIEXEC_EXECUTABLE AND PVSERVER_EXECUTABLE)
-  add_test(NAME python.TestRaystageClientServer
-    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageClientServer.py"
-      --plugin "$<TARGET_FILE:Raystage>"
-      --temp "${temporary}" --ranks 2
+  raystage_add_pvpython_test(TestRaystageClientServer TIMEOUT 240
+    ARGS --temp "${temporary}" --ranks 2
       --pvpython "${PVPYTHON_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}"
       --pvserver "${PVSERVER_EXECUTABLE}")
-  raystage_python_test_properties(python.TestRaystageClientServer TIMEOUT 240)
 endif ()
 
 # The GUI itself: paraview runs a script and exits (the plugin, its panel and a render).

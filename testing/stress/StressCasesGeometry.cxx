@@ -140,6 +140,25 @@ Outcome WithProxy(const std::function<vtkSmartPointer<vtkPolyData>(vtkImageData*
   return Judge(scene, expect, check);
 }
 
+// The whole proxy box after `change`, as WithProxy.
+Outcome WithChangedBox(const std::function<void(vtkPolyData*)>& change, Expect expect,
+  double minCoverage = 0.01)
+{
+  return WithProxy(
+    [&change](vtkImageData* image) {
+      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
+      change(box);
+      return box;
+    },
+    expect, minCoverage);
+}
+
+// The proxy's texture coordinates point array.
+vtkDataArray* TextureCoordinates(vtkPolyData* box)
+{
+  return box->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
+}
+
 // Two proxy boxes (texture-space bounds x0 x1 y0 y1 z0 z1) appended as one proxy.
 Outcome WithTwoBoxes(std::array<double, 6> a, std::array<double, 6> b)
 {
@@ -358,11 +377,8 @@ STRESS_CASE(proxy, inverted_crop_box)
 }
 STRESS_CASE(proxy, open_box)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
-      auto open = vtkSmartPointer<vtkPolyData>::New();
-      open->DeepCopy(box);
+  return WithChangedBox(
+    [](vtkPolyData* box) {
       vtkNew<vtkCellArray> polys;
       vtkIdType count;
       const vtkIdType* ids;
@@ -374,8 +390,7 @@ STRESS_CASE(proxy, open_box)
           polys->InsertNextCell(count, ids);
         }
       }
-      open->SetPolys(polys);
-      return open;
+      box->SetPolys(polys);
     },
     Expect::ImageOrError);
 }
@@ -389,33 +404,23 @@ STRESS_CASE(proxy, two_disjoint_boxes)
 }
 STRESS_CASE(proxy, no_texture_coordinates)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
+  return WithChangedBox(
+    [](vtkPolyData* box) {
       box->GetPointData()->RemoveArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
-      return box;
     },
     Expect::Message);
 }
 STRESS_CASE(proxy, nan_texture_coordinates)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
-      vtkDataArray* t =
-        box->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
-      t->SetComponent(0, 0, kNaN);
-      return box;
-    },
+  return WithChangedBox(
+    [](vtkPolyData* box) { TextureCoordinates(box)->SetComponent(0, 0, kNaN); },
     Expect::ImageOrError);
 }
 STRESS_CASE(proxy, texture_coordinates_outside_box)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
-      vtkDataArray* t =
-        box->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
+  return WithChangedBox(
+    [](vtkPolyData* box) {
+      vtkDataArray* t = TextureCoordinates(box);
       for (vtkIdType i = 0; i < t->GetNumberOfTuples(); ++i)
       {
         for (int c = 0; c < 3; ++c)
@@ -423,33 +428,28 @@ STRESS_CASE(proxy, texture_coordinates_outside_box)
           t->SetComponent(i, c, 8.0 * t->GetComponent(i, c) - 4.0);
         }
       }
-      return box;
     },
     Expect::ImageOrError, 0.001);
 }
 STRESS_CASE(proxy, lines_only)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
+  return WithChangedBox(
+    [](vtkPolyData* box) {
       vtkNew<vtkCellArray> lines;
       lines->InsertNextCell({ 0, 1 });
       box->SetLines(lines);
       box->SetPolys(vtkSmartPointer<vtkCellArray>::New());
-      return box;
     },
     Expect::Message);
 }
 STRESS_CASE(proxy, reversed_winding)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
+  return WithChangedBox(
+    [](vtkPolyData* box) {
       for (vtkIdType cell = 0; cell < box->GetPolys()->GetNumberOfCells(); ++cell)
       {
         box->GetPolys()->ReverseCellAtId(cell);
       }
-      return box;
     },
     Expect::Image);
 }

@@ -83,6 +83,13 @@ Outcome Offset(int type, double scale, double shift)
   return Judge(scene, Expect::Image, AgainstReference(reference));
 }
 
+// The scene of the image, judged.
+Outcome JudgeImage(vtkImageData* image, Expect expect)
+{
+  Scene scene = MakeScene(image);
+  return Judge(scene, expect);
+}
+
 // An empty 16^3 image, with `components` float components (not filled) if any.
 vtkSmartPointer<vtkImageData> Cube16(int components)
 {
@@ -142,8 +149,7 @@ STRESS_CASE(dims, 96x3x64_thin)
 STRESS_CASE(dims, empty_image)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  return JudgeImage(image, Expect::Error);
 }
 STRESS_CASE(dims, empty_extent_with_array)
 {
@@ -152,8 +158,7 @@ STRESS_CASE(dims, empty_extent_with_array)
   vtkNew<vtkFloatArray> values;
   values->SetName("values");
   image->GetPointData()->SetScalars(values);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  return JudgeImage(image, Expect::Error);
 }
 STRESS_CASE(dims, negative_extent)
 {
@@ -214,8 +219,7 @@ STRESS_CASE(type, bit_array)
   bits->SetName("bits");
   bits->SetNumberOfValues(image->GetNumberOfPoints());
   image->GetPointData()->SetScalars(bits);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  return JudgeImage(image, Expect::Error);
 }
 STRESS_CASE(type, cell_data_only)
 {
@@ -225,28 +229,24 @@ STRESS_CASE(type, cell_data_only)
   values->SetNumberOfValues(image->GetNumberOfCells());
   values->Fill(0.5);
   image->GetCellData()->SetScalars(values);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  return JudgeImage(image, Expect::Error);
 }
 STRESS_CASE(type, no_scalars)
 {
   auto image = Cube16(0);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  return JudgeImage(image, Expect::Error);
 }
 // 2 to 4 components without a vector mode are drawn as independent components.
 STRESS_CASE(type, three_components_without_mode)
 {
   auto image = Cube16(3);
   image->GetPointData()->GetScalars()->Fill(0.8);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::ImageOrError);
+  return JudgeImage(image, Expect::ImageOrError);
 }
 STRESS_CASE(type, five_components_without_mode)
 {
   auto image = Cube16(5);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  return JudgeImage(image, Expect::Error);
 }
 STRESS_CASE(type, vector_component_past_end)
 {
@@ -263,30 +263,26 @@ STRESS_CASE(nan, some_nan_voxels)
 {
   auto image = MakeVolume();
   Poison(image, 7, std::numeric_limits<double>::quiet_NaN());
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Image);
+  return JudgeImage(image, Expect::Image);
 }
 STRESS_CASE(nan, some_inf_voxels)
 {
   auto image = MakeVolume();
   Poison(image, 11, std::numeric_limits<double>::infinity());
   Poison(image, 13, -std::numeric_limits<double>::infinity());
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Image);
+  return JudgeImage(image, Expect::Image);
 }
 STRESS_CASE(nan, all_nan)
 {
   auto image = MakeVolume(17);
   Poison(image, 1, std::numeric_limits<double>::quiet_NaN());
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  return JudgeImage(image, Expect::Error);
 }
 STRESS_CASE(nan, nan_in_double)
 {
   auto image = MakeVolume(33, VTK_DOUBLE);
   Poison(image, 5, std::numeric_limits<double>::quiet_NaN());
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Image);
+  return JudgeImage(image, Expect::Image);
 }
 STRESS_CASE(nan, constant_volume)
 {
