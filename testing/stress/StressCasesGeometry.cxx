@@ -159,6 +159,24 @@ vtkDataArray* TextureCoordinates(vtkPolyData* box)
   return box->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
 }
 
+// The scene rendered with a second volume prop added, and with it hidden.
+struct SecondVolumeFrames
+{
+  Frame Both;
+  Frame One;
+};
+SecondVolumeFrames RenderWithAndWithout(Scene& scene, vtkVolume* second)
+{
+  scene.Renderer->AddVolume(second);
+  scene.Renderer->ResetCamera();
+  SecondVolumeFrames frames;
+  frames.Both = Render(scene);
+  second->VisibilityOff();
+  frames.One = Render(scene);
+  second->VisibilityOn();
+  return frames;
+}
+
 // Two proxy boxes (texture-space bounds x0 x1 y0 y1 z0 z1) appended as one proxy.
 Outcome WithTwoBoxes(std::array<double, 6> a, std::array<double, 6> b)
 {
@@ -301,36 +319,26 @@ STRESS_CASE(overlap, two_raystage_volumes)
   auto volume = raystage_toolkit::MakeVolume(second, scene.Property);
   volume->SetScale(2.0 / 23.0);
   volume->SetPosition(-0.5, -0.5, -0.5);
-  scene.Renderer->AddVolume(volume);
-  scene.Renderer->ResetCamera();
-  const Frame both = Render(scene);
-  volume->VisibilityOff();
-  const Frame one = Render(scene);
-  volume->VisibilityOn();
-  if (!(both.Coverage > one.Coverage) && Errors().empty())
+  const SecondVolumeFrames f = RenderWithAndWithout(scene, volume);
+  if (!(f.Both.Coverage > f.One.Coverage) && Errors().empty())
   {
-    return Fail("WRONG", Format("the second volume adds nothing (%.3f vs %.3f)", both.Coverage,
-                           one.Coverage));
+    return Fail("WRONG", Format("the second volume adds nothing (%.3f vs %.3f)", f.Both.Coverage,
+                           f.One.Coverage));
   }
-  return JudgeFrame(scene, both, Expect::Image, Check());
+  return JudgeFrame(scene, f.Both, Expect::Image, Check());
 }
 STRESS_CASE(overlap, one_mapper_two_props)
 {
   Scene scene = MakeScene(MakeVolume());
   auto copy = raystage_toolkit::MakeVolume(scene.Mapper, scene.Property);
   copy->SetPosition(1.0, 0.5, 0.0);
-  scene.Renderer->AddVolume(copy);
-  scene.Renderer->ResetCamera();
-  const Frame both = Render(scene);
-  copy->VisibilityOff();
-  const Frame one = Render(scene);
-  copy->VisibilityOn();
-  if (!(both.Coverage > one.Coverage * 1.1))
+  const SecondVolumeFrames f = RenderWithAndWithout(scene, copy);
+  if (!(f.Both.Coverage > f.One.Coverage * 1.1))
   {
-    return Fail("WRONG", Format("the second prop adds nothing (%.3f vs %.3f)", both.Coverage,
-                           one.Coverage));
+    return Fail("WRONG", Format("the second prop adds nothing (%.3f vs %.3f)", f.Both.Coverage,
+                           f.One.Coverage));
   }
-  return JudgeFrame(scene, both, Expect::Image, Check());
+  return JudgeFrame(scene, f.Both, Expect::Image, Check());
 }
 STRESS_CASE(overlap, raystage_inside_stock)
 {

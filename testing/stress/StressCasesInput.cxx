@@ -102,6 +102,14 @@ vtkSmartPointer<vtkImageData> Cube16(int components)
   return image;
 }
 
+// A 16^3 image of `components` float components, every value `value`.
+vtkSmartPointer<vtkImageData> FilledCube16(int components, double value)
+{
+  auto image = Cube16(components);
+  image->GetPointData()->GetScalars()->Fill(value);
+  return image;
+}
+
 // Rendered once, `change` applied, rendered again: must equal a fresh scene of the result.
 Outcome AfterChange(vtkImageData* image, const std::function<vtkImageData*(Scene&)>& change,
   double lo = 0.0, double hi = 1.0)
@@ -231,28 +239,16 @@ STRESS_CASE(type, cell_data_only)
   image->GetCellData()->SetScalars(values);
   return JudgeImage(image, Expect::Error);
 }
-STRESS_CASE(type, no_scalars)
-{
-  auto image = Cube16(0);
-  return JudgeImage(image, Expect::Error);
-}
+STRESS_CASE(type, no_scalars) { return JudgeImage(Cube16(0), Expect::Error); }
 // 2 to 4 components without a vector mode are drawn as independent components.
 STRESS_CASE(type, three_components_without_mode)
 {
-  auto image = Cube16(3);
-  image->GetPointData()->GetScalars()->Fill(0.8);
-  return JudgeImage(image, Expect::ImageOrError);
+  return JudgeImage(FilledCube16(3, 0.8), Expect::ImageOrError);
 }
-STRESS_CASE(type, five_components_without_mode)
-{
-  auto image = Cube16(5);
-  return JudgeImage(image, Expect::Error);
-}
+STRESS_CASE(type, five_components_without_mode) { return JudgeImage(Cube16(5), Expect::Error); }
 STRESS_CASE(type, vector_component_past_end)
 {
-  auto image = Cube16(2);
-  image->GetPointData()->GetScalars()->Fill(0.8);
-  Scene scene = MakeScene(image);
+  Scene scene = MakeScene(FilledCube16(2, 0.8));
   scene.Mapper->SetVectorMode(vtkRaystageMapper::COMPONENT);
   scene.Mapper->SetVectorComponent(3);
   return Judge(scene, Expect::ImageOrError);
