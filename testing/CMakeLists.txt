@@ -25,10 +25,12 @@ if (Python3_Interpreter_FOUND AND TARGET raystage-bench)
   set_tests_properties(bench.SizesPreset PROPERTIES TIMEOUT 120)
 endif ()
 
-# Small functions: no function body over 60 lines where the product code lives.
+# Small functions: no function body over 60 lines in the product code, the
+# libraries, the bench, the examples and the tests.
 if (Python3_Interpreter_FOUND)
   add_test(NAME style.FunctionLength
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check-function-length.py"
-            "${PROJECT_SOURCE_DIR}/vtkModules" "${PROJECT_SOURCE_DIR}/bench"
-            "${PROJECT_SOURCE_DIR}/examples")
+            "${PROJECT_SOURCE_DIR}/vtkModules" "${PROJECT_SOURCE_DIR}/libraries"
+            "${PROJECT_SOURCE_DIR}/bench" "${PROJECT_SOURCE_DIR}/examples"
+            "${PROJECT_SOURCE_DIR}/testing")
 endif ()

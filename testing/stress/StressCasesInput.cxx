@@ -21,6 +21,7 @@
 #include "vtkStringArray.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -83,6 +84,19 @@ Outcome Offset(int type, double scale, double shift)
   return Judge(scene, Expect::Image, AgainstReference(reference));
 }
 
+// A blob of nx x ny x nz points spaced to a cube (max(n) / n along each axis): the
+// extreme shape is in the lattice, not the view.
+Outcome SpacedToCube(
+  int nx, int ny, int nz, double unitDistance, Expect expect, const Check& check)
+{
+  auto image = MakeBlob(nx, ny, nz);
+  const double longest = std::max({ nx, ny, nz });
+  image->SetSpacing(longest / nx, longest / ny, longest / nz);
+  Scene scene = MakeScene(image);
+  scene.Property->SetScalarOpacityUnitDistance(unitDistance);
+  return Judge(scene, expect, check);
+}
+
 // The scene of the image, judged.
 Outcome JudgeImage(vtkImageData* image, Expect expect)
 {
@@ -132,21 +146,12 @@ STRESS_CASE(dims, 4096x2x2_past_texture_limit)
 {
   // Past GL_MAX_3D_TEXTURE_SIZE (2048 on llvmpipe): bricked. Spaced to a cube as
   // 2x2x2000 below, since a 4096:1 stick is thinner than a pixel in any view.
-  auto image = MakeBlob(4096, 2, 2);
-  image->SetSpacing(1, 2048, 2048);
-  Scene scene = MakeScene(image);
-  scene.Property->SetScalarOpacityUnitDistance(200);
-  return Judge(scene, Expect::Image, Check());
+  return SpacedToCube(4096, 2, 2, 200, Expect::Image, Check());
 }
 STRESS_CASE(dims, 2x2x2_smallest) { return Dims(2, 2, 2, Expect::Image); }
 STRESS_CASE(dims, 2x2x2000_square_box)
 {
-  // 2 x 2 x 2000 points spaced to a cube: the extreme shape is in the lattice, not the view.
-  auto image = MakeBlob(2, 2, 2000);
-  image->SetSpacing(1000, 1000, 1);
-  Scene scene = MakeScene(image);
-  scene.Property->SetScalarOpacityUnitDistance(100);
-  return Judge(scene, Expect::ImageOrError, AgainstStock());
+  return SpacedToCube(2, 2, 2000, 100, Expect::ImageOrError, AgainstStock());
 }
 STRESS_CASE(dims, 96x3x64_thin)
 {
