@@ -116,6 +116,16 @@ vtkSmartPointer<vtkImageData> Cube16(int components)
   return image;
 }
 
+// A new array of type T named `name`, a value (not set) per point of the image.
+template <typename T>
+vtkSmartPointer<T> PointArray(vtkImageData* image, const char* name)
+{
+  auto array = vtkSmartPointer<T>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(image->GetNumberOfPoints());
+  return array;
+}
+
 // A 16^3 image of `components` float components, every value `value`.
 vtkSmartPointer<vtkImageData> FilledCube16(int components, double value)
 {
@@ -214,10 +224,7 @@ STRESS_CASE(type, double) { return Type(VTK_DOUBLE, -1e300, 1e300, false); }
 STRESS_CASE(type, string_array)
 {
   auto image = MakeVolume(17);
-  vtkNew<vtkStringArray> names;
-  names->SetName("names");
-  names->SetNumberOfValues(image->GetNumberOfPoints());
-  image->GetPointData()->AddArray(names);
+  image->GetPointData()->AddArray(PointArray<vtkStringArray>(image, "names"));
   Scene scene = MakeScene(image);
   scene.Mapper->SetScalarModeToUsePointFieldData();
   scene.Mapper->SelectScalarArray("names");
@@ -228,10 +235,7 @@ STRESS_CASE(type, string_array)
 STRESS_CASE(type, bit_array)
 {
   auto image = Cube16(0);
-  vtkNew<vtkBitArray> bits;
-  bits->SetName("bits");
-  bits->SetNumberOfValues(image->GetNumberOfPoints());
-  image->GetPointData()->SetScalars(bits);
+  image->GetPointData()->SetScalars(PointArray<vtkBitArray>(image, "bits"));
   return JudgeImage(image, Expect::Error);
 }
 STRESS_CASE(type, cell_data_only)
