@@ -1,5 +1,7 @@
 # The test-only helpers (RaystageTestUtilities, over RaystageToolkit).
 add_subdirectory(common)
+# Plain C++ unit tests of libraries/Core and libraries/Images (no VTK, no GL).
+add_subdirectory(core)
 add_subdirectory(cxx)
 add_subdirectory(python)
 # The hostile-input suite (raystage-stress, run_stress.py).
@@ -23,12 +25,14 @@ if (Python3_Interpreter_FOUND AND TARGET raystage-bench)
   set_tests_properties(bench.SizesPreset PROPERTIES TIMEOUT 120)
 endif ()
 
-# Small functions: no function body over 60 lines where the product code lives.
+# Small functions: no function body over 60 lines in the product code, the
+# libraries, the bench, the examples and the tests.
 if (Python3_Interpreter_FOUND)
   add_test(NAME style.FunctionLength
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check-function-length.py"
-            "${PROJECT_SOURCE_DIR}/vtkModules" "${PROJECT_SOURCE_DIR}/bench"
-            "${PROJECT_SOURCE_DIR}/examples")
+            "${PROJECT_SOURCE_DIR}/vtkModules" "${PROJECT_SOURCE_DIR}/libraries"
+            "${PROJECT_SOURCE_DIR}/bench" "${PROJECT_SOURCE_DIR}/examples"
+            "${PROJECT_SOURCE_DIR}/testing")
   # The architecture guard (scripts/check-architecture.py): file and function lengths,
   # data members per class, module names only in the records' table, include cycles and
   # layering, shader folders matching the records. The self-test shows it failing on a

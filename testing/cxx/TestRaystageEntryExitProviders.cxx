@@ -5,12 +5,12 @@
 // hull applies and the rasteriser otherwise; a provider set by the user is used
 // as it is. Prints the Raystage ms/frame with each provider while the camera moves
 // (every frame redraws the rasteriser's passes).
+#include "RaystageChecks.h"
 #include "RaystageTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkImageData.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkRaystageBoxEntryExit.h"
 #include "vtkRaystageEntryExitPoints.h"
 #include "vtkRaystageMapper.h"
@@ -18,7 +18,6 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
-#include "vtkSphereSource.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
 
@@ -27,20 +26,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkActor> MakeSphere()
-{
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetCenter(0.2, 0.1, 0.85);
-  sphere->SetRadius(0.5);
-  sphere->SetThetaResolution(48);
-  sphere->SetPhiResolution(48);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(sphere->GetOutputPort());
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  return actor;
-}
-
 // Median ms per frame over frames that each orbit the camera a little.
 double MovingMilliseconds(vtkRenderWindow* window, vtkRenderer* ren, int frames)
 {
@@ -59,17 +44,36 @@ const char* ProviderName(vtkRaystageMapper* mapper)
   return mapper->GetLastEntryExitProvider() ? mapper->GetLastEntryExitProvider()->GetClassName()
                                             : "(none)";
 }
-} // namespace
 
-int TestRaystageEntryExitProviders(int, char*[])
+// The automatic provider (the box) against the rasteriser in the current view.
+int CompareProviders(vtkRenderWindow* window, vtkRaystageMapper* mapper,
+  vtkRaystageEntryExitPoints* rasteriser, const char* name)
 {
-  auto image = raystage_test::MakeMarschnerLobb(64);
-  vtkNew<vtkRaystageMapper> mapper;
-  mapper->SetEmptySpaceSkipping(false); // no tight hull: the box provider applies
-  auto window = raystage_test::RenderVolumeScene(mapper, image, 256, 30, 20);
+  mapper->SetEntryExitProvider(nullptr);
+  auto automatic = raystage_test::Capture(window);
+  const std::string chosen = ProviderName(mapper);
+  mapper->SetEntryExitProvider(rasteriser);
+  auto rasterised = raystage_test::Capture(window);
+  const double rmse = raystage_test::RMSE255(automatic, rasterised);
+  const double background[3] = { 0.1, 0.1, 0.15 };
+  const double content = raystage_test::MeanDifferenceFrom(automatic, background);
+  std::printf("%s: automatic provider %s; RMSE box vs rasterised %.3f/255 (content %.1f/255)\n",
+    name, chosen.c_str(), rmse, content);
+  raystage_test::WritePNG(automatic, std::string("Providers-box-") + name + ".png");
+  if (chosen != "vtkRaystageBoxEntryExit" || !(rmse < 0.5) || content < 2.0)
+  {
+    std::printf("FAILED: %s\n", name);
+    return 1;
+  }
+  return 0;
+}
+
+// Outside, inside and with an opaque sphere in the volume.
+int CompareProvidersInThreeViews(
+  vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkRaystageEntryExitPoints* rasteriser)
+{
   vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
-  auto sphere = MakeSphere();
-  vtkNew<vtkRaystageEntryExitPoints> rasteriser;
+  auto sphere = raystage_test::MakeSphereActor(0.2, 0.1, 0.85, 0.5, 48);
   int failures = 0;
   for (int view = 0; view < 3; ++view)
   {
@@ -83,25 +87,38 @@ int TestRaystageEntryExitProviders(int, char*[])
       raystage_test::FrameCamera(ren, 30, 20);
       ren->AddActor(sphere);
     }
-    mapper->SetEntryExitProvider(nullptr);
-    auto automatic = raystage_test::Capture(window);
-    const std::string chosen = ProviderName(mapper);
-    mapper->SetEntryExitProvider(rasteriser);
-    auto rasterised = raystage_test::Capture(window);
-    const double rmse = raystage_test::RMSE255(automatic, rasterised);
-    const double background[3] = { 0.1, 0.1, 0.15 };
-    const double content = raystage_test::MeanDifferenceFrom(automatic, background);
-    std::printf("%s: automatic provider %s; RMSE box vs rasterised %.3f/255 (content %.1f/255)\n",
-      names[view], chosen.c_str(), rmse, content);
-    raystage_test::WritePNG(automatic, std::string("Providers-box-") + names[view] + ".png");
-    if (chosen != "vtkRaystageBoxEntryExit" || !(rmse < 0.5) || content < 2.0)
-    {
-      std::printf("FAILED: %s\n", names[view]);
-      ++failures;
-    }
+    failures += CompareProviders(window, mapper, rasteriser, names[view]);
   }
   ren->RemoveActor(sphere);
   raystage_test::FrameCamera(ren, 30, 20);
+  return failures;
+}
+
+// A connected (clipped) proxy needs the rasteriser.
+int CheckCroppedProxy(vtkRenderWindow* window, vtkRaystageMapper* mapper, vtkImageData* image)
+{
+  mapper->SetEntryExitProvider(nullptr);
+  vtkNew<vtkRaystageProxyGeometry> proxy;
+  proxy->SetInputData(image);
+  proxy->SetCropBox(0, 1, 0, 1, 0, 0.6);
+  mapper->SetProxyGeometryConnection(proxy->GetOutputPort());
+  window->Render();
+  std::printf("with a cropped proxy: %s\n", ProviderName(mapper));
+  return std::string(ProviderName(mapper)) == "vtkRaystageEntryExitPoints"
+    ? 0
+    : raystage_checks::Fail("a connected proxy must be rasterised");
+}
+} // namespace
+
+int TestRaystageEntryExitProviders(int, char*[])
+{
+  auto image = raystage_test::MakeMarschnerLobb(64);
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->SetEmptySpaceSkipping(false); // no tight hull: the box provider applies
+  auto window = raystage_test::RenderVolumeScene(mapper, image, 256, 30, 20);
+  vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
+  vtkNew<vtkRaystageEntryExitPoints> rasteriser;
+  int failures = CompareProvidersInThreeViews(window, mapper, rasteriser);
 
   mapper->SetEntryExitProvider(nullptr);
   const double boxMs = MovingMilliseconds(window, ren, 10);
@@ -110,19 +127,7 @@ int TestRaystageEntryExitProviders(int, char*[])
   std::printf("moving camera, 256x256: box %.1f ms/frame, rasterised %.1f ms/frame\n", boxMs,
     rasterMs);
 
-  // A connected (clipped) proxy needs the rasteriser.
-  mapper->SetEntryExitProvider(nullptr);
-  vtkNew<vtkRaystageProxyGeometry> proxy;
-  proxy->SetInputData(image);
-  proxy->SetCropBox(0, 1, 0, 1, 0, 0.6);
-  mapper->SetProxyGeometryConnection(proxy->GetOutputPort());
-  window->Render();
-  std::printf("with a cropped proxy: %s\n", ProviderName(mapper));
-  if (std::string(ProviderName(mapper)) != "vtkRaystageEntryExitPoints")
-  {
-    std::printf("FAILED: a connected proxy must be rasterised\n");
-    ++failures;
-  }
+  failures += CheckCroppedProxy(window, mapper, image);
   std::printf("%s\n", failures ? "FAILED" : "PASSED");
   return failures ? 1 : 0;
 }

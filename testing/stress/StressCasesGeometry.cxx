@@ -21,6 +21,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -72,14 +73,18 @@ Outcome BadGeometry(const double spacing[3], const double origin[3])
 }
 
 // A direction matrix (rows), against stock (or an error where it is singular).
-Outcome Direction(const double m[9], Expect expect)
+Outcome Direction(const std::array<double, 9>& m, Expect expect = Expect::Image)
 {
   auto image = MakeVolume();
-  image->SetDirectionMatrix(m);
+  image->SetDirectionMatrix(m.data());
   Scene scene = MakeScene(image);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, expect, check);
+  return Judge(scene, expect, AgainstStock());
+}
+
+// A direction matrix that is not invertible: one clear error.
+Outcome NotInvertible(const std::array<double, 9>& m)
+{
+  return Direction(m, Expect::Error);
 }
 
 // A direction matrix of axis flips must draw what the data reversed along those axes
@@ -147,6 +152,58 @@ Outcome WithProxy(const std::function<vtkSmartPointer<vtkPolyData>(vtkImageData*
   check.MinCoverage = minCoverage;
   return Judge(scene, expect, check);
 }
+
+// The whole proxy box after `change`, as WithProxy.
+Outcome WithChangedBox(const std::function<void(vtkPolyData*)>& change, Expect expect,
+  double minCoverage = 0.01)
+{
+  return WithProxy(
+    [&change](vtkImageData* image) {
+      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
+      change(box);
+      return box;
+    },
+    expect, minCoverage);
+}
+
+// The proxy's texture coordinates point array.
+vtkDataArray* TextureCoordinates(vtkPolyData* box)
+{
+  return box->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
+}
+
+// The scene rendered with a second volume prop added, and with it hidden.
+struct SecondVolumeFrames
+{
+  Frame Both;
+  Frame One;
+};
+SecondVolumeFrames RenderWithAndWithout(Scene& scene, vtkVolume* second)
+{
+  scene.Renderer->AddVolume(second);
+  scene.Renderer->ResetCamera();
+  SecondVolumeFrames frames;
+  frames.Both = Render(scene);
+  second->VisibilityOff();
+  frames.One = Render(scene);
+  second->VisibilityOn();
+  return frames;
+}
+
+// Two proxy boxes (texture-space bounds x0 x1 y0 y1 z0 z1) appended as one proxy.
+Outcome WithTwoBoxes(std::array<double, 6> a, std::array<double, 6> b)
+{
+  return WithProxy(
+    [a, b](vtkImageData* image) {
+      vtkNew<vtkAppendPolyData> append;
+      append->AddInputData(ProxyBox(image, a[0], a[1], a[2], a[3], a[4], a[5]));
+      append->AddInputData(ProxyBox(image, b[0], b[1], b[2], b[3], b[4], b[5]));
+      append->Update();
+      vtkSmartPointer<vtkPolyData> out = append->GetOutput();
+      return out;
+    },
+    Expect::ImageOrError);
+}
 } // namespace
 
 // Spacing and origin.
@@ -176,9 +233,7 @@ STRESS_CASE(spacing, negative)
   image->SetSpacing(-0.0625, -0.0625, -0.0625);
   image->SetOrigin(1, 1, 1);
   Scene scene = MakeScene(image);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::ImageOrError, check);
+  return Judge(scene, Expect::ImageOrError, AgainstStock());
 }
 STRESS_CASE(spacing, tiny_1em12) { return Scaled(1e-12, 0); }
 STRESS_CASE(spacing, huge_1e12) { return Scaled(1e12, 0); }
@@ -188,9 +243,7 @@ STRESS_CASE(spacing, anisotropic_1_1_10)
   image->SetSpacing(0.0625, 0.0625, 0.625);
   Scene scene = MakeScene(image);
   scene.Property->SetScalarOpacityUnitDistance(1.0);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_CASE(origin, huge_1e12) { return Scaled(0.0625, 1e12, 2.0); }
 STRESS_CASE(origin, negative_huge_minus_1e9) { return Scaled(0.0625, -1e9, 2.0); }
@@ -217,47 +270,30 @@ STRESS_CASE(origin, inf)
 STRESS_CASE(direction, rotated_45_about_z)
 {
   const double c = std::sqrt(0.5);
-  const double m[9] = { c, -c, 0, c, c, 0, 0, 0, 1 };
-  return Direction(m, Expect::Image);
+  const std::array<double, 9> m = { c, -c, 0, c, c, 0, 0, 0, 1 };
+  return Direction(m);
 }
 STRESS_CASE(direction, rotated_oblique)
 {
   // Rotation by 40 degrees about (1, 2, 3) / |(1, 2, 3)|.
   const double a = 40.0 * std::acos(-1.0) / 180.0, n = std::sqrt(14.0);
   const double x = 1 / n, y = 2 / n, z = 3 / n, c = std::cos(a), s = std::sin(a), t = 1 - c;
-  const double m[9] = { t * x * x + c, t * x * y - s * z, t * x * z + s * y,
+  const std::array<double, 9> m = { t * x * x + c, t * x * y - s * z, t * x * z + s * y,
     t * x * y + s * z, t * y * y + c, t * y * z - s * x, t * x * z - s * y, t * y * z + s * x,
     t * z * z + c };
-  return Direction(m, Expect::Image);
+  return Direction(m);
 }
 STRESS_CASE(direction, flipped_x) { return Flipped(true, false, false); }
 STRESS_CASE(direction, flipped_y_z) { return Flipped(false, true, true); }
 STRESS_CASE(direction, flipped_all) { return Flipped(true, true, true); }
-STRESS_CASE(direction, axes_permuted)
-{
-  const double m[9] = { 0, 0, 1, 1, 0, 0, 0, 1, 0 };
-  return Direction(m, Expect::Image);
-}
+STRESS_CASE(direction, axes_permuted) { return Direction({ 0, 0, 1, 1, 0, 0, 0, 1, 0 }); }
 STRESS_CASE(direction, sheared)
 {
-  const double m[9] = { 1, 0.5, 0, 0, 1, 0, 0, 0, 1 };
-  return Direction(m, Expect::ImageOrError);
+  return Direction({ 1, 0.5, 0, 0, 1, 0, 0, 0, 1 }, Expect::ImageOrError);
 }
-STRESS_CASE(direction, singular_rank_2)
-{
-  const double m[9] = { 1, 0, 0, 0, 1, 0, 1, 1, 0 };
-  return Direction(m, Expect::Error);
-}
-STRESS_CASE(direction, all_zero)
-{
-  const double m[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
-  return Direction(m, Expect::Error);
-}
-STRESS_CASE(direction, nan)
-{
-  const double m[9] = { kNaN, 0, 0, 0, 1, 0, 0, 0, 1 };
-  return Direction(m, Expect::Error);
-}
+STRESS_CASE(direction, singular_rank_2) { return NotInvertible({ 1, 0, 0, 0, 1, 0, 1, 1, 0 }); }
+STRESS_CASE(direction, all_zero) { return NotInvertible({ 0, 0, 0, 0, 0, 0, 0, 0, 0 }); }
+STRESS_CASE(direction, nan) { return NotInvertible({ kNaN, 0, 0, 0, 1, 0, 0, 0, 1 }); }
 STRESS_CASE(transform, volume_scale_zero)
 {
   Scene scene = MakeScene(MakeVolume());
@@ -270,9 +306,7 @@ STRESS_CASE(transform, volume_rotated_and_scaled)
   scene.Volume->SetScale(2, 0.5, 1);
   scene.Volume->RotateWXYZ(30, 1, 1, 0);
   scene.Renderer->ResetCamera();
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 
 // Window sizes.
@@ -293,12 +327,7 @@ STRESS_CASE(window, grow_and_shrink)
   scene.Window->SetSize(90, 150);
   const Frame frame = Render(scene);
   Scene fresh = MakeScene(MakeVolume(), 0, 1, 90, 150);
-  fresh.Renderer->SetActiveCamera(scene.Renderer->GetActiveCamera());
-  const Frame expected = Render(fresh);
-  Check check;
-  check.Reference = &expected;
-  check.ReferenceTolerance = 0.5;
-  return JudgeFrame(scene, frame, Expect::Image, check);
+  return JudgeAgainstFresh(scene, frame, fresh);
 }
 
 // Overlapping volumes in one renderer.
@@ -310,36 +339,26 @@ STRESS_CASE(overlap, two_raystage_volumes)
   auto volume = raystage_toolkit::MakeVolume(second, scene.Property);
   volume->SetScale(2.0 / 23.0);
   volume->SetPosition(-0.5, -0.5, -0.5);
-  scene.Renderer->AddVolume(volume);
-  scene.Renderer->ResetCamera();
-  const Frame both = Render(scene);
-  volume->VisibilityOff();
-  const Frame one = Render(scene);
-  volume->VisibilityOn();
-  if (!(both.Coverage > one.Coverage) && Errors().empty())
+  const SecondVolumeFrames f = RenderWithAndWithout(scene, volume);
+  if (!(f.Both.Coverage > f.One.Coverage) && Errors().empty())
   {
-    return Fail("WRONG", Format("the second volume adds nothing (%.3f vs %.3f)", both.Coverage,
-                           one.Coverage));
+    return Fail("WRONG", Format("the second volume adds nothing (%.3f vs %.3f)", f.Both.Coverage,
+                           f.One.Coverage));
   }
-  return JudgeFrame(scene, both, Expect::Image, Check());
+  return JudgeFrame(scene, f.Both, Expect::Image, Check());
 }
 STRESS_CASE(overlap, one_mapper_two_props)
 {
   Scene scene = MakeScene(MakeVolume());
   auto copy = raystage_toolkit::MakeVolume(scene.Mapper, scene.Property);
   copy->SetPosition(1.0, 0.5, 0.0);
-  scene.Renderer->AddVolume(copy);
-  scene.Renderer->ResetCamera();
-  const Frame both = Render(scene);
-  copy->VisibilityOff();
-  const Frame one = Render(scene);
-  copy->VisibilityOn();
-  if (!(both.Coverage > one.Coverage * 1.1))
+  const SecondVolumeFrames f = RenderWithAndWithout(scene, copy);
+  if (!(f.Both.Coverage > f.One.Coverage * 1.1))
   {
-    return Fail("WRONG", Format("the second prop adds nothing (%.3f vs %.3f)", both.Coverage,
-                           one.Coverage));
+    return Fail("WRONG", Format("the second prop adds nothing (%.3f vs %.3f)", f.Both.Coverage,
+                           f.One.Coverage));
   }
-  return JudgeFrame(scene, both, Expect::Image, Check());
+  return JudgeFrame(scene, f.Both, Expect::Image, Check());
 }
 STRESS_CASE(overlap, raystage_inside_stock)
 {
@@ -386,11 +405,8 @@ STRESS_CASE(proxy, inverted_crop_box)
 }
 STRESS_CASE(proxy, open_box)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
-      auto open = vtkSmartPointer<vtkPolyData>::New();
-      open->DeepCopy(box);
+  return WithChangedBox(
+    [](vtkPolyData* box) {
       vtkNew<vtkCellArray> polys;
       vtkIdType count;
       const vtkIdType* ids;
@@ -402,66 +418,37 @@ STRESS_CASE(proxy, open_box)
           polys->InsertNextCell(count, ids);
         }
       }
-      open->SetPolys(polys);
-      return open;
+      box->SetPolys(polys);
     },
     Expect::ImageOrError);
 }
 STRESS_CASE(proxy, non_convex_l_shape)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      vtkNew<vtkAppendPolyData> append;
-      append->AddInputData(ProxyBox(image, 0, 1, 0, 0.5, 0, 1));
-      append->AddInputData(ProxyBox(image, 0, 0.5, 0.5, 1, 0, 1));
-      append->Update();
-      vtkSmartPointer<vtkPolyData> out = append->GetOutput();
-      return out;
-    },
-    Expect::ImageOrError);
+  return WithTwoBoxes({ 0, 1, 0, 0.5, 0, 1 }, { 0, 0.5, 0.5, 1, 0, 1 });
 }
 STRESS_CASE(proxy, two_disjoint_boxes)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      vtkNew<vtkAppendPolyData> append;
-      append->AddInputData(ProxyBox(image, 0, 0.3, 0, 1, 0, 1));
-      append->AddInputData(ProxyBox(image, 0.7, 1, 0, 1, 0, 1));
-      append->Update();
-      vtkSmartPointer<vtkPolyData> out = append->GetOutput();
-      return out;
-    },
-    Expect::ImageOrError);
+  return WithTwoBoxes({ 0, 0.3, 0, 1, 0, 1 }, { 0.7, 1, 0, 1, 0, 1 });
 }
 STRESS_CASE(proxy, no_texture_coordinates)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
+  return WithChangedBox(
+    [](vtkPolyData* box) {
       box->GetPointData()->RemoveArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
-      return box;
     },
     Expect::Message);
 }
 STRESS_CASE(proxy, nan_texture_coordinates)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
-      vtkDataArray* t =
-        box->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
-      t->SetComponent(0, 0, kNaN);
-      return box;
-    },
+  return WithChangedBox(
+    [](vtkPolyData* box) { TextureCoordinates(box)->SetComponent(0, 0, kNaN); },
     Expect::ImageOrError);
 }
 STRESS_CASE(proxy, texture_coordinates_outside_box)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
-      vtkDataArray* t =
-        box->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
+  return WithChangedBox(
+    [](vtkPolyData* box) {
+      vtkDataArray* t = TextureCoordinates(box);
       for (vtkIdType i = 0; i < t->GetNumberOfTuples(); ++i)
       {
         for (int c = 0; c < 3; ++c)
@@ -469,33 +456,28 @@ STRESS_CASE(proxy, texture_coordinates_outside_box)
           t->SetComponent(i, c, 8.0 * t->GetComponent(i, c) - 4.0);
         }
       }
-      return box;
     },
     Expect::ImageOrError, 0.001);
 }
 STRESS_CASE(proxy, lines_only)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
+  return WithChangedBox(
+    [](vtkPolyData* box) {
       vtkNew<vtkCellArray> lines;
       lines->InsertNextCell({ 0, 1 });
       box->SetLines(lines);
       box->SetPolys(vtkSmartPointer<vtkCellArray>::New());
-      return box;
     },
     Expect::Message);
 }
 STRESS_CASE(proxy, reversed_winding)
 {
-  return WithProxy(
-    [](vtkImageData* image) {
-      auto box = ProxyBox(image, 0, 1, 0, 1, 0, 1);
+  return WithChangedBox(
+    [](vtkPolyData* box) {
       for (vtkIdType cell = 0; cell < box->GetPolys()->GetNumberOfCells(); ++cell)
       {
         box->GetPolys()->ReverseCellAtId(cell);
       }
-      return box;
     },
     Expect::Image);
 }

@@ -22,6 +22,7 @@
 #include "vtkUnsignedLongLongArray.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -74,6 +75,66 @@ Frame ReferenceFrame()
   return Render(reference);
 }
 
+// Marschner-Lobb times `scale` plus `shift` in a scalar type, the transfer function over
+// [shift, shift + scale]: the image of the data in [0,1].
+Outcome Offset(int type, double scale, double shift)
+{
+  const Frame reference = ReferenceFrame();
+  auto image = raystage_toolkit::MakeMarschnerLobb(33, type, scale, shift);
+  Scene scene = MakeScene(image, shift, shift + scale);
+  return Judge(scene, Expect::Image, AgainstReference(reference));
+}
+
+// A blob of nx x ny x nz points spaced to a cube (max(n) / n along each axis): the
+// extreme shape is in the lattice, not the view.
+Outcome SpacedToCube(
+  int nx, int ny, int nz, double unitDistance, Expect expect, const Check& check)
+{
+  auto image = MakeBlob(nx, ny, nz);
+  const double longest = std::max({ nx, ny, nz });
+  image->SetSpacing(longest / nx, longest / ny, longest / nz);
+  Scene scene = MakeScene(image);
+  scene.Property->SetScalarOpacityUnitDistance(unitDistance);
+  return Judge(scene, expect, check);
+}
+
+// The scene of the image, judged.
+Outcome JudgeImage(vtkImageData* image, Expect expect)
+{
+  Scene scene = MakeScene(image);
+  return Judge(scene, expect);
+}
+
+// An empty 16^3 image, with `components` float components (not filled) if any.
+vtkSmartPointer<vtkImageData> Cube16(int components)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(16, 16, 16);
+  if (components > 0)
+  {
+    image->AllocateScalars(VTK_FLOAT, components);
+  }
+  return image;
+}
+
+// A new array of type T named `name`, a value (not set) per point of the image.
+template <typename T>
+vtkSmartPointer<T> PointArray(vtkImageData* image, const char* name)
+{
+  auto array = vtkSmartPointer<T>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(image->GetNumberOfPoints());
+  return array;
+}
+
+// A 16^3 image of `components` float components, every value `value`.
+vtkSmartPointer<vtkImageData> FilledCube16(int components, double value)
+{
+  auto image = Cube16(components);
+  image->GetPointData()->GetScalars()->Fill(value);
+  return image;
+}
+
 // Rendered once, `change` applied, rendered again: must equal a fresh scene of the result.
 Outcome AfterChange(vtkImageData* image, const std::function<vtkImageData*(Scene&)>& change,
   double lo = 0.0, double hi = 1.0)
@@ -83,12 +144,7 @@ Outcome AfterChange(vtkImageData* image, const std::function<vtkImageData*(Scene
   vtkImageData* changed = change(scene);
   const Frame frame = Render(scene);
   Scene fresh = MakeScene(changed, lo, hi);
-  fresh.Renderer->SetActiveCamera(scene.Renderer->GetActiveCamera());
-  const Frame expected = Render(fresh);
-  Check check;
-  check.Reference = &expected;
-  check.ReferenceTolerance = 0.5;
-  return JudgeFrame(scene, frame, Expect::Image, check);
+  return JudgeAgainstFresh(scene, frame, fresh);
 }
 
 // Marschner-Lobb's integers in [0, 1000] plus `base`, in a 64-bit array of type Array.
@@ -161,37 +217,23 @@ STRESS_CASE(dims, 4096x2x2_past_texture_limit)
 {
   // Past GL_MAX_3D_TEXTURE_SIZE (2048 on llvmpipe): bricked. Spaced to a cube as
   // 2x2x2000 below, since a 4096:1 stick is thinner than a pixel in any view.
-  auto image = MakeBlob(4096, 2, 2);
-  image->SetSpacing(1, 2048, 2048);
-  Scene scene = MakeScene(image);
-  scene.Property->SetScalarOpacityUnitDistance(200);
-  return Judge(scene, Expect::Image, Check());
+  return SpacedToCube(4096, 2, 2, 200, Expect::Image, Check());
 }
 STRESS_CASE(dims, 2x2x2_smallest) { return Dims(2, 2, 2, Expect::Image); }
 STRESS_CASE(dims, 2x2x2000_square_box)
 {
-  // 2 x 2 x 2000 points spaced to a cube: the extreme shape is in the lattice, not the view.
-  auto image = MakeBlob(2, 2, 2000);
-  image->SetSpacing(1000, 1000, 1);
-  Scene scene = MakeScene(image);
-  scene.Property->SetScalarOpacityUnitDistance(100);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::ImageOrError, check);
+  return SpacedToCube(2, 2, 2000, 100, Expect::ImageOrError, AgainstStock());
 }
 STRESS_CASE(dims, 96x3x64_thin)
 {
   auto image = MakeBlob(96, 3, 64);
   Scene scene = MakeScene(image);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_CASE(dims, empty_image)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  return JudgeImage(image, Expect::Error);
 }
 STRESS_CASE(dims, empty_extent_with_array)
 {
@@ -200,17 +242,14 @@ STRESS_CASE(dims, empty_extent_with_array)
   vtkNew<vtkFloatArray> values;
   values->SetName("values");
   image->GetPointData()->SetScalars(values);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  return JudgeImage(image, Expect::Error);
 }
 STRESS_CASE(dims, negative_extent)
 {
   auto image = MakeVolume();
   image->SetExtent(-16, 16, -20, 12, 100, 132);
   Scene scene = MakeScene(image);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_SLOW_CASE(dims, 256_cubed)
 {
@@ -228,9 +267,7 @@ STRESS_SLOW_CASE(dims, 256_cubed)
   // every sample would be opaque and the image a thresholded first hit, where
   // the two mappers' sample phases alone differ by 12.8/255.
   scene.Property->SetScalarOpacityUnitDistance(25.6);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 
 // Every scalar type, against stock.
@@ -271,10 +308,7 @@ STRESS_CASE(dims, 0x0x0)
 STRESS_CASE(type, string_array)
 {
   auto image = MakeVolume(17);
-  vtkNew<vtkStringArray> names;
-  names->SetName("names");
-  names->SetNumberOfValues(image->GetNumberOfPoints());
-  image->GetPointData()->AddArray(names);
+  image->GetPointData()->AddArray(PointArray<vtkStringArray>(image, "names"));
   Scene scene = MakeScene(image);
   scene.Mapper->SetScalarModeToUsePointFieldData();
   scene.Mapper->SelectScalarArray("names");
@@ -284,59 +318,30 @@ STRESS_CASE(type, string_array)
 }
 STRESS_CASE(type, bit_array)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
-  vtkNew<vtkBitArray> bits;
-  bits->SetName("bits");
-  bits->SetNumberOfValues(image->GetNumberOfPoints());
-  image->GetPointData()->SetScalars(bits);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  auto image = Cube16(0);
+  image->GetPointData()->SetScalars(PointArray<vtkBitArray>(image, "bits"));
+  return JudgeImage(image, Expect::Error);
 }
 STRESS_CASE(type, cell_data_only)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
+  auto image = Cube16(0);
   vtkNew<vtkFloatArray> values;
   values->SetName("cells");
   values->SetNumberOfValues(image->GetNumberOfCells());
   values->Fill(0.5);
   image->GetCellData()->SetScalars(values);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  return JudgeImage(image, Expect::Error);
 }
-STRESS_CASE(type, no_scalars)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
-}
+STRESS_CASE(type, no_scalars) { return JudgeImage(Cube16(0), Expect::Error); }
 // 2 to 4 components without a vector mode are drawn as independent components.
 STRESS_CASE(type, three_components_without_mode)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
-  image->AllocateScalars(VTK_FLOAT, 3);
-  image->GetPointData()->GetScalars()->Fill(0.8);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::ImageOrError);
+  return JudgeImage(FilledCube16(3, 0.8), Expect::ImageOrError);
 }
-STRESS_CASE(type, five_components_without_mode)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
-  image->AllocateScalars(VTK_FLOAT, 5);
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
-}
+STRESS_CASE(type, five_components_without_mode) { return JudgeImage(Cube16(5), Expect::Error); }
 STRESS_CASE(type, vector_component_past_end)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(16, 16, 16);
-  image->AllocateScalars(VTK_FLOAT, 2);
-  image->GetPointData()->GetScalars()->Fill(0.8);
-  Scene scene = MakeScene(image);
+  Scene scene = MakeScene(FilledCube16(2, 0.8));
   scene.Mapper->SetVectorMode(vtkRaystageMapper::COMPONENT);
   scene.Mapper->SetVectorComponent(3);
   return Judge(scene, Expect::ImageOrError);
@@ -347,30 +352,26 @@ STRESS_CASE(nan, some_nan_voxels)
 {
   auto image = MakeVolume();
   Poison(image, 7, std::numeric_limits<double>::quiet_NaN());
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Image);
+  return JudgeImage(image, Expect::Image);
 }
 STRESS_CASE(nan, some_inf_voxels)
 {
   auto image = MakeVolume();
   Poison(image, 11, std::numeric_limits<double>::infinity());
   Poison(image, 13, -std::numeric_limits<double>::infinity());
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Image);
+  return JudgeImage(image, Expect::Image);
 }
 STRESS_CASE(nan, all_nan)
 {
   auto image = MakeVolume(17);
   Poison(image, 1, std::numeric_limits<double>::quiet_NaN());
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Error);
+  return JudgeImage(image, Expect::Error);
 }
 STRESS_CASE(nan, nan_in_double)
 {
   auto image = MakeVolume(33, VTK_DOUBLE);
   Poison(image, 5, std::numeric_limits<double>::quiet_NaN());
-  Scene scene = MakeScene(image);
-  return Judge(scene, Expect::Image);
+  return JudgeImage(image, Expect::Image);
 }
 STRESS_CASE(nan, constant_volume)
 {
@@ -399,24 +400,8 @@ STRESS_CASE(nan, constant_volume)
 }
 
 // Large offsets, tiny ranges: must look like the same data in [0,1].
-STRESS_CASE(offset, float64_1e6_plus_1em3)
-{
-  const Frame reference = ReferenceFrame();
-  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_DOUBLE, 1e-3, 1e6);
-  Scene scene = MakeScene(image, 1e6, 1e6 + 1e-3);
-  Check check;
-  check.Reference = &reference;
-  return Judge(scene, Expect::Image, check);
-}
-STRESS_CASE(offset, int64_1e15_plus_1000)
-{
-  const Frame reference = ReferenceFrame();
-  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_LONG_LONG, 1000, 1e15);
-  Scene scene = MakeScene(image, 1e15, 1e15 + 1000);
-  Check check;
-  check.Reference = &reference;
-  return Judge(scene, Expect::Image, check);
-}
+STRESS_CASE(offset, float64_1e6_plus_1em3) { return Offset(VTK_DOUBLE, 1e-3, 1e6); }
+STRESS_CASE(offset, int64_1e15_plus_1000) { return Offset(VTK_LONG_LONG, 1000, 1e15); }
 STRESS_CASE(offset, int64_2e18_plus_1000)
 {
   auto shifted = raystage_toolkit::MakeMarschnerLobb(33, VTK_LONG_LONG, 1000, 0);
@@ -434,25 +419,9 @@ STRESS_CASE(offset, int64_min_plus_1000)
   return OffsetInteger64(
     OffsetIntegers<vtkLongLongArray>(shifted, std::numeric_limits<long long>::lowest()));
 }
-STRESS_CASE(offset, float32_tiny_range_1em30)
-{
-  const Frame reference = ReferenceFrame();
-  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_FLOAT, 1e-30, 0);
-  Scene scene = MakeScene(image, 0, 1e-30);
-  Check check;
-  check.Reference = &reference;
-  return Judge(scene, Expect::Image, check);
-}
-STRESS_CASE(offset, float32_1e4_plus_1)
-{
-  // float32 holds 1e4 + [0,1] to about 1e-3: the image must stay close to [0,1]'s.
-  const Frame reference = ReferenceFrame();
-  auto image = raystage_toolkit::MakeMarschnerLobb(33, VTK_FLOAT, 1, 1e4);
-  Scene scene = MakeScene(image, 1e4, 1e4 + 1);
-  Check check;
-  check.Reference = &reference;
-  return Judge(scene, Expect::Image, check);
-}
+STRESS_CASE(offset, float32_tiny_range_1em30) { return Offset(VTK_FLOAT, 1e-30, 0); }
+// float32 holds 1e4 + [0,1] to about 1e-3: the image must stay close to [0,1]'s.
+STRESS_CASE(offset, float32_1e4_plus_1) { return Offset(VTK_FLOAT, 1, 1e4); }
 
 // Changes between renders.
 STRESS_CASE(change, dimensions)

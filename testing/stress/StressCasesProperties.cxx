@@ -167,18 +167,14 @@ STRESS_CASE(tf, one_opacity_point)
 {
   Scene scene = MakeScene(MakeVolume());
   SetOpacity(scene, { { 0.5, 0.3 } });
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_CASE(tf, one_colour_point)
 {
   Scene scene = MakeScene(MakeVolume());
   scene.Property->GetRGBTransferFunction()->RemoveAllPoints();
   scene.Property->GetRGBTransferFunction()->AddRGBPoint(0.5, 1, 0.5, 0);
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_CASE(tf, all_zero_opacity)
 {
@@ -198,9 +194,7 @@ STRESS_CASE(tf, all_one_opacity)
 {
   Scene scene = MakeScene(MakeVolume());
   SetOpacity(scene, { { 0, 1 }, { 1, 1 } });
-  Check check;
-  check.CompareStock = true;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstStock());
 }
 STRESS_CASE(tf, empty_colour_function)
 {
@@ -228,9 +222,7 @@ STRESS_CASE(tf, huge_range)
     s->Property->GetRGBTransferFunction()->AddRGBPoint(0, 1, 0.8, 0.3);
   }
   const Frame expected = Render(constant);
-  Check check;
-  check.Reference = &expected;
-  return Judge(scene, Expect::ImageOrError, check);
+  return Judge(scene, Expect::ImageOrError, AgainstReference(expected));
 }
 STRESS_CASE(tf, nan_point)
 {
@@ -246,9 +238,7 @@ STRESS_CASE(tf, opacity_above_one_and_negative)
   Scene clamped = MakeScene(MakeVolume());
   SetOpacity(clamped, { { 0, 0 }, { 0.4 + 0.2 / 6, 0 }, { 0.4 + 0.4 / 6, 1 }, { 1, 1 } });
   const Frame expected = Render(clamped);
-  Check check;
-  check.Reference = &expected;
-  return Judge(scene, Expect::Image, check);
+  return Judge(scene, Expect::Image, AgainstReference(expected));
 }
 STRESS_CASE(tf, step_function)
 {

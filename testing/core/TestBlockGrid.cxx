@@ -1,31 +1,27 @@
 // Empty-space skipping core without VTK or GL: the block min-max grid against brute force,
 // conservative classification (1D, 2D, pre-integrated) against GPU-style lookups at random
-// samples and segments, the Chebyshev distance field, the tight 26-DOP proxy, and timings
-// for a 256^3 volume (printed, not asserted).
+// samples and segments, the Chebyshev distance field and the tight 26-DOP proxy. The
+// timings of a 256^3 volume are bench/raystage-block-timings.
+#include "RaystageChecks.h"
+#include "AnalyticVolumes.h"
 #include "BlockClassification.h"
 #include "BlockMinMaxGrid.h"
 #include "TightProxy.h"
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 namespace
 {
 using namespace raystage;
 
-int Report(bool ok, const char* what)
-{
-  std::printf("%s: %s\n", what, ok ? "ok" : "FAILED");
-  return ok ? 0 : 1;
-}
+using raystage_checks::Check;
 
 /// A float volume with the GPU's view of it: trilinear, clamp-to-edge, non-finite = 0.
 struct Volume
@@ -111,37 +107,12 @@ Volume RandomVolume(const glm::ivec3& dims, std::mt19937& rng)
   return volume;
 }
 
-struct Blob
-{
-  glm::dvec3 Center;
-  double Sigma;
-  double Amplitude;
-};
+using Blob = GaussianBlob;
 
 /// Mostly zero: a few gaussian blobs (values in [0,1]).
 Volume BlobVolume(const glm::ivec3& dims, const std::vector<Blob>& blobs)
 {
-  Volume volume{ dims, std::vector<float>(static_cast<size_t>(dims.x) * dims.y * dims.z, 0.0f) };
-  for (const Blob& blob : blobs)
-  {
-    const int reach = static_cast<int>(std::ceil(5.0 * blob.Sigma)); // exp(-12.5): below 1e-5
-    const glm::ivec3 lo = glm::max(glm::ivec3(blob.Center) - reach, 0);
-    const glm::ivec3 hi = glm::min(glm::ivec3(blob.Center) + reach, dims - 1);
-    for (int z = lo.z; z <= hi.z; ++z)
-    {
-      for (int y = lo.y; y <= hi.y; ++y)
-      {
-        for (int x = lo.x; x <= hi.x; ++x)
-        {
-          const glm::dvec3 d = glm::dvec3(x, y, z) - blob.Center;
-          float& v = volume.Values[(static_cast<size_t>(z) * dims.y + y) * dims.x + x];
-          v = std::min(1.0f,
-            v + static_cast<float>(blob.Amplitude * std::exp(-glm::dot(d, d) / (2 * blob.Sigma * blob.Sigma))));
-        }
-      }
-    }
-  }
-  return volume;
+  return Volume{ dims, SampleGaussianBlobs(dims, blobs) };
 }
 
 /// Every block whose region, grown by (almost) one voxel, contains the voxel position p:
@@ -173,6 +144,58 @@ std::vector<glm::ivec3> BlocksNear(const BlockLayout& layout, const glm::dvec3& 
 
 // ---- min-max grid ---------------------------------------------------------------------
 
+/// A block's value range and largest gradient length by brute force over its points and a
+/// one-point apron.
+void BruteForceBlockRanges(const Volume& volume, const BlockLayout& layout, const glm::ivec3& block,
+  const glm::dmat3& gradientTransform, double& vmin, double& vmax, double& gmax)
+{
+  const glm::ivec3 lo = glm::max(layout.FirstPoint(block) - 1, 0);
+  const glm::ivec3 hi = glm::min(layout.LastPoint(block) + 1, volume.Dims - 1);
+  vmin = 1e30, vmax = -1e30, gmax = 0.0;
+  for (int z = lo.z; z <= hi.z; ++z)
+    for (int y = lo.y; y <= hi.y; ++y)
+      for (int x = lo.x; x <= hi.x; ++x)
+      {
+        vmin = std::min(vmin, volume.At(x, y, z));
+        vmax = std::max(vmax, volume.At(x, y, z));
+        gmax = std::max(gmax, glm::length(volume.Gradient(glm::dvec3(x, y, z), gradientTransform)));
+      }
+}
+
+/// The worst excesses of random samples over a block's ranges.
+struct SampleExcess
+{
+  double Value = 0.0;
+  double Gradient = 0.0;
+  double SlackLow = 0.0; // how much of the gradient box lower bound is used (tightness)
+};
+
+/// Random samples within one voxel of the block's region stay in its ranges.
+void SampleWithinRanges(const Volume& volume, const BlockLayout& layout, const glm::ivec3& block,
+  const glm::dmat3& gradientTransform, const ValueRange& value, const ValueRange& gradient,
+  std::mt19937& rng, SampleExcess& excess)
+{
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const glm::dvec3 first = glm::max(glm::dvec3(layout.FirstPoint(block)) - 1.0, glm::dvec3(0.0));
+  const glm::dvec3 last =
+    glm::min(glm::dvec3(layout.LastPoint(block)) + 1.0, glm::dvec3(volume.Dims - 1));
+  for (int i = 0; i < 400; ++i)
+  {
+    const glm::dvec3 p = first + (last - first) * glm::dvec3(unit(rng), unit(rng), unit(rng));
+    const double v = volume.Sample(p);
+    const double g = glm::length(volume.Gradient(p, gradientTransform));
+    excess.Value = std::max({ excess.Value, value.Min - v, v - value.Max });
+    excess.Gradient = std::max({ excess.Gradient, gradient.Min - g, g - gradient.Max });
+    excess.SlackLow = std::max(excess.SlackLow, static_cast<double>(gradient.Min));
+  }
+}
+
+/// Whether two ranges are equal bit for bit (no NaN in ranges).
+bool SameRange(const ValueRange& a, const ValueRange& b)
+{
+  return a.Min == b.Min && a.Max == b.Max;
+}
+
 int CheckRangesAgainstBruteForce(
   const glm::ivec3& dims, int blockSize, const glm::mat3& transform, const char* what)
 {
@@ -190,53 +213,27 @@ int CheckRangesAgainstBruteForce(
   bool ok = dims != glm::ivec3(37, 20, 9) || layout.BlockDims == glm::ivec3(5, 3, 1); // ceil(36/8)...
 
   const glm::dmat3 gradientTransform(transform);
-  double worstValue = 0.0;
-  double worstGradient = 0.0;
-  double slackLow = 0.0; // how much of the gradient box lower bound is used (tightness)
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  SampleExcess excess;
   for (size_t index = 0; index < layout.GetNumberOfBlocks(); ++index)
   {
     const glm::ivec3 block = layout.BlockOfIndex(index);
-    // Brute force: points of the block and a one-point apron.
-    const glm::ivec3 lo = glm::max(layout.FirstPoint(block) - 1, 0);
-    const glm::ivec3 hi = glm::min(layout.LastPoint(block) + 1, dims - 1);
-    double vmin = 1e30, vmax = -1e30, gmax = 0.0;
-    for (int z = lo.z; z <= hi.z; ++z)
-      for (int y = lo.y; y <= hi.y; ++y)
-        for (int x = lo.x; x <= hi.x; ++x)
-        {
-          vmin = std::min(vmin, volume.At(x, y, z));
-          vmax = std::max(vmax, volume.At(x, y, z));
-          gmax = std::max(gmax, glm::length(volume.Gradient(glm::dvec3(x, y, z), gradientTransform)));
-        }
+    double vmin, vmax, gmax;
+    BruteForceBlockRanges(volume, layout, block, gradientTransform, vmin, vmax, gmax);
     const ValueRange value = grid.GetValueRanges()[index];
     const ValueRange gradient = grid.GetGradientMagnitudeRanges()[index];
     ok = ok && value.Min == static_cast<float>(vmin) && value.Max == static_cast<float>(vmax);
     ok = ok && std::abs(gradient.Max - gmax) < 1e-5 && gradient.Min >= 0.0f &&
       gradient.Min <= gradient.Max;
-    ok = ok && value.Min == serial.GetValueRanges()[index].Min &&
-      value.Max == serial.GetValueRanges()[index].Max &&
-      gradient.Min == serial.GetGradientMagnitudeRanges()[index].Min &&
-      gradient.Max == serial.GetGradientMagnitudeRanges()[index].Max;
-    // Random samples within one voxel of the block's region stay in its ranges.
-    const glm::dvec3 first = glm::max(glm::dvec3(layout.FirstPoint(block)) - 1.0, glm::dvec3(0.0));
-    const glm::dvec3 last = glm::min(glm::dvec3(layout.LastPoint(block)) + 1.0, glm::dvec3(dims - 1));
-    for (int i = 0; i < 400; ++i)
-    {
-      const glm::dvec3 p = first + (last - first) * glm::dvec3(unit(rng), unit(rng), unit(rng));
-      const double v = volume.Sample(p);
-      const double g = glm::length(volume.Gradient(p, gradientTransform));
-      worstValue = std::max({ worstValue, value.Min - v, v - value.Max });
-      worstGradient = std::max({ worstGradient, gradient.Min - g, g - gradient.Max });
-      slackLow = std::max(slackLow, static_cast<double>(gradient.Min));
-    }
+    ok = ok && SameRange(value, serial.GetValueRanges()[index]) &&
+      SameRange(gradient, serial.GetGradientMagnitudeRanges()[index]);
+    SampleWithinRanges(volume, layout, block, gradientTransform, value, gradient, rng, excess);
   }
-  ok = ok && worstValue <= 1e-6 && worstGradient <= 1e-5;
+  ok = ok && excess.Value <= 1e-6 && excess.Gradient <= 1e-5;
   std::printf("%s: %zu blocks of %d over %dx%dx%d, worst value excess %.2g, worst gradient "
               "excess %.2g, largest gradient lower bound %.3f\n",
-    what, layout.GetNumberOfBlocks(), blockSize, dims.x, dims.y, dims.z, worstValue, worstGradient,
-    slackLow);
-  return Report(ok, what);
+    what, layout.GetNumberOfBlocks(), blockSize, dims.x, dims.y, dims.z, excess.Value,
+    excess.Gradient, excess.SlackLow);
+  return Check(ok, what);
 }
 
 /// One block's ranges in the grid's own float arithmetic (min and max are exact in any
@@ -269,10 +266,7 @@ void ExactBlockRanges(const Volume& volume, const BlockLayout& layout, const glm
 
 bool SameRanges(const std::vector<ValueRange>& a, const std::vector<ValueRange>& b)
 {
-  return a.size() == b.size() &&
-    std::equal(a.begin(), a.end(), b.begin(), [](const ValueRange& p, const ValueRange& q) {
-      return p.Min == q.Min && p.Max == q.Max; // bit for bit (no NaN in ranges)
-    });
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), SameRange);
 }
 
 /// The grid built from a slab source (several slab depths and thread counts) against the
@@ -326,7 +320,7 @@ int CheckSlabSource(const glm::ivec3& dims, int blockSize, const glm::mat3& tran
   }
   std::printf("slab source, %dx%dx%d, B = %d: slab depths 1, 2, 3, 7, all; 1-3 threads\n", dims.x,
     dims.y, dims.z, blockSize);
-  return Report(ok, "slab-built grid equals the vector-built one and the exact reference");
+  return Check(ok, "slab-built grid equals the vector-built one and the exact reference");
 }
 
 /// What a slab source throws reaches the caller; bad settings are refused.
@@ -370,7 +364,7 @@ int CheckSlabSourceErrors()
   {
     empty = true;
   }
-  return Report(thrown && refused && empty, "slab source errors (thrown, SlabBlocks 0, empty)");
+  return Check(thrown && refused && empty, "slab source errors (thrown, SlabBlocks 0, empty)");
 }
 
 int CheckLayout()
@@ -382,7 +376,7 @@ int CheckLayout()
   ok = ok && layout.TextureMin(glm::ivec3(1, 1, 0)) == glm::dvec3(0.5, 8.0 / 15.0, 0.0);
   ok = ok && layout.BlockOfTextureCoordinate(glm::dvec3(1.0, 0.5, 0.5)) == glm::ivec3(1, 0, 0);
   ok = ok && layout.BlockOfTextureCoordinate(glm::dvec3(0.5, 0.55, 0.0)) == glm::ivec3(1, 1, 0);
-  return Report(ok, "block layout: dims, last points, texture extents, lookup");
+  return Check(ok, "block layout: dims, last points, texture extents, lookup");
 }
 
 // ---- classification --------------------------------------------------------------------
@@ -552,7 +546,7 @@ int CheckClassification1D(const Volume& volume, const BlockMinMaxGrid& grid)
     100.0 * sparse.GetEmptyFraction());
   const bool ok = violations == 0 && visibleSamples > 1000 && sparse.GetEmptyFraction() > 0.6 &&
     sparse.OccupiedBlocks > 0 && sparse.OccupiedBlocks + sparse.EmptyBlocks == sparse.Occupied.size();
-  return Report(ok, "1D classification conservative and not trivial");
+  return Check(ok, "1D classification conservative and not trivial");
 }
 
 int CheckClassification2D(const Volume& volume, const BlockMinMaxGrid& grid)
@@ -616,7 +610,7 @@ int CheckClassification2D(const Volume& volume, const BlockMinMaxGrid& grid)
               "(largest block gradient %.3f per voxel); value band: %.1f%% blocks empty\n",
     visibleSamples, violations, largestGradient, 100.0 * sparse.GetEmptyFraction());
   const bool ok = violations == 0 && visibleSamples > 1000 && sparse.GetEmptyFraction() > 0.6;
-  return Report(ok, "2D classification conservative and not trivial");
+  return Check(ok, "2D classification conservative and not trivial");
 }
 
 int CheckClassificationPreIntegrated(const Volume& volume, const BlockMinMaxGrid& grid)
@@ -670,7 +664,7 @@ int CheckClassificationPreIntegrated(const Volume& volume, const BlockMinMaxGrid
               "%zu would be by each block's own range; ramp u >= 0.2: %.1f%% blocks empty\n",
     visibleSegments, violations, naiveViolations, 100.0 * sparse.GetEmptyFraction());
   const bool ok = violations == 0 && visibleSegments > 1000 && sparse.GetEmptyFraction() > 0.6;
-  return Report(ok, "pre-integrated classification conservative and not trivial");
+  return Check(ok, "pre-integrated classification conservative and not trivial");
 }
 
 int CheckSpans()
@@ -687,7 +681,7 @@ int CheckSpans()
     flipped.First == 3 && flipped.Last == 4 && texels.First == 0 && texels.Last == 1 &&
     one.IsTransparentOver(0.0, 0.49) && !one.IsTransparentOver(0.0, 0.51) &&
     !one.IsTransparentOver(0.99, 1.5) && one.Sample(0.75) == 1.0;
-  return Report(ok, "table spans: straddling entries, negative scale, texel centres");
+  return Check(ok, "table spans: straddling entries, negative scale, texel centres");
 }
 
 // ---- distance field ---------------------------------------------------------------------
@@ -734,7 +728,7 @@ int CheckDistanceField(const BlockOccupancy& sparse)
   line.Occupied[0] = 1;
   const std::vector<uint8_t> capped = ComputeEmptyBlockDistance(line);
   ok = ok && capped[0] == 0 && capped[17] == 17 && capped[255] == 255 && capped[299] == 255;
-  return Report(ok, "Chebyshev block distance equals brute force (sparse, random, none, capped)");
+  return Check(ok, "Chebyshev block distance equals brute force (sparse, random, none, capped)");
 }
 
 // ---- tight proxy ------------------------------------------------------------------------
@@ -799,114 +793,9 @@ int CheckTightProxy(const BlockOccupancy& sparse)
   ok = ok && std::abs(singleVolume - size.x * size.y * size.z) < 1e-7;
   std::fill(single.Occupied.begin(), single.Occupied.end(), 0);
   ok = ok && ComputeTightProxy(single).IsEmpty() && ComputeTightProxyPlanes(single).empty();
-  return Report(ok, "tight proxy contains the occupied blocks, smaller than the cube; box; empty");
+  return Check(ok, "tight proxy contains the occupied blocks, smaller than the cube; box; empty");
 }
 
-// ---- timings ----------------------------------------------------------------------------
-
-double MillisecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-int PrintTimings256()
-{
-  using Clock = std::chrono::steady_clock;
-  const glm::ivec3 dims(256);
-  const Volume volume = BlobVolume(dims,
-    { { { 60, 70, 80 }, 12.0, 1.0 }, { { 180, 160, 90 }, 16.0, 0.8 }, { { 128, 200, 190 }, 9.0, 0.9 },
-      { { 200, 60, 200 }, 14.0, 0.6 }, { { 90, 180, 40 }, 7.0, 1.0 } });
-  BlockGridOptions options;
-  auto start = Clock::now();
-  const BlockMinMaxGrid values = BlockMinMaxGrid::Build(volume.Values.data(), dims, options);
-  const double buildMs = MillisecondsSince(start);
-  options.Threads = 1;
-  start = Clock::now();
-  BlockMinMaxGrid::Build(volume.Values.data(), dims, options);
-  const double buildSerialMs = MillisecondsSince(start);
-  options.Threads = 0;
-  options.GradientMagnitude = true;
-  start = Clock::now();
-  const BlockMinMaxGrid withGradient = BlockMinMaxGrid::Build(volume.Values.data(), dims, options);
-  const double buildGradientMs = MillisecondsSince(start);
-  // The same from a slab source that copies slabs (as the VTK side reads its array).
-  const size_t slice = static_cast<size_t>(dims.x) * dims.y;
-  const BlockMinMaxGrid::SlabSource source = [&volume, slice](int zFirst, int zCount, float* out) {
-    std::copy_n(volume.Values.data() + zFirst * slice, zCount * slice, out);
-  };
-  start = Clock::now();
-  BlockMinMaxGrid::Build(source, dims, options);
-  const double slabGradientMs = MillisecondsSince(start);
-  options.GradientMagnitude = false;
-  start = Clock::now();
-  BlockMinMaxGrid::Build(source, dims, options);
-  const double slabMs = MillisecondsSince(start);
-
-  std::vector<float> ramp(256, 0.0f);
-  for (int k = 77; k < 256; ++k) // u >= 0.3
-  {
-    ramp[k] = 0.5f;
-  }
-  const OpacityTable1D table1D(ramp);
-  const int repeats = 20;
-  BlockOccupancy occupancy;
-  start = Clock::now();
-  for (int i = 0; i < repeats; ++i)
-  {
-    occupancy = ClassifyBlocks(values, table1D);
-  }
-  const double classify1DMs = MillisecondsSince(start) / repeats;
-
-  std::vector<float> band(64 * 64, 0.0f);
-  for (int j = 0; j < 64; ++j)
-    for (int i = 20; i < 64; ++i)
-      band[j * 64 + i] = 0.5f;
-  const OpacityTable2D table2D(band, 64, 64, {}, TableMapping::FromRange(0.0, 0.1));
-  BlockOccupancy occupancy2D;
-  start = Clock::now();
-  for (int i = 0; i < repeats; ++i)
-  {
-    occupancy2D = ClassifyBlocks(withGradient, table2D);
-  }
-  const double classify2DMs = MillisecondsSince(start) / repeats;
-
-  BlockOccupancy occupancyPI;
-  start = Clock::now();
-  for (int i = 0; i < repeats; ++i)
-  {
-    occupancyPI = ClassifyBlocksPreIntegrated(values, table1D, 128);
-  }
-  const double classifyPIMs = MillisecondsSince(start) / repeats;
-
-  std::vector<uint8_t> distance;
-  start = Clock::now();
-  for (int i = 0; i < repeats; ++i)
-  {
-    distance = ComputeEmptyBlockDistance(occupancy);
-  }
-  const double distanceMs = MillisecondsSince(start) / repeats;
-  const int farthest = *std::max_element(distance.begin(), distance.end());
-
-  start = Clock::now();
-  const ConvexProxy hull = ComputeTightProxy(occupancy);
-  const double hullMs = MillisecondsSince(start);
-  const double hullVolume = SignedVolume(hull.Triangulate());
-
-  const glm::ivec3 blocks = values.GetLayout().BlockDims;
-  std::printf("256^3 (%dx%dx%d blocks of 8), %u hardware threads:\n", blocks.x, blocks.y, blocks.z,
-    std::thread::hardware_concurrency());
-  std::printf("  build values %.1f ms (1 thread %.1f ms), with gradient magnitude %.1f ms\n", buildMs,
-    buildSerialMs, buildGradientMs);
-  std::printf("  from a slab source (copies): values %.1f ms, with gradient magnitude %.1f ms\n",
-    slabMs, slabGradientMs);
-  std::printf("  classify 1D %.3f ms (%.1f%% empty), 2D %.3f ms (%.1f%% empty), "
-              "pre-integrated %.3f ms (%.1f%% empty)\n",
-    classify1DMs, 100 * occupancy.GetEmptyFraction(), classify2DMs,
-    100 * occupancy2D.GetEmptyFraction(), classifyPIMs, 100 * occupancyPI.GetEmptyFraction());
-  std::printf("  distance field %.3f ms (largest %d blocks), tight proxy %.3f ms (volume %.3f)\n",
-    distanceMs, farthest, hullMs, hullVolume);
-  return 0;
-}
 } // namespace
 
 int TestBlockGrid(int, char*[])
@@ -940,7 +829,6 @@ int TestBlockGrid(int, char*[])
   const BlockOccupancy occupancy = ClassifyBlocks(grid, OpacityTable1D(ramp));
   failures += CheckDistanceField(occupancy);
   failures += CheckTightProxy(occupancy);
-  failures += PrintTimings256();
   std::printf("%s\n", failures == 0 ? "all ok" : "FAILED");
   return failures == 0 ? 0 : 1;
 }
