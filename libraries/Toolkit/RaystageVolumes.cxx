@@ -11,6 +11,7 @@
 #include "vtkPointData.h"
 #include "vtkRTAnalyticSource.h"
 #include "vtkSMPTools.h"
+#include "vtkStringArray.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtksys/SystemTools.hxx"
 
@@ -285,4 +286,15 @@ std::string SharedDataDirectory()
   const std::string dir = std::string(RAYSTAGE_SOURCE_DIR) + "/../shared/data";
   return SystemTools::FileIsDirectory(dir) ? dir : std::string();
 }
+vtkSmartPointer<vtkImageData> MakeStringArrayOnlyImage(int n)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  vtkNew<vtkStringArray> names;
+  names->SetName("names");
+  names->SetNumberOfValues(image->GetNumberOfPoints());
+  image->GetPointData()->AddArray(names);
+  return image;
+}
+
 } // namespace raystage_toolkit

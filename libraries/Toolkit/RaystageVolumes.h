@@ -6,6 +6,10 @@
 #ifndef RaystageVolumes_h
 #define RaystageVolumes_h
 
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h" // VTK_FLOAT
 
@@ -70,6 +74,32 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string* e
 
 /// The shared real data folder (../shared/data next to the checkout), or "" if absent.
 std::string SharedDataDirectory();
+
+/// An n^3 image whose only point array is text (a vtkStringArray "names"): nothing numeric.
+vtkSmartPointer<vtkImageData> MakeStringArrayOnlyImage(int n);
+
+/**
+ * The integer values of `shifted` (e.g. Marschner-Lobb in [0, 1000]) plus
+ * `base`, added in integers (through a double, steps below 256 vanish at
+ * 2^61), in an Array (vtkLongLongArray, vtkUnsignedLongLongArray, ...) named
+ * "values" on the same grid.
+ */
+template <typename Array, typename T>
+vtkSmartPointer<vtkImageData> AddIntegerBase(vtkImageData* shifted, T base)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->CopyStructure(shifted);
+  vtkDataArray* from = shifted->GetPointData()->GetScalars();
+  vtkNew<Array> values;
+  values->SetName("values");
+  values->SetNumberOfTuples(from->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < from->GetNumberOfTuples(); ++i)
+  {
+    values->SetValue(i, base + static_cast<T>(static_cast<long long>(from->GetTuple1(i))));
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
 } // namespace raystage_toolkit
 
 #endif

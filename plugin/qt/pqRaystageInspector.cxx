@@ -32,6 +32,23 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include <utility>
+
+namespace
+{
+/**
+ * A widget of type T made with `args` (its parent last, as Qt's constructors
+ * take it), with the object name the GUI tests find it by.
+ */
+template <typename T, typename... Args>
+T* NewNamed(const QString& name, Args&&... args)
+{
+  T* widget = new T(std::forward<Args>(args)...);
+  widget->setObjectName(name);
+  return widget;
+}
+} // namespace
+
 struct pqRaystageInspector::pqInternals
 {
   QPointer<pqDataRepresentation> Display;
@@ -80,20 +97,16 @@ pqRaystageInspector::~pqRaystageInspector()
 
 void pqRaystageInspector::buildPanel()
 {
-  QWidget* panel = new QWidget(this);
-  panel->setObjectName("Panel");
+  QWidget* panel = NewNamed<QWidget>("Panel", this);
   QVBoxLayout* layout = new QVBoxLayout(panel);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(this->buildControls());
-  QTabWidget* tabs = new QTabWidget(panel);
-  tabs->setObjectName("Tabs");
+  QTabWidget* tabs = NewNamed<QTabWidget>("Tabs", panel);
   tabs->addTab(this->buildImagesTab(), "Images");
-  this->Internals->ShaderView = new pqRaystageShaderView(this);
-  this->Internals->ShaderView->setObjectName("ShaderTab");
+  this->Internals->ShaderView = NewNamed<pqRaystageShaderView>("ShaderTab", this);
   tabs->addTab(this->Internals->ShaderView, "Shader");
   layout->addWidget(tabs, 1);
-  this->Internals->Status = new QLabel(panel);
-  this->Internals->Status->setObjectName("Status");
+  this->Internals->Status = NewNamed<QLabel>("Status", panel);
   this->Internals->Status->setWordWrap(true);
   layout->addWidget(this->Internals->Status);
   this->setWidget(panel);
@@ -102,34 +115,24 @@ void pqRaystageInspector::buildPanel()
 QWidget* pqRaystageInspector::buildControls()
 {
   pqInternals& d = *this->Internals;
-  QWidget* controls = new QWidget(this);
-  controls->setObjectName("Controls");
+  QWidget* controls = NewNamed<QWidget>("Controls", this);
   QGridLayout* grid = new QGridLayout(controls);
   grid->setContentsMargins(0, 0, 0, 0);
-  d.Capture = new QPushButton("Capture", controls);
-  d.Capture->setObjectName("Capture");
-  d.AutoRefresh = new QCheckBox("Auto refresh", controls);
-  d.AutoRefresh->setObjectName("AutoRefresh");
+  d.Capture = NewNamed<QPushButton>("Capture", "Capture", controls);
+  d.AutoRefresh = NewNamed<QCheckBox>("AutoRefresh", "Auto refresh", controls);
   d.AutoRefresh->setChecked(true);
-  d.Channel = new QComboBox(controls);
-  d.Channel->setObjectName("Channel");
+  d.Channel = NewNamed<QComboBox>("Channel", controls);
   d.Channel->addItems({ "Auto", "RGB", "R", "G", "B", "A", "Depth" });
-  d.Trace = new QPushButton("Trace pixel", controls);
-  d.Trace->setObjectName("TracePixel");
+  d.Trace = NewNamed<QPushButton>("TracePixel", "Trace pixel", controls);
   d.Trace->setCheckable(true);
   d.Trace->setToolTip("Click a pixel of the enlarged image to trace its ray");
-  d.ExportFolder = new QLineEdit(controls);
-  d.ExportFolder->setObjectName("ExportFolder");
+  d.ExportFolder = NewNamed<QLineEdit>("ExportFolder", controls);
   d.ExportFolder->setPlaceholderText("export folder");
-  QPushButton* browse = new QPushButton("...", controls);
-  browse->setObjectName("BrowseExportFolder");
-  d.Export = new QPushButton("Export", controls);
-  d.Export->setObjectName("Export");
-  d.PanelImagePath = new QLineEdit(controls);
-  d.PanelImagePath->setObjectName("PanelImagePath");
+  QPushButton* browse = NewNamed<QPushButton>("BrowseExportFolder", "...", controls);
+  d.Export = NewNamed<QPushButton>("Export", "Export", controls);
+  d.PanelImagePath = NewNamed<QLineEdit>("PanelImagePath", controls);
   d.PanelImagePath->setPlaceholderText("panel picture (.png)");
-  QPushButton* savePanel = new QPushButton("Save panel", controls);
-  savePanel->setObjectName("SavePanelImage");
+  QPushButton* savePanel = NewNamed<QPushButton>("SavePanelImage", "Save panel", controls);
   savePanel->setToolTip("Save a picture of this panel (for a bug report)");
   grid->addWidget(d.Capture, 0, 0);
   grid->addWidget(d.AutoRefresh, 0, 1);
@@ -156,21 +159,16 @@ QWidget* pqRaystageInspector::buildImagesTab()
   // The images scroll where the dock is shorter than they are (issue 24): the dock asks
   // for little height, so opening it, capturing, enlarging or tracing never makes
   // ParaView's main window taller; the enlarged image takes the height there is.
-  d.Images = new QScrollArea(this);
-  d.Images->setObjectName("ImagesTab");
+  d.Images = NewNamed<QScrollArea>("ImagesTab", this);
   d.Images->setWidgetResizable(true);
   d.Images->setFrameShape(QFrame::NoFrame);
-  QWidget* images = new QWidget(d.Images);
-  images->setObjectName("Images");
+  QWidget* images = NewNamed<QWidget>("Images", d.Images);
   QVBoxLayout* layout = new QVBoxLayout(images);
-  d.Thumbnails = new pqRaystageStageGrid(images);
-  d.Thumbnails->setObjectName("Thumbnails");
+  d.Thumbnails = NewNamed<pqRaystageStageGrid>("Thumbnails", images);
   layout->addWidget(d.Thumbnails);
-  d.StageView = new pqRaystageStageView(images);
-  d.StageView->setObjectName("StageView");
+  d.StageView = NewNamed<pqRaystageStageView>("StageView", images);
   layout->addWidget(d.StageView, 1);
-  d.TraceStatus = new QLabel(images);
-  d.TraceStatus->setObjectName("TraceStatus");
+  d.TraceStatus = NewNamed<QLabel>("TraceStatus", images);
   d.TraceStatus->setWordWrap(true);
   // Room for two lines from the start: a trace does not move the images.
   d.TraceStatus->setMinimumHeight(2 * d.TraceStatus->fontMetrics().lineSpacing());

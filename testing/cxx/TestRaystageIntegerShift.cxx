@@ -17,6 +17,7 @@
 // and the stock GPU ray caster's for comparison (not asserted).
 #include "RaystageFloatFramebuffer.h"
 #include "RaystageTestUtilities.h"
+#include "RaystageVolumes.h" // RaystageToolkit
 
 #include "BlockMinMaxGrid.h"
 #include "ImageMetrics.h"
@@ -65,28 +66,10 @@ vtkSmartPointer<vtkImageData> MakeShifted()
   return image;
 }
 
-// The same image with `base` added to every value, in an array of type Array.
-template <typename Array, typename T>
-vtkSmartPointer<vtkImageData> AddBase(vtkImageData* shifted, T base)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->CopyStructure(shifted);
-  auto* from = vtkLongLongArray::SafeDownCast(shifted->GetPointData()->GetScalars());
-  vtkNew<Array> values;
-  values->SetName("values");
-  values->SetNumberOfTuples(from->GetNumberOfTuples());
-  for (vtkIdType i = 0; i < from->GetNumberOfTuples(); ++i)
-  {
-    values->SetValue(i, base + static_cast<T>(from->GetValue(i)));
-  }
-  image->GetPointData()->SetScalars(values);
-  return image;
-}
-
 vtkSmartPointer<vtkImageData> MakeCase(vtkImageData* shifted, const OffsetCase& c)
 {
-  return c.Unsigned ? AddBase<vtkUnsignedLongLongArray>(shifted, c.UnsignedBase)
-                    : AddBase<vtkLongLongArray>(shifted, c.Base);
+  return c.Unsigned ? raystage_toolkit::AddIntegerBase<vtkUnsignedLongLongArray>(shifted, c.UnsignedBase)
+                    : raystage_toolkit::AddIntegerBase<vtkLongLongArray>(shifted, c.Base);
 }
 
 // The transfer function's points: fraction of the range, colour, opacity.
@@ -294,9 +277,9 @@ int TestRaystageIntegerShift(int, char*[])
     failures += CompareNormalised(c.Name, MakeCase(shifted, c), shifted);
   }
   failures += CompareNormalised(
-    "vtkIdType 2e18 + [0, 1000]", AddBase<vtkIdTypeArray>(shifted, vtkIdType(2e18)), shifted);
+    "vtkIdType 2e18 + [0, 1000]", raystage_toolkit::AddIntegerBase<vtkIdTypeArray>(shifted, vtkIdType(2e18)), shifted);
   failures += CompareNormalised(
-    "long 2e18 + [0, 1000]", AddBase<vtkLongArray>(shifted, 2000000000000000000L), shifted);
+    "long 2e18 + [0, 1000]", raystage_toolkit::AddIntegerBase<vtkLongArray>(shifted, 2000000000000000000L), shifted);
   Scene scene;
   for (const OffsetCase& c : cases)
   {

@@ -16,6 +16,7 @@
 //   gradients all lie past the top is visible when the top row is.
 // Prints every figure and the fraction of voxels past the top.
 #include "RaystageFloatFramebuffer.h"
+#include "RaystageProperties.h" // RaystageToolkit
 #include "RaystageTestUtilities.h"
 
 #include "BlockClassification.h"
@@ -34,6 +35,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <functional>
 
 namespace
@@ -93,20 +95,12 @@ vtkSmartPointer<vtkVolumeProperty> MakeBaseProperty()
 void SetFunction2D(vtkVolumeProperty* property, const std::function<void(double, double, double*)>& fill)
 {
   const int n = 256;
-  vtkNew<vtkImageData> function;
-  function->SetDimensions(n, n, 1);
+  auto function = raystage_toolkit::MakeTransferFunction2D(n, n, [&](int i, int j, float rgba[4]) {
+    double c[4] = { 0, 0, 0, 0 };
+    fill(i / (n - 1.0), j / (n - 1.0), c);
+    std::copy(c, c + 4, rgba);
+  });
   function->SetSpacing(1.0 / n, 0.1 / n, 1.0);
-  function->AllocateScalars(VTK_FLOAT, 4);
-  vtkDataArray* rgba = function->GetPointData()->GetScalars();
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      double c[4] = { 0, 0, 0, 0 };
-      fill(i / (n - 1.0), j / (n - 1.0), c);
-      rgba->SetTuple(static_cast<vtkIdType>(j) * n + i, c);
-    }
-  }
   property->SetTransferFunction2D(function);
   property->SetTransferFunctionModeTo2D();
 }

@@ -8,6 +8,7 @@
 // are not valid for an empty image), the image given as data and through a
 // pipeline connection. Prints every message.
 #include "RaystageTestUtilities.h"
+#include "RaystageVolumes.h" // RaystageToolkit
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
@@ -39,13 +40,7 @@ struct Case
 
 vtkSmartPointer<vtkImageData> StringArrayOnly()
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(17, 17, 17);
-  vtkNew<vtkStringArray> names;
-  names->SetName("names");
-  names->SetNumberOfValues(image->GetNumberOfPoints());
-  image->GetPointData()->AddArray(names);
-  return image;
+  return raystage_toolkit::MakeStringArrayOnlyImage(17);
 }
 
 vtkSmartPointer<vtkImageData> ZeroDimensions()

@@ -147,24 +147,6 @@ Outcome AfterChange(vtkImageData* image, const std::function<vtkImageData*(Scene
   return JudgeAgainstFresh(scene, frame, fresh);
 }
 
-// Marschner-Lobb's integers in [0, 1000] plus `base`, in a 64-bit array of type Array.
-template <typename Array, typename T>
-vtkSmartPointer<vtkImageData> OffsetIntegers(vtkImageData* shifted, T base)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->CopyStructure(shifted);
-  vtkDataArray* from = shifted->GetPointData()->GetScalars();
-  vtkNew<Array> values;
-  values->SetName("values");
-  values->SetNumberOfTuples(from->GetNumberOfTuples());
-  for (vtkIdType i = 0; i < from->GetNumberOfTuples(); ++i)
-  {
-    values->SetValue(i, base + static_cast<T>(from->GetTuple1(i)));
-  }
-  image->GetPointData()->SetScalars(values);
-  return image;
-}
-
 // The function's nodes moved from fractions of [lo, hi] to the same fractions of [to0, to1].
 void MoveNodes(vtkVolumeProperty* from, vtkVolumeProperty* to, double lo, double hi,
   double to0, double to1)
@@ -285,12 +267,7 @@ STRESS_CASE(type, double) { return Type(VTK_DOUBLE, -1e300, 1e300, false); }
 STRESS_CASE(type, string_array_only)
 {
   // The only point array holds text: nothing numeric to render.
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(17, 17, 17);
-  vtkNew<vtkStringArray> names;
-  names->SetName("names");
-  names->SetNumberOfValues(image->GetNumberOfPoints());
-  image->GetPointData()->AddArray(names);
+  auto image = raystage_toolkit::MakeStringArrayOnlyImage(17);
   Scene scene = MakeScene(image);
   Check check;
   check.MustSay = "names";
@@ -405,19 +382,19 @@ STRESS_CASE(offset, int64_1e15_plus_1000) { return Offset(VTK_LONG_LONG, 1000, 1
 STRESS_CASE(offset, int64_2e18_plus_1000)
 {
   auto shifted = raystage_toolkit::MakeMarschnerLobb(33, VTK_LONG_LONG, 1000, 0);
-  return OffsetInteger64(OffsetIntegers<vtkLongLongArray>(shifted, 2000000000000000000LL));
+  return OffsetInteger64(raystage_toolkit::AddIntegerBase<vtkLongLongArray>(shifted, 2000000000000000000LL));
 }
 STRESS_CASE(offset, uint64_2e64_minus_1001_plus_1000)
 {
   auto shifted = raystage_toolkit::MakeMarschnerLobb(33, VTK_LONG_LONG, 1000, 0);
-  return OffsetInteger64(OffsetIntegers<vtkUnsignedLongLongArray>(
+  return OffsetInteger64(raystage_toolkit::AddIntegerBase<vtkUnsignedLongLongArray>(
     shifted, std::numeric_limits<unsigned long long>::max() - 1000));
 }
 STRESS_CASE(offset, int64_min_plus_1000)
 {
   auto shifted = raystage_toolkit::MakeMarschnerLobb(33, VTK_LONG_LONG, 1000, 0);
   return OffsetInteger64(
-    OffsetIntegers<vtkLongLongArray>(shifted, std::numeric_limits<long long>::lowest()));
+    raystage_toolkit::AddIntegerBase<vtkLongLongArray>(shifted, std::numeric_limits<long long>::lowest()));
 }
 STRESS_CASE(offset, float32_tiny_range_1em30) { return Offset(VTK_FLOAT, 1e-30, 0); }
 // float32 holds 1e4 + [0,1] to about 1e-3: the image must stay close to [0,1]'s.

@@ -135,20 +135,12 @@ void SetTransferFunction2D(
   Scene& scene, const std::function<void(double, double, double[4])>& fill)
 {
   const int n = 256;
-  vtkNew<vtkImageData> function;
-  function->SetDimensions(n, n, 1);
+  auto function = raystage_toolkit::MakeTransferFunction2D(n, n, [&](int i, int j, float rgba[4]) {
+    double c[4] = { 0, 0, 0, 0 };
+    fill(i / (n - 1.0), j / (n - 1.0), c);
+    std::copy(c, c + 4, rgba);
+  });
   function->SetSpacing(1.0 / n, 0.1 / n, 1.0);
-  function->AllocateScalars(VTK_FLOAT, 4);
-  vtkDataArray* rgba = function->GetPointData()->GetScalars();
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      double c[4] = { 0, 0, 0, 0 };
-      fill(i / (n - 1.0), j / (n - 1.0), c);
-      rgba->SetTuple(static_cast<vtkIdType>(j) * n + i, c);
-    }
-  }
   scene.Property->SetTransferFunction2D(function);
   scene.Property->SetTransferFunctionModeTo2D();
   scene.Mapper->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_2D);
