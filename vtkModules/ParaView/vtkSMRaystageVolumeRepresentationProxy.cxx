@@ -47,6 +47,18 @@ bool Is(const char* name, const char* what)
   return name && std::strcmp(name, what) == 0;
 }
 
+// The display's colour map (its LookupTable) when it has the 2D switch, else nullptr.
+vtkSMProxy* SwitchingLookupTable(vtkSMProxy* display)
+{
+  vtkSMProperty* property = display ? display->GetProperty("LookupTable") : nullptr;
+  if (!property || vtkSMPropertyHelper(property).GetNumberOfElements() == 0)
+  {
+    return nullptr;
+  }
+  vtkSMProxy* lut = vtkSMPropertyHelper(property).GetAsProxy();
+  return lut && lut->GetProperty("Use2DTransferFunction") ? lut : nullptr;
+}
+
 // The volume representation's properties that Raystage reads and whose
 // ParaView group is shown for Volume only: the Raystage group shows this
 // sub-proxy's copies, which are written back to the display's.
@@ -96,6 +108,10 @@ vtkSMRaystageVolumeRepresentationProxy::~vtkSMRaystageVolumeRepresentationProxy(
   {
     this->ObservedParent->RemoveObserver(this->ParentObserver);
   }
+  if (this->ObservedLookupTable)
+  {
+    this->ObservedLookupTable->RemoveObserver(this->LookupTableObserver);
+  }
 }
 
 void vtkSMRaystageVolumeRepresentationProxy::CreateVTKObjects()
@@ -108,6 +124,7 @@ void vtkSMRaystageVolumeRepresentationProxy::CreateVTKObjects()
     this->ParentObserver = parent->AddObserver(vtkCommand::PropertyModifiedEvent, this,
       &vtkSMRaystageVolumeRepresentationProxy::ParentPropertyModified);
   }
+  this->ObserveLookupTable();
 }
 
 void vtkSMRaystageVolumeRepresentationProxy::ViewUpdated(vtkSMProxy* view)
@@ -229,6 +246,12 @@ void vtkSMRaystageVolumeRepresentationProxy::SetPropertyModifiedFlag(const char*
   else if (Is(name, "UseTransfer2D"))
   {
     this->UseTransfer2DChanged();
+    this->PushToLookupTable();
+  }
+  else if (Is(name, "LookupTable"))
+  {
+    this->ObserveLookupTable();
+    this->JoinLookupTable();
   }
   else if (Is(name, "RaystageIsosurfaceValues"))
   {
@@ -278,6 +301,95 @@ void vtkSMRaystageVolumeRepresentationProxy::ClassificationModeChanged()
     vtkSMPropertyHelper(use2D).Set(wanted);
     parent->UpdateProperty("UseTransfer2D");
     this->UpdateProperty("UseTransfer2D");
+  }
+  this->PushToLookupTable();
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::ObserveLookupTable()
+{
+  vtkSMProxy* lut = SwitchingLookupTable(this);
+  if (lut == this->ObservedLookupTable)
+  {
+    return;
+  }
+  if (this->ObservedLookupTable)
+  {
+    this->ObservedLookupTable->RemoveObserver(this->LookupTableObserver);
+  }
+  this->ObservedLookupTable = lut;
+  this->LookupTableObserver = lut
+    ? lut->AddObserver(vtkCommand::PropertyModifiedEvent, this,
+        &vtkSMRaystageVolumeRepresentationProxy::LookupTablePropertyModified)
+    : 0;
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::LookupTablePropertyModified(
+  vtkObject*, unsigned long, void* name)
+{
+  // Another display (or the colour map editor, or a script) turned the colour
+  // map's switch; changes this proxy makes itself arrive while Synchronizing.
+  if (!Is(static_cast<const char*>(name), "Use2DTransferFunction") || this->Synchronizing ||
+    !this->GetParentProxy() || this->GetSessionProxyManager()->GetInLoadXMLState())
+  {
+    return;
+  }
+  FlagScope scope(this->Synchronizing);
+  this->FollowLookupTable();
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::FollowLookupTable()
+{
+  vtkSMProxy* parent = this->GetParentProxy();
+  vtkSMProperty* use2D = parent ? parent->GetProperty("UseTransfer2D") : nullptr;
+  vtkSMProxy* lut = this->ObservedLookupTable;
+  if (!use2D || !lut)
+  {
+    return;
+  }
+  const int wanted = vtkSMPropertyHelper(lut, "Use2DTransferFunction").GetAsInt() != 0 ? 1 : 0;
+  if (vtkSMPropertyHelper(use2D).GetAsInt() != wanted)
+  {
+    vtkSMPropertyHelper(use2D).Set(wanted);
+    parent->UpdateProperty("UseTransfer2D");
+  }
+  // The link brought the value here while Synchronizing: follow it by hand.
+  this->UseTransfer2DChanged();
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::PushToLookupTable()
+{
+  vtkSMProxy* lut = this->ObservedLookupTable;
+  if (!lut || !this->GetProperty("UseTransfer2D") ||
+    this->GetSessionProxyManager()->GetInLoadXMLState())
+  {
+    return;
+  }
+  // Every other display of this colour map follows it (LookupTablePropertyModified).
+  const int use2D = vtkSMPropertyHelper(this, "UseTransfer2D").GetAsInt() != 0 ? 1 : 0;
+  if (vtkSMPropertyHelper(lut, "Use2DTransferFunction").GetAsInt() != use2D)
+  {
+    vtkSMPropertyHelper(lut, "Use2DTransferFunction").Set(use2D);
+    lut->UpdateVTKObjects();
+  }
+}
+
+void vtkSMRaystageVolumeRepresentationProxy::JoinLookupTable()
+{
+  vtkSMProxy* lut = this->ObservedLookupTable;
+  if (!lut || !this->GetProperty("UseTransfer2D") ||
+    this->GetSessionProxyManager()->GetInLoadXMLState())
+  {
+    return;
+  }
+  const bool display2D = vtkSMPropertyHelper(this, "UseTransfer2D").GetAsInt() != 0;
+  const bool map2D = vtkSMPropertyHelper(lut, "Use2DTransferFunction").GetAsInt() != 0;
+  if (display2D && !map2D)
+  {
+    this->PushToLookupTable();
+  }
+  else if (map2D && !display2D)
+  {
+    this->FollowLookupTable();
   }
 }
 

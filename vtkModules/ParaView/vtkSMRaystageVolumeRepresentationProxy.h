@@ -14,6 +14,16 @@
  *   one switch: turning UseTransfer2D on selects TransferFunction2D, turning
  *   it off leaves TransferFunction2D for TransferFunction1D, and choosing a
  *   ClassificationMode sets UseTransfer2D to (mode == TransferFunction2D).
+ *   The switch belongs to the colour map: the editor's checkbox sets the
+ *   lookup table's `Use2DTransferFunction` and only the active display's
+ *   UseTransfer2D, so with one colour map shown by several displays (in one
+ *   view or several) the others came apart. Every image display has this
+ *   sub-proxy (whichever representation it shows), so each one keeps its
+ *   display's UseTransfer2D equal to its lookup table's
+ *   Use2DTransferFunction: a change of either is copied to the other, and
+ *   through the lookup table to every display that shares it (Raystage and
+ *   Volume alike). A display that is coloured by a colour map whose switch is
+ *   on turns 2D; one whose UseTransfer2D is on turns the colour map's on.
  * - `RaystageIsosurfaceValues` (the Raystage panel's "Isosurfaces", no command
  *   of its own) is the display's `IsosurfaceValues` (hidden for Raystage
  *   together with the rest of ParaView's "Volume Rendering" group): a change
@@ -100,11 +110,24 @@ protected:
   /// Whether the display shows this sub-proxy (Representation Raystage, visible).
   bool IsShown();
 
+  /// Observes the display's current lookup table (its Use2DTransferFunction).
+  void ObserveLookupTable();
+  /// The observed lookup table's Use2DTransferFunction changed: the display follows it.
+  void LookupTablePropertyModified(vtkObject* caller, unsigned long event, void* name);
+  /// Sets the display's UseTransfer2D to the lookup table's switch (and the mode with it).
+  void FollowLookupTable();
+  /// Sets the lookup table's Use2DTransferFunction to the display's UseTransfer2D.
+  void PushToLookupTable();
+  /// A new lookup table: a switch that is on in either turns on the other.
+  void JoinLookupTable();
+
   bool Synchronizing = false;
   vtkWeakPointer<vtkSMProxy> ObservedView;
   unsigned long ViewObserver = 0;
   vtkWeakPointer<vtkSMProxy> ObservedParent;
   unsigned long ParentObserver = 0;
+  vtkWeakPointer<vtkSMProxy> ObservedLookupTable;
+  unsigned long LookupTableObserver = 0;
 
 private:
   vtkSMRaystageVolumeRepresentationProxy(const vtkSMRaystageVolumeRepresentationProxy&) = delete;
