@@ -11,6 +11,7 @@ add_library(RaystageCore STATIC
   ReferenceComponents.cxx
   ReferenceRayTrace.cxx
   ReferenceRenderer.cxx
+  ReferenceTransferFunction2D.cxx
   ScreenRectangle.cxx
   TightProxy.cxx)
 target_include_directories(RaystageCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -11,6 +11,7 @@
 #include "pqApplicationCore.h"
 #include "pqDataRepresentation.h"
 #include "pqObjectBuilder.h"
+#include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqServer.h"
 #include "pqServerManagerModel.h"
@@ -26,6 +27,8 @@
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
+#include "vtkSMViewLayoutProxy.h"
+#include "vtkSMViewProxy.h"
 #include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
 
@@ -46,10 +49,13 @@
 #include <QPointer>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QStringList>
 #include <QSyntaxHighlighter>
 #include <QTabWidget>
 #include <QTextCharFormat>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 #include <vector>
 
@@ -66,6 +72,9 @@ struct StageImage
   int Width = 0;
   int Height = 0;
   std::vector<float> RGBA;
+  /// The captured size: larger than Width x Height when a reduced image was gathered.
+  int FullWidth = 0;
+  int FullHeight = 0;
 };
 
 /// Bold, tinted lines where the composer put a module in or resumed the skeleton.
@@ -162,10 +171,22 @@ bool CopyStageImage(vtkImageData* image, const char* name, StageImage& target)
   {
     return false;
   }
-  target.Width = dims[0];
-  target.Height = dims[1];
+  target.Width = target.FullWidth = dims[0];
+  target.Height = target.FullHeight = dims[1];
   target.RGBA.assign(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * rgba->GetNumberOfTuples());
   return true;
+}
+
+/// Client/server: a gathered stage (maybe reduced) with its captured size.
+bool CopyGatheredStage(vtkPVRaystageStageInformation* gathered, int stage, StageImage& target)
+{
+  const bool copied =
+    CopyStageImage(gathered->GetStageImage(stage), gathered->GetStageName(stage), target);
+  int full[2];
+  gathered->GetStageFullSize(stage, full);
+  target.FullWidth = copied ? std::max(full[0], target.Width) : 0;
+  target.FullHeight = copied ? std::max(full[1], target.Height) : 0;
+  return copied;
 }
 
 /// The stage as an 8-bit image of the channel (row 0 at the top).
@@ -183,6 +204,27 @@ QImage ToQImage(const StageImage& stage, raystage::StageChannel channel)
   raystage::StageToDisplay(
     stage.RGBA.data(), stage.Width, stage.Height, resolved, range, image.bits());
   return image;
+}
+
+/**
+ * A new view of `type` showing the source's first output, in cell `location`
+ * of `layout` (any free cell with a location < 0), or nullptr.
+ */
+pqView* ShowInNewView(
+  pqPipelineSource* source, const char* type, vtkSMViewLayoutProxy* layout, int location)
+{
+  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
+  pqView* view = builder->createView(type, source->getServer());
+  if (!view)
+  {
+    return nullptr;
+  }
+  if (layout && !(location >= 0 && layout->AssignView(location, view->getViewProxy())))
+  {
+    layout->AssignViewToAnyCell(view->getViewProxy(), 0);
+  }
+  builder->createDataRepresentation(source->getOutputPort(0), view);
+  return view;
 }
 
 /// The ramp as a bar 256 x 12.
@@ -218,6 +260,8 @@ struct pqRaystageInspector::pqInternals
   vtkSmartPointer<vtkPVRaystageStageInformation> Gathered;
   QString LastCompileError;
   QPointer<pqPipelineSource> TraceSource;
+  QPointer<pqView> TraceTable; // the trace's SpreadSheet view
+  QPointer<pqView> TraceChart; // and its Line Chart view
 
   QLabel* Status = nullptr;
   QPushButton* Capture = nullptr;
@@ -518,14 +562,19 @@ void pqRaystageInspector::capture()
   {
     sub->InvokeCommand("CaptureStages"); // on the server
   }
+  QElapsedTimer timer;
+  timer.start();
   d.Rendering = true;
   d.View->forceRender();
   d.Rendering = false;
+  const double renderMilliseconds = timer.nsecsElapsed() * 1e-6;
   this->updateShaderTab();
   if (this->readStages())
   {
     this->updateImages();
   }
+  vtkLogF(INFO, "Raystage Inspector: capture %d shown in %.1f ms (its render %.1f ms).",
+    d.ShownCapture, timer.nsecsElapsed() * 1e-6, renderMilliseconds);
 }
 
 bool pqRaystageInspector::readStages()
@@ -558,6 +607,41 @@ bool pqRaystageInspector::readStages()
 
 bool pqRaystageInspector::gatherStages()
 {
+  // Capture and Auto refresh: only what the thumbnails and the enlarged image
+  // show (issue 24); full floats when a stage is enlarged, read out, traced or
+  // exported (gatherFullStages).
+  auto request = vtkSmartPointer<vtkPVRaystageStageInformation>::New();
+  request->SetAllStageRequests(ThumbnailSize - 2);
+  request->SetStageRequest(this->Internals->Selected, EnlargedSize - 2);
+  return this->gatherRequest(request, true);
+}
+
+bool pqRaystageInspector::gatherFullStages(int stage)
+{
+  auto request = vtkSmartPointer<vtkPVRaystageStageInformation>::New();
+  request->SetAllStageRequests(stage < 0 ? vtkPVRaystageStageInformation::FullFloats
+                                         : vtkPVRaystageStageInformation::NotSent);
+  request->SetStageRequest(stage, vtkPVRaystageStageInformation::FullFloats);
+  if (!this->gatherRequest(request, false))
+  {
+    return false;
+  }
+  if (stage < 0)
+  {
+    this->Internals->Gathered = request; // what Export writes
+  }
+  return true;
+}
+
+bool pqRaystageInspector::ensureFullStage(int stage)
+{
+  const StageImage& image = this->Internals->Stages[stage];
+  return !IsRemote(this->Internals->Display) || image.Width == image.FullWidth ||
+    this->gatherFullStages(stage);
+}
+
+bool pqRaystageInspector::gatherRequest(vtkPVRaystageStageInformation* gathered, bool status)
+{
   pqInternals& d = *this->Internals;
   vtkSMProxy* sub = RaystageSubProxy(d.Display);
   if (!sub)
@@ -565,35 +649,37 @@ bool pqRaystageInspector::gatherStages()
     return false;
   }
   // Rank 0 of the server (RootOnly): the images of the frame this client shows.
-  auto gathered = vtkSmartPointer<vtkPVRaystageStageInformation>::New();
   QElapsedTimer timer;
   timer.start();
   sub->GatherInformation(gathered, vtkPVSession::RENDER_SERVER);
   const double milliseconds = timer.nsecsElapsed() * 1e-6;
-  d.Gathered = gathered;
   int read = 0;
   for (int stage = 0; stage < StageCount; ++stage)
   {
-    read += CopyStageImage(gathered->GetStageImage(stage), gathered->GetStageName(stage),
-              d.Stages[stage])
-      ? 1
-      : 0;
+    if (gathered->GetStageRequest(stage) != vtkPVRaystageStageInformation::NotSent)
+    {
+      read += CopyGatheredStage(gathered, stage, d.Stages[stage]) ? 1 : 0;
+    }
   }
   d.ShownCapture = gathered->GetCaptureCount();
   const int ranks = d.Display->getServer()->getNumberOfPartitions();
-  this->setStatus(QString("Capture %1: %2 of %3 stage images, gathered from the server "
-                          "(rank 0 of %4).")
-                    .arg(d.ShownCapture)
-                    .arg(read)
-                    .arg(StageCount)
-                    .arg(ranks));
-  const QString transfer = QString("Gathered %1 bytes (%2 bytes of float RGBA) in %3 ms.")
+  const QString transfer = QString("Gathered %1 bytes (%2 bytes of float RGBA%3) in %4 ms.")
                              .arg(gathered->GetStreamBytes())
                              .arg(gathered->GetPixelBytes())
+                             .arg(status ? ", reduced to what the panel shows" : ", full floats")
                              .arg(milliseconds, 0, 'f', 1);
-  d.Status->setToolTip(transfer);
-  vtkLogF(INFO, "Raystage Inspector: capture %d, %d of %d stages. %s", d.ShownCapture, read,
-    StageCount, transfer.toUtf8().constData());
+  if (status)
+  {
+    this->setStatus(QString("Capture %1: %2 of %3 stage images, gathered from the server "
+                            "(rank 0 of %4).")
+                      .arg(d.ShownCapture)
+                      .arg(read)
+                      .arg(StageCount)
+                      .arg(ranks));
+    d.Status->setToolTip(transfer);
+  }
+  vtkLogF(INFO, "Raystage Inspector: capture %d, %d of %d stages (%s). %s", d.ShownCapture, read,
+    StageCount, status ? "display" : "full", transfer.toUtf8().constData());
   return read > 0;
 }
 
@@ -627,8 +713,8 @@ void pqRaystageInspector::selectStage(int stage)
   d.EnlargedName->setText(
     QString("Enlarged: %1 (%2 x %3)")
       .arg(QString(vtkRaystageMapper::GetStageName(stage)).replace('_', ' '))
-      .arg(d.Stages[stage].Width)
-      .arg(d.Stages[stage].Height));
+      .arg(d.Stages[stage].FullWidth)
+      .arg(d.Stages[stage].FullHeight));
   this->updateLegend(stage);
 }
 
@@ -671,6 +757,7 @@ bool pqRaystageInspector::eventFilter(QObject* object, QEvent* event)
   {
     if (object == d.Thumbnails[stage] && event->type() == QEvent::MouseButtonPress)
     {
+      this->ensureFullStage(stage);
       this->selectStage(stage);
       return true;
     }
@@ -706,8 +793,9 @@ bool pqRaystageInspector::enlargedPixel(const QPoint& point, int& x, int& y) con
   {
     return false;
   }
-  x = p.x() * image.Width / pixmap.width();
-  y = image.Height - 1 - p.y() * image.Height / pixmap.height(); // row 0 at the bottom
+  // In the captured (full) image, also while a reduced one is shown.
+  x = p.x() * image.FullWidth / pixmap.width();
+  y = image.FullHeight - 1 - p.y() * image.FullHeight / pixmap.height(); // row 0 at the bottom
   return true;
 }
 
@@ -715,12 +803,14 @@ void pqRaystageInspector::showReadout(const QPoint& point)
 {
   pqInternals& d = *this->Internals;
   int x = 0, y = 0;
-  if (!this->enlargedPixel(point, x, y))
+  if (!this->enlargedPixel(point, x, y) || !this->ensureFullStage(d.Selected))
   {
     return;
   }
   const StageImage& image = d.Stages[d.Selected];
-  const float* p = image.RGBA.data() + 4 * (static_cast<size_t>(y) * image.Width + x);
+  const size_t column = static_cast<size_t>(x) * image.Width / image.FullWidth;
+  const size_t row = static_cast<size_t>(y) * image.Height / image.FullHeight;
+  const float* p = image.RGBA.data() + 4 * (row * image.Width + column);
   d.Readout->setText(QString("%1 (%2, %3): R %4  G %5  B %6  A %7")
                        .arg(QString::fromStdString(image.Name))
                        .arg(x)
@@ -778,10 +868,91 @@ void pqRaystageInspector::copyTraceIntoSource(const QString& text)
   d.TraceSource->setModifiedState(pqProxy::UNMODIFIED);
   const int samples = std::max(0, static_cast<int>(text.count('\n')) - 1 -
       static_cast<int>(text.count("\n# ")));
-  d.TraceStatus->setText(QString("Traced: %1 samples in \"%2\" (open it in a SpreadSheet or "
-                                 "Line Chart view).")
+  this->showTraceViews();
+  d.TraceStatus->setText(QString("Traced: %1 samples in \"%2\", shown in %3.")
                            .arg(samples)
-                           .arg(d.TraceSource->getSMName()));
+                           .arg(d.TraceSource->getSMName())
+                           .arg(this->traceViewNames()));
+}
+
+void pqRaystageInspector::showTraceViews()
+{
+  pqInternals& d = *this->Internals;
+  if (!d.TraceSource || !d.View)
+  {
+    return;
+  }
+  if (!d.TraceTable || !d.TraceChart)
+  {
+    // Making views changes the active view: keep the traced display's, so the
+    // inspector stays on it.
+    pqActiveObjects& active = pqActiveObjects::instance();
+    QPointer<pqView> traced = d.View;
+    QPointer<pqPipelineSource> source = active.activeSource();
+    this->createTraceViews();
+    active.setActiveView(traced);
+    active.setActiveSource(source);
+  }
+  for (pqView* view : { d.TraceTable.data(), d.TraceChart.data() })
+  {
+    if (view)
+    {
+      view->render();
+    }
+  }
+}
+
+void pqRaystageInspector::createTraceViews()
+{
+  pqInternals& d = *this->Internals;
+  vtkSMViewProxy* renderView = d.View->getViewProxy();
+  vtkSMViewLayoutProxy* layout = vtkSMViewLayoutProxy::FindLayout(renderView);
+  int table = -1;
+  if (layout && !d.TraceTable && !d.TraceChart)
+  {
+    // Beside the render view: its cell split, the table above the chart on the right.
+    const int left = layout->SplitHorizontal(layout->GetViewLocation(renderView), 0.55);
+    table = left >= 0 ? layout->SplitVertical(left + 1, 0.5) : -1;
+  }
+  if (!d.TraceTable)
+  {
+    d.TraceTable = ShowInNewView(d.TraceSource, "SpreadSheetView", layout, table);
+  }
+  if (!d.TraceChart)
+  {
+    d.TraceChart = ShowInNewView(d.TraceSource, "XYChartView", layout, table < 0 ? -1 : table + 1);
+    pqDataRepresentation* chart =
+      d.TraceChart ? d.TraceSource->getRepresentation(d.TraceChart) : nullptr;
+    if (chart)
+    {
+      // Along the ray (T: entry 0, exit 1): the value, its opacity and what has accumulated.
+      vtkSMProxy* proxy = chart->getProxy();
+      vtkSMPropertyHelper(proxy, "UseIndexForXAxis").Set(0);
+      vtkSMPropertyHelper(proxy, "XArrayName").Set("T");
+      vtkSMPropertyHelper visibility(proxy, "SeriesVisibility");
+      visibility.SetNumberOfElements(0);
+      for (const char* series : { "Scalar", "ClassifiedA", "AccumulatedA" })
+      {
+        visibility.SetStatus(series, 1);
+      }
+      proxy->UpdateVTKObjects();
+    }
+  }
+}
+
+QString pqRaystageInspector::traceViewNames() const
+{
+  const pqInternals& d = *this->Internals;
+  QStringList names;
+  for (pqView* view : { d.TraceTable.data(), d.TraceChart.data() })
+  {
+    pqDataRepresentation* shown = view ? d.TraceSource->getRepresentation(view) : nullptr;
+    if (shown && shown->isVisible())
+    {
+      names << QString("\"%1\"").arg(view->getSMName());
+    }
+  }
+  return names.isEmpty() ? QString("no view") : names.join(" and ");
 }
 
 void pqRaystageInspector::exportStages()
@@ -797,6 +968,10 @@ void pqRaystageInspector::exportStages()
   const bool remote = IsRemote(d.Display);
   d.Gathered = nullptr;
   this->capture();
+  if (remote)
+  {
+    this->gatherFullStages(-1); // every stage's full floats, into d.Gathered
+  }
   vtkRaystageMapper* mapper = LocalMapper(d.Display);
   std::string error;
   bool written = false;

@@ -26,7 +26,12 @@
  * StageExportDirectory still writes on the server). "Trace pixel": a click in the enlarged
  * image sets the display's TracePixel, renders, and copies its LastRayTrace
  * into a "Raystage Ray Trace" source (vtkRaystageRayTraceTable; created once,
- * then updated) for the SpreadSheet and Line Chart views. The "Shader" tab
+ * then updated), shown in a SpreadSheet view and a Line Chart view (T against
+ * Scalar, ClassifiedA, AccumulatedA) beside the render view, made at the
+ * first trace (and again if closed). In client/server Capture and Auto
+ * refresh gather stages reduced to the thumbnails' size (the enlarged one to
+ * its shown size), full floats only for a stage enlarged, read out or traced,
+ * and for all on Export (issue 24). The "Shader" tab
  * shows the assembled fragment shader (FragmentShaderSource; the lines
  * "//RAYSTAGE::<Slot>: <file>" and "//RAYSTAGE::ResumeSkeleton" that bound
  * each module highlighted) and the last compile error the mapper reported.
@@ -42,6 +47,7 @@
 #include <memory>
 
 class pqDataRepresentation;
+class vtkPVRaystageStageInformation;
 class vtkObject;
 class vtkRaystageMapper;
 class vtkSMProxy;
@@ -88,8 +94,15 @@ private:
   void observeMapper(vtkRaystageMapper* mapper);
   /// Reads the captured images (local mapper, or gathered in client/server); false if none.
   bool readStages();
-  /// Client/server: gathers the last capture's images from the server (rank 0).
+  /// Client/server: gathers the last capture's images from the server (rank 0),
+  /// reduced to what the thumbnails and the enlarged image show (issue 24).
   bool gatherStages();
+  /// Client/server: the full floats of one stage, or of all of them (-1: then kept in Gathered).
+  bool gatherFullStages(int stage);
+  /// Client/server: gathers a stage's full floats unless it has them (read-out, trace, enlarge).
+  bool ensureFullStage(int stage);
+  /// Gathers what `request` asks for into the stages it carries; `status`: say so in the status line.
+  bool gatherRequest(vtkPVRaystageStageInformation* request, bool status);
   void updateShaderTab();
   void updateLegend(int stage);
   void setStatus(const QString& text);
@@ -98,6 +111,12 @@ private:
   void showReadout(const QPoint& point);
   void tracePixel(int x, int y);
   void copyTraceIntoSource(const QString& text);
+  /// Trace pixel: the trace source in a SpreadSheet and a Line Chart view beside the
+  /// render view (made once, again if closed), rendered after each trace.
+  void showTraceViews();
+  void createTraceViews();
+  /// The views that show the trace ("SpreadSheetView1" and "LineChartView1"), for the status.
+  QString traceViewNames() const;
   void onMapperError(vtkObject* caller, unsigned long event, void* data);
 
   struct pqInternals;

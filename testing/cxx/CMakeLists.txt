@@ -53,6 +53,8 @@ list(APPEND plain_tests TestRaystageMultiComponent)
 list(APPEND plain_tests TestRaystageStages)
 # Issue 12: the stage images carried to a client (vtkPVRaystageStageInformation, WriteStageImages).
 list(APPEND plain_tests TestRaystageStageInformation)
+# Issue 24: a 2D transfer function's box as stock Volume reads its opacity, settled with the reference.
+list(APPEND plain_tests TestRaystageTransferFunction2DOpacity)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)

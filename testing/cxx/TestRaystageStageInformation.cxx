@@ -12,6 +12,12 @@
 //   naming the limit and StageExportDirectory, 0 images, the capture still counted.
 // - raystage_toolkit::WriteStageImages from the gathered images writes the same EXR as
 //   WriteStages from the mapper; a list with a missing stage is an error.
+// - Issue 24, the request: at 1292 x 577 (the view of the report) every stage as full
+//   floats against what the inspector's Capture / Auto refresh now asks for (thumbnails
+//   of at most 94 pixels, the enlarged stage 286): bytes and seconds of both (the
+//   server's copy and the stream round trip) printed, the reduced stages the full
+//   image's nearest pixels, every full size carried, a stage not asked for empty, and
+//   the request carried by CopyParametersToStream / CopyParametersFromStream.
 #include "RaystageTestUtilities.h"
 #include "vtkPVRaystageStageInformation.h"
 #include "vtkRaystageStageFiles.h"
@@ -21,6 +27,8 @@
 #include "vtkClientServerStream.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMultiProcessStream.h"
+#include "vtkTimerLog.h"
 #include "vtkPointData.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRenderWindow.h"
@@ -29,6 +37,7 @@
 #include "vtkVolumeProperty.h"
 #include "vtksys/SystemTools.hxx"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -223,6 +232,92 @@ int CheckWriteStageImages(vtkRaystageMapper* mapper)
 }
 } // namespace
 
+// The information as requested, after the stream; its seconds for the copy and the trip.
+vtkSmartPointer<Info> Gather(vtkRaystageMapper* mapper, Info* request, double& seconds)
+{
+  vtkMultiProcessStream parameters; // the client's request, as the session carries it
+  request->CopyParametersToStream(parameters);
+  vtkNew<Info> server;
+  server->CopyParametersFromStream(parameters);
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  server->CopyFromObject(mapper);
+  auto copy = RoundTrip(server);
+  timer->StopTimer();
+  seconds = timer->GetElapsedTime();
+  return copy;
+}
+
+// Whether a reduced stage holds the full image's pixel under each of its pixel centres.
+bool NearestPixels(vtkImageData* full, vtkImageData* reduced)
+{
+  int f[3], r[3];
+  full->GetDimensions(f);
+  reduced->GetDimensions(r);
+  auto* a = vtkFloatArray::SafeDownCast(full->GetPointData()->GetArray("RGBA"));
+  auto* b = vtkFloatArray::SafeDownCast(reduced->GetPointData()->GetArray("RGBA"));
+  for (int j = 0; a && b && j < r[1]; ++j)
+  {
+    for (int i = 0; i < r[0]; ++i)
+    {
+      const int x = std::min(f[0] - 1, static_cast<int>((i + 0.5) * f[0] / r[0]));
+      const int y = std::min(f[1] - 1, static_cast<int>((j + 0.5) * f[1] / r[1]));
+      if (std::memcmp(a->GetPointer(4 * (static_cast<vtkIdType>(y) * f[0] + x)),
+            b->GetPointer(4 * (static_cast<vtkIdType>(j) * r[0] + i)), 4 * sizeof(float)) != 0)
+      {
+        return false;
+      }
+    }
+  }
+  return a && b;
+}
+
+int CheckRequest(vtkRaystageMapper* mapper, vtkRenderWindow* window)
+{
+  const int* size = window->GetSize();
+  const int restore[2] = { size[0], size[1] };
+  window->SetSize(1292, 577);
+  mapper->CaptureStages();
+  window->Render();
+  window->SetSize(restore[0], restore[1]);
+  vtkNew<Info> everything, display;
+  display->SetAllStageRequests(94);
+  display->SetStageRequest(vtkRaystageMapper::STAGE_FINAL_COLOUR, 286);
+  display->SetStageRequest(vtkRaystageMapper::STAGE_PROXY_GEOMETRY, Info::NotSent);
+  double fullSeconds = 0, displaySeconds = 0;
+  auto full = Gather(mapper, everything, fullSeconds);
+  auto reduced = Gather(mapper, display, displaySeconds);
+  int nearest = 0, sizes = 0;
+  for (int stage = 0; stage < Info::NumberOfStages; ++stage)
+  {
+    int fullSize[2], dims[3] = { 0, 0, 0 };
+    reduced->GetStageFullSize(stage, fullSize);
+    sizes += fullSize[0] == 1292 && fullSize[1] == 577 ? 1 : 0;
+    vtkImageData* image = reduced->GetStageImage(stage);
+    if (image)
+    {
+      image->GetDimensions(dims);
+      nearest += NearestPixels(mapper->GetStageImage(stage), image) ? 1 : 0;
+    }
+  }
+  int thumbnail[3], enlarged[3];
+  reduced->GetStageImage(vtkRaystageMapper::STAGE_DEPTH)->GetDimensions(thumbnail);
+  reduced->GetStageImage(vtkRaystageMapper::STAGE_FINAL_COLOUR)->GetDimensions(enlarged);
+  std::printf("1292 x 577 capture: every stage as full floats %llu bytes in %.1f ms; the "
+              "inspector's request %llu bytes in %.1f ms (%.0f x fewer): thumbnails %d x %d, "
+              "enlarged %d x %d, %d of 8 sent stages the nearest pixels, %d of 9 full sizes\n",
+    static_cast<unsigned long long>(full->GetStreamBytes()), 1000 * fullSeconds,
+    static_cast<unsigned long long>(reduced->GetStreamBytes()), 1000 * displaySeconds,
+    static_cast<double>(full->GetStreamBytes()) / reduced->GetStreamBytes(), thumbnail[0],
+    thumbnail[1], enlarged[0], enlarged[1], nearest, sizes);
+  return full->GetNumberOfStageImages() == 9 && reduced->GetNumberOfStageImages() == 8 &&
+      nearest == 8 && sizes == 9 && thumbnail[0] == 94 && thumbnail[1] == 42 &&
+      enlarged[0] == 286 && enlarged[1] == 128 &&
+      reduced->GetStreamBytes() * 50 < full->GetStreamBytes()
+    ? 0
+    : Fail("the inspector's request must send the reduced stages it asks for, and little");
+}
+
 // A view whose nine float stages exceed what one gather carries.
 int CheckTooLarge(vtkRaystageMapper* mapper, vtkRenderWindow* window)
 {
@@ -264,6 +359,7 @@ int TestRaystageStageInformation(int, char*[])
   failures += CheckCapture(mapper);
   failures += CheckEmptyStageAndMerge(mapper);
   failures += CheckWriteStageImages(mapper);
+  failures += CheckRequest(mapper, window);
   failures += CheckTooLarge(mapper, window);
   std::printf("%s\n", failures ? "FAILED" : "all stage information checks passed");
   return failures ? 1 : 0;

@@ -16,13 +16,12 @@ pixels either covers):
    (and the Volume display) turn 2D;
 4. the tick cleared with the Volume display active: Raystage leaves the box;
 5. tick with the Raystage display active: the Volume display turns 2D;
-6. the lookup table's switch alone turned off (a script): every display is 1D.
+6. the lookup table's switch alone turned off (a script): every display is 1D;
+7. the switch on, a new display coloured by the colour map turns 2D.
 
 Before this was fixed Raystage ignored the checkbox in another view (step 1) and
 kept the box after it was cleared (step 4)."""
 from paraview.simple import *
-
-import numpy
 
 import raystage_testing as rt
 
@@ -30,7 +29,6 @@ args = rt.parse_args()
 rt.load_raystage(args, globals())
 
 SIZE = (300, 300)
-BACKGROUND = numpy.array([0.1, 0.1, 0.15]) * 255
 TOLERANCE = 3.0  # RMSE (1/255) over the covered pixels, Raystage against Volume
 
 wavelet = Wavelet(WholeExtent=[-31, 32, -31, 32, -31, 32])
@@ -80,14 +78,10 @@ def expect(what, actual, wanted):
 def compare_images(step):
     a = rt.screenshot(left, "%s/Switch-%s-Raystage.png" % (args.temp, step), SIZE)
     b = rt.screenshot(right, "%s/Switch-%s-Volume.png" % (args.temp, step), SIZE)
-    covered = (numpy.abs(a - BACKGROUND).max(axis=2) > 2) | \
-        (numpy.abs(b - BACKGROUND).max(axis=2) > 2)
-    error = float(numpy.sqrt(numpy.mean((a[covered] - b[covered]) ** 2))) if covered.any() \
-        else 0.0
-    red = (a[covered][:, 0].mean(), b[covered][:, 0].mean()) if covered.any() else (0, 0)
-    ok = covered.mean() > 0.05 and error < TOLERANCE
+    error, covered, red_a, red_b = rt.covered_rmse(a, b)
+    ok = covered > 0.05 and error < TOLERANCE
     print("  image: %.1f%% covered, RMSE Raystage vs Volume %.3f/255 over it (mean red %.1f vs "
-          "%.1f) %s" % (100 * covered.mean(), error, red[0], red[1], "ok" if ok else "FAILED"))
+          "%.1f) %s" % (100 * covered, error, red_a, red_b, "ok" if ok else "FAILED"))
     if not ok:
         failures.append("%s: image" % step)
 
@@ -124,6 +118,17 @@ tick(raystage, True)
 check("5 ticked, Raystage active", True)
 lut.Use2DTransferFunction = 0
 check("6 the colour map's switch off alone", False)
+
+# 7: a display coloured by a colour map whose switch is on turns 2D with it.
+lut.Use2DTransferFunction = 1
+late = Show(Wavelet(WholeExtent=[-4, 4, -4, 4, -4, 4]), right)
+late.SetRepresentationType("Raystage")
+ColorBy(late, ("POINTS", "RTData"))
+Hide(late.Input, right)
+print("7 a display coloured later, the switch on:")
+expect("its UseTransfer2D", late.UseTransfer2D, 1)
+expect("its ClassificationMode", late.ClassificationMode, "TransferFunction2D")
+check("7 the others", True)
 
 if failures:
     raise RuntimeError("the 2D switch and Raystage's classification came apart: %s" % failures)

@@ -75,6 +75,19 @@ def rmse(a, b):
     return float(numpy.sqrt(numpy.mean((a - b) ** 2)))
 
 
+def covered_rmse(a, b, background=(25.5, 25.5, 38.25)):
+    """RMSE (1/255) of two RGB screenshots over the pixels either one covers
+    (differs from the background by more than 2/255), the covered fraction and
+    the mean red of each there."""
+    bg = numpy.array(background)
+    covered = (numpy.abs(a - bg).max(axis=2) > 2) | (numpy.abs(b - bg).max(axis=2) > 2)
+    if not covered.any():
+        return 0.0, 0.0, 0.0, 0.0
+    error = float(numpy.sqrt(numpy.mean((a[covered] - b[covered]) ** 2)))
+    return error, float(covered.mean()), float(a[covered][:, 0].mean()), \
+        float(b[covered][:, 0].mean())
+
+
 def ms_per_frame(view, frames=5):
     """Median ms of still renders after a warm-up (the window is finished each time)."""
     window = view.GetRenderWindow()

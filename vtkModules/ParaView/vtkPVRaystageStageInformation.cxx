@@ -6,6 +6,7 @@
 #include "vtkClientServerStream.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMultiProcessStream.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -57,6 +58,26 @@ vtkSmartPointer<vtkImageData> NewStageImage(int width, int height)
   return image;
 }
 
+/// The stage at sentWidth x sentHeight: each pixel the source pixel under its centre.
+vtkSmartPointer<vtkImageData> ReducedStage(
+  const float* source, int width, int height, int sentWidth, int sentHeight)
+{
+  vtkSmartPointer<vtkImageData> image = NewStageImage(sentWidth, sentHeight);
+  float* target =
+    vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("RGBA"))->GetPointer(0);
+  for (int j = 0; j < sentHeight; ++j)
+  {
+    const int y = std::min(height - 1, static_cast<int>((j + 0.5) * height / sentHeight));
+    for (int i = 0; i < sentWidth; ++i)
+    {
+      const int x = std::min(width - 1, static_cast<int>((i + 0.5) * width / sentWidth));
+      std::copy_n(source + 4 * (static_cast<vtkIdType>(y) * width + x), 4,
+        target + 4 * (static_cast<vtkIdType>(j) * sentWidth + i));
+    }
+  }
+  return image;
+}
+
 /// Whether 4 floats per pixel of width x height fit the stream's int array length.
 bool FitsStream(int width, int height)
 {
@@ -79,6 +100,71 @@ void vtkPVRaystageStageInformation::Clear()
   {
     this->Names[stage] = vtkRaystageMapper::GetStageName(stage);
     this->Images[stage] = nullptr;
+    this->FullSizes[stage][0] = this->FullSizes[stage][1] = 0;
+  }
+}
+
+void vtkPVRaystageStageInformation::SetStageRequest(int stage, int maximumSize)
+{
+  if (stage >= 0 && stage < NumberOfStages)
+  {
+    this->Requests[stage] = std::max(NotSent, maximumSize);
+  }
+}
+
+int vtkPVRaystageStageInformation::GetStageRequest(int stage) const
+{
+  return stage >= 0 && stage < NumberOfStages ? this->Requests[stage] : NotSent;
+}
+
+void vtkPVRaystageStageInformation::SetAllStageRequests(int maximumSize)
+{
+  for (int stage = 0; stage < NumberOfStages; ++stage)
+  {
+    this->SetStageRequest(stage, maximumSize);
+  }
+}
+
+void vtkPVRaystageStageInformation::CopyParametersToStream(vtkMultiProcessStream& stream)
+{
+  stream << NumberOfStages;
+  for (int request : this->Requests)
+  {
+    stream << request;
+  }
+}
+
+void vtkPVRaystageStageInformation::CopyParametersFromStream(vtkMultiProcessStream& stream)
+{
+  int stages = 0;
+  stream >> stages;
+  for (int stage = 0; stage < stages; ++stage)
+  {
+    int request = FullFloats;
+    stream >> request;
+    this->SetStageRequest(stage, request);
+  }
+}
+
+void vtkPVRaystageStageInformation::GetStageFullSize(int stage, int size[2]) const
+{
+  const bool valid = stage >= 0 && stage < NumberOfStages;
+  size[0] = valid ? this->FullSizes[stage][0] : 0;
+  size[1] = valid ? this->FullSizes[stage][1] : 0;
+}
+
+void vtkPVRaystageStageInformation::SentSize(
+  int stage, int width, int height, int& sentWidth, int& sentHeight) const
+{
+  const int request = this->Requests[stage];
+  sentWidth = request == NotSent ? 0 : width;
+  sentHeight = request == NotSent ? 0 : height;
+  const int longer = std::max(width, height);
+  if (request > 0 && longer > request)
+  {
+    sentWidth = std::max(1, static_cast<int>(std::lround(static_cast<double>(width) * request / longer)));
+    sentHeight =
+      std::max(1, static_cast<int>(std::lround(static_cast<double>(height) * request / longer)));
   }
 }
 
@@ -106,10 +192,11 @@ void vtkPVRaystageStageInformation::CopyFromMapper(vtkRaystageMapper* mapper)
   vtkTypeUInt64 bytes = 0;
   for (int stage = 0; stage < NumberOfStages; ++stage)
   {
-    int width = 0, height = 0;
+    int width = 0, height = 0, sentWidth = 0, sentHeight = 0;
     if (StageRGBA(mapper->GetStageImage(stage), width, height))
     {
-      bytes += vtkTypeUInt64(16) * width * height;
+      this->SentSize(stage, width, height, sentWidth, sentHeight);
+      bytes += vtkTypeUInt64(16) * sentWidth * sentHeight;
     }
   }
   if (bytes > MaximumPixelBytes)
@@ -122,16 +209,20 @@ void vtkPVRaystageStageInformation::CopyFromMapper(vtkRaystageMapper* mapper)
   }
   for (int stage = 0; stage < NumberOfStages; ++stage)
   {
-    int width = 0, height = 0;
+    int width = 0, height = 0, sentWidth = 0, sentHeight = 0;
     vtkFloatArray* rgba = StageRGBA(mapper->GetStageImage(stage), width, height);
     if (!rgba)
     {
       continue; // no capture yet, or an empty stage
     }
-    this->Images[stage] = NewStageImage(width, height);
-    std::copy(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * rgba->GetNumberOfTuples(),
-      vtkFloatArray::SafeDownCast(this->Images[stage]->GetPointData()->GetArray("RGBA"))
-        ->GetPointer(0));
+    this->FullSizes[stage][0] = width;
+    this->FullSizes[stage][1] = height;
+    this->SentSize(stage, width, height, sentWidth, sentHeight);
+    if (sentWidth > 0 && sentHeight > 0)
+    {
+      this->Images[stage] =
+        ReducedStage(rgba->GetPointer(0), width, height, sentWidth, sentHeight);
+    }
   }
 }
 
@@ -149,6 +240,7 @@ void vtkPVRaystageStageInformation::AddInformation(vtkPVInformation* info)
     if (newer || !this->Images[stage])
     {
       this->Images[stage] = other->Images[stage];
+      std::copy_n(other->FullSizes[stage], 2, this->FullSizes[stage]);
     }
   }
 }
@@ -171,7 +263,8 @@ void vtkPVRaystageStageInformation::CopyToStream(vtkClientServerStream* stream)
     {
       width = height = 0;
     }
-    *stream << this->Names[stage].c_str() << width << height;
+    *stream << this->Names[stage].c_str() << width << height << this->FullSizes[stage][0]
+            << this->FullSizes[stage][1];
     if (rgba)
     {
       *stream << vtkClientServerStream::InsertArray(rgba->GetPointer(0), 4 * width * height);
@@ -217,13 +310,15 @@ bool vtkPVRaystageStageInformation::ReadStage(
 {
   const char* name = nullptr;
   int width = 0, height = 0;
+  int* full = this->FullSizes[stage];
   if (!stream.GetArgument(0, argument, &name) || !stream.GetArgument(0, argument + 1, &width) ||
     !stream.GetArgument(0, argument + 2, &height) || width < 0 || height < 0 ||
-    !FitsStream(width, height))
+    !FitsStream(width, height) || !stream.GetArgument(0, argument + 3, &full[0]) ||
+    !stream.GetArgument(0, argument + 4, &full[1]) || full[0] < width || full[1] < height)
   {
     return false;
   }
-  argument += 3;
+  argument += 5;
   this->Names[stage] = name ? name : "";
   if (width == 0 || height == 0)
   {

@@ -20,6 +20,16 @@
  * with the larger capture count, and for equal counts fills the stages this
  * one lacks from the other.
  *
+ * What is sent is a request of the client (carried to the server by
+ * CopyParametersToStream): per stage, not at all, as full floats (the default
+ * for every stage), or reduced to at most N pixels along its longer side
+ * (nearest pixels, floats: what a thumbnail shows). The full size of every
+ * captured stage travels either way (GetStageFullSize). The inspector's
+ * Capture and Auto refresh ask for thumbnail-sized stages and the enlarged one
+ * at its shown size (1292 x 577 view: about 1 MB instead of 107 MB), and for
+ * one stage's full floats only when it is enlarged, read out or traced, and
+ * for all of them on Export (issue 24).
+ *
  * Used by pqRaystageInspector through vtkSMProxy::GatherInformation on the
  * Raystage sub-proxy (location vtkPVSession::RENDER_SERVER), only when the user
  * captures: a normal render never gathers.
@@ -66,6 +76,25 @@ public:
   void AddInformation(vtkPVInformation* other) override;
 
   ///@{
+  /**
+   * The request (see the class comment): for a stage, NotSent, FullFloats
+   * (0, the default) or a positive maximum size in pixels of its longer side
+   * (smaller images are sent whole). Carried to the server with the gather.
+   */
+  static constexpr int NotSent = -1;
+  static constexpr int FullFloats = 0;
+  void SetStageRequest(int stage, int maximumSize);
+  int GetStageRequest(int stage) const;
+  /// The same request for every stage.
+  void SetAllStageRequests(int maximumSize);
+  void CopyParametersToStream(vtkMultiProcessStream& stream) override;
+  void CopyParametersFromStream(vtkMultiProcessStream& stream) override;
+  ///@}
+
+  /// The captured size of a stage (before any reduction); 0 x 0 when none was captured.
+  void GetStageFullSize(int stage, int size[2]) const;
+
+  ///@{
   /// The capture count and the stages with their float RGBA as binary arrays.
   void CopyToStream(vtkClientServerStream* stream) override;
   void CopyFromStream(const vtkClientServerStream* stream) override;
@@ -100,14 +129,18 @@ protected:
   vtkPVRaystageStageInformation();
   ~vtkPVRaystageStageInformation() override;
 
-  /// Copies the mapper's stages (deep copies of its images).
+  /// Copies the mapper's stages as requested (deep copies or reduced copies of its images).
   void CopyFromMapper(vtkRaystageMapper* mapper);
+  /// The pixels a stage of width x height is sent with (0 x 0: not sent).
+  void SentSize(int stage, int width, int height, int& sentWidth, int& sentHeight) const;
   /// One stage's image from the stream's message 0 from `argument` on; false if malformed.
   bool ReadStage(const vtkClientServerStream& stream, int stage, int& argument);
 
   int CaptureCount = 0;
   std::string Names[NumberOfStages];
   vtkSmartPointer<vtkImageData> Images[NumberOfStages];
+  int FullSizes[NumberOfStages][2] = {};
+  int Requests[NumberOfStages] = {};
   vtkTypeUInt64 StreamBytes = 0;
 
 private:

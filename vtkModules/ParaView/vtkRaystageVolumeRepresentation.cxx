@@ -42,7 +42,11 @@ int RanksOfThisProcess()
 
 vtkRaystageVolumeRepresentation::vtkRaystageVolumeRepresentation()
 {
-  this->VolumeMapper = vtkSmartPointer<vtkRaystageMapper>::New();
+  auto mapper = vtkSmartPointer<vtkRaystageMapper>::New();
+  // A 2D function's box as stock Volume draws it: its alpha per Volume's
+  // still-render sample distance, not per the unit distance (issue 24).
+  mapper->SetTransferFunction2DOpacity(vtkRaystageMapper::OPACITY_PER_STOCK_SAMPLE);
+  this->VolumeMapper = mapper;
   this->SetNumberOfInputPorts(2);
   this->ProxyPiece = vtkSmartPointer<vtkPolyData>::New();
 }

@@ -200,6 +200,9 @@ void vtkSMRaystageVolumeRepresentationProxy::ParentPropertyModified(
   {
     FlagScope scope(this->Synchronizing);
     this->ColorByFirstArray();
+    // The new colour map's change arrived while Synchronizing.
+    this->ObserveLookupTable();
+    this->JoinLookupTable();
   }
 }
 
@@ -352,7 +355,13 @@ void vtkSMRaystageVolumeRepresentationProxy::FollowLookupTable()
     vtkSMPropertyHelper(use2D).Set(wanted);
     parent->UpdateProperty("UseTransfer2D");
   }
-  // The link brought the value here while Synchronizing: follow it by hand.
+  // The link does not copy it here while it is copying another property (the
+  // LookupTable of JoinLookupTable), and what it copies arrives while
+  // Synchronizing: copy it and follow it by hand.
+  if (CopyIfDifferent(use2D, this->GetProperty("UseTransfer2D")))
+  {
+    this->UpdateProperty("UseTransfer2D");
+  }
   this->UseTransfer2DChanged();
 }
 

@@ -72,8 +72,22 @@ bool RenderScalars(vtkRaystageReferenceRenderer* self, vtkImageData* input, vtkD
   ComputeTextureToWorld(input, self->GetVolumeMatrix(), textureToWorld);
   const raystage::ReferenceCamera camera = vtkRaystageReferenceUtilities::MakeCamera(
     self->GetCamera(), self->GetWidth(), self->GetHeight(), textureToWorld);
-  if (vtkRaystageReferenceUtilities::DrawsAllComponents(
-        scalars, self->GetVolumeProperty(), self->GetVectorMode()))
+  vtkVolumeProperty* property = self->GetVolumeProperty();
+  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  {
+    const double distance = self->GetTransferFunction2DUnitDistance() > 0
+      ? self->GetTransferFunction2DUnitDistance()
+      : property->GetScalarOpacityUnitDistance(0);
+    const auto classifier = vtkRaystageReferenceUtilities::MakeTransferFunction2DClassifier(input,
+      vtkRaystageScalars::Read(scalars, self->GetVectorMode(), self->GetVectorComponent()),
+      property, distance, error);
+    if (classifier)
+    {
+      result = raystage::RenderReference(*classifier, camera, SettingsOf(self));
+    }
+  }
+  else if (vtkRaystageReferenceUtilities::DrawsAllComponents(
+             scalars, self->GetVolumeProperty(), self->GetVectorMode()))
   {
     const auto classifier = vtkRaystageReferenceUtilities::MakeComponentClassifier(
       scalars, dims, self->GetVolumeProperty(), error);
@@ -280,6 +294,8 @@ void vtkRaystageReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VectorMode: " << this->VectorMode << "\n";
   os << indent << "VectorComponent: " << this->VectorComponent << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "TransferFunction2DUnitDistance: " << this->TransferFunction2DUnitDistance
+     << "\n";
   os << indent << "LastConvergenceRMSE: " << this->LastConvergenceRMSE << "\n";
   os << indent << "LastSamplesPerVoxel: " << this->LastSamplesPerVoxel << "\n";
   os << indent << "LastConverged: " << this->LastConverged << "\n";

@@ -115,6 +115,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * With the property's transfer function mode TF_2D the property's 2D
+   * function is drawn (raystage::ReferenceTransferFunction2DClassifier, one
+   * component) and each texel's alpha is the opacity over this length (world
+   * units); 0 (default): the scalar opacity unit distance. The length
+   * vtkRaystageMapper::GetTransferFunction2DUnitDistance gives draws what the
+   * mapper draws.
+   */
+  vtkSetClampMacro(TransferFunction2DUnitDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TransferFunction2DUnitDistance, double);
+  ///@}
+
+  ///@{
   /// Worker threads; 0 (default) uses std::thread::hardware_concurrency().
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
@@ -156,6 +169,7 @@ protected:
   int VectorMode = NO_VECTOR_MODE;
   int VectorComponent = 0;
   int NumberOfThreads = 0;
+  double TransferFunction2DUnitDistance = 0.0;
   double LastConvergenceRMSE = 0.0;
   double LastSamplesPerVoxel = 0.0;
   bool LastConverged = false;

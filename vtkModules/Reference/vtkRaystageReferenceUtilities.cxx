@@ -4,6 +4,7 @@
 
 #include "ReferenceComponents.h"
 #include "ReferenceRayTrace.h"
+#include "ReferenceTransferFunction2D.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -12,6 +13,7 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -251,6 +253,62 @@ std::unique_ptr<raystage::ReferenceClassifier> MakeComponentClassifier(
   }
   std::unique_ptr<raystage::ReferenceClassifier> classifier(
     new raystage::ReferenceComponentClassifier(mode, std::move(components)));
+  error = classifier->Check();
+  return error.empty() ? std::move(classifier) : nullptr;
+}
+
+namespace
+{
+// The 2D function's point scalars as RGBA texels (false unless 4 components a texel).
+bool ReadFunction2D(vtkImageData* function, raystage::ReferenceFunction2D& out)
+{
+  vtkDataArray* rgba = function ? function->GetPointData()->GetScalars() : nullptr;
+  int dims[3] = { 0, 0, 0 };
+  if (function)
+  {
+    function->GetDimensions(dims);
+  }
+  if (!rgba || rgba->GetNumberOfComponents() != 4 ||
+    rgba->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
+  {
+    return false;
+  }
+  out.Width = dims[0];
+  out.Height = dims[1];
+  out.Texels.resize(static_cast<std::size_t>(dims[0]) * dims[1]);
+  for (vtkIdType i = 0; i < rgba->GetNumberOfTuples(); ++i)
+  {
+    out.Texels[i] = glm::dvec4(rgba->GetComponent(i, 0), rgba->GetComponent(i, 1),
+      rgba->GetComponent(i, 2), rgba->GetComponent(i, 3));
+  }
+  return true;
+}
+} // namespace
+
+std::unique_ptr<raystage::ReferenceClassifier> MakeTransferFunction2DClassifier(
+  vtkImageData* image, std::vector<double> values, vtkVolumeProperty* property,
+  double opacityDistance, std::string& error)
+{
+  raystage::ReferenceFunction2D function;
+  if (!property || !ReadFunction2D(property->GetTransferFunction2D(), function))
+  {
+    error = "the volume property has no RGBA 2D transfer function";
+    return nullptr;
+  }
+  if (!image->GetDirectionMatrix()->IsIdentity())
+  {
+    error = "the reference reads 2D transfer functions on axis-aligned images only";
+    return nullptr;
+  }
+  double range[2];
+  vtkRaystageScalars::FiniteRange(values, range);
+  int dims[3];
+  image->GetDimensions(dims);
+  const double* s = image->GetSpacing();
+  std::unique_ptr<raystage::ReferenceClassifier> classifier(
+    new raystage::ReferenceTransferFunction2DClassifier(
+      raystage::ReferenceVolume(glm::ivec3(dims[0], dims[1], dims[2]), std::move(values)),
+      range[0], range[1], glm::dvec3(s[0], s[1], s[2]), std::move(function), opacityDistance));
   error = classifier->Check();
   return error.empty() ? std::move(classifier) : nullptr;
 }

@@ -100,6 +100,18 @@ RAYSTAGEREFERENCE_EXPORT std::unique_ptr<raystage::ReferenceClassifier> MakeComp
   vtkDataArray* scalars, const int dimensions[3], vtkVolumeProperty* property, std::string& error);
 
 /**
+ * The reference classifier of the property's 2D transfer function
+ * (raystage::ReferenceTransferFunction2DClassifier) on one value per point
+ * of `image` (`values`, x fastest, as vtkRaystageScalars::Read gives them):
+ * the value axis over the values' finite range, the image's spacing, and each texel's alpha the opacity over
+ * `opacityDistance` (world units). Null with `error` set when the property has
+ * no 4-component 2D function or the image is not axis-aligned.
+ */
+RAYSTAGEREFERENCE_EXPORT std::unique_ptr<raystage::ReferenceClassifier>
+MakeTransferFunction2DClassifier(vtkImageData* image, std::vector<double> values,
+  vtkVolumeProperty* property, double opacityDistance, std::string& error);
+
+/**
  * One double per point of a 3D image: component `component` of `scalars`, or
  * its magnitude when `magnitude` is set.
  */

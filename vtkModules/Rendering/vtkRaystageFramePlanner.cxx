@@ -129,6 +129,12 @@ bool vtkRaystageFramePlanner::Plan(
   {
     return false;
   }
+  const vtkRaystageModule* classification = plan.Config.Get(Slot::Classification);
+  if (classification && (classification->Needs & RS_NEEDS_TRANSFER_FUNCTION_2D) &&
+    settings.TransferFunction2DUnitDistance > 0.0)
+  {
+    plan.UnitDistance = settings.TransferFunction2DUnitDistance; // what the 2D opacities are per
+  }
   return this->PlanEntryExit(frame, settings, plan, note);
 }
 

@@ -47,6 +47,8 @@ struct vtkRaystageFrameSettings
   int CroppingRegionFlags = 0;
   const double* CroppingRegionPlanes = nullptr; ///< data coordinates
   const int* WholeExtent = nullptr;
+  /// What the 2D transfer function's opacities are per (world length; 0: the unit distance).
+  double TransferFunction2DUnitDistance = 0.0;
   const int* OwnedExtent = nullptr;
   vtkRaystageEntryExitProvider* Provider = nullptr; ///< the user's, or nullptr: automatic
   vtkPolyData* ConnectedProxy = nullptr;            ///< input port 1, or nullptr

@@ -354,6 +354,9 @@ vtkRaystageFrameSettings vtkRaystageMapper::MakeFrameSettings(vtkVolume* vol)
   settings.CroppingRegionFlags = this->CroppingRegionFlags;
   settings.CroppingRegionPlanes = this->CroppingRegionPlanes;
   settings.WholeExtent = this->WholeExtent;
+  settings.TransferFunction2DUnitDistance = this->TransferFunction2DOpacity == OPACITY_PER_STOCK_SAMPLE
+    ? this->GetTransferFunction2DUnitDistance(vol->GetProperty())
+    : 0.0;
   settings.OwnedExtent = this->OwnedExtent;
   settings.ConnectedProxy = this->GetNumberOfInputConnections(1) > 0
     ? vtkPolyData::SafeDownCast(this->GetInputDataObject(1, 0))
@@ -363,6 +366,28 @@ vtkRaystageFrameSettings vtkRaystageMapper::MakeFrameSettings(vtkVolume* vol)
     this->Internals->PiecePasses.CombinesPieces(
       vtkRaystageModules::Find(Slot::Compositing, this->CompositingMode));
   return settings;
+}
+
+double vtkRaystageMapper::GetTransferFunction2DUnitDistance(vtkVolumeProperty* property)
+{
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
+  if (this->TransferFunction2DOpacity != OPACITY_PER_STOCK_SAMPLE || !image)
+  {
+    return property ? property->GetScalarOpacityUnitDistance(0) : 1.0;
+  }
+  // What vtkSmartVolumeMapper gives its GPU mapper at a still render
+  // (LockSampleDistanceToInputSpacing, no auto adjustment): on several ranks
+  // the whole extent, so that every piece reads the same opacities.
+  int extent[6];
+  const bool whole = this->WholeExtent[1] >= this->WholeExtent[0];
+  std::copy_n(whole ? this->WholeExtent : image->GetExtent(), 6, extent);
+  double spacing[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    spacing[axis] = std::abs(image->GetSpacing()[axis]);
+  }
+  const double distance = this->SpacingAdjustedSampleDistance(spacing, extent);
+  return distance > 0.0 && std::isfinite(distance) ? distance : 1.0;
 }
 
 void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
@@ -390,6 +415,7 @@ void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SamplingRate: " << this->SamplingRate << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
+  os << indent << "TransferFunction2DOpacity: " << this->TransferFunction2DOpacity << "\n";
   os << indent << "WriteDepth: " << this->WriteDepth << "\n";
   os << indent << "DepthThreshold: " << this->DepthThreshold << "\n";
   os << indent << "Jittering: " << this->Jittering << "\n";

@@ -169,6 +169,32 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The length a 2D transfer function's opacities (TransferFunction2D) are
+   * per. OPACITY_PER_UNIT_DISTANCE (the default): the property's scalar
+   * opacity unit distance, as the 1D function's. OPACITY_PER_STOCK_SAMPLE:
+   * the sample distance of ParaView's stock Volume at a still render,
+   * vtkVolumeMapper::SpacingAdjustedSampleDistance of the input's spacing and
+   * whole extent (half the mean spacing, less below 100 voxels an axis).
+   * VTK's stock GPU ray caster does not correct a 2D function's opacities for
+   * its sample distance (each sample takes the texel's alpha), so this is
+   * what a box's alpha means in ParaView's Volume; the Raystage
+   * representation uses it (issue 24). Either way the image converges with
+   * the sampling rate.
+   */
+  enum TransferFunction2DOpacityType
+  {
+    OPACITY_PER_UNIT_DISTANCE = 0,
+    OPACITY_PER_STOCK_SAMPLE = 1
+  };
+  vtkSetClampMacro(TransferFunction2DOpacity, int, OPACITY_PER_UNIT_DISTANCE,
+    OPACITY_PER_STOCK_SAMPLE);
+  vtkGetMacro(TransferFunction2DOpacity, int);
+  /// The length the 2D function's opacities are per for the current input (world units).
+  double GetTransferFunction2DUnitDistance(vtkVolumeProperty* property);
+  ///@}
+
+  ///@{
   /// The 3-component point array the PRECOMPUTED gradient reads (default "Gradient").
   vtkSetStringMacro(GradientArrayName);
   vtkGetStringMacro(GradientArrayName);
@@ -308,6 +334,7 @@ protected:
   int MaximumBrickSize = 0;
   int GradientMode = CENTRAL_DIFFERENCE;
   int ClassificationMode = TRANSFER_FUNCTION_1D;
+  int TransferFunction2DOpacity = OPACITY_PER_UNIT_DISTANCE;
   int ShadingMode = SHADING_NONE;
   int CompositingMode = DVR;
   char* GradientArrayName = nullptr;
