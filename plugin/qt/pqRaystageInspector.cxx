@@ -613,6 +613,10 @@ bool pqRaystageInspector::gatherStages()
   auto request = vtkSmartPointer<vtkPVRaystageStageInformation>::New();
   request->SetAllStageRequests(ThumbnailSize - 2);
   request->SetStageRequest(this->Internals->Selected, EnlargedSize - 2);
+  if (qgetenv("RAYSTAGE_INSPECTOR_GATHER") == "full")
+  {
+    request->SetAllStageRequests(vtkPVRaystageStageInformation::FullFloats); // as before, to measure
+  }
   return this->gatherRequest(request, true);
 }
 
@@ -663,10 +667,15 @@ bool pqRaystageInspector::gatherRequest(vtkPVRaystageStageInformation* gathered,
   }
   d.ShownCapture = gathered->GetCaptureCount();
   const int ranks = d.Display->getServer()->getNumberOfPartitions();
+  bool reduced = false;
+  for (int stage = 0; stage < StageCount; ++stage)
+  {
+    reduced = reduced || gathered->GetStageRequest(stage) > 0;
+  }
   const QString transfer = QString("Gathered %1 bytes (%2 bytes of float RGBA%3) in %4 ms.")
                              .arg(gathered->GetStreamBytes())
                              .arg(gathered->GetPixelBytes())
-                             .arg(status ? ", reduced to what the panel shows" : ", full floats")
+                             .arg(reduced ? ", reduced to what the panel shows" : ", full floats")
                              .arg(milliseconds, 0, 'f', 1);
   if (status)
   {

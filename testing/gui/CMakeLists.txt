@@ -127,4 +127,24 @@ if (PVSERVER_EXECUTABLE AND MPIEXEC_EXECUTABLE AND Python3_Interpreter_FOUND AND
       FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError"
       TIMEOUT 300)
   endforeach ()
+
+  # Issue 24: what the inspector gathers at 1292 x 577, before (RAYSTAGE_INSPECTOR_GATHER=full:
+  # every stage as full floats at each capture) and now, in one run: bytes and milliseconds.
+  set(cs_out "${gui_output}/inspector-cs-gather")
+  set(CS_CLIENT_EXPORT "${cs_out}/client-export")
+  set(CS_CLIENT_EXPORT_NAME "client-export")
+  configure_file(TestRaystageInspectorGatherGUI.xml.in
+    "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorGatherGUI.xml" @ONLY)
+  add_test(NAME gui.TestRaystageInspectorClientServerGather
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunInspectorClientServer.py"
+      --paraview "${PARAVIEW_EXECUTABLE}" --pvserver "${PVSERVER_EXECUTABLE}"
+      --mpiexec "${MPIEXEC_EXECUTABLE}" --ranks 1 --measure
+      --plugin "$<TARGET_FILE:Raystage>" --plugin-dir "$<TARGET_FILE_DIR:Raystage>"
+      --xml "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageInspectorGatherGUI.xml"
+      --scene "${CMAKE_CURRENT_SOURCE_DIR}/InspectorGatherScene.py"
+      --out "${cs_out}" --checker "$<TARGET_FILE:RaystageCoreTests>")
+  set_tests_properties(gui.TestRaystageInspectorClientServerGather PROPERTIES
+    PASS_REGULAR_EXPRESSION "PASSED"
+    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError"
+    TIMEOUT 600)
 endif ()
