@@ -955,8 +955,9 @@ QString pqRaystageInspector::traceViewNames() const
   QStringList names;
   for (pqView* view : { d.TraceTable.data(), d.TraceChart.data() })
   {
+    // Named when it shows the trace and has a place in a layout (is on screen).
     pqDataRepresentation* shown = view ? d.TraceSource->getRepresentation(view) : nullptr;
-    if (shown && shown->isVisible())
+    if (shown && shown->isVisible() && vtkSMViewLayoutProxy::FindLayout(view->getViewProxy()))
     {
       names << QString("\"%1\"").arg(view->getSMName());
     }
