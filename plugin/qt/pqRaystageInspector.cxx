@@ -259,9 +259,13 @@ struct pqRaystageInspector::pqInternals
   /// Client/server: the stages of the last capture as gathered from the server (rank 0).
   vtkSmartPointer<vtkPVRaystageStageInformation> Gathered;
   QString LastCompileError;
-  QPointer<pqPipelineSource> TraceSource;
-  QPointer<pqView> TraceTable; // the trace's SpreadSheet view
-  QPointer<pqView> TraceChart; // and its Line Chart view
+  /// Trace pixel: the Raystage Ray Trace source and the views that show it.
+  struct TraceOutput
+  {
+    QPointer<pqPipelineSource> Source;
+    QPointer<pqView> Table; // its SpreadSheet view
+    QPointer<pqView> Chart; // and its Line Chart view
+  } Traced;
 
   QLabel* Status = nullptr;
   QPushButton* Capture = nullptr;
@@ -855,43 +859,43 @@ void pqRaystageInspector::tracePixel(int x, int y)
 void pqRaystageInspector::copyTraceIntoSource(const QString& text)
 {
   pqInternals& d = *this->Internals;
-  if (!d.TraceSource)
+  if (!d.Traced.Source)
   {
     // A new source becomes the active one: keep the traced display's source active, so
     // the inspector stays on it.
     pqActiveObjects& active = pqActiveObjects::instance();
     pqPipelineSource* traced = active.activeSource();
     pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
-    d.TraceSource = builder->createSource("sources", "RaystageRayTrace", d.Display->getServer());
+    d.Traced.Source = builder->createSource("sources", "RaystageRayTrace", d.Display->getServer());
     active.setActiveSource(traced);
   }
-  if (!d.TraceSource)
+  if (!d.Traced.Source)
   {
     this->setStatus("Could not create the Raystage Ray Trace source.");
     return;
   }
-  vtkSMProxy* source = d.TraceSource->getProxy();
+  vtkSMProxy* source = d.Traced.Source->getProxy();
   vtkSMPropertyHelper(source, "TraceText").Set(text.toUtf8().constData());
   source->UpdateVTKObjects();
-  d.TraceSource->updatePipeline();
-  d.TraceSource->setModifiedState(pqProxy::UNMODIFIED);
+  d.Traced.Source->updatePipeline();
+  d.Traced.Source->setModifiedState(pqProxy::UNMODIFIED);
   const int samples = std::max(0, static_cast<int>(text.count('\n')) - 1 -
       static_cast<int>(text.count("\n# ")));
   this->showTraceViews();
   d.TraceStatus->setText(QString("Traced: %1 samples in \"%2\", shown in %3.")
                            .arg(samples)
-                           .arg(d.TraceSource->getSMName())
+                           .arg(d.Traced.Source->getSMName())
                            .arg(this->traceViewNames()));
 }
 
 void pqRaystageInspector::showTraceViews()
 {
   pqInternals& d = *this->Internals;
-  if (!d.TraceSource || !d.View)
+  if (!d.Traced.Source || !d.View)
   {
     return;
   }
-  if (!d.TraceTable || !d.TraceChart)
+  if (!d.Traced.Table || !d.Traced.Chart)
   {
     // Making views changes the active view: keep the traced display's, so the
     // inspector stays on it.
@@ -902,7 +906,7 @@ void pqRaystageInspector::showTraceViews()
     active.setActiveView(traced);
     active.setActiveSource(source);
   }
-  for (pqView* view : { d.TraceTable.data(), d.TraceChart.data() })
+  for (pqView* view : { d.Traced.Table.data(), d.Traced.Chart.data() })
   {
     if (view)
     {
@@ -917,21 +921,21 @@ void pqRaystageInspector::createTraceViews()
   vtkSMViewProxy* renderView = d.View->getViewProxy();
   vtkSMViewLayoutProxy* layout = vtkSMViewLayoutProxy::FindLayout(renderView);
   int table = -1;
-  if (layout && !d.TraceTable && !d.TraceChart)
+  if (layout && !d.Traced.Table && !d.Traced.Chart)
   {
     // Beside the render view: its cell split, the table above the chart on the right.
     const int left = layout->SplitHorizontal(layout->GetViewLocation(renderView), 0.55);
     table = left >= 0 ? layout->SplitVertical(left + 1, 0.5) : -1;
   }
-  if (!d.TraceTable)
+  if (!d.Traced.Table)
   {
-    d.TraceTable = ShowInNewView(d.TraceSource, "SpreadSheetView", layout, table);
+    d.Traced.Table = ShowInNewView(d.Traced.Source, "SpreadSheetView", layout, table);
   }
-  if (!d.TraceChart)
+  if (!d.Traced.Chart)
   {
-    d.TraceChart = ShowInNewView(d.TraceSource, "XYChartView", layout, table < 0 ? -1 : table + 1);
+    d.Traced.Chart = ShowInNewView(d.Traced.Source, "XYChartView", layout, table < 0 ? -1 : table + 1);
     pqDataRepresentation* chart =
-      d.TraceChart ? d.TraceSource->getRepresentation(d.TraceChart) : nullptr;
+      d.Traced.Chart ? d.Traced.Source->getRepresentation(d.Traced.Chart) : nullptr;
     if (chart)
     {
       // Along the ray (T: entry 0, exit 1): the value, its opacity and what has accumulated.
@@ -953,10 +957,10 @@ QString pqRaystageInspector::traceViewNames() const
 {
   const pqInternals& d = *this->Internals;
   QStringList names;
-  for (pqView* view : { d.TraceTable.data(), d.TraceChart.data() })
+  for (pqView* view : { d.Traced.Table.data(), d.Traced.Chart.data() })
   {
     // Named when it shows the trace and has a place in a layout (is on screen).
-    pqDataRepresentation* shown = view ? d.TraceSource->getRepresentation(view) : nullptr;
+    pqDataRepresentation* shown = view ? d.Traced.Source->getRepresentation(view) : nullptr;
     if (shown && shown->isVisible() && vtkSMViewLayoutProxy::FindLayout(view->getViewProxy()))
     {
       names << QString("\"%1\"").arg(view->getSMName());
