@@ -1,15 +1,19 @@
 #include "RaystageTestUtilities.h"
 
+#include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
+#include "vtkSphereSource.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
@@ -25,6 +29,12 @@ ErrorWatcher::ErrorWatcher()
 {
   this->Callback->SetCallback(&ErrorWatcher::OnError);
   this->Callback->SetClientData(this);
+}
+
+ErrorWatcher::ErrorWatcher(vtkObject* object)
+  : ErrorWatcher()
+{
+  this->Watch(object);
 }
 
 ErrorWatcher::~ErrorWatcher() = default;
@@ -131,5 +141,100 @@ std::string ReadTestShader(const std::string& name)
   std::stringstream text;
   text << file.rdbuf();
   return text.str();
+}
+
+RaystageVolume MakeMarschnerLobbVolume(int n, double unitDistance)
+{
+  RaystageVolume v;
+  v.Image = MakeMarschnerLobb(n);
+  v.Property = MakeProperty(0.0, 1.0, unitDistance);
+  v.Mapper = vtkSmartPointer<vtkRaystageMapper>::New();
+  v.Mapper->SetInputData(v.Image);
+  v.Volume = MakeVolume(v.Mapper, v.Property);
+  return v;
+}
+
+vtkSmartPointer<vtkRenderWindow> MakeFloatScene(vtkVolume* volume, int width, int height,
+  double azimuth, double elevation, vtkRenderer** renderer)
+{
+  auto window = MakeWindow(width, height, renderer);
+  UseFloatFramebuffer(*renderer);
+  (*renderer)->AddVolume(volume);
+  FrameCamera(*renderer, azimuth, elevation);
+  return window;
+}
+
+vtkSmartPointer<vtkImageData> CaptureAlone(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume)
+{
+  renderer->RemoveAllViewProps();
+  renderer->AddVolume(volume);
+  FrameCameraFromFront(renderer, 30, 20);
+  return Capture(window);
+}
+
+SkippingOffAndOn CaptureSkippingOffAndOn(vtkRenderWindow* window, vtkRaystageMapper* mapper)
+{
+  SkippingOffAndOn frames;
+  mapper->EmptySpaceSkippingOff();
+  frames.Off = Capture(window);
+  frames.StatisticsOff = mapper->GetLastFrameStatistics();
+  mapper->EmptySpaceSkippingOn();
+  frames.On = Capture(window);
+  frames.StatisticsOn = mapper->GetLastFrameStatistics();
+  return frames;
+}
+
+WatchedScene::WatchedScene(int n, int size)
+  : Errors(this->Mapper)
+{
+  this->Window = RenderVolumeScene(this->Mapper, MakeMarschnerLobb(n), size, 30, 20);
+}
+
+InputScene::InputScene()
+{
+  this->Window = MakeWindow(200, 200, &this->Renderer);
+}
+
+vtkSmartPointer<vtkImageData> InputScene::Render(vtkImageData* image, double lo, double hi)
+{
+  this->Mapper->SetInputData(image);
+  this->Volume = MakeVolume(this->Mapper, MakeProperty(lo, hi, 0.1));
+  this->Renderer->RemoveAllViewProps();
+  this->Renderer->AddVolume(this->Volume);
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  camera->SetPosition(0, 0, 5);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->Azimuth(25);
+  camera->Elevation(15);
+  this->Renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+  return Capture(this->Window);
+}
+
+vtkSmartPointer<vtkFloatArray> MakeConstantArray(
+  const char* name, int components, vtkIdType tuples, float value)
+{
+  auto values = vtkSmartPointer<vtkFloatArray>::New();
+  values->SetName(name);
+  values->SetNumberOfComponents(components);
+  values->SetNumberOfTuples(tuples);
+  values->FillValue(value);
+  return values;
+}
+
+vtkSmartPointer<vtkActor> MakeSphereActor(
+  double x, double y, double z, double radius, int resolution)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(x, y, z);
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
 }
 } // namespace raystage_test

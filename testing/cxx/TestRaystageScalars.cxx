@@ -4,6 +4,7 @@
 // NaN/Inf, the error messages of bad input, RaystageProxyGeometry's Tight
 // giving exactly the planes of the shared visible-blocks path, and its block
 // grids read from slabs of the array equal to those of the normalised copy.
+#include "RaystageChecks.h"
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRaystageScalars.h"
 #include "vtkRaystageVisibleBlocks.h"
@@ -20,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkShortArray.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -32,11 +34,7 @@
 
 namespace
 {
-int Check(bool ok, const std::string& what)
-{
-  std::printf("%s: %s\n", what.c_str(), ok ? "ok" : "FAILED");
-  return ok ? 0 : 1;
-}
+using raystage_checks::Check;
 
 // What vtkRaystageMapper::UploadVolume computed before vtkRaystageScalars:
 // GetComponent per tuple, floats (doubles for the types float cannot hold: double,
@@ -194,13 +192,22 @@ int TestErrors()
 {
   int failures = 0;
   vtkNew<vtkImageData> empty;
-  failures += ExpectError("empty image", SelectError(empty, -1, 0), "Raystage: the input image is empty.");
+  failures += ExpectError("empty image", SelectError(empty, -1, 0),
+    "Raystage: the input image is empty (0 x 0 x 0 points, extent 0 -1 0 -1 0 -1); nothing is "
+    "drawn.");
   failures += ExpectError("2D image", SelectError(MakeImage(5, 5, 1, 1), -1, 0),
     "Raystage renders 3D images; the input has dimensions 5 x 5 x 1.");
   vtkNew<vtkImageData> noScalars;
   noScalars->SetDimensions(4, 4, 4);
   failures += ExpectError(
     "no scalars", SelectError(noScalars, -1, 0), "Raystage: the input has no point scalars to render.");
+  vtkNew<vtkStringArray> names;
+  names->SetName("names");
+  names->SetNumberOfValues(64);
+  noScalars->GetPointData()->AddArray(names);
+  failures += ExpectError("only a string array", SelectError(noScalars, -1, 0),
+    "Raystage: the input has no numeric point array to render; not numbers: 'names' "
+    "(vtkStringArray). Add a numeric point array (e.g. with vtkArrayCalculator) and choose it.");
   vtkNew<vtkImageData> cells;
   cells->SetDimensions(4, 4, 4);
   vtkNew<vtkFloatArray> cellValues;
@@ -408,11 +415,6 @@ int TestTightPlanes()
 
 int TestRaystageScalars(int, char*[])
 {
-  int failures = TestTypes();
-  failures += TestNonFinite();
-  failures += TestErrors();
-  failures += TestTightPlanes();
-  failures += TestGridsFromArray();
-  std::printf("%s\n", failures == 0 ? "PASSED" : "FAILED");
-  return failures == 0 ? 0 : 1;
+  return raystage_checks::RunTest(
+    { TestTypes, TestNonFinite, TestErrors, TestTightPlanes, TestGridsFromArray }, "PASSED");
 }

@@ -17,6 +17,8 @@
 //   crossing (raystage::ReferenceOpacityCrossing, as cxx.TestRaystageDepth), and
 //   (WriteDepth on) equals the depth buffer the frame wrote.
 // - WriteStages writes 9 EXR + 9 PNG files; the EXR reads back equal.
+#include "RaystageChecks.h"
+#include "RaystageReferenceView.h"
 #include "RaystageTestUtilities.h"
 #include "vtkRaystageReferenceUtilities.h"
 #include "vtkRaystageStageFiles.h"
@@ -25,7 +27,6 @@
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
 #include "vtkRaystageEntryExitProvider.h"
 #include "vtkRaystageMapper.h"
@@ -64,11 +65,7 @@ size_t Pixels(vtkRaystageMapper* mapper)
   return static_cast<size_t>(dims[0]) * dims[1];
 }
 
-int Fail(const char* what)
-{
-  std::printf("FAILED: %s\n", what);
-  return 1;
-}
+using raystage_checks::Fail;
 
 int CheckNamesAndEmpty(vtkRaystageMapper* mapper)
 {
@@ -249,14 +246,8 @@ int CheckDepthAgainstReference(vtkRaystageMapper* mapper, vtkImageData* image, v
   {
     return Fail(("reference transfer function: " + error).c_str());
   }
-  int dims[3];
-  image->GetDimensions(dims);
-  const raystage::ReferenceVolume values =
-    ref::MakeVolume(dims, image->GetPointData()->GetScalars(), false, 0);
-  vtkNew<vtkMatrix4x4> textureToWorld;
-  vtkRaystageProxyGeometry::ComputeTextureToData(image, textureToWorld);
-  const raystage::ReferenceCamera refCamera = ref::MakeCamera(camera, size, size, textureToWorld);
-  const glm::dvec3 toIndex(dims[0] - 1, dims[1] - 1, dims[2] - 1);
+  const raystage_test::ReferenceView view =
+    raystage_test::MakeReferenceView(image, camera, size, size);
   const double stepVoxels = 1.0 / mapper->GetSamplingRate();
   const float* depth = Texels(mapper, Mapper::STAGE_DEPTH);
   int both = 0, disagree = 0, beyondStep = 0;
@@ -267,16 +258,13 @@ int CheckDepthAgainstReference(vtkRaystageMapper* mapper, vtkImageData* image, v
     {
       const float* d = depth + 4 * (static_cast<size_t>(y) * size + x);
       glm::dvec3 expected;
-      const bool cpu = raystage::ReferenceOpacityCrossing(
-        values, tf, refCamera, x, y, mapper->GetDepthThreshold(), 16.0, expected);
+      const bool cpu = raystage::ReferenceOpacityCrossing(view.Values, tf, view.Camera, x, y,
+        mapper->GetDepthThreshold(), 16.0, expected);
       const bool gpu = d[3] > 0.5f;
       disagree += gpu != cpu ? 1 : 0;
       if (gpu && cpu)
       {
-        const glm::dvec4 ndc((x + 0.5) / size * 2.0 - 1.0, (y + 0.5) / size * 2.0 - 1.0,
-          2.0 * d[0] - 1.0, 1.0);
-        const glm::dvec4 h = refCamera.ClipToTexture * ndc;
-        const double steps = glm::length((glm::dvec3(h) / h.w - expected) * toIndex) / stepVoxels;
+        const double steps = view.Steps(view.DepthToTexture(x, y, d[0]), expected, stepVoxels);
         ++both;
         maxSteps = std::max(maxSteps, steps);
         beyondStep += steps > 1.0 ? 1 : 0;
@@ -318,19 +306,17 @@ int CheckDepthAgainstBuffer(vtkRaystageMapper* mapper, vtkRenderWindow* window, 
 int CheckDepth()
 {
   constexpr int size = 200;
-  auto image = raystage_test::MakeMarschnerLobb(41);
-  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.3);
-  vtkNew<vtkRaystageMapper> mapper;
-  mapper->SetInputData(image);
-  auto volume = raystage_test::MakeVolume(mapper, property);
+  const auto ml = raystage_test::MakeMarschnerLobbVolume(41, 0.3);
+  vtkRaystageMapper* mapper = ml.Mapper;
   vtkRenderer* ren;
   auto window = raystage_test::MakeWindow(size, size, &ren);
   ren->SetBackground(0, 0, 0);
-  ren->AddVolume(volume);
+  ren->AddVolume(ml.Volume);
   raystage_test::FrameCamera(ren, 30, 20);
   mapper->CaptureStages();
   window->Render();
-  int failures = CheckDepthAgainstReference(mapper, image, volume, ren->GetActiveCamera(), size);
+  int failures = CheckDepthAgainstReference(
+    mapper, ml.Image, ml.Volume, ren->GetActiveCamera(), size);
   mapper->WriteDepthOn();
   mapper->CaptureStages();
   window->Render();
@@ -391,10 +377,7 @@ int CheckDenseScene()
   mapper->CollectStatisticsOn();
   auto volume = raystage_test::MakeVolume(mapper, property);
   vtkRenderer* ren;
-  auto window = raystage_test::MakeWindow(Width, Height, &ren);
-  ren->AddVolume(volume);
-  raystage_test::FrameCamera(ren, 30, 20);
-  raystage_test::UseFloatFramebuffer(ren);
+  auto window = raystage_test::MakeFloatScene(volume, Width, Height, 30, 20, &ren);
   int failures = CheckNamesAndEmpty(mapper);
   raystage::FloatImage frame;
   raystage_test::RenderFloat(ren, frame);
@@ -444,10 +427,7 @@ int CheckSparseScene()
   mapper->CollectStatisticsOn();
   auto volume = raystage_test::MakeVolume(mapper, property);
   vtkRenderer* ren;
-  auto window = raystage_test::MakeWindow(Width, Height, &ren);
-  ren->AddVolume(volume);
-  raystage_test::FrameCamera(ren, 30, 20);
-  raystage_test::UseFloatFramebuffer(ren);
+  auto window = raystage_test::MakeFloatScene(volume, Width, Height, 30, 20, &ren);
   mapper->CaptureStages();
   raystage::FloatImage frame;
   raystage_test::RenderFloat(ren, frame);
@@ -479,9 +459,6 @@ int CheckSparseScene()
 
 int TestRaystageStages(int, char*[])
 {
-  int failures = CheckDenseScene();
-  failures += CheckSparseScene();
-  failures += CheckDepth();
-  std::printf("%s\n", failures ? "FAILED" : "all stage checks passed");
-  return failures ? 1 : 0;
+  return raystage_checks::RunTest(
+    { CheckDenseScene, CheckSparseScene, CheckDepth }, "all stage checks passed");
 }

@@ -21,17 +21,30 @@ set(python_tests
   TestRaystageTransfer2DVsVolume)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
-foreach (test IN LISTS python_tests)
-  add_test(NAME python.${test}
-    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py"
-      --plugin "$<TARGET_FILE:Raystage>"
-      --baselines "${PROJECT_SOURCE_DIR}/testing/baselines"
-      --temp "${temporary}")
-  set_tests_properties(python.${test} PROPERTIES
+
+# What the tests of this folder share: raystage_testing.py on the Python path,
+# PASSED printed at the end and no traceback or error; further properties in ARGN.
+function (raystage_python_test_properties test)
+  set_tests_properties(${test} PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
     PASS_REGULAR_EXPRESSION "PASSED"
-    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError")
+    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
+    ${ARGN})
+endfunction ()
+
+# python.<test>: pvpython runs <test>.py with the plugin and the arguments after
+# ARGS, the test's further properties (as TIMEOUT 300) before them.
+function (raystage_add_pvpython_test test)
+  cmake_parse_arguments(PARSE_ARGV 1 test "" "" "ARGS")
+  add_test(NAME python.${test}
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py" --plugin "$<TARGET_FILE:Raystage>" ${test_ARGS})
+  raystage_python_test_properties(python.${test} ${test_UNPARSED_ARGUMENTS})
+endfunction ()
+
+foreach (test IN LISTS python_tests)
+  raystage_add_pvpython_test(${test}
+    ARGS --baselines "${PROJECT_SOURCE_DIR}/testing/baselines" --temp "${temporary}")
 endforeach ()
 
 # The same plugin under MPI: pvbatch on 2 ranks against the one-process baseline.
@@ -45,42 +58,26 @@ if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
       --plugin "$<TARGET_FILE:Raystage>"
       --baselines "${PROJECT_SOURCE_DIR}/testing/baselines"
       --temp "${temporary}" --ranks 2)
-  set_tests_properties(python.TestRaystageMPI PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
-    PASS_REGULAR_EXPRESSION "PASSED"
-    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
-    TIMEOUT 300)
+  raystage_python_test_properties(python.TestRaystageMPI TIMEOUT 300)
 endif ()
+
+# A pvpython test that renders its scene under pvbatch serially and on several
+# ranks (mpiexec) and compares the images; its files go to ${temporary}/<folder>.
+function (raystage_add_ranks_test test folder timeout)
+  raystage_add_pvpython_test(${test} TIMEOUT ${timeout}
+    ARGS --temp "${temporary}/${folder}"
+      --pvbatch "${PVBATCH_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}")
+endfunction ()
 
 # Every compositing mode on 1, 2 and 3 ranks (pvbatch under mpiexec): equal images.
 if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
-  add_test(NAME python.TestRaystageMPIModes
-    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageMPIModes.py"
-      --plugin "$<TARGET_FILE:Raystage>"
-      --temp "${temporary}/mpi-modes"
-      --pvbatch "${PVBATCH_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}")
-  set_tests_properties(python.TestRaystageMPIModes PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
-    PASS_REGULAR_EXPRESSION "PASSED"
-    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
-    TIMEOUT 900)
+  raystage_add_ranks_test(TestRaystageMPIModes mpi-modes 900)
 endif ()
 
 # Multi-component volumes (direct RGBA, luminance-alpha, independent components,
 # a separate opacity array) on 1, 2 and 3 ranks: equal images.
 if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
-  add_test(NAME python.TestRaystageMPIComponents
-    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageMPIComponents.py"
-      --plugin "$<TARGET_FILE:Raystage>"
-      --temp "${temporary}/mpi-components"
-      --pvbatch "${PVBATCH_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}")
-  set_tests_properties(python.TestRaystageMPIComponents PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
-    PASS_REGULAR_EXPRESSION "PASSED"
-    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
-    TIMEOUT 600)
+  raystage_add_ranks_test(TestRaystageMPIComponents mpi-components 600)
 endif ()
 
 # Client/server: a pvpython client against `mpiexec -np 2 pvserver`, which the
@@ -89,18 +86,10 @@ endif ()
 # does not deliver image data to a render server, even for its own Volume.)
 find_program(PVSERVER_EXECUTABLE NAMES pvserver)
 if (MPIEXEC_EXECUTABLE AND PVSERVER_EXECUTABLE)
-  add_test(NAME python.TestRaystageClientServer
-    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
-      "${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageClientServer.py"
-      --plugin "$<TARGET_FILE:Raystage>"
-      --temp "${temporary}" --ranks 2
+  raystage_add_pvpython_test(TestRaystageClientServer TIMEOUT 240
+    ARGS --temp "${temporary}" --ranks 2
       --pvpython "${PVPYTHON_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}"
       --pvserver "${PVSERVER_EXECUTABLE}")
-  set_tests_properties(python.TestRaystageClientServer PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
-    PASS_REGULAR_EXPRESSION "PASSED"
-    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
-    TIMEOUT 240)
 endif ()
 
 # The GUI itself: paraview runs a script and exits (the plugin, its panel and a render).

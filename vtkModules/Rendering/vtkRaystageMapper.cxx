@@ -34,7 +34,7 @@ std::string TextOrEmpty(const char* text)
 } // namespace
 
 vtkRaystageMapper::vtkRaystageMapper()
-  : Internals(new vtkInternals(this))
+  : Internals(new vtkRaystageMapperInternals(this))
 {
   this->SetNumberOfInputPorts(2);
   this->SetGradientArrayName("Gradient");
@@ -268,6 +268,13 @@ double* vtkRaystageMapper::GetBounds()
       std::to_string(o[0]) + ", " + std::to_string(o[1]) + ", " + std::to_string(o[2]) +
       "; spacing " + std::to_string(s[0]) + ", " + std::to_string(s[1]) + ", " +
       std::to_string(s[2]) + "); nothing is drawn.");
+  }
+  // A box the camera culls before Render (smaller than its near plane allows) says why here.
+  auto* input = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+  const std::string geometry = input ? vtkRaystageScalars::CheckGeometry(input) : std::string();
+  if (!geometry.empty())
+  {
+    this->Internals->Messages.Error(geometry);
   }
   return bounds;
 }
