@@ -13,12 +13,14 @@
 #include "pqDataRepresentation.h"
 #include "pqView.h"
 
+#include "vtkLogger.h"
 #include "vtkSMProxy.h"
 
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QImage>
@@ -181,11 +183,14 @@ QWidget* pqRaystageInspector::buildImagesTab()
   QObject::connect(d.Thumbnails, &pqRaystageStageGrid::stageSelected, this,
     [this](int stage)
     {
+      this->Internals->Stages.ensureFull(this->Internals->Display, stage); // enlarged: full floats
       this->selectStage(stage);
       this->scrollToShow(this->Internals->StageView);
     });
   QObject::connect(
     d.StageView, &pqRaystageStageView::pixelClicked, this, &pqRaystageInspector::tracePixel);
+  QObject::connect(d.StageView, &pqRaystageStageView::fullImageNeeded, this,
+    &pqRaystageInspector::showFullStage);
   return d.Images;
 }
 
@@ -279,8 +284,14 @@ void pqRaystageInspector::capture()
     return;
   }
   pqRaystageStageCapture::request(d.Display);
+  QElapsedTimer timer;
+  timer.start();
   this->renderView();
+  const double renderMilliseconds = timer.nsecsElapsed() * 1e-6;
   d.ShaderView->refresh(sub);
+  // Client/server: the stages as large as they are shown (issue 24).
+  d.Stages.setShownSizes(
+    pqRaystageStageGrid::ThumbnailSize - 2, d.Selected, d.StageView->enlargedSide());
   QString status, transfer;
   const bool read = d.Stages.read(d.Display, status, transfer);
   if (!status.isEmpty())
@@ -295,6 +306,8 @@ void pqRaystageInspector::capture()
   {
     this->updateImages();
   }
+  vtkLogF(INFO, "Raystage Inspector: capture %d shown in %.1f ms (its render %.1f ms).",
+    d.Stages.captureCount(), timer.nsecsElapsed() * 1e-6, renderMilliseconds);
 }
 
 raystage::StageChannel pqRaystageInspector::channel() const
@@ -316,6 +329,15 @@ void pqRaystageInspector::selectStage(int stage)
   pqInternals& d = *this->Internals;
   d.Selected = stage;
   d.StageView->setStage(stage, &d.Stages.stage(stage), this->channel());
+}
+
+void pqRaystageInspector::showFullStage(int stage)
+{
+  pqInternals& d = *this->Internals;
+  if (d.Stages.ensureFull(d.Display, stage) && stage == d.Selected)
+  {
+    this->selectStage(stage); // the full floats shown
+  }
 }
 
 void pqRaystageInspector::scrollToShow(QWidget* widget)
@@ -358,6 +380,7 @@ void pqRaystageInspector::exportStages()
   // The images of a capture of the export's own (gathered anew in client/server).
   d.Stages.forgetGathered();
   this->capture();
+  d.Stages.ensureFull(d.Display, -1); // client/server: every stage's full floats
   std::string error;
   if (!d.Stages.write(d.Display, folder.toStdString(), error))
   {

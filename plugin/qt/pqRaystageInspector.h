@@ -26,7 +26,12 @@
  * StageExportDirectory still writes on the server). "Trace pixel": a click in the enlarged
  * image sets the display's TracePixel, renders, and copies its LastRayTrace
  * into a "Raystage Ray Trace" source (vtkRaystageRayTraceTable; created once,
- * then updated) for the SpreadSheet and Line Chart views. The "Shader" tab
+ * then updated), shown in a SpreadSheet view and a Line Chart view (T against
+ * Scalar, ClassifiedA, AccumulatedA) beside the render view, made at the
+ * first trace (and again if closed). In client/server Capture and Auto
+ * refresh gather stages reduced to the thumbnails' size (the enlarged one to
+ * its shown size), full floats only for a stage enlarged, read out or traced,
+ * and for all on Export (issue 24). The "Shader" tab
  * shows the assembled fragment shader (FragmentShaderSource; the lines
  * "//RAYSTAGE::<Slot>: <file>" and "//RAYSTAGE::ResumeSkeleton" that bound
  * each module highlighted) and the last compile error the mapper reported.
@@ -81,6 +86,8 @@ private Q_SLOTS:
   void selectStage(int stage);
   /// A click in the enlarged image: traces that pixel when Trace pixel is on.
   void tracePixel(int x, int y);
+  /// Client/server: gathers a reduced stage's full floats (read out, clicked) and shows them.
+  void showFullStage(int stage);
 
 private:
   Q_DISABLE_COPY(pqRaystageInspector)

@@ -7,7 +7,12 @@
  * the ray (vtkRaystageMapper::TracePixel); after that render copyTraceIntoSource
  * copies the display's LastRayTrace into the source's TraceText
  * (vtkRaystageRayTraceTable), creating the source on the display's server the
- * first time, then updating it, for the SpreadSheet and Line Chart views.
+ * first time, then updating it, and shows it in a SpreadSheet view and a Line
+ * Chart view (T against Scalar, ClassifiedA, AccumulatedA) beside the render
+ * view: the render view's cell split, the table above the chart on the right;
+ * made at the first trace (and again if closed), rendered after each trace.
+ * The active view and source stay the traced display's, so the inspector stays
+ * on it.
  */
 #ifndef pqRaystageRayTracer_h
 #define pqRaystageRayTracer_h
@@ -18,6 +23,7 @@
 
 class pqDataRepresentation;
 class pqPipelineSource;
+class pqView;
 class vtkSMProxy;
 
 class pqRaystageRayTracer : public QObject
@@ -45,7 +51,16 @@ public:
 private:
   Q_DISABLE_COPY(pqRaystageRayTracer)
 
+  /// The trace source in its SpreadSheet and Line Chart views beside `renderView`
+  /// (made once, again if closed), rendered after each trace.
+  void showTraceViews(pqView* renderView);
+  void createTraceViews(pqView* renderView);
+  /// The views that show the trace ("SpreadSheetView1" and "LineChartView1"), for the status.
+  QString traceViewNames() const;
+
   QPointer<pqPipelineSource> TraceSource;
+  QPointer<pqView> Table; // its SpreadSheet view
+  QPointer<pqView> Chart; // and its Line Chart view
 };
 
 #endif

@@ -13,6 +13,7 @@
 #include "vtkPVSession.h"
 #include "vtkSMProxy.h"
 
+#include <QByteArray>
 #include <QElapsedTimer>
 
 pqRaystageStageCapture::pqRaystageStageCapture()
@@ -69,8 +70,9 @@ bool pqRaystageStageCapture::readLocal(pqDataRepresentation* display, QString& s
       ? 1
       : 0;
   }
+  this->ShownCapture = mapper->GetStageCaptureCount();
   status = QString("Capture %1: %2 of %3 stage images.")
-             .arg(mapper->GetStageCaptureCount())
+             .arg(this->ShownCapture)
              .arg(read)
              .arg(stageCount());
   return read > 0;
@@ -79,38 +81,79 @@ bool pqRaystageStageCapture::readLocal(pqDataRepresentation* display, QString& s
 bool pqRaystageStageCapture::gather(
   pqDataRepresentation* display, QString& status, QString& transfer)
 {
+  // Capture and Auto refresh: only what the thumbnails and the enlarged image show
+  // (issue 24); full floats when a stage is enlarged, read out, traced or exported
+  // (ensureFull).
+  auto request = vtkSmartPointer<vtkPVRaystageStageInformation>::New();
+  request->SetAllStageRequests(this->ThumbnailSide);
+  request->SetStageRequest(this->SelectedStage, this->SelectedSide);
+  if (qgetenv("RAYSTAGE_INSPECTOR_GATHER") == "full")
+  {
+    request->SetAllStageRequests(vtkPVRaystageStageInformation::FullFloats); // as before, to measure
+  }
+  return this->gatherRequest(display, request, true, status, transfer);
+}
+
+bool pqRaystageStageCapture::ensureFull(pqDataRepresentation* display, int stage)
+{
+  if (!pqRaystageDisplayUtilities::isRemote(display) ||
+    (stage >= 0 && !this->Stages[stage].isReduced()))
+  {
+    return true;
+  }
+  auto request = vtkSmartPointer<vtkPVRaystageStageInformation>::New();
+  request->SetAllStageRequests(stage < 0 ? vtkPVRaystageStageInformation::FullFloats
+                                         : vtkPVRaystageStageInformation::NotSent);
+  request->SetStageRequest(stage, vtkPVRaystageStageInformation::FullFloats);
+  QString status, transfer;
+  if (!this->gatherRequest(display, request, false, status, transfer))
+  {
+    return false;
+  }
+  if (stage < 0)
+  {
+    this->Gathered = request; // what write writes
+  }
+  return true;
+}
+
+bool pqRaystageStageCapture::gatherRequest(pqDataRepresentation* display,
+  vtkPVRaystageStageInformation* gathered, bool shown, QString& status, QString& transfer)
+{
   vtkSMProxy* sub = pqRaystageDisplayUtilities::raystageSubProxy(display);
   if (!sub)
   {
     return false;
   }
   // Rank 0 of the server (RootOnly): the images of the frame this client shows.
-  auto gathered = vtkSmartPointer<vtkPVRaystageStageInformation>::New();
   QElapsedTimer timer;
   timer.start();
   sub->GatherInformation(gathered, vtkPVSession::RENDER_SERVER);
   const double milliseconds = timer.nsecsElapsed() * 1e-6;
-  this->Gathered = gathered;
   int read = 0;
+  bool reduced = false;
   for (int stage = 0; stage < stageCount(); ++stage)
   {
-    read += this->Stages[stage].copy(gathered->GetStageImage(stage), gathered->GetStageName(stage))
-      ? 1
-      : 0;
+    if (gathered->GetStageRequest(stage) != vtkPVRaystageStageInformation::NotSent)
+    {
+      read += this->Stages[stage].copyGathered(gathered, stage) ? 1 : 0;
+    }
+    reduced = reduced || gathered->GetStageRequest(stage) > 0;
   }
-  const int capture = gathered->GetCaptureCount();
+  this->ShownCapture = gathered->GetCaptureCount();
   status = QString("Capture %1: %2 of %3 stage images, gathered from the server "
                    "(rank 0 of %4).")
-             .arg(capture)
+             .arg(this->ShownCapture)
              .arg(read)
              .arg(stageCount())
              .arg(display->getServer()->getNumberOfPartitions());
-  transfer = QString("Gathered %1 bytes (%2 bytes of float RGBA) in %3 ms.")
+  transfer = QString("Gathered %1 bytes (%2 bytes of float RGBA%3) in %4 ms.")
                .arg(gathered->GetStreamBytes())
                .arg(gathered->GetPixelBytes())
+               .arg(reduced ? ", reduced to what the panel shows" : ", full floats")
                .arg(milliseconds, 0, 'f', 1);
-  vtkLogF(INFO, "Raystage Inspector: capture %d, %d of %d stages. %s", capture, read,
-    stageCount(), transfer.toUtf8().constData());
+  vtkLogF(INFO, "Raystage Inspector: capture %d, %d of %d stages (%s). %s", this->ShownCapture,
+    read, stageCount(), shown ? "display" : "full", transfer.toUtf8().constData());
   return read > 0;
 }
 
@@ -135,6 +178,13 @@ bool pqRaystageStageCapture::write(
   }
   error = "no stage images were gathered from the server";
   return false;
+}
+
+void pqRaystageStageCapture::setShownSizes(int thumbnailSide, int selected, int selectedSide)
+{
+  this->ThumbnailSide = thumbnailSide;
+  this->SelectedStage = selected;
+  this->SelectedSide = selectedSide;
 }
 
 void pqRaystageStageCapture::forgetGathered()

@@ -9,6 +9,14 @@
  * vtkSMProxy::GatherInformation on the Raystage sub-proxy), only when read after
  * a capture, never at a normal render. Either way every stage has its slot, so
  * the inspector's views do not depend on where the images came from.
+ *
+ * A read in client/server gathers only what the inspector shows (issue 24):
+ * every stage reduced to the thumbnails' size and the selected one to the size
+ * it is shown at (setShownSizes; the captured image's nearest pixels, with its
+ * full size carried). ensureFull gathers a stage's full floats when it is
+ * enlarged, read out or traced, and every stage's for a write (Export).
+ * RAYSTAGE_INSPECTOR_GATHER=full makes every read gather full floats, as before
+ * (to measure).
  */
 #ifndef pqRaystageStageCapture_h
 #define pqRaystageStageCapture_h
@@ -52,11 +60,27 @@ public:
 
   /**
    * Writes every stage as <name>.exr and <name>.png into `folder`: the local
-   * mapper's (raystage_toolkit::WriteStages) or, in client/server, the images
-   * gathered by the last read (raystage_toolkit::WriteStageImages). False, with
+   * mapper's (raystage_toolkit::WriteStages) or, in client/server, the full
+   * floats gathered by the last ensureFull(-1) (raystage_toolkit::WriteStageImages). False, with
    * `error` saying why, when nothing could be written.
    */
   bool write(pqDataRepresentation* display, const std::string& folder, std::string& error) const;
+
+  /**
+   * Client/server: what a read gathers: every stage reduced to at most
+   * `thumbnailSide` pixels along its longer side, stage `selected` to `selectedSide`.
+   */
+  void setShownSizes(int thumbnailSide, int selected, int selectedSide);
+
+  /**
+   * Client/server: gathers the full floats of stage `stage` unless it has them, or
+   * of every stage with -1 (kept for write). True when the stage has its full
+   * floats (always in a builtin session).
+   */
+  bool ensureFull(pqDataRepresentation* display, int stage);
+
+  /// The capture count of the last read (0 before any).
+  int captureCount() const { return this->ShownCapture; }
 
   /// Forgets the gathered images, so that a write uses only those of a later read.
   void forgetGathered();
@@ -67,10 +91,17 @@ public:
 private:
   bool readLocal(pqDataRepresentation* display, QString& status);
   bool gather(pqDataRepresentation* display, QString& status, QString& transfer);
+  /// Gathers what `request` asks for into the stages it carries; false when none was read.
+  bool gatherRequest(pqDataRepresentation* display, vtkPVRaystageStageInformation* request,
+    bool shown, QString& status, QString& transfer);
 
   std::vector<pqRaystageStageImage> Stages;
-  /// Client/server: the stages of the last read as gathered from the server (rank 0).
+  /// Client/server: every stage's full floats as last gathered for a write (Export).
   vtkSmartPointer<vtkPVRaystageStageInformation> Gathered;
+  int ShownCapture = 0;
+  int ThumbnailSide = 94;
+  int SelectedStage = -1;
+  int SelectedSide = 286;
 };
 
 #endif

@@ -1,8 +1,12 @@
 #include "pqRaystageStageImage.h"
 
+#include "vtkPVRaystageStageInformation.h"
+
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
+
+#include <algorithm>
 
 bool pqRaystageStageImage::copy(vtkImageData* image, const char* name)
 {
@@ -20,10 +24,20 @@ bool pqRaystageStageImage::copy(vtkImageData* image, const char* name)
   {
     return false;
   }
-  this->Width = dims[0];
-  this->Height = dims[1];
+  this->Width = this->FullWidth = dims[0];
+  this->Height = this->FullHeight = dims[1];
   this->RGBA.assign(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * rgba->GetNumberOfTuples());
   return true;
+}
+
+bool pqRaystageStageImage::copyGathered(vtkPVRaystageStageInformation* gathered, int stage)
+{
+  const bool copied = this->copy(gathered->GetStageImage(stage), gathered->GetStageName(stage));
+  int full[2];
+  gathered->GetStageFullSize(stage, full);
+  this->FullWidth = copied ? std::max(full[0], this->Width) : 0;
+  this->FullHeight = copied ? std::max(full[1], this->Height) : 0;
+  return copied;
 }
 
 raystage::ChannelRange pqRaystageStageImage::displayRange(raystage::StageChannel resolved) const

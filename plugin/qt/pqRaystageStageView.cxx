@@ -12,6 +12,8 @@
 #include <QPixmap>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace
 {
 /// The least side of the enlarged image; below it the inspector's images scroll.
@@ -97,6 +99,7 @@ private:
 struct pqRaystageStageView::pqInternals
 {
   const pqRaystageStageImage* Image = nullptr;
+  int Stage = 0;
   QLabel* EnlargedName = nullptr;
   EnlargedImage* Enlarged = nullptr;
   QLabel* Legend = nullptr;
@@ -146,12 +149,13 @@ void pqRaystageStageView::setStage(
 {
   pqInternals& d = *this->Internals;
   d.Image = image;
+  d.Stage = stage;
   d.Enlarged->setImage(image ? image->toQImage(channel) : QImage());
   d.EnlargedName->setText(
     QString("Enlarged: %1 (%2 x %3)")
       .arg(QString(vtkRaystageMapper::GetStageName(stage)).replace('_', ' '))
-      .arg(image ? image->Width : 0)
-      .arg(image ? image->Height : 0));
+      .arg(image ? image->FullWidth : 0)
+      .arg(image ? image->FullHeight : 0)); // the captured size, also while reduced
   this->updateLegend(channel);
 }
 
@@ -180,6 +184,7 @@ bool pqRaystageStageView::eventFilter(QObject* object, QEvent* event)
   else if (object == d.Enlarged && event->type() == QEvent::MouseButtonPress &&
     this->enlargedPixel(static_cast<QMouseEvent*>(event)->pos(), x, y))
   {
+    this->requestFullImage(); // the traced stage as floats; (x, y) is the captured pixel either way
     Q_EMIT this->pixelClicked(x, y);
   }
   return this->Superclass::eventFilter(object, event);
@@ -193,21 +198,38 @@ bool pqRaystageStageView::enlargedPixel(const QPoint& point, int& x, int& y) con
   {
     return false;
   }
+  // In the captured (full) image, also while a reduced one is shown.
   const QPoint p = point - shown.topLeft();
-  x = p.x() * d.Image->Width / shown.width();
-  y = d.Image->Height - 1 - p.y() * d.Image->Height / shown.height(); // row 0 at the bottom
+  x = p.x() * d.Image->FullWidth / shown.width();
+  y = d.Image->FullHeight - 1 - p.y() * d.Image->FullHeight / shown.height(); // row 0 at the bottom
   return true;
+}
+
+bool pqRaystageStageView::requestFullImage()
+{
+  pqInternals& d = *this->Internals;
+  if (d.Image && d.Image->isReduced())
+  {
+    Q_EMIT this->fullImageNeeded(d.Stage); // the inspector gathers it and shows it again
+  }
+  return d.Image && !d.Image->isReduced();
+}
+
+int pqRaystageStageView::enlargedSide() const
+{
+  const EnlargedImage* enlarged = this->Internals->Enlarged;
+  return std::max(MinimumEnlargedSize, std::max(enlarged->width(), enlarged->height())) - 2;
 }
 
 void pqRaystageStageView::showReadout(const QPoint& point)
 {
   pqInternals& d = *this->Internals;
   int x = 0, y = 0;
-  if (!this->enlargedPixel(point, x, y))
+  if (!this->enlargedPixel(point, x, y) || !this->requestFullImage())
   {
     return;
   }
-  const float* p = d.Image->pixel(x, y);
+  const float* p = d.Image->fullPixel(x, y);
   d.Readout->setText(QString("%1 (%2, %3): R %4  G %5  B %6  A %7")
                        .arg(QString::fromStdString(d.Image->Name))
                        .arg(x)

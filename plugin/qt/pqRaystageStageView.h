@@ -8,6 +8,11 @@
  * nearest pixel, aspect ratio kept. A click in it reports the stage image's
  * pixel (pixelClicked, row 0 at the bottom), which the inspector traces when
  * Trace pixel is on.
+ *
+ * In client/server the image may be a reduced one (issue 24): the caption says
+ * the captured size, a click and the readout are in the captured image's
+ * pixels, and before a readout or a click the view asks for the stage's full
+ * floats (fullImageNeeded), which the inspector gathers and shows.
  */
 #ifndef pqRaystageStageView_h
 #define pqRaystageStageView_h
@@ -35,7 +40,13 @@ public:
    */
   void setStage(int stage, const pqRaystageStageImage* image, raystage::StageChannel channel);
 
+  /// The longer side in pixels the enlarged image is shown at (what a reduced stage needs).
+  int enlargedSide() const;
+
 Q_SIGNALS:
+  /// Before a readout or a click: the shown stage's full floats are needed (while reduced).
+  void fullImageNeeded(int stage);
+
   /// A click in the enlarged image at the stage image's pixel (x, y), row 0 at the bottom.
   void pixelClicked(int x, int y);
 
@@ -49,6 +60,8 @@ private:
   /// The stage image pixel under a point of the enlarged image; false outside it.
   bool enlargedPixel(const QPoint& point, int& x, int& y) const;
   void showReadout(const QPoint& point);
+  /// Asks for the full floats of a reduced stage (fullImageNeeded); whether it has them now.
+  bool requestFullImage();
 
   struct pqInternals;
   std::unique_ptr<pqInternals> Internals;

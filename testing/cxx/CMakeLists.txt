@@ -57,6 +57,8 @@ list(APPEND plain_tests TestRaystageStageInformation)
 # array, a 2D function read past its edges).
 list(APPEND plain_tests TestRaystageUnrenderableInput TestRaystageIntegerShift
   TestRaystageExtremeSpacing TestRaystageTransferFunction2DEdges)
+# Issue 24: a 2D transfer function's box as stock Volume reads its opacity, settled with the reference.
+list(APPEND plain_tests TestRaystageTransferFunction2DOpacity)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)

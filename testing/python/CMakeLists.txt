@@ -16,7 +16,9 @@ set(python_tests
   TestRaystageRayTraceTable
   TestRaystageDepthProperty
   TestRaystageStages
-  TestRaystagePythonModule)
+  TestRaystagePythonModule
+  TestRaystageTransfer2DSwitch
+  TestRaystageTransfer2DVsVolume)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 
