@@ -122,4 +122,16 @@ vtkSmartPointer<vtkImageData> MakeTransferFunction2D(
   }
   return function;
 }
+void SetUnitTransferFunction2D(vtkVolumeProperty* property, const UnitTransferFunction2DFill& fill)
+{
+  const int n = 256;
+  auto function = MakeTransferFunction2D(n, n, [&](int i, int j, float rgba[4]) {
+    double c[4] = { 0, 0, 0, 0 };
+    fill(i / (n - 1.0), j / (n - 1.0), c);
+    std::copy(c, c + 4, rgba);
+  });
+  function->SetSpacing(1.0 / n, 0.1 / n, 1.0);
+  property->SetTransferFunction2D(function);
+  property->SetTransferFunctionModeTo2D();
+}
 } // namespace raystage_toolkit

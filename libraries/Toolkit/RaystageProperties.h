@@ -55,6 +55,15 @@ using TransferFunction2DFill = std::function<void(int i, int j, float rgba[4])>;
  */
 vtkSmartPointer<vtkImageData> MakeTransferFunction2D(
   int width, int height, const TransferFunction2DFill& fill);
+/// Sets the RGBA at (value, gradient) in [0, 1]^2 of a unit-square 2D transfer function.
+using UnitTransferFunction2DFill = std::function<void(double value, double gradient, double rgba[4])>;
+
+/**
+ * A 256 x 256 2D transfer function filled at its pixels' fractions of [0, 1]
+ * on each axis, made for a gradient range of 0.1 (its spacing; origin and
+ * spacing are read by no ray caster), set as the property's, in 2D mode.
+ */
+void SetUnitTransferFunction2D(vtkVolumeProperty* property, const UnitTransferFunction2DFill& fill);
 } // namespace raystage_toolkit
 
 #endif

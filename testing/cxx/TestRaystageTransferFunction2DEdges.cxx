@@ -94,15 +94,7 @@ vtkSmartPointer<vtkVolumeProperty> MakeBaseProperty()
 // range of 0.1 (origin and spacing, which no ray caster reads), set as the property's.
 void SetFunction2D(vtkVolumeProperty* property, const std::function<void(double, double, double*)>& fill)
 {
-  const int n = 256;
-  auto function = raystage_toolkit::MakeTransferFunction2D(n, n, [&](int i, int j, float rgba[4]) {
-    double c[4] = { 0, 0, 0, 0 };
-    fill(i / (n - 1.0), j / (n - 1.0), c);
-    std::copy(c, c + 4, rgba);
-  });
-  function->SetSpacing(1.0 / n, 0.1 / n, 1.0);
-  property->SetTransferFunction2D(function);
-  property->SetTransferFunctionModeTo2D();
+  raystage_toolkit::SetUnitTransferFunction2D(property, fill);
 }
 } // namespace
 

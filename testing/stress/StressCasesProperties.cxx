@@ -134,15 +134,7 @@ Scene MakeTf2dScene()
 void SetTransferFunction2D(
   Scene& scene, const std::function<void(double, double, double[4])>& fill)
 {
-  const int n = 256;
-  auto function = raystage_toolkit::MakeTransferFunction2D(n, n, [&](int i, int j, float rgba[4]) {
-    double c[4] = { 0, 0, 0, 0 };
-    fill(i / (n - 1.0), j / (n - 1.0), c);
-    std::copy(c, c + 4, rgba);
-  });
-  function->SetSpacing(1.0 / n, 0.1 / n, 1.0);
-  scene.Property->SetTransferFunction2D(function);
-  scene.Property->SetTransferFunctionModeTo2D();
+  raystage_toolkit::SetUnitTransferFunction2D(scene.Property, fill);
   scene.Mapper->SetClassificationMode(vtkRaystageMapper::TRANSFER_FUNCTION_2D);
 }
 } // namespace
