@@ -195,12 +195,16 @@
           <Entry value="1" text="Lambert" />
           <Entry value="2" text="Phong" />
           <Entry value="3" text="BlinnPhong" />
+          <Entry value="4" text="Stock" />
         </EnumerationDomain>
         <Documentation>
           Local illumination with the display's Ambient, Diffuse, Specular,
           SpecularPower and the view's lights, in the compositing modes that shade
-          (DVR, ISO, MIDA). This is Raystage's only shading switch: the Volume
-          representation's Shade does not apply.
+          (DVR, ISO, MIDA). Stock is VTK's stock lighting model, as the Volume
+          representation draws it (its own gradient: GradientMode does not apply).
+          With None, the display's Shade lights DVR and ISO with Stock, as Shade
+          lights the Volume representation; another choice lights the volume in
+          Shade's place (and says so once).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CompositingMode"

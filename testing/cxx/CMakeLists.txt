@@ -53,6 +53,8 @@ list(APPEND plain_tests TestRaystageMultiComponent)
 list(APPEND plain_tests TestRaystageStages)
 # Issue 12: the stage images carried to a client (vtkPVRaystageStageInformation, WriteStageImages).
 list(APPEND plain_tests TestRaystageStageInformation)
+# Issue 21: the property's Shade lights the volume with VTK's stock model, as the stock mapper.
+list(APPEND plain_tests TestRaystageStockShading TestRaystageStockShadingRealData)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -86,6 +88,7 @@ foreach (test IN LISTS plain_tests)
 endforeach ()
 set_tests_properties(cxx.TestRaystageRealData PROPERTIES SKIP_RETURN_CODE 125)
 set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_CODE 125)
+set_tests_properties(cxx.TestRaystageStockShadingRealData PROPERTIES SKIP_RETURN_CODE 125)
 
 # The math core alone: no VTK, no GL.
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx

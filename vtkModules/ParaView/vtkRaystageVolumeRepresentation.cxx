@@ -257,8 +257,6 @@ void vtkRaystageVolumeRepresentation::ReportIgnoredSettings()
   this->ReportOnce("BlendMode",
     this->VolumeMapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND,
     "BlendMode is ignored by Raystage: use CompositingMode.");
-  this->ReportOnce("Shade", this->Property->GetShade() != 0,
-    "Shade is ignored by Raystage: use ShadingMode.");
   this->ReportOnce("VolumeAnisotropy", this->Property->GetScatteringAnisotropy() != 0.0,
     "VolumeAnisotropy is ignored by Raystage.");
   this->ReportOnce("ColorArray2", this->UseTransfer2D && !this->UseGradientForTransfer2D,

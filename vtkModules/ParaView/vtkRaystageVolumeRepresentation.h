@@ -8,15 +8,18 @@
  * Specular / SpecularPower, IsosurfaceValues, TransferFunction2D, ...) is
  * reused as is: it fills the vtkVolumeProperty that vtkRaystageMapper reads.
  * The mapper's own settings (sampling, the ray-traversal modules, the per-slot
- * GLSL overrides) are forwarded. The volume representation's BlendMode and
- * Shade do not apply: CompositingMode and ShadingMode are Raystage's switches
- * (ParaView's panel hides BlendMode and Shade for Raystage). Input port 1 takes
+ * GLSL overrides) are forwarded. The volume representation's BlendMode does
+ * not apply: CompositingMode is Raystage's switch (ParaView's panel hides
+ * BlendMode and Shade for Raystage). Shade, set on the Volume representation or
+ * from a script, lights DVR and ISO with VTK's stock model (the mapper's Stock
+ * shading, chosen while ShadingMode is None), with the display's Ambient,
+ * Diffuse, Specular, SpecularPower and the view's lights. Input port 1 takes
  * an optional proxy geometry (a RaystageProxyGeometry output from the pipeline
  * browser).
  *
  * Settings of the volume representation that Raystage does not read are
  * reported once each, with a warning naming what to use instead, when a
- * render finds them set (BlendMode, Shade, VolumeAnisotropy, a second array
+ * render finds them set (BlendMode, VolumeAnisotropy, a second array
  * for the 2D transfer function, global illumination); the warning comes again
  * only after the setting was cleared and set anew. A display without a colour
  * array (Solid Color) draws nothing and says so once. Cropping (UseCropping,

@@ -55,6 +55,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageStageCapture
     vtkRaystageStageCapturePass
     vtkRaystageStatisticsPass
+    vtkRaystageStockLighting
     vtkRaystageTracePass
     vtkRaystageVolumeTexture
     vtkRaystageVolumeUpload

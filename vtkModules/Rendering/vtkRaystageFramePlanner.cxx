@@ -11,6 +11,7 @@
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRaystageRayCaster.h"
 #include "vtkRaystageScalars.h"
+#include "vtkRaystageStockLighting.h"
 #include "vtkRaystageVolumeUpload.h"
 
 #include "vtkCamera.h"
@@ -57,6 +58,20 @@ double UsableUnitDistance(vtkVolumeProperty* property, std::string& note)
       " is not a positive length; using 1. ";
   }
   return usable;
+}
+
+// VTK's stock lighting takes every light switched on; its module, at most MaxLights.
+void NoteStockLights(const vtkRaystageFrame& frame, const vtkRaystageFramePlan& plan,
+  std::string& note)
+{
+  using vtkRaystageStockLighting::MaxLights;
+  const vtkRaystageModule* shading = plan.Config.Get(Slot::Shading);
+  const int lights = vtkRaystageStockLighting::CountLights(frame.Renderer).Count;
+  if (shading && shading->Mode == vtkRaystageModes::STOCK && lights > MaxLights)
+  {
+    note += "Raystage: " + std::to_string(lights) + " lights are switched on; the Stock "
+      "shading takes the first " + std::to_string(MaxLights) + " (positional ones first). ";
+  }
 }
 } // namespace
 
@@ -137,6 +152,7 @@ bool vtkRaystageFramePlanner::PlanModules(const vtkRaystageFrame& frame,
 {
   plan.Config = vtkRaystageModuleChoice::Choose(
     settings.Modules, frame.Image, frame.Volume->GetProperty(), note);
+  NoteStockLights(frame, plan, note);
   const vtkRaystageModule* compositing = plan.Config.Get(Slot::Compositing);
   // Pieces combined by a rule other than "over" draw accumulators: no depth.
   plan.WritesDepth = settings.WriteDepth &&

@@ -132,6 +132,8 @@ public:
   ///@{
   /// The ray-traversal modules: the enums, or the Mode of a module added with
   /// vtkRaystageModules::Register. A mode no module of the slot has is refused.
+  /// With ShadingMode SHADING_NONE the property's Shade (ShadeOn) lights DVR and
+  /// ISO with STOCK: VTK's stock lighting, as vtkOpenGLGPUVolumeRayCastMapper's.
   void SetGradientMode(int mode);
   vtkGetMacro(GradientMode, int);
   void SetClassificationMode(int mode);

@@ -50,10 +50,11 @@ public:
 
   enum ShadingModeType
   {
-    SHADING_NONE = 0, ///< emission only (default)
+    SHADING_NONE = 0, ///< emission only (default); the property's Shade chooses STOCK
     LAMBERT = 1,
     PHONG = 2,
-    BLINN_PHONG = 3
+    BLINN_PHONG = 3,
+    STOCK = 4 ///< VTK's stock lighting model, as vtkOpenGLGPUVolumeRayCastMapper's (shading/stock)
   };
 
   enum CompositingModeType

@@ -46,6 +46,46 @@ const vtkRaystageModule* ChooseComponentClassification(
   return components;
 }
 
+// Shading only where the compositing shades. The volume property's Shade
+// lights DVR and ISO (the stock mapper's composite and isosurface blends)
+// with VTK's stock model unless ShadingMode names another model.
+const vtkRaystageModule* ChooseShading(const vtkRaystageModuleSettings& settings,
+  const vtkRaystageModule* compositing, vtkVolumeProperty* property, std::string& note)
+{
+  const vtkRaystageModule* none =
+    vtkRaystageModules::Find(Slot::Shading, vtkRaystageModes::SHADING_NONE);
+  if (!compositing->Shades)
+  {
+    return none;
+  }
+  const vtkRaystageModule* chosen = Chosen(settings, Slot::Shading);
+  const bool shade = property && property->GetShade() && compositing->LitByPropertyShade;
+  if (chosen->Mode == vtkRaystageModes::SHADING_NONE)
+  {
+    return shade ? vtkRaystageModules::Find(Slot::Shading, vtkRaystageModes::STOCK) : none;
+  }
+  if (shade && chosen->Mode != vtkRaystageModes::STOCK)
+  {
+    note += "Raystage: the volume property's Shade is ignored while ShadingMode is " +
+      chosen->Name + ", which lights the volume with its own model; with ShadingMode None, "
+      "Shade lights it as VTK's stock mapper does. ";
+  }
+  return chosen;
+}
+
+// Lighting that the stock model does per component, Raystage once for the mixed colour.
+void NoteComponentLighting(const vtkRaystageModuleSettings& settings,
+  const vtkRaystageModule* shading, std::string& note)
+{
+  if (settings.Components > 1 && settings.IndependentComponents &&
+    shading->Mode != vtkRaystageModes::SHADING_NONE)
+  {
+    note += "Raystage: " + shading->Name + " shading lights independent components once, "
+      "after they are mixed, with component 0's gradient, Ambient, Diffuse, Specular and "
+      "SpecularPower (the stock mapper lights each component with its own). ";
+  }
+}
+
 // A gradient is compiled in only when a module (or a user's text) reads one.
 const vtkRaystageModule* ChooseGradient(const vtkRaystageModuleSettings& settings,
   const vtkRaystageShaderConfiguration& config, vtkImageData* image, std::string& note)
@@ -98,8 +138,8 @@ vtkRaystageShaderConfiguration vtkRaystageModuleChoice::Choose(
       : ChooseClassification(settings, property, note));
   // Shading (and the user's shading text) only where the compositing shades.
   const bool shades = compositing->Shades;
-  config.Set(Slot::Shading,
-    shades ? Chosen(settings, Slot::Shading) : vtkRaystageModules::Find(Slot::Shading, vtkRaystageModes::SHADING_NONE));
+  config.Set(Slot::Shading, ChooseShading(settings, compositing, property, note));
+  NoteComponentLighting(settings, config.Get(Slot::Shading), note);
   config.Overrides = settings.Overrides;
   if (!shades)
   {

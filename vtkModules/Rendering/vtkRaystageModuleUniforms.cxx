@@ -54,14 +54,18 @@ void SetLights(vtkShaderProgram* program, vtkRenderer* ren)
 }
 } // namespace
 
-void vtkRaystageModuleUniforms::SetLighting(
-  vtkShaderProgram* program, const vtkRaystageUniformContext& context)
+void vtkRaystageModuleUniforms::SetMaterial(vtkShaderProgram* program, vtkVolumeProperty* property)
 {
-  vtkVolumeProperty* property = context.Property;
   program->SetUniformf("in_ambient", static_cast<float>(property->GetAmbient()));
   program->SetUniformf("in_diffuse", static_cast<float>(property->GetDiffuse()));
   program->SetUniformf("in_specular", static_cast<float>(property->GetSpecular()));
   program->SetUniformf("in_specularPower", static_cast<float>(property->GetSpecularPower()));
+}
+
+void vtkRaystageModuleUniforms::SetLighting(
+  vtkShaderProgram* program, const vtkRaystageUniformContext& context)
+{
+  SetMaterial(program, context.Property);
   SetLights(program, context.Renderer);
 }
 

@@ -5,6 +5,7 @@
 #ifndef vtkRaystageModuleUniforms_h
 #define vtkRaystageModuleUniforms_h
 
+class vtkImageData;
 class vtkMatrix4x4;
 class vtkRenderer;
 class vtkShaderProgram;
@@ -16,6 +17,9 @@ struct vtkRaystageUniformContext
   vtkRenderer* Renderer = nullptr;
   vtkVolumeProperty* Property = nullptr;
   const double* DataRange = nullptr; ///< the range the volume's values are normalised over
+  vtkImageData* Image = nullptr;            ///< the image drawn (its dimensions and spacing)
+  vtkMatrix4x4* TextureToWorld = nullptr;   ///< texture -> data -> world
+  vtkMatrix4x4* PropMatrix = nullptr;       ///< the volume prop's matrix (data -> world)
 };
 
 namespace vtkRaystageModuleUniforms
@@ -94,6 +98,9 @@ constexpr int MaxLights = 8;
 
 /// How many of the property's isosurface values ISO compositing uses.
 int UsedIsoValueCount(vtkVolumeProperty* property);
+
+/// in_ambient, in_diffuse, in_specular, in_specularPower: the property's (component 0).
+void SetMaterial(vtkShaderProgram* program, vtkVolumeProperty* property);
 
 /// The shading modules: in_ambient, in_diffuse, in_specular, in_specularPower and the lights.
 void SetLighting(vtkShaderProgram* program, const vtkRaystageUniformContext& context);

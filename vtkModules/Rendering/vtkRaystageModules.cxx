@@ -6,6 +6,7 @@
 #include "vtkRaystageResources.h"
 #include "vtkRaystageShaderFolder.h"
 #include "vtkRaystageShaderLibrary.h"
+#include "vtkRaystageStockLighting.h"
 
 #include <algorithm>
 #include <deque>
@@ -50,6 +51,7 @@ public:
   Record& ReadsRayEnds() { return this->M.ReadsRayEnds = true, *this; }
   Record& BoundedByBlockGradients() { return this->M.BoundedByBlockGradients = true, *this; }
   Record& Shades() { return this->M.Shades = true, *this; }
+  Record& LitByPropertyShade() { return this->M.LitByPropertyShade = true, *this; }
   Record& ExactWithoutInvisibleSamples() { return this->M.ExactWithoutInvisibleSamples = true, *this; }
   Record& TerminatesEarly() { return this->M.TerminatesEarly = true, *this; }
   Record& HasDepth() { return this->M.HasDepth = true, *this; }
@@ -124,6 +126,9 @@ std::deque<vtkRaystageModule> ClassificationsAndShadings()
     Lit(M::LAMBERT, "Lambert", "shading/lambert"),
     Lit(M::PHONG, "Phong", "shading/phong"),
     Lit(M::BLINN_PHONG, "BlinnPhong", "shading/blinn_phong"),
+    // VTK's stock model: its own gradient (the stock mapper's), not the gradient slot's.
+    Record(Slot::Shading, M::STOCK, "Stock", "shading/stock")
+      .Uniforms(vtkRaystageStockLighting::SetUniforms),
   };
 }
 
@@ -131,14 +136,14 @@ std::deque<vtkRaystageModule> Compositings()
 {
   return {
     Compositing(M::DVR, "DVR", "compositing/dvr")
-      .Shades().ExactWithoutInvisibleSamples().TerminatesEarly().HasDepth(),
+      .Shades().LitByPropertyShade().ExactWithoutInvisibleSamples().TerminatesEarly().HasDepth(),
     Compositing(M::MIP, "MIP", "compositing/mip").CombinedBy(Combine::MaximumValue),
     Compositing(M::MINIP, "MinIP", "compositing/minip").CombinedBy(Combine::MinimumValue),
     Compositing(M::AVERAGE, "Average", "compositing/average").CombinedBy(Combine::ValueSum),
     Compositing(M::ADDITIVE, "Additive", "compositing/additive")
       .ExactWithoutInvisibleSamples().CombinedBy(Combine::Sum),
     Compositing(M::ISO, "ISO", "compositing/iso")
-      .Shades().TerminatesEarly().HasDepth().EndsAtHit()
+      .Shades().LitByPropertyShade().TerminatesEarly().HasDepth().EndsAtHit()
       .Reads(Resource<vtkRaystageIsoValueTable>())
       .Uniforms(vtkRaystageModuleUniforms::SetIsosurfaces),
     Compositing(M::FIRST_HIT_POINT, "FirstHitPoint", "compositing/first_hit_point")

@@ -112,6 +112,12 @@ struct vtkRaystageModule
   vtkRaystageUniformSetter SetUniforms = nullptr;
   /// Compositing: the shading slot is compiled in (otherwise it is "none").
   bool Shades = false;
+  /**
+   * Compositing: the volume property's Shade lights it with VTK's stock model
+   * (the STOCK shading module) where ShadingMode is SHADING_NONE, as the stock
+   * mapper lights its composite and isosurface blends.
+   */
+  bool LitByPropertyShade = false;
   /// Compositing: the image is unchanged when invisible samples are skipped.
   bool ExactWithoutInvisibleSamples = false;
   /// Compositing: ends rays at in_earlyRayTermination.

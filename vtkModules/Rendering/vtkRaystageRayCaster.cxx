@@ -187,7 +187,7 @@ void vtkRaystageRayCaster::SetUniforms(const vtkRaystageFrame& frame, vtkShaderP
     program->SetUniformf("in_earlyRayTermination", static_cast<float>(plan.EarlyRayTermination));
   }
   const vtkRaystageUniformContext context{ frame.Renderer, frame.Volume->GetProperty(),
-    this->Volume.GetDataRange() };
+    this->Volume.GetDataRange(), frame.Image, plan.TextureToWorld, frame.Volume->GetMatrix() };
   for (const vtkRaystageModule* module : config.Modules)
   {
     if (module && module->SetUniforms)
