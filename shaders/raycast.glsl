@@ -53,6 +53,9 @@
 //           in_lightDirection[i] (world, towards the light), in_lightColor[i];
 //           material in_ambient, in_diffuse, in_specular, in_specularPower.
 //       "none" returns the colour; it is chosen whenever the compositing does not shade.
+//       "stock" (VTK's stock lighting, chosen for the property's Shade where the
+//       compositing's record says LitByPropertyShade) has uniforms of its own
+//       (in_stock*, see the file) and reads its own gradient with rs_sampleVolume.
 //
 //   //RAYSTAGE::Compositing     shaders/compositing/*.glsl
 //       must define  void rs_compositeBegin(inout vec4 acc);

@@ -44,6 +44,12 @@ uniform mat4 in_stockSampleToEye;  // t -> the stock mapper's texel coordinate -
 uniform mat4 in_stockTextureToData; // t -> data coordinates (the prop's matrix undone)
 uniform vec3 in_stockCameraData;    // the camera position in data coordinates
 
+// pow(x, p) where stock takes it, 0 for x <= 0 (pow(0, 0) has no value in GLSL).
+float rs_stockPow(float x, float p)
+{
+  return x > 0.0 ? pow(x, p) : 0.0;
+}
+
 // computeGradient: central differences one stock cell step either side, over the spacing.
 vec3 rs_stockGradient(vec3 t)
 {
@@ -74,7 +80,7 @@ vec3 rs_stockHeadlight(vec3 color, vec3 gradient, rs_Ray ray)
   if (nDotL > 0.0)
   {
     diffuse = nDotL * in_diffuse * in_stockLightDiffuse[0] * color;
-    specular = pow(max(vDotR, 0.0), in_specularPower) * in_specular * in_stockLightSpecular[0];
+    specular = rs_stockPow(vDotR, in_specularPower) * in_specular * in_stockLightSpecular[0];
   }
   return in_ambient * color + diffuse + specular;
 }
@@ -92,7 +98,7 @@ void rs_stockPositionalLight(int i, vec3 p, vec3 n, vec3 viewDirection, inout ve
   {
     float coneDot = dot(toVertex, in_stockLightDirection[i]);
     attenuation = coneDot >= cos(radians(in_stockLightConeAngle[i]))
-      ? attenuation * pow(coneDot, in_stockLightExponent[i])
+      ? attenuation * rs_stockPow(coneDot, in_stockLightExponent[i])
       : 0.0;
   }
   float nDotL = dot(n, toVertex);

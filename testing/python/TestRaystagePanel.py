@@ -11,6 +11,8 @@
 - Switching a display coloured by Solid Color to Raystage colours it by the first
   point array; a Solid Color Raystage display reports once that it draws nothing.
 - A shared Volume setting that Raystage ignores (BlendMode, Shade) is reported once.
+  Shade lights the volume with VTK's stock model (issue 21, python.TestRaystageShade)
+  unless ShadingMode names another model: it is checked under ShadingMode Phong.
 """
 from paraview.simple import *
 from paraview import servermanager
@@ -152,6 +154,7 @@ def solid_color(view, messages):
 
 
 def ignored_settings(view, display, messages):
+    display.ShadingMode = "Phong"
     for name, value, text in (("BlendMode", "Isosurface", "BlendMode is ignored"),
                               ("Shade", 1, "Shade is ignored")):
         before = messages.count(text)
@@ -161,6 +164,7 @@ def ignored_settings(view, display, messages):
         check(reported == 1, "%s set for Raystage is reported once (%d)" % (name, reported))
     display.BlendMode = "Composite"
     display.Shade = 0
+    display.ShadingMode = "None"
 
 
 messages = Messages()
