@@ -5,7 +5,8 @@
 // stock mapper's "default lighting"), (b) a vtkLightKit (ParaView's view), (c)
 // a positional spot light and a positional point light with attenuation, on a
 // blob field of isotropic spacing and one of anisotropic spacing and
-// dimensions, with Specular > 0 in (a) and (c). RMSE <= 2/255 each; prints the figures.
+// dimensions, with Specular > 0 in (a) and (c); and (b) once more with the
+// renderer's two-sided lighting off. RMSE <= 2/255 each; prints the figures.
 #include "RaystageTestUtilities.h"
 
 #include "vtkColorTransferFunction.h"
@@ -116,6 +117,7 @@ struct LightCase
   const char* Name;
   void (*AddLights)(vtkRenderer*, double size);
   double Ambient, Diffuse, Specular, SpecularPower;
+  bool TwoSided; ///< the renderer's two-sided lighting
 };
 
 struct BlobVolume
@@ -140,6 +142,7 @@ bool Compare(const BlobVolume& blob, const LightCase& lights)
   ren->AddVolume(volumes.RaystageVolume);
   raystage_test::FrameCameraFromFront(ren, 30, 20);
   ren->RemoveAllLights();
+  ren->SetTwoSidedLighting(lights.TwoSided);
   double bounds[6];
   image->GetBounds(bounds);
   lights.AddLights(ren, 0.5 * (bounds[1] - bounds[0]));
@@ -173,9 +176,10 @@ int TestRaystageStockShading(int, char*[])
     { "anisotropic", { 81, 57, 41 }, { 0.6, 8.0 / 7.0, 2.0 } },
   };
   const LightCase cases[] = {
-    { "headlight", Headlight, 0.1, 0.7, 0.2, 10.0 },      // VTK's default material
-    { "lightkit", LightKit, 0.0, 1.0, 0.0, 100.0 },       // ParaView's default material
-    { "spot", SpotAndPointLights, 0.2, 0.9, 0.5, 30.0 }, // positional lights, highlights
+    { "headlight", Headlight, 0.1, 0.7, 0.2, 10.0, true },       // VTK's default material
+    { "lightkit", LightKit, 0.0, 1.0, 0.0, 100.0, true },        // ParaView's default material
+    { "spot", SpotAndPointLights, 0.2, 0.9, 0.5, 30.0, true },   // positional lights, highlights
+    { "lightkit-one-sided", LightKit, 0.1, 0.8, 0.3, 20.0, false }, // n.l < 0 unlit
   };
   int failures = 0;
   for (const BlobVolume& blob : blobs)
