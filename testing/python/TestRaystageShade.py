@@ -3,7 +3,8 @@
 With Shade ticked (and Raystage's ShadingMode None), Raystage lights the volume
 with VTK's stock model, as ParaView's stock 'Volume' does in the same view
 (ParaView's light kit): RMSE Raystage vs Volume <= 2/255 on a blob field with
-ParaView's default material (Specular 0) and with Specular 0.5, Ambient 0.2.
+ParaView's default material (Specular 0) and with Specular 0.5, Diffuse 0.6,
+Ambient 0.2 (which changes Raystage's image: the material is read).
 Shade so honoured is not reported; Shade with ShadingMode Phong (Raystage's
 own model in its place) still is, once. Prints the figures."""
 from paraview.simple import *
@@ -75,10 +76,11 @@ print("lights: ParaView's light kit (UseLight %s)" % view.UseLight)
 default = compare("shade-default-material")
 display.Specular = 0.5
 display.SpecularPower = 30.0
-display.Ambient = 0.2
+display.Ambient = 0.2  # times the lights' ambient colours: the light kit's are black
+display.Diffuse = 0.6
 lit = compare("shade-specular")
 material = rt.rmse(lit["Raystage"], default["Raystage"])
-print("Raystage Specular 0.5, Ambient 0.2 vs the default material: RMSE %.3f/255" % material)
+print("Raystage Specular 0.5, Diffuse 0.6 vs the default material: RMSE %.3f/255" % material)
 if material < 2.0:
     failed.append("the material changes nothing")
 display.Shade = 0
