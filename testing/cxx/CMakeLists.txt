@@ -59,6 +59,8 @@ list(APPEND plain_tests TestRaystageUnrenderableInput TestRaystageIntegerShift
   TestRaystageExtremeSpacing TestRaystageTransferFunction2DEdges)
 # Issue 24: a 2D transfer function's box as stock Volume reads its opacity, settled with the reference.
 list(APPEND plain_tests TestRaystageTransferFunction2DOpacity)
+# Issue 21: the property's Shade lights the volume with VTK's stock model, as the stock mapper.
+list(APPEND plain_tests TestRaystageStockShading TestRaystageStockShadingRealData)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -92,3 +94,4 @@ foreach (test IN LISTS plain_tests)
 endforeach ()
 set_tests_properties(cxx.TestRaystageRealData PROPERTIES SKIP_RETURN_CODE 125)
 set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_CODE 125)
+set_tests_properties(cxx.TestRaystageStockShadingRealData PROPERTIES SKIP_RETURN_CODE 125)

@@ -18,7 +18,8 @@ set(python_tests
   TestRaystageStages
   TestRaystagePythonModule
   TestRaystageTransfer2DSwitch
-  TestRaystageTransfer2DVsVolume)
+  TestRaystageTransfer2DVsVolume
+  TestRaystageShade)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 
