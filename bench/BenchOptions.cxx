@@ -8,7 +8,7 @@ namespace raystage_bench
 {
 const char* const Usage =
   "usage: raystage-bench [--data FILE...] [--datasets NAME,...] [--out DIR] [--size W H] "
-  "[--quick] [--rates R,...] [--sizes] [--tf FILE]\n"
+  "[--quick] [--rates R,...] [--sizes] [--tf FILE] [--jittering on|off]\n"
   "  --data FILE...     volumes readable by VTK (.vti, .vtk structured points, .mhd/.mha)\n"
   "  --datasets LIST    generated volumes, comma separated: ml41 ml64 ml128 ml256 sparse128\n"
   "                     sparse256 wavelet128 wavelet256 (default: ml41,ml256,sparse256,\n"
@@ -23,7 +23,9 @@ const char* const Usage =
   "                     memory, texture bytes, time to first image, ms/frame and RMSE of\n"
   "                     Raystage and the stock mapper, each in a fresh child process\n"
   "  --tf FILE          a ParaView preset JSON (colour map and opacity) for every dataset\n"
-  "                     instead of the bench's transfer functions\n";
+  "                     instead of the bench's transfer functions\n"
+  "  --jittering on|off Raystage's jittering in the sweeps (default: the mapper's default,\n"
+  "                     on); the stock mapper is never jittered (VTK's default)\n";
 
 namespace
 {
@@ -94,6 +96,12 @@ bool ParseValueOption(const std::string& arg, int argc, char* argv[], int& i, Op
   else if (arg == "--tf")
   {
     options.TransferFunctionFile = argv[++i];
+  }
+  else if (arg == "--jittering")
+  {
+    const std::string value = argv[++i];
+    options.Jittering = value == "on" ? 1 : value == "off" ? 0 : -2;
+    return options.Jittering >= 0;
   }
   else if (arg == "--size")
   {

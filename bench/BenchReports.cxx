@@ -73,7 +73,8 @@ const char* const MarkdownIntro =
   " s. Errors are against the CPU reference on premultiplied linear RGBA in [0,1] over "
   "transparent black, read unquantised from a float framebuffer; RMSE and max abs are "
   "given in units of 1/255. Both renderers end a ray at opacity 1 - 1/255 (the stock "
-  "mapper's fixed threshold); no jittering; the stock mapper samples every min spacing / "
+  "mapper's fixed threshold); the stock mapper is not jittered (VTK's default), Raystage as "
+  "said below; the stock mapper samples every min spacing / "
   "rate world units (AutoAdjustSampleDistances off). ms/frame: median of the timed "
   "frames (count in the table) after a warm-up, glFinish before reading the clock. "
   "Samples/pixel: volume-texture reads per pixel, averaged over all pixels. For Raystage they "
@@ -312,6 +313,11 @@ bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
   out << options.Width << "x" << options.Height << " pixels"
       << (options.Quick ? ", --quick" : "") << "; total " << Format("%.0f", seconds)
       << (summaries.empty() ? " s.\n\n" : MarkdownIntro);
+  if (!summaries.empty())
+  {
+    out << "Raystage's rows: jittering " << (RaystageJittering(options) ? "on" : "off")
+        << (options.Jittering < 0 ? " (the mapper's default)" : " (--jittering)") << ".\n\n";
+  }
   if (!options.TransferFunctionFile.empty())
   {
     out << "Transfer function of every dataset: `--tf " << options.TransferFunctionFile

@@ -50,6 +50,20 @@ struct Sweep
   std::vector<Row>& Rows;
 };
 
+} // namespace
+
+bool RaystageJittering(const Options& options)
+{
+  if (options.Jittering >= 0)
+  {
+    return options.Jittering != 0;
+  }
+  vtkNew<vtkRaystageMapper> defaults;
+  return defaults->GetJittering();
+}
+
+namespace
+{
 BenchScene MakeBenchScene(const Dataset& data, const Options& options)
 {
   BenchScene scene;
@@ -58,7 +72,9 @@ BenchScene MakeBenchScene(const Dataset& data, const Options& options)
   // Both renderers stop a ray at the stock mapper's fixed threshold, so the
   // comparison is about sampling, not about when rays give up.
   scene.Volumes.Raystage->SetEarlyRayTermination(1.0 - 1.0 / 255.0);
-  scene.Volumes.Raystage->SetJittering(false);
+  // Raystage as a user gets it (jittered by default) unless --jittering says otherwise;
+  // the stock mapper at VTK's default, not jittered.
+  scene.Volumes.Raystage->SetJittering(RaystageJittering(options));
   scene.Volumes.Stock->SetLockSampleDistanceToInputSpacing(0);
   scene.Volumes.Stock->SetUseJittering(0);
   scene.Window = toolkit::MakeWindow(options.Width, options.Height, &scene.Renderer);

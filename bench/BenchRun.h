@@ -46,6 +46,9 @@ struct DatasetSummary
   double EmptyBlocks = 0.0; // the share of 8^3 blocks Raystage classified empty
 };
 
+/// Whether Raystage's sweep rows are jittered: --jittering, else the mapper's default.
+bool RaystageJittering(const Options& options);
+
 /**
  * Renders the reference of `data` (written to <out>/reference-<name>.exr and
  * .png), then every renderer and rate, appending a Row each to `rows`. False
