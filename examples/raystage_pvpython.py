@@ -26,7 +26,7 @@ display.RescaleTransferFunctionToDataRange(True)
 display.ProxyGeometry = proxy                  # stages 2 and 3 use the proxy from the pipeline
 display.SamplingRate = 2.0                     # samples per voxel along each ray
 display.EarlyRayTermination = 0.99             # 1 disables early termination
-display.Jittering = 0
+display.Jittering = 1                         # default: noise instead of wood-grain rings
 ResetCamera(view)
 SaveScreenshot("raystage.png", view)
 

@@ -139,6 +139,14 @@ bool rs_resumed = false;
 // (opacity reached in_earlyRayTermination) rather than at its exit point.
 bool rs_endedEarly = false;
 
+// How many steps of the lattice the ray's line through the whole box takes, and the
+// share of one step the current sample stands for (rs_stepOpacity): 1, except that a
+// lattice shifted off the midpoints (jittering) covers the box exactly only if its
+// first sample stands for offset + 0.5 steps and its last for 1.5 - offset. With the
+// midpoint offset (0.5) it is exactly 1 for every sample.
+int rs_latticeSteps = 0;
+float rs_stepWeight = 1.0;
+
 struct rs_Ray
 {
   vec3 entry;      // texture coordinates
@@ -219,7 +227,13 @@ vec3 rs_wholeTexture(vec3 t)
 // 1 - (1 - a)^(stepWorld / unitDistance).
 float rs_stepOpacity(float a, rs_Ray ray)
 {
-  return 1.0 - pow(1.0 - clamp(a, 0.0, 1.0), ray.stepWorld / in_unitDistance);
+  return 1.0 - pow(1.0 - clamp(a, 0.0, 1.0), ray.stepWorld * rs_stepWeight / in_unitDistance);
+}
+
+// The share of a step that lattice sample i stands for (rs_stepWeight).
+float rs_latticeWeight(int i, float offset)
+{
+  return (i == 0 ? offset + 0.5 : 1.0) + (i == rs_latticeSteps - 1 ? 0.5 - offset : 0.0);
 }
 
 //RAYSTAGE::RayStart
@@ -255,6 +269,7 @@ vec4 rs_accumulate(rs_Ray ray)
       continue;
     }
     rs_countSample(t);
+    rs_stepWeight = rs_latticeWeight(i, offset);
     float value = rs_sampleVolume(t);
     float before = acc.a;
     bool goesOn = rs_compositeSample(acc, value, t, ray);
@@ -306,6 +321,7 @@ void main()
   int numSteps = min(int(ceil(voxels * in_samplingRate)), in_maxSteps);
   float stepsPerS = float(numSteps) / max(sOut - sIn, 1e-20);
   float offset = rs_rayStartOffset();
+  rs_latticeSteps = numSteps;
   ray.origin = ray.entry + sIn * span;
   ray.step = numSteps > 0 ? boxSpan / float(numSteps) : vec3(0.0);
   ray.stepWorld = numSteps > 0 ? length(in_textureToWorldLinear * boxSpan) / float(numSteps) : 0.0;

@@ -93,9 +93,12 @@
       <IntVectorProperty name="Jittering"
                          command="SetJittering"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <BooleanDomain name="bool" />
-        <Documentation>Random offset of each ray's first sample: noise instead of banding.</Documentation>
+        <Documentation>Random per-pixel offset of each ray's samples (on by default): fine
+        noise instead of wood-grain bands and rings where a sharp opacity feature or a
+        camera inside the volume would show them. Off: every sample at the middle of its
+        step.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="DebugOutput"
                          command="SetDebugOutput"

@@ -24,7 +24,9 @@ RayTrace TraceReferenceRay(const ReferenceVolume& volume,
     sample.DataValue = volume.SampleTexture(sample.Texture);
     sample.Value = span > 0.0 ? (sample.DataValue - lattice.DataRange[0]) / span : 0.0;
     const glm::dvec4 c = transferFunction.ColorAndExtinction(sample.DataValue);
-    const double alpha = 1.0 - std::exp(-c.a * lattice.StepWorld);
+    const double weight = (i == 0 ? lattice.Offset + 0.5 : 1.0) +
+      (i == lattice.Steps - 1 ? 0.5 - lattice.Offset : 0.0);
+    const double alpha = 1.0 - std::exp(-c.a * weight * lattice.StepWorld);
     sample.Classified = glm::dvec4(glm::dvec3(c), alpha);
     acc += glm::dvec4((1.0 - acc.a) * alpha * glm::dvec3(c), (1.0 - acc.a) * alpha);
     sample.Accumulated = acc;

@@ -7,8 +7,10 @@
  * mapper's own lattice instead (samples at origin + (i + offset) * step for
  * firstStep <= i <= lastStep), classifies each sample with the reference
  * transfer function and composites front to back with the per-sample step
- * opacity 1 - exp(-sigma * stepWorld) (= 1 - (1 - a)^(stepWorld / u)), as
- * shaders/compositing/dvr.glsl with per-sample classification does. Compare
+ * opacity 1 - exp(-sigma * w * stepWorld) (= 1 - (1 - a)^(w * stepWorld / u)), as
+ * shaders/compositing/dvr.glsl with per-sample classification does; w is 1 but
+ * for the first and last of the lattice's Steps (offset + 0.5 and 1.5 - offset,
+ * the skeleton's rs_latticeWeight). Compare
  * then marks the first sample whose accumulated RGBA departs from another trace.
  *
  * Plain C++ (GLM): no VTK, no OpenGL.
@@ -32,6 +34,7 @@ struct RayLattice
   glm::dvec3 Step{ 0.0 };
   double StepWorld = 0.0; ///< world length of one step
   double Offset = 0.5;    ///< the first sample's offset in steps
+  int Steps = 0;          ///< the lattice's steps over the ray's line through the box (0: unknown)
   int FirstStep = 0;
   int LastStep = -1;
   /// Stop once the accumulated opacity reaches this (1 or more: never).

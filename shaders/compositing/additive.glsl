@@ -10,7 +10,7 @@ void rs_compositeBegin(inout vec4 acc)
 bool rs_compositeSample(inout vec4 acc, float value, vec3 t, rs_Ray ray)
 {
   vec4 c = rs_classify(value, t);
-  acc += vec4(c.rgb * c.a, c.a) * (ray.stepWorld / in_unitDistance);
+  acc += vec4(c.rgb * c.a, c.a) * (ray.stepWorld * rs_stepWeight / in_unitDistance);
   return true;
 }
 

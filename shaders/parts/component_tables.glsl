@@ -22,5 +22,5 @@ vec4 rs_componentTable(int i, float n)
 // The opacity of one step for component i's opacity a per its unit distance.
 float rs_componentStepOpacity(float a, int i, rs_Ray ray)
 {
-  return 1.0 - pow(1.0 - clamp(a, 0.0, 1.0), ray.stepWorld / in_componentUnitDistance[i]);
+  return 1.0 - pow(1.0 - clamp(a, 0.0, 1.0), ray.stepWorld * rs_stepWeight / in_componentUnitDistance[i]);
 }

@@ -53,6 +53,8 @@ list(APPEND plain_tests TestRaystageMultiComponent)
 list(APPEND plain_tests TestRaystageStages)
 # Issue 12: the stage images carried to a client (vtkPVRaystageStageInformation, WriteStageImages).
 list(APPEND plain_tests TestRaystageStageInformation)
+# Issue 24: no wood-grain rings at the defaults (a sharp opacity spike, the camera inside).
+list(APPEND plain_tests TestRaystageRings)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)

@@ -84,6 +84,7 @@ int TestRaystageEmptySpaceSkipping(int, char*[])
   auto image = MakeBlobs(96);
   vtkNew<vtkRaystageMapper> mapper;
   mapper->CollectStatisticsOn();
+  mapper->SetJittering(false); // the sample-count baseline is of the midpoint lattice (issue 24)
   auto window = raystage_test::RenderVolumeScene(mapper, image, 200, 30, 20);
   vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
   vtkVolume* volume = raystage_test::SceneVolume(window);

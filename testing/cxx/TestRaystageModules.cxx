@@ -214,6 +214,7 @@ int TestRaystageModules(int, char*[])
   gradient->Update();
   auto box = raystage_test::MakeMarschnerLobb(64);
   vtkNew<vtkRaystageMapper> mapper;
+  mapper->SetJittering(false); // the baselines are of the midpoint lattice (the default before issue 24)
   auto window = raystage_test::RenderVolumeScene(mapper, gradient->GetOutput(), 160, 30, 20);
   vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
   vtkVolume* volume = raystage_test::SceneVolume(window);

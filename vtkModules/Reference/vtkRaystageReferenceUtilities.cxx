@@ -286,6 +286,7 @@ raystage::RayLattice LatticeOf(vtkTable* trace, const double dataRange[2], doubl
   lattice.Offset = FieldValue(trace, "Offset", 0);
   lattice.FirstStep = static_cast<int>(FieldValue(trace, "FirstStep", 0));
   lattice.LastStep = static_cast<int>(FieldValue(trace, "LastStep", 0));
+  lattice.Steps = static_cast<int>(FieldValue(trace, "LatticeSteps", 0));
   lattice.EarlyRayTermination = earlyRayTermination;
   lattice.DataRange[0] = dataRange[0];
   lattice.DataRange[1] = dataRange[1];

@@ -96,7 +96,15 @@ public:
   ///@}
 
   ///@{
-  /// Random per-pixel offset of the first sample (turns banding into noise).
+  /**
+   * Random per-pixel offset of the sample lattice (default on): where a sharp
+   * opacity feature or a camera inside the volume would draw wood-grain bands
+   * and rings, neighbouring rays sample at different places and the error is
+   * fine noise instead. The first and last samples of the ray's line through
+   * the box stand for the part of the box before and after them, so a
+   * smooth volume is drawn as accurately as on the midpoint lattice (Jittering
+   * off: every sample at the middle of its step, the default before issue 24).
+   */
   vtkSetMacro(Jittering, bool);
   vtkGetMacro(Jittering, bool);
   vtkBooleanMacro(Jittering, bool);
@@ -298,7 +306,7 @@ protected:
   double EarlyRayTermination = 0.99;
   bool WriteDepth = false;
   double DepthThreshold = 0.5;
-  bool Jittering = false;
+  bool Jittering = true;
   int DebugOutput = FINAL;
   bool EmptySpaceSkipping = true;
   bool CollectStatistics = false;
