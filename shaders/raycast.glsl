@@ -97,8 +97,10 @@
 // cropped or tight) only moves entry and exit; it never shifts the samples.
 // Values are the scalars normalised to [0,1] over the data range.
 // Each module is preceded by a #line directive: compile errors name the module
-// by source-string number (its number in vtkRaystageSlot, 1 RayStart ...
-// 9 EntryExit; included parts get numbers after those) and count lines from its start.
+// by source-string number n (its number in vtkRaystageSlot, 1 RayStart ...
+// 9 EntryExit; included parts get numbers after those) and count lines from its
+// start, numbered from n * 100000 (a driver may report source 0 for errors it
+// finds after parsing; the line number still says the module).
 //
 // The //RAYSTAGE::Trace* lines are comments in every program but the ray trace
 // variant (vtkRaystageShaderConfiguration::Trace, shaders/output/trace.glsl),

@@ -55,6 +55,8 @@ list(APPEND plain_tests TestRaystageStages)
 list(APPEND plain_tests TestRaystageStageInformation)
 # Issue 24: no wood-grain rings at the defaults (a sharp opacity spike, the camera inside).
 list(APPEND plain_tests TestRaystageRings)
+# Issue 24: a broken override said once, by slot and line, no errors of derived programs.
+list(APPEND plain_tests TestRaystageCompileMessages)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)

@@ -128,3 +128,43 @@ if (PVSERVER_EXECUTABLE AND MPIEXEC_EXECUTABLE AND Python3_Interpreter_FOUND AND
       TIMEOUT 300)
   endforeach ()
 endif ()
+
+# Output Messages (issue 24): after OutputMessagesScene.py (the shadow settings set, a
+# ClassificationShader with a typo, statistics and a capture asked for, four renders)
+# the Output Messages window holds two rows, Raystage's warning and its error, each once:
+# builtin, and connected to a pvserver of one rank (whose messages reach the client,
+# where the client's own copy of the representation must not say them again).
+set(OM_SESSION "builtin")
+set(om_glsl "RAYSTAGE_TEST_GLSL=${PROJECT_SOURCE_DIR}/testing/glsl/classification_typo_line10.glsl")
+configure_file(TestRaystageOutputMessagesGUI.xml.in
+  "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageOutputMessagesGUI.xml" @ONLY)
+add_test(NAME gui.TestRaystageOutputMessages
+  COMMAND "${PARAVIEW_EXECUTABLE}" --dr --plugins=Raystage
+    "--script=${CMAKE_CURRENT_SOURCE_DIR}/OutputMessagesScene.py"
+    "--test-directory=${gui_output}"
+    "--test-script=${CMAKE_CURRENT_BINARY_DIR}/TestRaystageOutputMessagesGUI.xml"
+    --exit)
+set_tests_properties(gui.TestRaystageOutputMessages PROPERTIES
+  ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:Raystage>;${om_glsl}"
+  WORKING_DIRECTORY "${gui_output}"
+  PASS_REGULAR_EXPRESSION "is finished. Success =  true"
+  FAIL_REGULAR_EXPRESSION "event FAILED;Couldn't find object;Unhandled error;Success =  false;Traceback"
+  TIMEOUT 300)
+if (PVSERVER_EXECUTABLE AND MPIEXEC_EXECUTABLE AND Python3_Interpreter_FOUND)
+  set(OM_SESSION "a pvserver of one rank")
+  configure_file(TestRaystageOutputMessagesGUI.xml.in
+    "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageOutputMessagesClientServerGUI.xml" @ONLY)
+  add_test(NAME gui.TestRaystageOutputMessagesClientServer
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunInspectorClientServer.py"
+      --paraview "${PARAVIEW_EXECUTABLE}" --pvserver "${PVSERVER_EXECUTABLE}"
+      --mpiexec "${MPIEXEC_EXECUTABLE}" --ranks 1
+      --plugin "$<TARGET_FILE:Raystage>" --plugin-dir "$<TARGET_FILE_DIR:Raystage>"
+      --xml "${CMAKE_CURRENT_BINARY_DIR}/TestRaystageOutputMessagesClientServerGUI.xml"
+      --scene "${CMAKE_CURRENT_SOURCE_DIR}/OutputMessagesScene.py"
+      --out "${gui_output}/output-messages-cs")
+  set_tests_properties(gui.TestRaystageOutputMessagesClientServer PROPERTIES
+    ENVIRONMENT "${om_glsl}"
+    PASS_REGULAR_EXPRESSION "PASSED"
+    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError"
+    TIMEOUT 300)
+endif ()

@@ -16,7 +16,8 @@ set(python_tests
   TestRaystageRayTraceTable
   TestRaystageDepthProperty
   TestRaystageStages
-  TestRaystagePythonModule)
+  TestRaystagePythonModule
+  TestRaystageMessages)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)

@@ -17,8 +17,10 @@
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkProcessGroup.h"
+#include "vtkProcessModule.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
+#include "vtkPVSession.h"
 #include "vtkPVRenderView.h"
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
@@ -37,6 +39,15 @@ int RanksOfThisProcess()
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   return controller ? controller->GetNumberOfProcesses() : 1;
+}
+
+// Whether this process renders the volume: not the client of a pvserver, whose copy of
+// the representation draws nothing (the server's warnings reach its Output Messages).
+bool RendersHere()
+{
+  vtkProcessModule* module = vtkProcessModule::GetProcessModule();
+  auto* session = module ? vtkPVSession::SafeDownCast(module->GetActiveSession()) : nullptr;
+  return !session || session->HasProcessRole(vtkPVSession::RENDER_SERVER);
 }
 }
 
@@ -231,8 +242,11 @@ void vtkRaystageVolumeRepresentation::UpdateMapperParameters()
         : vtkRaystageMapper::COMPONENT);
     mapper->SetVectorComponent(independent ? ctf->GetVectorComponent() : 0);
   }
-  this->ReportIgnoredSettings();
-  this->ReportUnmappedComponents();
+  if (RendersHere())
+  {
+    this->ReportIgnoredSettings();
+    this->ReportUnmappedComponents();
+  }
 }
 
 void vtkRaystageVolumeRepresentation::ReportOnce(

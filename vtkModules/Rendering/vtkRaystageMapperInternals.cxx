@@ -96,12 +96,14 @@ bool vtkRaystageMapper::vtkInternals::DrawPiece(const vtkRaystageFrame& frame,
   }
   this->DrawFrame(frame, settings);
   this->Messages.ForgetError(); // a later error is news again
-  return true;
+  // A piece whose partial program does not compile drew nothing to combine.
+  return !(plan.CombinesPieces && this->RayCaster.GetFrameProgramFailed());
 }
 
 void vtkRaystageMapper::vtkInternals::DrawFrame(
   const vtkRaystageFrame& frame, const vtkRaystageFrameSettings& settings)
 {
+  this->RayCaster.BeginFrame();
   if (frame.Plan->CombinesPieces)
   {
     this->PiecePasses.Run(frame); // the partial, combined after every rank drew its own
@@ -109,16 +111,20 @@ void vtkRaystageMapper::vtkInternals::DrawFrame(
   else
   {
     this->DrawFinalImage(frame);
-    if (settings.CollectStatistics)
-    {
-      this->StatisticsPass.Run(frame);
-    }
-    if (this->TracePass.IsPending())
-    {
-      this->TracePass.Run(frame);
-    }
   }
-  if (this->StageCapturePass.IsPending())
+  // The passes derived from a frame whose program does not compile would fail
+  // with it (the frame's error is said once): skipped, a requested trace or
+  // capture waits for a frame that compiles.
+  const bool derived = !this->RayCaster.GetFrameProgramFailed();
+  if (derived && !frame.Plan->CombinesPieces && settings.CollectStatistics)
+  {
+    this->StatisticsPass.Run(frame);
+  }
+  if (derived && !frame.Plan->CombinesPieces && this->TracePass.IsPending())
+  {
+    this->TracePass.Run(frame);
+  }
+  if (derived && this->StageCapturePass.IsPending())
   {
     this->StageCapturePass.Run(frame);
   }

@@ -74,7 +74,7 @@ vtkRaystageProgramCache::~vtkRaystageProgramCache() = default;
 
 vtkShaderProgram* vtkRaystageProgramCache::Get(vtkOpenGLRenderWindow* window,
   const vtkRaystageShaderConfiguration& config, vtkShaderProperty* shaderProperty, bool fallBack,
-  std::string& error)
+  std::string& error, bool* built)
 {
   // Compose only for a configuration (or user replacement) not seen before.
   const std::string key = config.Key() + "#" +
@@ -82,21 +82,26 @@ vtkShaderProgram* vtkRaystageProgramCache::Get(vtkOpenGLRenderWindow* window,
     std::to_string(shaderProperty ? shaderProperty->GetMTime() : 0) + "#" +
     std::to_string(vtkRaystageModules::GetShaderDirectoryVersion()); // live module files
   const Entry* entry = this->FindByKey(key);
+  const int builds = this->Builds;
   if (!entry)
   {
     vtkRaystageComposedShader composed = vtkRaystageShaderComposer::ComposeRayTraversal(config);
     if (!composed.Error.empty())
     {
       error = composed.Error;
+      if (built)
+      {
+        *built = false;
+      }
       return nullptr;
     }
     vtkRaystageShaderComposer::ApplyUserReplacements(composed.Source, shaderProperty);
     entry = this->Build(window, key, composed);
-    if (!entry->Program)
-    {
-      error = "the ray-traversal program does not compile; keeping the last program that did.\n" +
-        entry->Error;
-    }
+  }
+  this->ReportFailure(*entry, fallBack, this->Builds != builds, error);
+  if (built)
+  {
+    *built = entry->Program != nullptr;
   }
   if (entry->Program && fallBack)
   {
@@ -109,6 +114,22 @@ vtkShaderProgram* vtkRaystageProgramCache::Get(vtkOpenGLRenderWindow* window,
   }
   const Entry* lastGood = this->LastGoodKey.empty() ? nullptr : this->FindByKey(this->LastGoodKey);
   return lastGood ? lastGood->Program.Get() : nullptr;
+}
+
+void vtkRaystageProgramCache::ReportFailure(
+  const Entry& entry, bool fallBack, bool compiledNow, std::string& error)
+{
+  // Said when it is compiled, or when the frame's program (fallBack) is it again after another.
+  const bool news = compiledNow || (fallBack && entry.Source != this->LastFailedSource);
+  if (fallBack)
+  {
+    this->LastFailedSource = entry.Program ? std::string() : entry.Source;
+  }
+  if (!entry.Program && news)
+  {
+    error = "the ray-traversal program does not compile; keeping the last program that did.\n" +
+      entry.Error;
+  }
 }
 
 const vtkRaystageProgramCache::Entry* vtkRaystageProgramCache::FindByKey(const std::string& key)
@@ -238,6 +259,7 @@ void vtkRaystageProgramCache::Release(vtkWindow* window)
   this->BySource.clear();
   this->SourceByKey.clear();
   this->LastGoodKey.clear();
+  this->LastFailedSource.clear();
   for (auto& vao : this->QuadVAOs)
   {
     vao.second->ReleaseGraphicsResources();

@@ -49,13 +49,16 @@ public:
   /**
    * The program of a configuration with the user's replacements of
    * `shaderProperty` applied: cached, or composed and compiled now. A
-   * configuration that does not compose or compile sets `error` (once, when it
-   * is new) and gives, with `fallBack`, the last good program of the calls
-   * with fallBack (nullptr without one). Those calls also set the last good
-   * program.
+   * configuration that does not compose or compile sets `error` and gives,
+   * with `fallBack`, the last good program of the calls with fallBack
+   * (nullptr without one). Those calls also set the last good program. A
+   * program that does not compile is said once: when it is compiled, and
+   * again only when a fallBack call comes back to it after another program.
+   * `built` (if given) says whether the configuration's own program is the
+   * one returned.
    */
   vtkShaderProgram* Get(vtkOpenGLRenderWindow* window, const vtkRaystageShaderConfiguration& config,
-    vtkShaderProperty* shaderProperty, bool fallBack, std::string& error);
+    vtkShaderProperty* shaderProperty, bool fallBack, std::string& error, bool* built = nullptr);
 
   /// The source of the last good program (see Get), or "".
   const std::string& GetLastGoodSource() const { return this->LastGoodSource; }
@@ -92,10 +95,12 @@ public:
 
 private:
   Entry Compile(vtkOpenGLRenderWindow* window, const vtkRaystageComposedShader& composed);
+  void ReportFailure(const Entry& entry, bool fallBack, bool compiledNow, std::string& error);
   void EvictBeyondCapacity(vtkWindow* window);
 
   std::string LastGoodKey;
   std::string LastGoodSource;
+  std::string LastFailedSource; // the fallBack calls' failing program last said
   size_t Capacity;
   int Builds = 0;
   std::list<Entry> Entries; // most recently used first

@@ -65,13 +65,21 @@ bool vtkRaystageRayCaster::PrepareResources(
 vtkShaderProgram* vtkRaystageRayCaster::FindOrBuildProgram(
   const vtkRaystageFrame& frame, const vtkRaystageShaderConfiguration& config, bool remember)
 {
+  const bool framesOwn = !this->FrameProgramAsked;
+  this->FrameProgramAsked = true;
+  if (this->FrameProgramFailed)
+  {
+    return nullptr; // derived from the frame's program, which does not compile (said)
+  }
   std::string error;
+  bool built = false;
   vtkShaderProgram* program = this->Programs->Get(
-    frame.Window, config, frame.Volume->GetShaderProperty(), remember, error);
+    frame.Window, config, frame.Volume->GetShaderProperty(), remember, error, &built);
   if (!error.empty())
   {
     frame.Messages->Error("Raystage: " + error);
   }
+  this->FrameProgramFailed = framesOwn && !built;
   return program;
 }
 

@@ -66,9 +66,25 @@ public:
    */
   bool PrepareResources(const vtkRaystageFrame& frame, std::vector<std::string>& warnings);
 
-  /// The cached program of a configuration, composed and built if new; nullptr if it fails.
+  /**
+   * The cached program of a configuration, composed and built if new; nullptr
+   * if it fails. The first program a frame asks for (after BeginFrame) is the
+   * frame's own; once that one does not compile, the programs derived from it
+   * are not built (they would fail again) and nullptr is returned without a
+   * message: the frame's error is the one said.
+   */
   vtkShaderProgram* FindOrBuildProgram(
     const vtkRaystageFrame& frame, const vtkRaystageShaderConfiguration& config, bool remember);
+
+  ///@{
+  /// A new frame: its first program is its own. Whether that one did not compile.
+  void BeginFrame()
+  {
+    this->FrameProgramAsked = false;
+    this->FrameProgramFailed = false;
+  }
+  bool GetFrameProgramFailed() const { return this->FrameProgramFailed; }
+  ///@}
 
   /// One ray traversal of `program` (built for `config`) into the bound framebuffer.
   void Draw(const vtkRaystageFrame& frame, vtkShaderProgram* program,
@@ -97,6 +113,8 @@ private:
   vtkRaystageEmptySpace EmptySpace;
   vtkRaystageProxySource ProxySource;
   std::unique_ptr<vtkRaystageProgramCache> Programs;
+  bool FrameProgramAsked = false;
+  bool FrameProgramFailed = false;
 };
 
 #endif

@@ -28,11 +28,17 @@ std::string ModuleFileName(const std::string& file)
 // the line numbers in a compile log are the ones a reader sees.
 const char* const VersionLine = "#version 150\n";
 
+// Line numbers of source string n start at n * LinesPerSource: a driver that
+// reports source 0 for an error found after parsing (Mesa does for semantic
+// errors such as an unknown function) still names the line's source.
+constexpr int LinesPerSource = 100000;
+
 // A directive making the next line number `nextLine` of source string `source`.
 // GLSL before 3.30 numbers the line after "#line n" as n + 1.
 std::string LineDirective(int nextLine, int source)
 {
-  return "#line " + std::to_string(nextLine - 1) + " " + std::to_string(source) + "\n";
+  return "#line " + std::to_string(source * LinesPerSource + nextLine - 1) + " " +
+    std::to_string(source) + "\n";
 }
 
 int CountLines(const std::string& text, size_t end)
@@ -370,11 +376,13 @@ std::string vtkRaystageShaderComposer::DescribeCompileLog(
     std::smatch match;
     if (std::regex_match(line, match, location))
     {
-      const size_t source = std::stoul(match[1].str());
-      const std::string number = match[2].matched ? match[2].str() : match[3].str();
+      // The line number says the source (LineDirective); the driver's number may not.
+      const long number = std::stol(match[2].matched ? match[2].str() : match[3].str());
+      const size_t source = number >= LinesPerSource ? static_cast<size_t>(number / LinesPerSource)
+                                                     : std::stoul(match[1].str());
       const std::string name =
         source < sourceNames.size() ? sourceNames[source] : "source " + std::to_string(source);
-      out << name << ", line " << number << ": " << match[4].str() << "\n";
+      out << name << ", line " << number % LinesPerSource << ": " << match[4].str() << "\n";
     }
     else if (!line.empty())
     {

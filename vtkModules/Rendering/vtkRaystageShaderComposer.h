@@ -6,9 +6,11 @@
  * the composer puts the chosen file of each slot (or the user's override text
  * for it) in place, then applies the fragment-shader replacements a user added
  * to the volume's vtkOpenGLShaderProperty. Only the chosen files end up in the
- * program text. Each module is preceded by a `#line 1 <n>` directive, so a
- * compile error names the module (source-string number n) and the line within
- * it; DescribeCompileLog turns the driver's log into that message. Which file
+ * program text. Each module is preceded by a `#line` directive that makes it
+ * source string n with lines from n * 100000 + 1, so a compile error names the
+ * module and the line within it even where the driver reports source 0 (Mesa
+ * does for errors found after parsing); DescribeCompileLog turns the driver's
+ * log into that message. Which file
  * fills a slot is the configuration's module record (vtkRaystageModules).
  */
 #ifndef vtkRaystageShaderComposer_h
