@@ -77,6 +77,22 @@ vtkSmartPointer<vtkImageData> MakeBlobTransferFunction2D()
   }
   return function;
 }
+// The DVR sample-count view against its baseline: 1 when it differs.
+int SampleCountViewFailures(vtkRaystageMapper* mapper, vtkRenderWindow* window)
+{
+  mapper->SetCompositingMode(vtkRaystageMapper::DVR);
+  mapper->SetDebugOutput(vtkRaystageMapper::SAMPLE_COUNT);
+  mapper->SetJittering(false); // the baseline is of the midpoint lattice (the default before issue 24)
+  auto heat = raystage_test::Capture(window);
+  const double rmse = raystage_test::CompareWithBaseline(heat, "TestRaystageSampleCount");
+  std::printf("sample-count view: RMSE to baseline %.3f/255\n", rmse);
+  if (rmse < 0.0 || rmse > 2.0)
+  {
+    std::printf("FAILED: the sample-count view differs from its baseline\n");
+    return 1;
+  }
+  return 0;
+}
 } // namespace
 
 int TestRaystageEmptySpaceSkipping(int, char*[])
@@ -84,7 +100,6 @@ int TestRaystageEmptySpaceSkipping(int, char*[])
   auto image = MakeBlobs(96);
   vtkNew<vtkRaystageMapper> mapper;
   mapper->CollectStatisticsOn();
-  mapper->SetJittering(false); // the sample-count baseline is of the midpoint lattice (issue 24)
   auto window = raystage_test::RenderVolumeScene(mapper, image, 200, 30, 20);
   vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
   vtkVolume* volume = raystage_test::SceneVolume(window);
@@ -158,16 +173,7 @@ int TestRaystageEmptySpaceSkipping(int, char*[])
     }
   }
 
-  mapper->SetCompositingMode(M::DVR);
-  mapper->SetDebugOutput(M::SAMPLE_COUNT);
-  auto heat = raystage_test::Capture(window);
-  const double rmse = raystage_test::CompareWithBaseline(heat, "TestRaystageSampleCount");
-  std::printf("sample-count view: RMSE to baseline %.3f/255\n", rmse);
-  if (rmse < 0.0 || rmse > 2.0)
-  {
-    std::printf("FAILED: the sample-count view differs from its baseline\n");
-    ++failures;
-  }
+  failures += SampleCountViewFailures(mapper, window);
   std::printf("%s\n", failures ? "FAILED" : "PASSED");
   return failures ? 1 : 0;
 }
