@@ -17,7 +17,8 @@ set(python_tests
   TestRaystageDepthProperty
   TestRaystageStages
   TestRaystagePythonModule
-  TestRaystageMessages)
+  TestRaystageMessages
+  TestRaystageMagnitudeComponents)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 foreach (test IN LISTS python_tests)

@@ -246,6 +246,7 @@ void vtkRaystageVolumeRepresentation::UpdateMapperParameters()
   {
     this->ReportIgnoredSettings();
     this->ReportUnmappedComponents();
+    this->ReportWrappedMagnitude();
   }
 }
 
@@ -298,6 +299,36 @@ void vtkRaystageVolumeRepresentation::ReportUnmappedComponents()
     "MapScalars off (or MultiComponentsMapping on) draws 2 components (colour map of the "
     "first, opacity of the second) or 4 (direct RGBA); this array's other count of "
     "components is drawn by its first component through the colour map.");
+}
+
+void vtkRaystageVolumeRepresentation::ReportWrappedMagnitude()
+{
+  // ParaView's Volume (vtkSmartVolumeMapper's vtkImageMagnitude) computes the magnitude
+  // in the array's own type: past the type's maximum it wraps, in rings. Raystage draws
+  // the magnitude the colour map's range is of.
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetRaystageMapper()->GetInput());
+  vtkDataArray* scalars = image ? this->GetInputArrayToProcess(0, image) : nullptr;
+  vtkColorTransferFunction* ctf =
+    this->Property ? this->Property->GetRGBTransferFunction(0) : nullptr;
+  const bool magnitude = scalars && ctf && this->Property->GetIndependentComponents() &&
+    !this->UseSeparateOpacityArray && scalars->GetNumberOfComponents() > 1 &&
+    ctf->GetVectorMode() == vtkScalarsToColors::MAGNITUDE;
+  const int type = scalars ? scalars->GetDataType() : VTK_FLOAT;
+  const bool wraps = magnitude && type != VTK_FLOAT && type != VTK_DOUBLE &&
+    scalars->GetRange(-1)[1] > scalars->GetDataTypeMax();
+  std::ostringstream message;
+  if (wraps)
+  {
+    message << "Raystage draws the magnitude of the " << scalars->GetNumberOfComponents()
+            << "-component " << scalars->GetDataTypeAsString() << " array '"
+            << (scalars->GetName() ? scalars->GetName() : "") << "' (up to "
+            << scalars->GetRange(-1)[1] << ", as the colour map's range); ParaView's Volume "
+            << "representation computes it in " << scalars->GetDataTypeAsString()
+            << ", which wraps past " << scalars->GetDataTypeMax()
+            << ": its image differs (rings where the magnitude crosses a multiple of "
+            << scalars->GetDataTypeMax() + 1 << "). See the README, Multi-component volumes.";
+  }
+  this->ReportOnce("WrappedMagnitude", wraps, message.str().c_str());
 }
 
 void vtkRaystageVolumeRepresentation::SetGlobalIlluminationReach(float reach)

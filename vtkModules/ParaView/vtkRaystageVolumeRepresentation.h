@@ -233,6 +233,11 @@ protected:
   /// Reported once: MapScalars off for an array of neither 2 nor 4 components.
   void ReportUnmappedComponents();
   /**
+   * Reported once: an integral multi-component array coloured by its magnitude
+   * past the type's maximum, which ParaView's Volume wraps and Raystage does not.
+   */
+  void ReportWrappedMagnitude();
+  /**
    * Warns with `message` the first time `set` is true for `key`; forgets the
    * key when `set` is false, so that setting it again warns again.
    */
