@@ -61,6 +61,10 @@ list(APPEND plain_tests TestRaystageUnrenderableInput TestRaystageIntegerShift
 list(APPEND plain_tests TestRaystageTransferFunction2DOpacity)
 # Issue 21: the property's Shade lights the volume with VTK's stock model, as the stock mapper.
 list(APPEND plain_tests TestRaystageStockShading TestRaystageStockShadingRealData)
+# Issue 24: no wood-grain rings at the defaults (a sharp opacity spike, the camera inside).
+list(APPEND plain_tests TestRaystageRings)
+# Issue 24: a broken override said once, by slot and line, no errors of derived programs.
+list(APPEND plain_tests TestRaystageCompileMessages)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)

@@ -126,6 +126,7 @@ int CheckSampleCountView(vtkRenderWindow* window, vtkRaystageMapper* mapper)
 {
   mapper->SetCompositingMode(M::DVR);
   mapper->SetDebugOutput(M::SAMPLE_COUNT);
+  mapper->SetJittering(false); // the baseline is of the midpoint lattice (the default before issue 24)
   auto heat = raystage_test::Capture(window);
   const double rmse = raystage_test::CompareWithBaseline(heat, "TestRaystageSampleCount");
   std::printf("sample-count view: RMSE to baseline %.3f/255\n", rmse);

@@ -19,7 +19,9 @@ set(python_tests
   TestRaystagePythonModule
   TestRaystageTransfer2DSwitch
   TestRaystageTransfer2DVsVolume
-  TestRaystageShade)
+  TestRaystageShade
+  TestRaystageMessages
+  TestRaystageMagnitudeComponents)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 

@@ -17,8 +17,10 @@
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkProcessGroup.h"
+#include "vtkProcessModule.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
+#include "vtkPVSession.h"
 #include "vtkPVRenderView.h"
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
@@ -37,6 +39,15 @@ int RanksOfThisProcess()
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   return controller ? controller->GetNumberOfProcesses() : 1;
+}
+
+// Whether this process renders the volume: not the client of a pvserver, whose copy of
+// the representation draws nothing (the server's warnings reach its Output Messages).
+bool RendersHere()
+{
+  vtkProcessModule* module = vtkProcessModule::GetProcessModule();
+  auto* session = module ? vtkPVSession::SafeDownCast(module->GetActiveSession()) : nullptr;
+  return !session || session->HasProcessRole(vtkPVSession::RENDER_SERVER);
 }
 }
 
@@ -235,8 +246,12 @@ void vtkRaystageVolumeRepresentation::UpdateMapperParameters()
         : vtkRaystageMapper::COMPONENT);
     mapper->SetVectorComponent(independent ? ctf->GetVectorComponent() : 0);
   }
-  this->ReportIgnoredSettings();
-  this->ReportUnmappedComponents();
+  if (RendersHere())
+  {
+    this->ReportIgnoredSettings();
+    this->ReportUnmappedComponents();
+    this->ReportWrappedMagnitude();
+  }
 }
 
 void vtkRaystageVolumeRepresentation::ReportOnce(
@@ -286,6 +301,36 @@ void vtkRaystageVolumeRepresentation::ReportUnmappedComponents()
     "MapScalars off (or MultiComponentsMapping on) draws 2 components (colour map of the "
     "first, opacity of the second) or 4 (direct RGBA); this array's other count of "
     "components is drawn by its first component through the colour map.");
+}
+
+void vtkRaystageVolumeRepresentation::ReportWrappedMagnitude()
+{
+  // ParaView's Volume (vtkSmartVolumeMapper's vtkImageMagnitude) computes the magnitude
+  // in the array's own type: past the type's maximum it wraps, in rings. Raystage draws
+  // the magnitude the colour map's range is of.
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetRaystageMapper()->GetInput());
+  vtkDataArray* scalars = image ? this->GetInputArrayToProcess(0, image) : nullptr;
+  vtkColorTransferFunction* ctf =
+    this->Property ? this->Property->GetRGBTransferFunction(0) : nullptr;
+  const bool magnitude = scalars && ctf && this->Property->GetIndependentComponents() &&
+    !this->UseSeparateOpacityArray && scalars->GetNumberOfComponents() > 1 &&
+    ctf->GetVectorMode() == vtkScalarsToColors::MAGNITUDE;
+  const int type = scalars ? scalars->GetDataType() : VTK_FLOAT;
+  const bool wraps = magnitude && type != VTK_FLOAT && type != VTK_DOUBLE &&
+    scalars->GetRange(-1)[1] > scalars->GetDataTypeMax();
+  std::ostringstream message;
+  if (wraps)
+  {
+    message << "Raystage draws the magnitude of the " << scalars->GetNumberOfComponents()
+            << "-component " << scalars->GetDataTypeAsString() << " array '"
+            << (scalars->GetName() ? scalars->GetName() : "") << "' (up to "
+            << scalars->GetRange(-1)[1] << ", as the colour map's range); ParaView's Volume "
+            << "representation computes it in " << scalars->GetDataTypeAsString()
+            << ", which wraps past " << scalars->GetDataTypeMax()
+            << ": its image differs (rings where the magnitude crosses a multiple of "
+            << scalars->GetDataTypeMax() + 1 << "). See the README, Multi-component volumes.";
+  }
+  this->ReportOnce("WrappedMagnitude", wraps, message.str().c_str());
 }
 
 void vtkRaystageVolumeRepresentation::SetGlobalIlluminationReach(float reach)
