@@ -16,7 +16,6 @@
 """
 from paraview.simple import *
 from paraview import servermanager
-from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 
 import raystage_testing as rt
 
@@ -113,26 +112,6 @@ def proxy_filter_display(view, proxy):
     Hide(proxy, view)
 
 
-class Messages:
-    """Collects VTK's warnings while in use (pvpython's own output goes through
-    the same window, so it is collected only around renders)."""
-
-    def __init__(self):
-        self.window = vtkStringOutputWindow()
-
-    def render(self, view, times=2):
-        original = vtkOutputWindow.GetInstance()
-        original.Register(None)
-        vtkOutputWindow.SetInstance(self.window)
-        try:
-            for _ in range(times):
-                Render(view)
-        finally:
-            vtkOutputWindow.SetInstance(original)
-            original.UnRegister(None)
-
-    def count(self, text):
-        return self.window.GetOutput().count(text)
 
 
 def solid_color(view, messages):
@@ -167,7 +146,7 @@ def ignored_settings(view, display, messages):
     display.ShadingMode = "None"
 
 
-messages = Messages()
+messages = rt.Messages()
 view = rt.make_view(SIZE)
 wavelet, display = rt.show_raystage_wavelet(view, OPACITY)
 rt.set_camera(view, [90, 60, 120])

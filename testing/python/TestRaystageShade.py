@@ -8,7 +8,6 @@ Ambient 0.2 (which changes Raystage's image: the material is read).
 Shade so honoured is not reported; Shade with ShadingMode Phong (Raystage's
 own model in its place) still is, once. Prints the figures."""
 from paraview.simple import *
-from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 
 import raystage_testing as rt
 
@@ -35,25 +34,6 @@ rt.set_camera(view, [2.2, 1.6, 3.6], [0, 0, 0], angle=30)
 failed = []
 
 
-class Messages:
-    """VTK's warnings of the renders made through it."""
-
-    def __init__(self):
-        self.window = vtkStringOutputWindow()
-
-    def render(self, times=2):
-        original = vtkOutputWindow.GetInstance()
-        original.Register(None)
-        vtkOutputWindow.SetInstance(self.window)
-        try:
-            for _ in range(times):
-                Render(view)
-        finally:
-            vtkOutputWindow.SetInstance(original)
-            original.UnRegister(None)
-
-    def count(self, text):
-        return self.window.GetOutput().count(text)
 
 
 def compare(name):
@@ -92,14 +72,14 @@ if change < 5.0:
 
 display.SetRepresentationType("Raystage")
 display.Shade = 1
-messages = Messages()
-messages.render()
+messages = rt.Messages()
+messages.render(view)
 honoured = messages.count("Shade is ignored")
 print("Shade with ShadingMode None: 'Shade is ignored' reported %d times" % honoured)
 if honoured != 0:
     failed.append("Shade is reported as ignored although it lights the volume")
 display.ShadingMode = "Phong"
-messages.render()
+messages.render(view)
 overridden = messages.count("Shade is ignored")
 print("Shade with ShadingMode Phong: 'Shade is ignored' reported %d times" % overridden)
 if overridden != 1:

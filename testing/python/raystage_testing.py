@@ -11,6 +11,7 @@ from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction,
                              GetOpacityTransferFunction, LoadPlugin, ProgrammableSource, Render,
                              SaveScreenshot, Show, Wavelet)
 from paraview.vtk.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 from vtkmodules.vtkIOImage import vtkPNGReader
 import numpy
 
@@ -249,3 +250,26 @@ def report_ranks(worst, tolerance, failed):
         raise RuntimeError("on several ranks these differ from the serial image: " +
                            ", ".join(failed))
     print("PASSED")
+
+
+class Messages:
+    """Collects VTK's warnings and errors of the renders made through it
+    (pvpython's own output goes through the same window, so it is collected
+    only around renders)."""
+
+    def __init__(self):
+        self.window = vtkStringOutputWindow()
+
+    def render(self, view, times=2):
+        original = vtkOutputWindow.GetInstance()
+        original.Register(None)
+        vtkOutputWindow.SetInstance(self.window)
+        try:
+            for _ in range(times):
+                Render(view)
+        finally:
+            vtkOutputWindow.SetInstance(original)
+            original.UnRegister(None)
+
+    def count(self, text):
+        return self.window.GetOutput().count(text)
