@@ -152,6 +152,13 @@ vec3 rs_direction(vec3 v)
   return m > 0.0 ? normalize(v / m) : vec3(0.0);
 }
 
+// A module (a user's override) that computed no number: magenta rather than
+// NaN or Inf in the framebuffer and everything blended after it.
+vec4 rs_finite(vec4 color)
+{
+  return any(isnan(color)) || any(isinf(color)) ? vec4(1.0, 0.0, 1.0, 1.0) : color;
+}
+
 // True for the first sample after a skip: modules that pair a sample with the
 // one before it (pre-integration) treat it as the first of the ray.
 bool rs_resumed = false;
@@ -315,6 +322,14 @@ vec4 rs_march(rs_Ray ray)
 
 //RAYSTAGE::Output
 
+// What the pixel writes (not a slot: the composer includes parts/peel/none, or
+// under VTK's dual depth peeling the part of the peel's stage, see
+// vtkRaystageShaderConfiguration::Peel) defines
+//                    void rs_writeOutputs(rs_Ray ray, ivec2 pixel);
+// parts/peel/none writes rs_output(ray); the peeling parts write the colours of
+// the ray's segments between the translucent layers' depths.
+//RAYSTAGE::Include(parts/peel/none)
+
 //RAYSTAGE::EntryExit
 
 void main()
@@ -352,12 +367,6 @@ void main()
   vec3 spanWorld = in_textureToWorldLinear * span;
   ray.viewDirWorld = rs_length(spanWorld) > 0.0 ? rs_direction(spanWorld) : vec3(0.0, 0.0, -1.0);
   //RAYSTAGE::TraceRay
-  fragOutput0 = rs_output(ray);
+  rs_writeOutputs(ray, ivec2(texCoord * in_viewportSize));
   rs_writeDepth(ivec2(texCoord * in_viewportSize));
-  // A module (a user's override) that computed no number: show it in magenta
-  // rather than let NaN or Inf into the framebuffer and everything blended after it.
-  if (any(isnan(fragOutput0)) || any(isinf(fragOutput0)))
-  {
-    fragOutput0 = vec4(1.0, 0.0, 1.0, 1.0);
-  }
 }

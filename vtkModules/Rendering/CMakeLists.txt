@@ -43,6 +43,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageModuleChoice
     vtkRaystageModuleUniforms
     vtkRaystagePass
+    vtkRaystagePeelPass
     vtkRaystagePieceCompositor
     vtkRaystagePiecePasses
     vtkRaystageProgramCache

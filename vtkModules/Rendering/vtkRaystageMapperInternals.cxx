@@ -104,9 +104,17 @@ void vtkRaystageMapperInternals::DrawFrame(
   const vtkRaystageFrame& frame, const vtkRaystageFrameSettings& settings)
 {
   this->RayCaster.BeginFrame();
+  const bool peeling = this->PeelPass.Find(frame); // drawn by VTK's dual depth peeling
   if (frame.Plan->CombinesPieces)
   {
     this->PiecePasses.Run(frame); // the partial, combined after every rank drew its own
+  }
+  else if (peeling)
+  {
+    const bool timed = this->PeelPass.IsFirstOfFrame();
+    timed ? this->RayTraversalTimer.ReusableStart() : void();
+    this->PeelPass.Run(frame); // the segments of the stage the peeling is in
+    timed ? this->RayTraversalTimer.ReusableStop() : void();
   }
   else
   {
@@ -115,7 +123,8 @@ void vtkRaystageMapperInternals::DrawFrame(
   // The passes derived from a frame whose program does not compile would fail
   // with it (the frame's error is said once): skipped, a requested trace or
   // capture waits for a frame that compiles.
-  const bool derived = !this->RayCaster.GetFrameProgramFailed();
+  const bool derived =
+    !this->RayCaster.GetFrameProgramFailed() && this->PeelPass.IsFirstOfFrame();
   if (derived && !frame.Plan->CombinesPieces && settings.CollectStatistics)
   {
     this->StatisticsPass.Run(frame);

@@ -4,7 +4,8 @@
  *
  * The mapper's public header shows its API; this holds its parts and the
  * frame's order: plan (vtkRaystageFramePlanner: uploads, modules, resources,
- * entry/exit points), draw the frame's ray traversal over the scene, run the
+ * entry/exit points), draw the frame's ray traversal over the scene (or, under
+ * VTK's dual depth peeling, the stage's segments: vtkRaystagePeelPass), run the
  * passes derived from it (statistics, ray trace, stage capture) and, on
  * several ranks, the piece passes; then record the statistics.
  */
@@ -16,6 +17,7 @@
 #include "vtkRaystageFrameStatistics.h"
 #include "vtkRaystageFramePlanner.h"
 #include "vtkRaystageMessages.h"
+#include "vtkRaystagePeelPass.h"
 #include "vtkRaystagePiecePasses.h"
 #include "vtkRaystageRayCaster.h"
 #include "vtkRaystageStageCapturePass.h"
@@ -59,6 +61,7 @@ public:
   vtkRaystageStatisticsPass StatisticsPass;
   vtkRaystageTracePass TracePass;
   vtkRaystageStageCapturePass StageCapturePass;
+  vtkRaystagePeelPass PeelPass; ///< the image under VTK's dual depth peeling
   vtkRaystagePiecePasses PiecePasses;
   vtkRaystageFrameStatistics Statistics;
   int DrawnComponents = 1; ///< of the last SelectScalars

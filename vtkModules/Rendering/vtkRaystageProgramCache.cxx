@@ -183,7 +183,7 @@ vtkRaystageProgramCache::Entry vtkRaystageProgramCache::Compile(
   vtkNew<vtkRaystageQuadProgram> program;
   program->GetVertexShader()->SetSource(vertex);
   program->GetFragmentShader()->SetSource(composed.Source);
-  program->SetNumberOfOutputs(1); // fragOutput0
+  program->SetNumberOfOutputs(composed.Outputs); // fragOutput0 ...
   Entry entry;
   entry.Source = composed.Source;
   if (window->GetShaderCache()->ReadyShaderProgram(program))

@@ -167,6 +167,10 @@ void ExpandSkeletonIncludes(std::string& source, const vtkRaystageShaderConfigur
     vtkShaderProgram::Substitute(
       source, "//RAYSTAGE::Include(parts/depth/none)", "//RAYSTAGE::Include(parts/depth/write)", false);
   }
+  static const char* const peelParts[] = { "none", "outside", "between", "remaining", "unpeeled" };
+  vtkShaderProgram::Substitute(source, "//RAYSTAGE::Include(parts/peel/none)",
+    std::string("//RAYSTAGE::Include(parts/peel/") + peelParts[static_cast<int>(config.Peel)] + ")",
+    false);
   static const std::string tag = "\n//RAYSTAGE::Include(";
   size_t at;
   while ((at = source.find(tag)) != std::string::npos)
@@ -293,7 +297,7 @@ std::string vtkRaystageShaderConfiguration::Key() const
     key += std::to_string(text.size()) + ":" + text + "|";
   }
   return key + (this->Bricked ? "bricked" : "single") + (this->Trace ? "|trace" : "") +
-    (this->WritesDepth ? "|depth" : "");
+    (this->WritesDepth ? "|depth" : "") + "|peel" + std::to_string(static_cast<int>(this->Peel));
 }
 
 std::string vtkRaystageShaderComposer::ComposeFile(const char* key)
@@ -334,6 +338,11 @@ vtkRaystageComposedShader vtkRaystageShaderComposer::ComposeRayTraversal(
   }
   RestoreSkeletonLines(source);
   result.Source = source;
+  const vtkRaystagePeel peel = config.Peel;
+  result.Outputs = peel == vtkRaystagePeel::Outside || peel == vtkRaystagePeel::Between ||
+      peel == vtkRaystagePeel::Unpeeled
+    ? 2
+    : 1;
   return result;
 }
 

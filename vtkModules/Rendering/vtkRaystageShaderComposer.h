@@ -24,6 +24,20 @@
 
 class vtkShaderProperty;
 
+/**
+ * What the pixel writes (shaders/parts/peel/*): its ray's colour, or under VTK's
+ * dual depth peeling (vtkDualDepthPeelingPass) the colours its volume pass asks
+ * for at the stage it is in (vtkRaystagePeelPass).
+ */
+enum class vtkRaystagePeel
+{
+  None,      ///< parts/peel/none: the whole ray, one output
+  Outside,   ///< parts/peel/outside: before the nearest / after the farthest layer, two outputs
+  Between,   ///< parts/peel/between: between this peel's layers and the next's, two outputs
+  Remaining, ///< parts/peel/remaining: the depths no peel reached, one output
+  Unpeeled   ///< parts/peel/unpeeled: the whole ray as the back colour, two outputs
+};
+
 /// One module per slot of the skeleton, and the user's text for any slot.
 struct vtkRaystageShaderConfiguration
 {
@@ -49,6 +63,9 @@ struct vtkRaystageShaderConfiguration
    * threshold (shaders/depth/write.glsl instead of shaders/depth/none.glsl).
    */
   bool WritesDepth = false;
+
+  /// What the pixel writes (parts/peel/none unless the frame is drawn for depth peeling).
+  vtkRaystagePeel Peel = vtkRaystagePeel::None;
 
   const vtkRaystageModule* Get(vtkRaystageSlot slot) const
   {
@@ -76,6 +93,7 @@ struct vtkRaystageComposedShader
   std::string Source;
   std::vector<std::string> SourceNames;
   std::string Error; // non-empty when a module is missing
+  int Outputs = 1;   // fragOutput0 ... fragOutput<Outputs - 1>
 };
 
 class vtkRaystageShaderComposer
