@@ -61,6 +61,8 @@ list(APPEND plain_tests TestRaystageUnrenderableInput TestRaystageIntegerShift
 list(APPEND plain_tests TestRaystageTransferFunction2DOpacity)
 # Issue 21: the property's Shade lights the volume with VTK's stock model, as the stock mapper.
 list(APPEND plain_tests TestRaystageStockShading TestRaystageStockShadingRealData)
+# Issue 21: translucent surfaces in the volume under VTK's dual depth peeling, against stock.
+list(APPEND plain_tests TestRaystageTranslucentSurfaces)
 # Issue 24: no wood-grain rings at the defaults (a sharp opacity spike, the camera inside).
 list(APPEND plain_tests TestRaystageRings)
 # Issue 24: a broken override said once, by slot and line, no errors of derived programs.

@@ -15,15 +15,17 @@ void rs_writeOutputs(rs_Ray ray, ivec2 pixel)
 {
   vec2 outer = texelFetch(outerDepthTex, pixel, 0).xy;
   vec2 inner = texelFetch(innerDepthTex, pixel, 0).xy;
-  if (outer.x == -1.0)
+  vec4 before = texelFetch(lastFrontColorTex, pixel, 0);
+  if (outer.x == -1.0 || before.a >= rs_peelOpaque)
   {
-    discard; // peeled out: nothing is left here
+    discard; // peeled out, or hidden by what is in front: nothing changes here
   }
   bool last = inner.x == -1.0;
   vec4 front = rs_peelColor(ray, vec2(-outer.x, last ? outer.y : -inner.x));
-  fragOutput0 = last ? vec4(0.0) : rs_peelColor(ray, vec2(inner.y, outer.y));
-  vec4 before = texelFetch(lastFrontColorTex, pixel, 0);
   float transmittance = 1.0 - before.a;
+  fragOutput0 = last || before.a + transmittance * front.a >= rs_peelOpaque
+    ? vec4(0.0)
+    : rs_peelColor(ray, vec2(inner.y, outer.y));
   fragOutput1 = vec4(before.rgb + transmittance * front.rgb,
     1.0 - transmittance * (1.0 - front.a));
 }

@@ -11,6 +11,8 @@ void rs_writeOutputs(rs_Ray ray, ivec2 pixel)
 {
   vec2 inner = texelFetch(innerDepthTex, pixel, 0).xy;
   bool translucent = inner.x != -1.0;
-  fragOutput0 = rs_peelColor(ray, translucent ? vec2(inner.y, 1.0) : vec2(0.0, 1.0));
   fragOutput1 = translucent ? rs_peelColor(ray, vec2(0.0, -inner.x)) : vec4(0.0);
+  fragOutput0 = fragOutput1.a >= rs_peelOpaque
+    ? vec4(0.0)
+    : rs_peelColor(ray, translucent ? vec2(inner.y, 1.0) : vec2(0.0, 1.0));
 }

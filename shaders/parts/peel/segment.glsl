@@ -7,6 +7,10 @@
 // of the unpeeled ray once, composited "over" by the peeling pass.
 uniform mat4 in_peelTextureToClip; // texture coordinates -> clip coordinates
 
+// A front colour this opaque hides what lies behind it in the peeling's 8-bit
+// targets (less than half a level): the segments behind it are not marched.
+const float rs_peelOpaque = 1.0 - 0.5 / 255.0;
+
 // Where along the ray (0: entry, 1: exit) window depth z lies.
 float rs_peelDepthToRay(rs_Ray ray, float z)
 {
