@@ -1,6 +1,6 @@
 // What the pixel writes: no depth peeling (the default). Its one colour is its
-// whole ray's. (The line below is the one vtkOpenGLShaderProperty replacements of
-// "fragOutput0 = rs_output(ray);" change.)
+// whole ray's. vtkOpenGLShaderProperty replacements of the skeleton's first line
+// below (the output of the whole ray) keep working, NaN checked after them.
 void rs_writeOutputs(rs_Ray ray, ivec2 pixel)
 {
   fragOutput0 = rs_output(ray);
