@@ -111,10 +111,17 @@ void vtkRaystageMapperInternals::DrawFrame(
   }
   else if (peeling)
   {
+    // The segments of the stage the peeling is in; its first stage is the one timed.
     const bool timed = this->PeelPass.IsFirstOfFrame();
-    timed ? this->RayTraversalTimer.ReusableStart() : void();
-    this->PeelPass.Run(frame); // the segments of the stage the peeling is in
-    timed ? this->RayTraversalTimer.ReusableStop() : void();
+    if (timed)
+    {
+      this->RayTraversalTimer.ReusableStart();
+    }
+    this->PeelPass.Run(frame);
+    if (timed)
+    {
+      this->RayTraversalTimer.ReusableStop();
+    }
   }
   else
   {
