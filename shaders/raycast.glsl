@@ -46,6 +46,8 @@
 //           module whose steps end at their samples can add the half step
 //           after the last one that a per-sample step would have covered.
 //       may read     rs_gradient (when one is compiled in), rs_stepOpacity.
+//                    rs_gradientOpacity (the property's gradient opacity factor of a step;
+//                    1 without one: parts/gradient_opacity).
 //
 //   //RAYSTAGE::Shading         shaders/shading/*.glsl
 //       must define  vec3 rs_shade(vec3 color, vec3 t, rs_Ray ray);
@@ -260,6 +262,13 @@ float rs_latticeWeight(int i, float offset)
 //RAYSTAGE::RayStart
 
 //RAYSTAGE::Gradient
+
+// The volume property's gradient opacity, which the classifications multiply their
+// step opacities by: float rs_gradientOpacity(vec3 t) (component 0's factor),
+// float rs_gradientOpacityRow(int row, float u) and const bool rs_hasGradientOpacity.
+// parts/gradient_opacity/none (factors of 1), or parts/gradient_opacity/table when
+// vtkRaystageShaderConfiguration::GradientOpacity is set.
+//RAYSTAGE::Include(parts/gradient_opacity/none)
 
 //RAYSTAGE::Classification
 

@@ -9,6 +9,7 @@ add_library(RaystageCore STATIC
   ConvexProxy.cxx
   PreIntegration.cxx
   ReferenceComponents.cxx
+  ReferenceGradientOpacity.cxx
   ReferenceRayTrace.cxx
   ReferenceRenderer.cxx
   ReferenceTransferFunction2D.cxx

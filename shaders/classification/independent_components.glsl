@@ -7,9 +7,11 @@
 // (in_componentWeight, the property's component weights).
 //RAYSTAGE::Include(parts/volume/components)
 //RAYSTAGE::Include(parts/component_tables)
+//RAYSTAGE::Include(parts/gradient_opacity/components)
 
-// The mix of the components' colours and opacities a (per step or per unit distance).
-vec4 rs_mixComponents(vec4 n, bool perStep, rs_Ray ray)
+// The mix of the components' colours and opacities a (per step or per unit distance);
+// per step, each component's opacity times its gradient opacity factor g.
+vec4 rs_mixComponents(vec4 n, vec4 g, bool perStep, rs_Ray ray)
 {
   vec3 premultiplied = vec3(0.0);
   float weighted = 0.0;
@@ -17,7 +19,7 @@ vec4 rs_mixComponents(vec4 n, bool perStep, rs_Ray ray)
   for (int i = 0; i < in_numberOfComponents; ++i)
   {
     vec4 e = rs_componentTable(i, n[i]);
-    float a = perStep ? rs_componentStepOpacity(e.a, i, ray) : e.a;
+    float a = perStep ? min(1.0, rs_componentStepOpacity(e.a, i, ray) * g[i]) : e.a;
     float w = in_componentWeight[i];
     weighted += a * w;
     if (w > 0.0)
@@ -33,12 +35,12 @@ vec4 rs_mixComponents(vec4 n, bool perStep, rs_Ray ray)
 vec4 rs_classify(float value, vec3 t)
 {
   rs_Ray none;
-  return rs_mixComponents(rs_sampleComponents(t), false, none);
+  return rs_mixComponents(rs_sampleComponents(t), vec4(1.0), false, none);
 }
 
 vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
 {
-  return rs_mixComponents(rs_sampleComponents(t), true, ray);
+  return rs_mixComponents(rs_sampleComponents(t), rs_componentGradientOpacities(t), true, ray);
 }
 
 vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)

@@ -7,7 +7,7 @@ vec4 rs_classify(float value, vec3 t)
 
 vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
 {
-  return vec4(vec3(value), rs_stepOpacity(value, ray));
+  return vec4(vec3(value), min(1.0, rs_stepOpacity(value, ray) * rs_gradientOpacity(t)));
 }
 
 vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)

@@ -15,7 +15,7 @@ vec4 rs_classify(float value, vec3 t)
 vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
 {
   vec4 c = rs_classify(value, t);
-  return vec4(c.rgb, rs_componentStepOpacity(c.a, 1, ray));
+  return vec4(c.rgb, min(1.0, rs_componentStepOpacity(c.a, 1, ray) * rs_gradientOpacity(t)));
 }
 
 vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)

@@ -113,7 +113,7 @@ float rs_stepsBetween(vec3 a, vec3 b, rs_Ray ray)
   return length(b - a) / max(length(ray.step), 1e-20);
 }
 
-vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
+vec4 rs_preIntegratedStep(float previous, float value, vec3 t, rs_Ray ray)
 {
   float older = rs_preIntegratedOlder;
   // After this step, `previous` is the regular sample before the next one's,
@@ -133,7 +133,7 @@ vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
   return rs_preIntegratedSegment(previous, middle, value, ray.stepWorld);
 }
 
-vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)
+vec4 rs_preIntegratedTail(float last, vec3 t, rs_Ray ray)
 {
   if (rs_endedEarly)
   {
@@ -146,4 +146,19 @@ vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)
   float len = rs_stepsBetween(t, ray.exit, ray) * ray.stepWorld;
   float middle = rs_preIntegratedPartialMiddle(t, last, ray.exit, exitValue);
   return rs_preIntegratedSegment(last, middle, exitValue, len);
+}
+
+// The volume property's gradient opacity (parts/gradient_opacity) scales each
+// segment's opacity by its value at the sample the segment ends (or, for the
+// tail, starts) at, as stock scales a step's.
+vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
+{
+  vec4 c = rs_preIntegratedStep(previous, value, t, ray);
+  return vec4(c.rgb, c.a * rs_gradientOpacity(t));
+}
+
+vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)
+{
+  vec4 c = rs_preIntegratedTail(last, t, ray);
+  return vec4(c.rgb, c.a * rs_gradientOpacity(t));
 }

@@ -63,6 +63,8 @@ list(APPEND plain_tests TestRaystageTransferFunction2DOpacity)
 list(APPEND plain_tests TestRaystageStockShading TestRaystageStockShadingRealData)
 # Issue 24: no wood-grain rings at the defaults (a sharp opacity spike, the camera inside).
 list(APPEND plain_tests TestRaystageRings)
+# Issue 20: the volume property's gradient opacity against stock and the reference.
+list(APPEND plain_tests TestRaystageGradientOpacity)
 # Issue 24: a broken override said once, by slot and line, no errors of derived programs.
 list(APPEND plain_tests TestRaystageCompileMessages)
 

@@ -2,6 +2,7 @@
 
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRaystageReferenceUtilities.h"
+#include "vtkRaystageFunctionTables.h"
 #include "vtkRaystageScalars.h"
 
 #include "vtkCamera.h"
@@ -20,9 +21,11 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include "ReferenceGradientOpacity.h"
 #include "ReferenceRenderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace
@@ -61,12 +64,37 @@ void WarnNotConverged(vtkRaystageReferenceRenderer* renderer, const raystage::Re
     << result.ConvergenceRMSE << " (tolerance " << renderer->GetConvergenceTolerance() << ").");
 }
 
+// The property's gradient opacity of component 0 as the mapper reads it (a 1D
+// transfer function mode and a function set, not disabled): false without one.
+bool MakeGradientOpacity(vtkVolumeProperty* property, vtkImageData* image, const double range[2],
+  raystage::ReferenceGradientOpacity& opacity)
+{
+  if (!property || property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
+    !property->HasGradientOpacity(0) || property->GetDisableGradientOpacity(0))
+  {
+    return false;
+  }
+  const double width = range[1] - range[0];
+  opacity.Top = width > 0 ? 0.25 * width : 0.25;
+  std::vector<double> table(4096);
+  vtkRaystageFunctionTables::Sample(
+    property->GetGradientOpacity(0), 0.0, opacity.Top, static_cast<int>(table.size()), table.data());
+  for (double& g : table)
+  {
+    g = std::isfinite(g) ? std::min(1.0, std::max(0.0, g)) : 0.0;
+  }
+  opacity.Table = std::move(table);
+  const double* s = image->GetSpacing();
+  opacity.Spacing = glm::dvec3(s[0], s[1], s[2]);
+  return true;
+}
+
 // One value per point (a component or the magnitude) through component 0's
 // functions. 64-bit integers past 2^53 are read relative to their range's
 // start, subtracted exactly (as the mapper uploads them), the functions moved alike.
-void RenderOneValue(vtkRaystageReferenceRenderer* self, vtkDataArray* scalars,
-  const int dims[3], const raystage::ReferenceCamera& camera, std::string& error,
-  raystage::ReferenceResult& result)
+void RenderOneValue(vtkRaystageReferenceRenderer* self, vtkImageData* image,
+  vtkDataArray* scalars, const int dims[3], const raystage::ReferenceCamera& camera,
+  std::string& error, raystage::ReferenceResult& result)
 {
   double range[2];
   const int mode = self->GetVectorMode(), component = self->GetVectorComponent();
@@ -80,10 +108,20 @@ void RenderOneValue(vtkRaystageReferenceRenderer* self, vtkDataArray* scalars,
         property ? property->GetScalarOpacityUnitDistance(0) : 1.0, transferFunction, error,
         offset))
   {
-    const raystage::ReferenceVolume volume(glm::ivec3(dims[0], dims[1], dims[2]),
+    raystage::ReferenceVolume volume(glm::ivec3(dims[0], dims[1], dims[2]),
       normalisation.ExactIntegers
         ? vtkRaystageScalars::ReadRelative(scalars, mode, component, normalisation)
         : vtkRaystageScalars::Read(scalars, mode, component));
+    raystage::ReferenceGradientOpacity opacity;
+    if (MakeGradientOpacity(property, image, range, opacity))
+    {
+      const raystage::ReferenceGradientOpacityClassifier classifier(
+        std::move(volume), std::move(transferFunction), std::move(opacity));
+      error = classifier.Check();
+      result = error.empty() ? raystage::RenderReference(classifier, camera, SettingsOf(self))
+                             : result;
+      return;
+    }
     result = raystage::RenderReference(volume, transferFunction, camera, SettingsOf(self));
   }
 }
@@ -126,7 +164,7 @@ bool RenderScalars(vtkRaystageReferenceRenderer* self, vtkImageData* input, vtkD
   }
   else
   {
-    RenderOneValue(self, scalars, dims, camera, error, result);
+    RenderOneValue(self, input, scalars, dims, camera, error, result);
   }
   error = error.empty() ? result.Error : error;
   return error.empty() && result.Image.Width > 0;
@@ -189,6 +227,10 @@ vtkMTimeType vtkRaystageReferenceRenderer::GetMTime()
     if (this->VolumeProperty->GetScalarOpacity(0))
     {
       time = std::max(time, this->VolumeProperty->GetScalarOpacity(0)->GetMTime());
+    }
+    if (this->VolumeProperty->HasGradientOpacity(0))
+    {
+      time = std::max(time, this->VolumeProperty->GetStoredGradientOpacity(0)->GetMTime());
     }
     vtkObject* color = this->VolumeProperty->GetColorChannels(0) == 3
       ? static_cast<vtkObject*>(this->VolumeProperty->GetRGBTransferFunction(0))

@@ -38,6 +38,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageEmptySpace
     vtkRaystageFloatTarget
     vtkRaystageFramePlanner
+    vtkRaystageGradientOpacityTable
     vtkRaystageMapperInternals
     vtkRaystageMessages
     vtkRaystageModuleChoice

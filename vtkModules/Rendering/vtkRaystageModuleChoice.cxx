@@ -1,6 +1,7 @@
 // VTK-HeaderTest-Exclude: vtkRaystageModuleChoice.cxx
 #include "vtkRaystageModuleChoice.h"
 
+#include "vtkRaystageGradientOpacityTable.h"
 #include "vtkRaystageResources.h"
 
 #include "vtkContourValues.h"
@@ -146,6 +147,9 @@ vtkRaystageShaderConfiguration vtkRaystageModuleChoice::Choose(
     config.Overrides[static_cast<int>(Slot::Shading)].clear();
   }
   config.Set(Slot::Gradient, ChooseGradient(settings, config, image, note));
+  // The 2D classification holds its own gradient axis (stock reads no gradient opacity with it).
+  config.GradientOpacity = !(config.Get(Slot::Classification)->Needs & RS_NEEDS_TRANSFER_FUNCTION_2D) &&
+    vtkRaystageGradientOpacityTable::IsUsed(property, settings.Components);
   const bool counts = (config.Get(Slot::Output)->Needs & RS_NEEDS_SAMPLE_COUNTS) != 0;
   config.Set(Slot::Statistics, vtkRaystageModules::Get(
     counts ? vtkRaystageModuleRole::Counting : vtkRaystageModuleRole::NoCounting));

@@ -1,5 +1,6 @@
 #include "vtkRaystageShaderComposer.h"
 
+#include "vtkRaystageGradientOpacityTable.h"
 #include "vtkRaystageModules.h"
 #include "vtkRaystageShaderFolder.h"
 
@@ -162,6 +163,11 @@ void ExpandSkeletonIncludes(std::string& source, const vtkRaystageShaderConfigur
     vtkShaderProgram::Substitute(
       source, "//RAYSTAGE::Include(parts/volume/single)", "//RAYSTAGE::Include(parts/volume/bricked)", false);
   }
+  if (config.GradientOpacity)
+  {
+    vtkShaderProgram::Substitute(source, "//RAYSTAGE::Include(parts/gradient_opacity/none)",
+      "//RAYSTAGE::Include(parts/gradient_opacity/table)", false);
+  }
   if (config.WritesDepth)
   {
     vtkShaderProgram::Substitute(
@@ -278,6 +284,10 @@ std::vector<vtkRaystageResourceFactory> vtkRaystageShaderConfiguration::Resource
       }
     }
   }
+  if (this->GradientOpacity)
+  {
+    kinds.push_back(&vtkRaystageMakeResource<vtkRaystageGradientOpacityTable>);
+  }
   return kinds;
 }
 
@@ -293,7 +303,7 @@ std::string vtkRaystageShaderConfiguration::Key() const
     key += std::to_string(text.size()) + ":" + text + "|";
   }
   return key + (this->Bricked ? "bricked" : "single") + (this->Trace ? "|trace" : "") +
-    (this->WritesDepth ? "|depth" : "");
+    (this->WritesDepth ? "|depth" : "") + (this->GradientOpacity ? "|gradientopacity" : "");
 }
 
 std::string vtkRaystageShaderComposer::ComposeFile(const char* key)

@@ -50,6 +50,13 @@ struct vtkRaystageShaderConfiguration
    */
   bool WritesDepth = false;
 
+  /**
+   * The classifications' steps are scaled by the volume property's gradient
+   * opacity (parts/gradient_opacity/table instead of parts/gradient_opacity/none,
+   * and the vtkRaystageGradientOpacityTable resource).
+   */
+  bool GradientOpacity = false;
+
   const vtkRaystageModule* Get(vtkRaystageSlot slot) const
   {
     return this->Modules[static_cast<int>(slot)];
