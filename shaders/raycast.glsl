@@ -270,6 +270,12 @@ float rs_latticeWeight(int i, float offset)
 // vtkRaystageShaderConfiguration::GradientOpacity is set.
 //RAYSTAGE::Include(parts/gradient_opacity/none)
 
+// The mapper's mask input: bool rs_masked(vec3 t) (a sample the binary mask leaves out)
+// and vec4 rs_maskStep(vec4 c, float value, vec3 t) (a step after the label map; the
+// 1D classification applies it). parts/mask/none, binary or label_map
+// (vtkRaystageShaderConfiguration::Mask).
+//RAYSTAGE::Include(parts/mask/none)
+
 //RAYSTAGE::Classification
 
 //RAYSTAGE::Shading
@@ -296,6 +302,11 @@ vec4 rs_accumulate(rs_Ray ray)
       //RAYSTAGE::TraceSkip
       i += skip - 1;
       rs_resumed = true;
+      continue;
+    }
+    if (rs_masked(t))
+    {
+      rs_resumed = true; // the next step starts anew, as after a skip
       continue;
     }
     rs_countSample(t);

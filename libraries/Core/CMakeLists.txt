@@ -10,6 +10,7 @@ add_library(RaystageCore STATIC
   PreIntegration.cxx
   ReferenceComponents.cxx
   ReferenceGradientOpacity.cxx
+  ReferenceMask.cxx
   ReferenceRayTrace.cxx
   ReferenceRenderer.cxx
   ReferenceTransferFunction2D.cxx

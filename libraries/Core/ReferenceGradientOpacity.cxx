@@ -58,9 +58,9 @@ std::string ReferenceGradientOpacityClassifier::Check() const
   {
     return "the gradient opacity classifier has no values";
   }
-  if (!this->Function.IsValid() || this->Opacity.Table.empty())
+  if (!this->Function.IsValid())
   {
-    return "the gradient opacity classifier needs a transfer function and a gradient opacity table";
+    return "the gradient opacity classifier needs a transfer function";
   }
   return "";
 }

@@ -36,7 +36,10 @@ struct ReferenceGradientOpacity
   double Factor(const ReferenceVolume& values, const glm::dvec3& index) const;
 };
 
-/// One value per point through a transfer function, its extinction times the gradient opacity.
+/**
+ * One value per point through a transfer function, its extinction times the
+ * gradient opacity (1 where the opacity's Table is empty).
+ */
 class ReferenceGradientOpacityClassifier : public ReferenceClassifier
 {
 public:

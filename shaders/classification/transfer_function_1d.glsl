@@ -15,7 +15,7 @@ vec4 rs_classify(float value, vec3 t)
 vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
 {
   vec4 c = rs_classify(value, t);
-  return vec4(c.rgb, min(1.0, rs_stepOpacity(c.a, ray) * rs_gradientOpacity(t)));
+  return rs_maskStep(vec4(c.rgb, min(1.0, rs_stepOpacity(c.a, ray) * rs_gradientOpacity(t))), value, t);
 }
 
 vec4 rs_classifyTail(float last, vec3 t, rs_Ray ray)

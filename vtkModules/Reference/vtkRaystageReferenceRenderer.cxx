@@ -16,16 +16,20 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
 #include "ReferenceGradientOpacity.h"
+#include "ReferenceMask.h"
 #include "ReferenceRenderer.h"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <set>
 #include <string>
 
 namespace
@@ -89,9 +93,49 @@ bool MakeGradientOpacity(vtkVolumeProperty* property, vtkImageData* image, const
   return true;
 }
 
+// The reference renderer's mask input (MaskType, blend factor, label rows over
+// LabelOpacityDistance), or false with no mask; `error` when it cannot be read.
+bool MakeMask(vtkRaystageReferenceRenderer* self, double offset,
+  raystage::ReferenceMask& mask, std::string& error)
+{
+  vtkImageData* input = self->GetMaskInput();
+  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+  if (!scalars)
+  {
+    return false;
+  }
+  mask.Type = self->GetMaskType() == 0 ? raystage::ReferenceMask::Kind::Binary
+                                       : raystage::ReferenceMask::Kind::LabelMap;
+  int maskDims[3];
+  input->GetDimensions(maskDims);
+  mask.Values = raystage::ReferenceVolume(glm::ivec3(maskDims[0], maskDims[1], maskDims[2]),
+    vtkRaystageScalars::Read(scalars, vtkRaystageScalars::COMPONENT, 0));
+  mask.BlendFactor = self->GetMaskBlendFactor();
+  mask.StepLength = self->GetLabelOpacityDistance();
+  vtkVolumeProperty* property = self->GetVolumeProperty();
+  const std::set<int> labels = property->GetLabelMapLabels();
+  const int rows = std::min(4096, labels.empty() ? 1 : std::max(1, *labels.rbegin() + 1));
+  mask.Labels.resize(rows);
+  for (int row = 1; row < rows && error.empty(); ++row)
+  {
+    // A label without functions of its own takes component 0's.
+    vtkNew<vtkVolumeProperty> label;
+    vtkColorTransferFunction* color = property->GetLabelColor(row);
+    vtkPiecewiseFunction* opacity = property->GetLabelScalarOpacity(row);
+    label->SetColor(color ? color : property->GetRGBTransferFunction(0));
+    label->SetScalarOpacity(opacity ? opacity : property->GetScalarOpacity(0));
+    vtkRaystageReferenceUtilities::MakeTransferFunction(
+      label, 0, mask.StepLength, mask.Labels[row], error, offset);
+  }
+  mask.Labels[0] = rows > 1 ? mask.Labels[1] : raystage::ReferenceTransferFunction::Constant(
+    glm::dvec3(0.0), 0.0, 1.0);
+  return error.empty();
+}
+
 // One value per point (a component or the magnitude) through component 0's
-// functions. 64-bit integers past 2^53 are read relative to their range's
-// start, subtracted exactly (as the mapper uploads them), the functions moved alike.
+// functions, with the property's gradient opacity and the mask where given.
+// 64-bit integers past 2^53 are read relative to their range's start,
+// subtracted exactly (as the mapper uploads them), the functions moved alike.
 void RenderOneValue(vtkRaystageReferenceRenderer* self, vtkImageData* image,
   vtkDataArray* scalars, const int dims[3], const raystage::ReferenceCamera& camera,
   std::string& error, raystage::ReferenceResult& result)
@@ -104,25 +148,31 @@ void RenderOneValue(vtkRaystageReferenceRenderer* self, vtkImageData* image,
   const double offset = normalisation.ExactIntegers ? range[0] : 0.0;
   vtkVolumeProperty* property = self->GetVolumeProperty();
   raystage::ReferenceTransferFunction transferFunction;
-  if (vtkRaystageReferenceUtilities::MakeTransferFunction(property, 0,
+  if (!vtkRaystageReferenceUtilities::MakeTransferFunction(property, 0,
         property ? property->GetScalarOpacityUnitDistance(0) : 1.0, transferFunction, error,
         offset))
   {
-    raystage::ReferenceVolume volume(glm::ivec3(dims[0], dims[1], dims[2]),
-      normalisation.ExactIntegers
-        ? vtkRaystageScalars::ReadRelative(scalars, mode, component, normalisation)
-        : vtkRaystageScalars::Read(scalars, mode, component));
-    raystage::ReferenceGradientOpacity opacity;
-    if (MakeGradientOpacity(property, image, range, opacity))
-    {
-      const raystage::ReferenceGradientOpacityClassifier classifier(
-        std::move(volume), std::move(transferFunction), std::move(opacity));
-      error = classifier.Check();
-      result = error.empty() ? raystage::RenderReference(classifier, camera, SettingsOf(self))
-                             : result;
-      return;
-    }
-    result = raystage::RenderReference(volume, transferFunction, camera, SettingsOf(self));
+    return;
+  }
+  std::vector<double> values = normalisation.ExactIntegers
+    ? vtkRaystageScalars::ReadRelative(scalars, mode, component, normalisation)
+    : vtkRaystageScalars::Read(scalars, mode, component);
+  raystage::ReferenceGradientOpacity opacity; // none: an empty table
+  MakeGradientOpacity(property, image, range, opacity);
+  std::unique_ptr<raystage::ReferenceClassifier> classifier(
+    new raystage::ReferenceGradientOpacityClassifier(
+      raystage::ReferenceVolume(glm::ivec3(dims[0], dims[1], dims[2]), values),
+      std::move(transferFunction), std::move(opacity)));
+  raystage::ReferenceMask mask;
+  if (MakeMask(self, offset, mask, error))
+  {
+    classifier.reset(
+      new raystage::ReferenceMaskClassifier(std::move(classifier), std::move(mask), std::move(values)));
+  }
+  error = error.empty() ? classifier->Check() : error;
+  if (error.empty())
+  {
+    result = raystage::RenderReference(*classifier, camera, SettingsOf(self));
   }
 }
 
@@ -176,6 +226,7 @@ vtkStandardNewMacro(vtkRaystageReferenceRenderer);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, VolumeProperty, vtkVolumeProperty);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, Camera, vtkCamera);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, VolumeMatrix, vtkMatrix4x4);
+vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, MaskInput, vtkImageData);
 
 vtkRaystageReferenceRenderer::vtkRaystageReferenceRenderer()
 {
@@ -191,6 +242,7 @@ vtkRaystageReferenceRenderer::~vtkRaystageReferenceRenderer()
   this->SetVolumeProperty(nullptr);
   this->SetCamera(nullptr);
   this->SetVolumeMatrix(nullptr);
+  this->SetMaskInput(nullptr);
 }
 
 void vtkRaystageReferenceRenderer::SetVolume(vtkVolume* volume)
@@ -239,6 +291,7 @@ vtkMTimeType vtkRaystageReferenceRenderer::GetMTime()
   }
   time = this->Camera ? std::max(time, this->Camera->GetMTime()) : time;
   time = this->VolumeMatrix ? std::max(time, this->VolumeMatrix->GetMTime()) : time;
+  time = this->MaskInput ? std::max(time, this->MaskInput->GetMTime()) : time;
   return time;
 }
 
@@ -359,6 +412,10 @@ void vtkRaystageReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "TransferFunction2DUnitDistance: " << this->TransferFunction2DUnitDistance
      << "\n";
+  os << indent << "MaskInput: " << this->MaskInput << "\n";
+  os << indent << "MaskType: " << this->MaskType << "\n";
+  os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << "\n";
+  os << indent << "LabelOpacityDistance: " << this->LabelOpacityDistance << "\n";
   os << indent << "LastConvergenceRMSE: " << this->LastConvergenceRMSE << "\n";
   os << indent << "LastSamplesPerVoxel: " << this->LastSamplesPerVoxel << "\n";
   os << indent << "LastConverged: " << this->LastConverged << "\n";

@@ -128,6 +128,24 @@ public:
   ///@}
 
   ///@{
+  /**
+   * A mask on the image's points, as vtkGPUVolumeRayCastMapper::SetMaskInput
+   * (raystage::ReferenceMask; one component): MaskType 0 binary, 1 label map
+   * (vtkGPUVolumeRayCastMapper's values), its blend factor, and the length
+   * (world units) a label's opacity is taken over: the ray caster's sample
+   * distance (stock reads it per sample). Null: no mask (default).
+   */
+  virtual void SetMaskInput(vtkImageData*);
+  vtkGetObjectMacro(MaskInput, vtkImageData);
+  vtkSetClampMacro(MaskType, int, 0, 1);
+  vtkGetMacro(MaskType, int);
+  vtkSetClampMacro(MaskBlendFactor, double, 0.0, 1.0);
+  vtkGetMacro(MaskBlendFactor, double);
+  vtkSetClampMacro(LabelOpacityDistance, double, 1e-30, VTK_DOUBLE_MAX);
+  vtkGetMacro(LabelOpacityDistance, double);
+  ///@}
+
+  ///@{
   /// Worker threads; 0 (default) uses std::thread::hardware_concurrency().
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
@@ -170,6 +188,10 @@ protected:
   int VectorComponent = 0;
   int NumberOfThreads = 0;
   double TransferFunction2DUnitDistance = 0.0;
+  vtkImageData* MaskInput = nullptr;
+  int MaskType = 1;
+  double MaskBlendFactor = 1.0;
+  double LabelOpacityDistance = 1.0;
   double LastConvergenceRMSE = 0.0;
   double LastSamplesPerVoxel = 0.0;
   bool LastConverged = false;

@@ -39,6 +39,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageFloatTarget
     vtkRaystageFramePlanner
     vtkRaystageGradientOpacityTable
+    vtkRaystageMaskTextures
     vtkRaystageMapperInternals
     vtkRaystageMessages
     vtkRaystageModuleChoice

@@ -1,6 +1,8 @@
 // VTK-HeaderTest-Exclude: vtkRaystageFramePlanner.cxx
 #include "vtkRaystageFramePlanner.h"
 
+#include "vtkRaystageMaskTextures.h"
+
 #include "vtkRaystageBoxEntryExit.h"
 #include "vtkRaystageEntryExitPoints.h"
 #include "vtkRaystageFramePlan.h"
@@ -158,6 +160,7 @@ bool vtkRaystageFramePlanner::PlanModules(const vtkRaystageFrame& frame,
 {
   plan.Config = vtkRaystageModuleChoice::Choose(
     settings.Modules, frame.Image, frame.Volume->GetProperty(), note);
+  plan.Config.Mask = vtkRaystageMaskTextures::KindOf(frame.Volume->GetMapper());
   NoteStockLights(frame, plan, note);
   const vtkRaystageModule* compositing = plan.Config.Get(Slot::Compositing);
   // Pieces combined by a rule other than "over" draw accumulators: no depth.

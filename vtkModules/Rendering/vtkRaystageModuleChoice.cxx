@@ -178,6 +178,8 @@ bool vtkRaystageModuleChoice::IsExactWithoutInvisibleBlocks(
   const bool rule = classification->BlockRule != vtkRaystageBlockRule::NotSkippable &&
     (classification->BlockRule != vtkRaystageBlockRule::Table2D ||
       config.Get(Slot::Gradient)->BoundedByBlockGradients);
-  return rule && config.Get(Slot::Compositing)->ExactWithoutInvisibleSamples &&
+  // A label map gives masked samples functions of their own: the block grid does not hold them.
+  const bool labels = config.Mask == 2;
+  return rule && !labels && config.Get(Slot::Compositing)->ExactWithoutInvisibleSamples &&
     config.Override(Slot::Classification).empty() && config.Override(Slot::Compositing).empty();
 }

@@ -1,6 +1,8 @@
 // VTK-HeaderTest-Exclude: vtkRaystageRayCaster.cxx
 #include "vtkRaystageRayCaster.h"
 
+#include "vtkRaystageMaskTextures.h"
+
 #include "vtkRaystageEntryExitProvider.h"
 #include "vtkRaystageFramePlan.h"
 #include "vtkRaystageMessages.h"
@@ -51,6 +53,7 @@ vtkRaystageResourceContext vtkRaystageRayCaster::MakeResourceContext(
   context.GradientArrayName = plan.GradientArrayName;
   context.Volume = &this->Volume;
   context.Table1D = &this->Table1D;
+  vtkRaystageMaskTextures::FillContext(frame.Volume->GetMapper(), context);
   return context;
 }
 

@@ -44,6 +44,10 @@ struct vtkRaystageResourceContext
   /// The resources every frame has (made before the modules' ones).
   const vtkRaystageVolumeTexture* Volume = nullptr;
   const vtkRaystageTransferFunctionTable* Table1D = nullptr;
+  /// The mapper's mask input (vtkRaystageMaskTextures): the image, its kind, the blend factor.
+  vtkImageData* Mask = nullptr;
+  int MaskKind = 0;
+  double MaskBlendFactor = 1.0;
   /// Warnings a resource has for the user (reported once by the mapper).
   std::vector<std::string>* Warnings = nullptr;
 };

@@ -1,6 +1,7 @@
 #include "vtkRaystageShaderComposer.h"
 
 #include "vtkRaystageGradientOpacityTable.h"
+#include "vtkRaystageMaskTextures.h"
 #include "vtkRaystageModules.h"
 #include "vtkRaystageShaderFolder.h"
 
@@ -168,6 +169,12 @@ void ExpandSkeletonIncludes(std::string& source, const vtkRaystageShaderConfigur
     vtkShaderProgram::Substitute(source, "//RAYSTAGE::Include(parts/gradient_opacity/none)",
       "//RAYSTAGE::Include(parts/gradient_opacity/table)", false);
   }
+  if (config.Mask != 0)
+  {
+    vtkShaderProgram::Substitute(source, "//RAYSTAGE::Include(parts/mask/none)",
+      config.Mask == 1 ? "//RAYSTAGE::Include(parts/mask/binary)"
+                       : "//RAYSTAGE::Include(parts/mask/label_map)", false);
+  }
   if (config.WritesDepth)
   {
     vtkShaderProgram::Substitute(
@@ -288,6 +295,10 @@ std::vector<vtkRaystageResourceFactory> vtkRaystageShaderConfiguration::Resource
   {
     kinds.push_back(&vtkRaystageMakeResource<vtkRaystageGradientOpacityTable>);
   }
+  if (this->Mask != 0)
+  {
+    kinds.push_back(&vtkRaystageMakeResource<vtkRaystageMaskTextures>);
+  }
   return kinds;
 }
 
@@ -303,7 +314,8 @@ std::string vtkRaystageShaderConfiguration::Key() const
     key += std::to_string(text.size()) + ":" + text + "|";
   }
   return key + (this->Bricked ? "bricked" : "single") + (this->Trace ? "|trace" : "") +
-    (this->WritesDepth ? "|depth" : "") + (this->GradientOpacity ? "|gradientopacity" : "");
+    (this->WritesDepth ? "|depth" : "") + (this->GradientOpacity ? "|gradientopacity" : "") +
+    (this->Mask ? "|mask" + std::to_string(this->Mask) : "");
 }
 
 std::string vtkRaystageShaderComposer::ComposeFile(const char* key)

@@ -57,6 +57,12 @@ struct vtkRaystageShaderConfiguration
    */
   bool GradientOpacity = false;
 
+  /**
+   * The mapper's mask (vtkRaystageMaskTextures::Kind): parts/mask/binary or
+   * parts/mask/label_map in place of parts/mask/none, and the mask's resource.
+   */
+  int Mask = 0;
+
   const vtkRaystageModule* Get(vtkRaystageSlot slot) const
   {
     return this->Modules[static_cast<int>(slot)];
