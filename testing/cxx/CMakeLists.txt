@@ -65,6 +65,8 @@ list(APPEND plain_tests TestRaystageStockShading TestRaystageStockShadingRealDat
 list(APPEND plain_tests TestRaystageRings)
 # Issue 20: the volume property's gradient opacity against stock and the reference.
 list(APPEND plain_tests TestRaystageGradientOpacity)
+# Issue 20: masks and label maps (SetMaskInput) against stock and the reference.
+list(APPEND plain_tests TestRaystageMasks)
 # Issue 24: a broken override said once, by slot and line, no errors of derived programs.
 list(APPEND plain_tests TestRaystageCompileMessages)
 
