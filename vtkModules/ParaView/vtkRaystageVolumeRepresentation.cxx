@@ -274,7 +274,7 @@ void vtkRaystageVolumeRepresentation::ReportIgnoredSettings()
     "Raystage draws nothing without a colour array (Solid Color): colour the display "
     "by a point array.");
   this->ReportOnce("BlendMode",
-    this->VolumeMapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND,
+    this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND,
     "BlendMode is ignored by Raystage: use CompositingMode.");
   this->ReportOnce("VolumeAnisotropy", this->Property->GetScatteringAnisotropy() != 0.0,
     "VolumeAnisotropy is ignored by Raystage.");
@@ -331,6 +331,15 @@ void vtkRaystageVolumeRepresentation::ReportWrappedMagnitude()
             << scalars->GetDataTypeMax() + 1 << "). See the README, Multi-component volumes.";
   }
   this->ReportOnce("WrappedMagnitude", wraps, message.str().c_str());
+}
+
+void vtkRaystageVolumeRepresentation::SetBlendMode(int mode)
+{
+  if (mode != this->BlendMode)
+  {
+    this->BlendMode = mode;
+    this->Modified();
+  }
 }
 
 void vtkRaystageVolumeRepresentation::SetGlobalIlluminationReach(float reach)

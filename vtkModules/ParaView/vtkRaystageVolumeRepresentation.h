@@ -112,6 +112,13 @@ public:
   void SetVolumetricScatteringBlending(float blending);
   ///@}
 
+  /**
+   * The volume representation's BlendMode, kept here to be reported when set:
+   * not forwarded, since the mapper's BlendMode would choose its compositing
+   * module, which is the display's CompositingMode (RaystageCompositingMode).
+   */
+  void SetBlendMode(int mode);
+
   ///@{
   /// Speed features, forwarded to vtkRaystageMapper.
   void SetEmptySpaceSkipping(bool skip);
@@ -249,6 +256,7 @@ protected:
   std::set<std::string> Reported;       // keys of the settings warned about
   float GlobalIlluminationReach = 0;    // not read by Raystage
   float VolumetricScatteringBlending = 0; // not read by Raystage
+  int BlendMode = 0;                      // not read by Raystage (vtkVolumeMapper's COMPOSITE)
 
 private:
   vtkRaystageVolumeRepresentation(const vtkRaystageVolumeRepresentation&) = delete;

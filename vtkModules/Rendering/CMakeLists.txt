@@ -29,6 +29,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageEntryExitPoints
     vtkRaystageEntryExitProvider
     vtkRaystageMapper
+    vtkRaystageObjectFactory
   NOWRAP_CLASSES
     vtkRaystageModules
     vtkRaystageResource
@@ -39,6 +40,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageFloatTarget
     vtkRaystageFramePlanner
     vtkRaystageMapperInternals
+    vtkRaystageMapperSettings
     vtkRaystageMessages
     vtkRaystageModuleChoice
     vtkRaystageModuleUniforms
@@ -67,6 +69,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageFramePlan.h
     vtkRaystageMatrixUtilities.h
     vtkRaystageRasterState.h
+    vtkRaystageSettingsTranslator.h
     vtkRaystageShaderLibrary.h
   SOURCES
     vtkRaystageStageFiles.cxx

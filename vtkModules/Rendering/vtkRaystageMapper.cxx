@@ -5,6 +5,7 @@
 #include "vtkRaystageModules.h"
 #include "vtkRaystageProgramCache.h"
 #include "vtkRaystageScalars.h"
+#include "vtkRaystageSettingsTranslator.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -35,9 +36,11 @@ std::string TextOrEmpty(const char* text)
 
 vtkRaystageMapper::vtkRaystageMapper()
   : Internals(new vtkRaystageMapperInternals(this))
+  , Settings(vtkRaystageSettingsTranslator::New(this))
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(PROXY_GEOMETRY_PORT + 1);
   this->SetGradientArrayName("Gradient");
+  this->UseJittering = 1; // Raystage's default (vtkGPUVolumeRayCastMapper's is off)
 }
 
 vtkRaystageMapper::~vtkRaystageMapper()
@@ -51,7 +54,7 @@ vtkRaystageMapper::~vtkRaystageMapper()
 
 int vtkRaystageMapper::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 1)
+  if (port == PROXY_GEOMETRY_PORT)
   {
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
@@ -62,12 +65,13 @@ int vtkRaystageMapper::FillInputPortInformation(int port, vtkInformation* info)
 
 void vtkRaystageMapper::SetProxyGeometryConnection(vtkAlgorithmOutput* output)
 {
-  this->SetInputConnection(1, output);
+  // Not through vtkGPUVolumeRayCastMapper's, which counts the port as a volume's.
+  this->vtkAlgorithm::SetInputConnection(PROXY_GEOMETRY_PORT, output);
 }
 
 void vtkRaystageMapper::SetProxyGeometryData(vtkPolyData* proxy)
 {
-  this->SetInputDataObject(1, proxy);
+  this->SetInputDataObject(PROXY_GEOMETRY_PORT, proxy);
 }
 
 //------------------------------------------------------------------------------
@@ -91,6 +95,7 @@ bool vtkRaystageMapper::HasModule(int slot, int mode)
     if (mode != this->Name && this->HasModule(static_cast<int>(SlotValue), mode))                  \
     {                                                                                              \
       this->Name = mode;                                                                           \
+      this->Settings->ModeSet(SlotValue, mode);                                                 \
       this->Modified();                                                                            \
     }                                                                                              \
   }
@@ -118,6 +123,7 @@ void vtkRaystageMapper::SetFiniteClamped(
 
 void vtkRaystageMapper::SetSamplingRate(double rate)
 {
+  this->Settings->SetSamplingFromSampleDistance(false);
   this->SetFiniteClamped("SamplingRate", rate, 0.01, 64.0, this->SamplingRate);
 }
 
@@ -133,6 +139,7 @@ void vtkRaystageMapper::SetDepthThreshold(double threshold)
 
 void vtkRaystageMapper::SetInteractiveSamplingRate(double rate)
 {
+  this->Settings->SetSamplingFromSampleDistance(false);
   this->SetFiniteClamped(
     "InteractiveSamplingRate", rate, 0.01, 64.0, this->InteractiveSamplingRate);
 }
@@ -179,6 +186,58 @@ vtkRaystageEntryExitProvider* vtkRaystageMapper::GetLastEntryExitProvider()
 {
   return this->Internals->LastEntryExitProvider;
 }
+
+//------------------------------------------------------------------------------
+// vtkGPUVolumeRayCastMapper's API (vtkRaystageSettingsTranslator).
+
+void vtkRaystageMapper::SetBlendMode(int mode)
+{
+  this->Superclass::SetBlendMode(mode);
+  this->Settings->BlendModeSet(mode);
+}
+
+#define RAYSTAGE_SAMPLE_DISTANCE_SETTER(Name, Type)                                                \
+  void vtkRaystageMapper::Set##Name(Type value)                                                    \
+  {                                                                                                \
+    this->Superclass::Set##Name(value);                                                            \
+    this->Settings->SetSamplingFromSampleDistance(true);                                        \
+  }
+RAYSTAGE_SAMPLE_DISTANCE_SETTER(SampleDistance, float)
+RAYSTAGE_SAMPLE_DISTANCE_SETTER(AutoAdjustSampleDistances, vtkTypeBool)
+RAYSTAGE_SAMPLE_DISTANCE_SETTER(LockSampleDistanceToInputSpacing, vtkTypeBool)
+#undef RAYSTAGE_SAMPLE_DISTANCE_SETTER
+
+bool vtkRaystageMapper::GetSamplingFromSampleDistance() const
+{
+  return this->Settings->GetSamplingFromSampleDistance();
+}
+
+double vtkRaystageMapper::GetLastSamplingRate() const
+{
+  return this->Settings->GetLastSamplingRate();
+}
+
+void vtkRaystageMapper::UseStockDefaults()
+{
+  this->Settings->UseStockDefaults();
+}
+
+int vtkRaystageMapper::IsRenderSupported(vtkRenderWindow* window, vtkVolumeProperty*)
+{
+  return vtkOpenGLRenderWindow::SafeDownCast(window) ? 1 : 0;
+}
+
+void vtkRaystageMapper::GetReductionRatio(double ratio[3])
+{
+  ratio[0] = ratio[1] = ratio[2] = 1.0;
+}
+
+void vtkRaystageMapper::PreRender(vtkRenderer*, vtkVolume*, double[6], double[2], int, unsigned)
+{
+  this->Internals->Messages.Error("Raystage does not render AMR blocks (PreRender).");
+}
+void vtkRaystageMapper::RenderBlock(vtkRenderer*, vtkVolume*, unsigned int) {}
+void vtkRaystageMapper::PostRender(vtkRenderer*, int) {}
 
 //------------------------------------------------------------------------------
 // Programs.
@@ -259,29 +318,23 @@ int vtkRaystageMapper::GetStageCaptureCount() const
 double* vtkRaystageMapper::GetBounds()
 {
   double* bounds = this->Superclass::GetBounds();
-  if (!std::all_of(bounds, bounds + 6, [](double b) { return std::isfinite(b); }))
-  {
-    vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
-    const double* o = image ? image->GetOrigin() : bounds;
-    const double* s = image ? image->GetSpacing() : bounds;
-    this->Internals->Messages.Error("Raystage: the image's bounds are not finite (origin " +
-      std::to_string(o[0]) + ", " + std::to_string(o[1]) + ", " + std::to_string(o[2]) +
-      "; spacing " + std::to_string(s[0]) + ", " + std::to_string(s[1]) + ", " +
-      std::to_string(s[2]) + "); nothing is drawn.");
-  }
-  // A box the camera culls before Render (smaller than its near plane allows) says why here.
+  // Non-finite bounds, or a box the camera culls before Render (smaller than its near
+  // plane allows), say why here.
   auto* input = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
-  const std::string geometry = input ? vtkRaystageScalars::CheckGeometry(input) : std::string();
-  if (!geometry.empty())
+  for (const std::string& error : { vtkRaystageScalars::CheckBounds(input, bounds),
+         input ? vtkRaystageScalars::CheckGeometry(input) : std::string() })
   {
-    this->Internals->Messages.Error(geometry);
+    if (!error.empty())
+    {
+      this->Internals->Messages.Error(error);
+    }
   }
   return bounds;
 }
 
 vtkImageData* vtkRaystageMapper::GetInputImage()
 {
-  for (int port = 0; port < 2; ++port)
+  for (int port : { 0, PROXY_GEOMETRY_PORT })
   {
     if (this->GetNumberOfInputConnections(port) > 0 && this->GetInputAlgorithm(port, 0))
     {
@@ -327,54 +380,6 @@ vtkDataArray* vtkRaystageMapper::SelectScalars(vtkImageData* image, vtkVolumePro
 //------------------------------------------------------------------------------
 // The frame.
 
-vtkRaystageFrameSettings vtkRaystageMapper::MakeFrameSettings(vtkVolume* vol)
-{
-  vtkRaystageFrameSettings settings;
-  vtkRaystageModuleSettings& modules = settings.Modules;
-  modules.Modes[static_cast<int>(Slot::RayStart)] = this->Jittering ? JITTERED : MIDPOINT;
-  modules.Modes[static_cast<int>(Slot::Gradient)] = this->GradientMode;
-  modules.Modes[static_cast<int>(Slot::Classification)] = this->ClassificationMode;
-  modules.Modes[static_cast<int>(Slot::Shading)] = this->ShadingMode;
-  modules.Modes[static_cast<int>(Slot::Compositing)] = this->CompositingMode;
-  modules.Modes[static_cast<int>(Slot::Output)] = this->DebugOutput;
-  modules.Overrides[static_cast<int>(Slot::Gradient)] = TextOrEmpty(this->GradientShader);
-  modules.Overrides[static_cast<int>(Slot::Classification)] =
-    TextOrEmpty(this->ClassificationShader);
-  modules.Overrides[static_cast<int>(Slot::Shading)] = TextOrEmpty(this->ShadingShader);
-  modules.Overrides[static_cast<int>(Slot::Compositing)] = TextOrEmpty(this->CompositingShader);
-  modules.GradientArrayName = this->GradientArrayName;
-  modules.Components = this->Internals->DrawnComponents;
-  modules.IndependentComponents = vol->GetProperty()->GetIndependentComponents() != 0;
-  settings.SamplingRate = this->SamplingRate;
-  settings.InteractiveSamplingRate = this->InteractiveSamplingRate;
-  settings.InteractiveUpdateRate = this->InteractiveUpdateRate;
-  settings.EarlyRayTermination = this->EarlyRayTermination;
-  settings.DepthThreshold = this->DepthThreshold;
-  settings.WriteDepth = this->WriteDepth;
-  settings.EmptySpaceSkipping = this->EmptySpaceSkipping;
-  settings.CollectStatistics = this->CollectStatistics;
-  settings.VectorMode = this->VectorMode;
-  settings.VectorComponent = this->VectorComponent;
-  settings.MaximumTextureMemory = this->MaximumTextureMemory;
-  settings.MaximumBrickSize = this->MaximumBrickSize;
-  settings.Cropping = this->Cropping != 0;
-  settings.CroppingRegionFlags = this->CroppingRegionFlags;
-  settings.CroppingRegionPlanes = this->CroppingRegionPlanes;
-  settings.WholeExtent = this->WholeExtent;
-  settings.TransferFunction2DUnitDistance = this->TransferFunction2DOpacity == OPACITY_PER_STOCK_SAMPLE
-    ? this->GetTransferFunction2DUnitDistance(vol->GetProperty())
-    : 0.0;
-  settings.OwnedExtent = this->OwnedExtent;
-  settings.ConnectedProxy = this->GetNumberOfInputConnections(1) > 0
-    ? vtkPolyData::SafeDownCast(this->GetInputDataObject(1, 0))
-    : nullptr;
-  // Debug outputs show one stage's image per piece: "over" is what they mean.
-  settings.CombinesPieces = this->DebugOutput == FINAL &&
-    this->Internals->PiecePasses.CombinesPieces(
-      vtkRaystageModules::Find(Slot::Compositing, this->CompositingMode));
-  return settings;
-}
-
 double vtkRaystageMapper::GetTransferFunction2DUnitDistance(vtkVolumeProperty* property)
 {
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
@@ -382,22 +387,15 @@ double vtkRaystageMapper::GetTransferFunction2DUnitDistance(vtkVolumeProperty* p
   {
     return property ? property->GetScalarOpacityUnitDistance(0) : 1.0;
   }
-  // What vtkSmartVolumeMapper gives its GPU mapper at a still render
-  // (LockSampleDistanceToInputSpacing, no auto adjustment): on several ranks
-  // the whole extent, so that every piece reads the same opacities.
-  int extent[6];
-  const bool whole = this->WholeExtent[1] >= this->WholeExtent[0];
-  std::copy_n(whole ? this->WholeExtent : image->GetExtent(), 6, extent);
-  double spacing[3];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    spacing[axis] = std::abs(image->GetSpacing()[axis]);
-  }
-  const double distance = this->SpacingAdjustedSampleDistance(spacing, extent);
-  return distance > 0.0 && std::isfinite(distance) ? distance : 1.0;
+  return this->Settings->StillSampleDistance(image, this->WholeExtent);
 }
 
 void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  this->Settings->Render(ren, vol); // events and the render time around GPURender
+}
+
+void vtkRaystageMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkRaystageModules::RefreshShaderDirectory(); // edited live module files compile now
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
@@ -407,7 +405,7 @@ void vtkRaystageMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  this->Internals->Render(window, ren, vol, image, scalars, this->MakeFrameSettings(vol));
+  this->Internals->Render(window, ren, vol, image, scalars, this->Settings->Make(vol, image));
 }
 
 void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
@@ -425,7 +423,6 @@ void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TransferFunction2DOpacity: " << this->TransferFunction2DOpacity << "\n";
   os << indent << "WriteDepth: " << this->WriteDepth << "\n";
   os << indent << "DepthThreshold: " << this->DepthThreshold << "\n";
-  os << indent << "Jittering: " << this->Jittering << "\n";
   os << indent << "DebugOutput: " << this->DebugOutput << "\n";
   os << indent << "VectorMode: " << this->VectorMode << "\n";
   os << indent << "VectorComponent: " << this->VectorComponent << "\n";

@@ -25,6 +25,18 @@
  * ray caster draws them. Unsupported input is reported through vtkErrorMacro
  * and nothing is drawn. Planning, resources, drawing and the passes derived
  * from the frame live in vtkRaystageMapperInternals.
+ *
+ * It is a vtkGPUVolumeRayCastMapper: VTK's API drives the same properties
+ * (vtkRaystageMapperSettings translates it). BlendMode and CompositingMode are
+ * one setting (SetBlendMode chooses the compositing module, SetCompositingMode
+ * sets the blend mode it corresponds to); UseJittering and Jittering are one;
+ * the sampling follows whichever was set last: SamplingRate /
+ * InteractiveSamplingRate, or VTK's SampleDistance, AutoAdjustSampleDistances
+ * and LockSampleDistanceToInputSpacing (then the rate is the smallest spacing
+ * over VTK's sample distance, computed as vtkOpenGLGPUVolumeRayCastMapper
+ * computes it). A VTK setting Raystage cannot honour is warned about once.
+ * The proxy geometry is input port PROXY_GEOMETRY_PORT (ports 1-9 are
+ * vtkMultiVolume's).
  */
 #ifndef vtkRaystageMapper_h
 #define vtkRaystageMapper_h
@@ -32,7 +44,7 @@
 #include "RaystageRenderingModule.h"    // for export macro
 #include "vtkRaystageFrameStatistics.h" // for GetLastFrameStatistics
 #include "vtkRaystageModes.h"           // for the modes
-#include "vtkVolumeMapper.h"
+#include "vtkGPUVolumeRayCastMapper.h"
 
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
@@ -47,15 +59,49 @@ class vtkTable;
 class vtkVolumeProperty;
 class vtkRaystageMapperInternals;
 struct vtkRaystageFrameSettings;
+class vtkRaystageMapperSettings;
+class vtkRaystageSettingsTranslator;
 
 class RAYSTAGERENDERING_EXPORT vtkRaystageMapper
-  : public vtkVolumeMapper
+  : public vtkGPUVolumeRayCastMapper
   , public vtkRaystageModes
 {
 public:
   static vtkRaystageMapper* New();
-  vtkTypeMacro(vtkRaystageMapper, vtkVolumeMapper);
+  vtkTypeMacro(vtkRaystageMapper, vtkGPUVolumeRayCastMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The input port of the proxy geometry (after vtkGPUVolumeRayCastMapper's 10 volume ports).
+  static constexpr int PROXY_GEOMETRY_PORT = 10;
+
+  ///@{
+  /**
+   * VTK's vtkGPUVolumeRayCastMapper API acting on Raystage's properties (see
+   * the class comment). BlendMode: COMPOSITE DVR, MAXIMUM_INTENSITY MIP,
+   * MINIMUM_INTENSITY MINIP, AVERAGE_INTENSITY AVERAGE, ADDITIVE ADDITIVE,
+   * ISOSURFACE ISO (the property's isosurface values); SLICE is warned about.
+   */
+  void SetBlendMode(int mode) override;
+  void SetSampleDistance(float distance) override;
+  void SetAutoAdjustSampleDistances(vtkTypeBool adjust) override;
+  void SetLockSampleDistanceToInputSpacing(vtkTypeBool lock) override;
+  /// Whether VTK's sample-distance settings choose the sampling rate (set last).
+  bool GetSamplingFromSampleDistance() const;
+  /// The samples per voxel of the last frame (from either API).
+  double GetLastSamplingRate() const;
+  /**
+   * vtkGPUVolumeRayCastMapper's defaults, as a drop-in replacement of the stock
+   * mapper has them (vtkRaystageObjectFactory's mappers): UseJittering off,
+   * the sampling from VTK's SampleDistance settings, rays ended at opacity
+   * 1 - 1/255, a 2D transfer function's alpha per the stock sample distance.
+   */
+  void UseStockDefaults();
+  ///@}
+
+  /// Raystage renders with OpenGL 3.2 core and 3D textures: 1 for an OpenGL window.
+  int IsRenderSupported(vtkRenderWindow* window, vtkVolumeProperty* property) override;
+  /// 1, 1, 1: volumes past the texture limits are bricked, never reduced.
+  void GetReductionRatio(double ratio[3]) override;
 
   ///@{
   /// Samples per voxel along each ray (default 2; clamped to [0.01, 64]; NaN is refused).
@@ -89,8 +135,9 @@ public:
    * smooth volume is drawn as accurately as on the midpoint lattice (Jittering
    * off: every sample at the middle of its step, the default before issue 24).
    */
-  vtkSetMacro(Jittering, bool);
-  vtkGetMacro(Jittering, bool);
+  /// The same setting as vtkGPUVolumeRayCastMapper's UseJittering.
+  void SetJittering(bool jitter) { this->SetUseJittering(jitter); }
+  bool GetJittering() { return this->UseJittering != 0; }
   vtkBooleanMacro(Jittering, bool);
   ///@}
 
@@ -266,7 +313,10 @@ public:
   /// Increases with each completed capture (the inspector refreshes when it changes).
   int GetStageCaptureCount() const;
 
+  /// vtkGPUVolumeRayCastMapper's Render: events, the render time, then GPURender.
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  /// Raystage's frame.
+  void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
   /// The input's bounds; non-finite ones (NaN/Inf spacing or origin) are reported.
@@ -274,18 +324,22 @@ public:
   using Superclass::GetBounds;
 
 protected:
+  friend class vtkRaystageMapperSettings;
 
   vtkRaystageMapper();
   ~vtkRaystageMapper() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /// vtkGPUVolumeRayCastMapper's AMR interface: not supported (an error).
+  void PreRender(vtkRenderer*, vtkVolume*, double bounds[6], double range[2], int components,
+    unsigned int levels) override;
+  void RenderBlock(vtkRenderer*, vtkVolume*, unsigned int level) override;
+  void PostRender(vtkRenderer*, int components) override;
 
   /// The input image (its pipeline updated), or nullptr after saying why.
   vtkImageData* GetInputImage();
   /// The scalars to render, or nullptr after saying why; sets the components drawn together.
   vtkDataArray* SelectScalars(vtkImageData* image, vtkVolumeProperty* property);
-  /// What a frame is planned from: this mapper's properties.
-  vtkRaystageFrameSettings MakeFrameSettings(vtkVolume* vol);
   /// Whether a slot has a module of that mode (else an error is reported).
   bool HasModule(int slot, int mode);
   /// `value` clamped to [lo, hi] into `member` (Modified if it changed); NaN is refused.
@@ -295,7 +349,6 @@ protected:
   double EarlyRayTermination = 0.99;
   bool WriteDepth = false;
   double DepthThreshold = 0.5;
-  bool Jittering = true;
   int DebugOutput = FINAL;
   bool EmptySpaceSkipping = true;
   bool CollectStatistics = false;
@@ -318,6 +371,7 @@ protected:
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int OwnedExtent[6] = { 0, -1, 0, -1, 0, -1 };
   std::unique_ptr<vtkRaystageMapperInternals> Internals;
+  std::unique_ptr<vtkRaystageSettingsTranslator> Settings; ///< a vtkRaystageMapperSettings
 
 private:
   vtkRaystageMapper(const vtkRaystageMapper&) = delete;

@@ -399,6 +399,19 @@ std::string vtkRaystageScalars::CheckImage(vtkImageData* image)
 
 // The limits: see the header. The mapper composes its matrices in double; the
 // shader holds its matrices and step lengths in float.
+std::string vtkRaystageScalars::CheckBounds(vtkImageData* image, const double bounds[6])
+{
+  if (std::all_of(bounds, bounds + 6, [](double b) { return std::isfinite(b); }))
+  {
+    return std::string();
+  }
+  const double* o = image ? image->GetOrigin() : bounds;
+  const double* s = image ? image->GetSpacing() : bounds;
+  return "Raystage: the image's bounds are not finite (origin " + std::to_string(o[0]) + ", " +
+    std::to_string(o[1]) + ", " + std::to_string(o[2]) + "; spacing " + std::to_string(s[0]) +
+    ", " + std::to_string(s[1]) + ", " + std::to_string(s[2]) + "); nothing is drawn.";
+}
+
 std::string vtkRaystageScalars::CheckGeometry(vtkImageData* image)
 {
   if (!image)

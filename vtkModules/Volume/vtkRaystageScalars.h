@@ -99,6 +99,9 @@ public:
    */
   static std::string CheckGeometry(vtkImageData* image);
 
+  /// "" if `bounds` (the image's) are finite, else why not, naming the origin and spacing.
+  static std::string CheckBounds(vtkImageData* image, const double bounds[6]);
+
   /**
    * "" if `scalars` (cell data when `cellData`) can be rendered as point
    * scalars of `image` with the vector mode and component, else why not.
