@@ -29,6 +29,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageEntryExitPoints
     vtkRaystageEntryExitProvider
     vtkRaystageMapper
+    vtkRaystageObjectFactory
   NOWRAP_CLASSES
     vtkRaystageModules
     vtkRaystageResource
@@ -41,6 +42,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageGradientOpacityTable
     vtkRaystageMaskTextures
     vtkRaystageMapperInternals
+    vtkRaystageMapperSettings
     vtkRaystageMessages
     vtkRaystageModuleChoice
     vtkRaystageModuleUniforms
@@ -69,6 +71,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageFramePlan.h
     vtkRaystageMatrixUtilities.h
     vtkRaystageRasterState.h
+    vtkRaystageSettingsTranslator.h
     vtkRaystageShaderLibrary.h
   SOURCES
     vtkRaystageStageFiles.cxx
