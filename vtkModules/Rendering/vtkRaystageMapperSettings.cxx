@@ -369,8 +369,13 @@ void vtkRaystageMapperSettings::ReportUnsupported(vtkVolume* vol, vtkRaystageMes
     m->ComputeNormalFromOpacity && vol->GetProperty()->GetShade(),
     "Raystage: ComputeNormalFromOpacity is not honoured: normals are the scalars' gradient.",
     messages);
-  this->ReportOnce("MaskInput", m->MaskInput != nullptr,
-    "Raystage: MaskInput is not supported yet; the volume is drawn unmasked.", messages);
+  // Masks are drawn (vtkRaystageMaskTextures); a label map's gradient opacities are not.
+  this->ReportOnce("LabelGradientOpacity",
+    m->MaskInput != nullptr && m->MaskType == vtkGPUVolumeRayCastMapper::LabelMapMaskType &&
+      vol->GetProperty()->HasLabelGradientOpacity(),
+    "Raystage: the label map's gradient opacities (vtkVolumeProperty::SetLabelGradientOpacity) "
+    "are not read; masked labels are drawn without them.",
+    messages);
 }
 
 void vtkRaystageMapperSettings::ReportOnce(const std::string& key, bool set,
