@@ -41,6 +41,9 @@ paraview_plugin_build(
   LIBRARY_SUBDIRECTORY "paraview-plugins"
   PLUGINS ${plugins})
 
+# The object-factory override loadable through VTK_AUTOLOAD_PATH (build/lib/raystage-factory).
+add_subdirectory(factory)
+
 # What the bench, the demo and the tests share (plain CMake, always built).
 add_subdirectory(libraries/Toolkit)
 add_subdirectory(examples)

@@ -65,6 +65,8 @@ list(APPEND plain_tests TestRaystageStockShading TestRaystageStockShadingRealDat
 list(APPEND plain_tests TestRaystageRings)
 # Issue 24: a broken override said once, by slot and line, no errors of derived programs.
 list(APPEND plain_tests TestRaystageCompileMessages)
+# Issue 20: the factory's mapper through VTK's API (blend modes, cropping, vtkSmartVolumeMapper) against stock.
+list(APPEND plain_tests TestRaystageDropIn)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -99,3 +101,22 @@ endforeach ()
 set_tests_properties(cxx.TestRaystageRealData PROPERTIES SKIP_RETURN_CODE 125)
 set_tests_properties(cxx.TestRaystageRealDataAccuracy PROPERTIES SKIP_RETURN_CODE 125)
 set_tests_properties(cxx.TestRaystageStockShadingRealData PROPERTIES SKIP_RETURN_CODE 125)
+
+# Issue 20: the object-factory override. RaystageFactoryProbe is a VTK application with
+# no Raystage code linked: with VTK_AUTOLOAD_PATH at the RaystageFactory library's folder
+# vtkGPUVolumeRayCastMapper::New() (and vtkSmartVolumeMapper's GPU mapper) is a
+# vtkRaystageMapper, without it the stock mapper; each image against stock within 2/255.
+set(probe_modules VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::ImagingCore
+  VTK::RenderingCore VTK::CommonCore)
+add_executable(RaystageFactoryProbe RaystageFactoryProbe.cxx)
+target_link_libraries(RaystageFactoryProbe PRIVATE ${probe_modules})
+vtk_module_autoinit(TARGETS RaystageFactoryProbe MODULES ${probe_modules})
+add_test(NAME cxx.TestRaystageFactoryAutoload
+  COMMAND RaystageFactoryProbe vtkRaystageMapper)
+set_tests_properties(cxx.TestRaystageFactoryAutoload PROPERTIES
+  ENVIRONMENT "VTK_AUTOLOAD_PATH=$<TARGET_FILE_DIR:RaystageFactory>"
+  WORKING_DIRECTORY "${temporary}")
+add_test(NAME cxx.TestRaystageFactoryAutoloadUnset
+  COMMAND RaystageFactoryProbe vtkOpenGLGPUVolumeRayCastMapper)
+set_tests_properties(cxx.TestRaystageFactoryAutoloadUnset PROPERTIES
+  ENVIRONMENT "VTK_AUTOLOAD_PATH=" WORKING_DIRECTORY "${temporary}")

@@ -63,11 +63,8 @@ bool vtkRaystageEntryExitProvider::Update(vtkRenderer* ren, vtkVolume* vol,
   {
     this->Size[0] = size[0];
     this->Size[1] = size[1];
-    this->SceneDepth->ReleaseGraphicsResources(window);
-    this->SceneDepth->SetContext(window);
-    this->SceneDepth->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->SceneDepth->SetMagnificationFilter(vtkTextureObject::Nearest);
-    this->SceneDepth->AllocateDepth(size[0], size[1], vtkTextureObject::Float32);
+    this->AllocateSceneDepth(window, this->SceneDepthFormat < -1 ? vtkTextureObject::Float32
+                                                                   : this->SceneDepthFormat);
     this->Key.clear();
   }
   std::vector<double> key = this->MakeKey(ren, vol, textureToClip, origin, geometryTime);
@@ -90,19 +87,89 @@ bool vtkRaystageEntryExitProvider::Update(vtkRenderer* ren, vtkVolume* vol,
   return true;
 }
 
+void vtkRaystageEntryExitProvider::AllocateSceneDepth(vtkOpenGLRenderWindow* window, int format)
+{
+  this->SceneDepth->ReleaseGraphicsResources(window);
+  this->SceneDepth->SetContext(window);
+  this->SceneDepth->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->SceneDepth->SetMagnificationFilter(vtkTextureObject::Nearest);
+  if (format < 0)
+  {
+    this->SceneDepth->AllocateDepthStencil(this->Size[0], this->Size[1]);
+  }
+  else
+  {
+    this->SceneDepth->AllocateDepth(this->Size[0], this->Size[1], format);
+  }
+  this->SceneDepthFormat = format;
+}
+
+bool vtkRaystageEntryExitProvider::BlitSceneDepth(
+  vtkOpenGLRenderWindow* window, const int origin[2])
+{
+  GLint readFramebuffer = 0, depthBits = 0, stencilBits = 0, type = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readFramebuffer);
+  const GLenum depth = readFramebuffer ? GL_DEPTH_ATTACHMENT : GL_DEPTH;
+  const GLenum stencil = readFramebuffer ? GL_STENCIL_ATTACHMENT : GL_STENCIL;
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, depth, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, depth, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &type);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, stencil, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencilBits);
+  int format = type == GL_FLOAT ? vtkTextureObject::Float32
+    : depthBits == 16           ? vtkTextureObject::Fixed16
+    : depthBits == 32           ? vtkTextureObject::Fixed32
+                                : vtkTextureObject::Fixed24;
+  format = stencilBits > 0 ? -1 : format;
+  if (glGetError() != GL_NO_ERROR || depthBits <= 0 ||
+    (stencilBits > 0 && (depthBits != 24 || type == GL_FLOAT)))
+  {
+    return false; // no depth, or a depth-stencil format SceneDepth cannot take
+  }
+  if (format != this->SceneDepthFormat)
+  {
+    this->AllocateSceneDepth(window, format);
+  }
+  vtkOpenGLState* state = window->GetState();
+  state->PushDrawFramebufferBinding();
+  this->DepthClearFramebuffer->SetContext(window);
+  this->DepthClearFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+  this->DepthClearFramebuffer->AddDepthAttachment(this->SceneDepth);
+  vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  glBlitFramebuffer(origin[0], origin[1], origin[0] + this->Size[0], origin[1] + this->Size[1], 0,
+    0, this->Size[0], this->Size[1], GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  const bool blitted = glGetError() == GL_NO_ERROR;
+  state->PopDrawFramebufferBinding();
+  return blitted;
+}
+
 bool vtkRaystageEntryExitProvider::CaptureSceneDepth(
   vtkOpenGLRenderWindow* window, const int origin[2])
 {
-  // glCopyTexSubImage2D converts between depth formats (a blit would need the
-  // render window's exact depth format).
+  // A blit in the read framebuffer's own depth format: it resolves multisamples too
+  // (vtkTextureObject::CopyFromFrameBuffer resolves into a 24-bit depth, which a
+  // window of another format refuses, and its error is not seen here).
   while (glGetError() != GL_NO_ERROR)
   {
   }
-  this->SceneDepth->CopyFromFrameBuffer(origin[0], origin[1], 0, 0, this->Size[0], this->Size[1]);
-  this->SceneDepth->Deactivate();
-  if (glGetError() == GL_NO_ERROR)
+  if (this->BlitSceneDepth(window, origin))
   {
     return true;
+  }
+  // Single-sampled: glCopyTexSubImage2D converts between depth formats.
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  if (window->GetMultiSamples() == 0)
+  {
+    this->SceneDepth->CopyFromFrameBuffer(origin[0], origin[1], 0, 0, this->Size[0], this->Size[1]);
+    this->SceneDepth->Deactivate();
+    if (glGetError() == GL_NO_ERROR)
+    {
+      return true;
+    }
   }
   // No readable scene depth: treat the scene as empty (far plane everywhere).
   vtkOpenGLState* state = window->GetState();

@@ -94,7 +94,17 @@ private:
   std::vector<double> MakeKey(vtkRenderer* ren, vtkVolume* vol, vtkMatrix4x4* textureToClip,
     const int origin[2], vtkMTimeType geometryTime) const;
 
+  /**
+   * Blits the read framebuffer's depth (resolving multisamples) into SceneDepth,
+   * reallocated in the read framebuffer's depth format, which a blit needs;
+   * false where that format is not one SceneDepth can take or the blit failed.
+   */
+  bool BlitSceneDepth(vtkOpenGLRenderWindow* window, const int origin[2]);
+  /// SceneDepth allocated as `format` (0: 32-bit float, else a vtkTextureObject depth format; -1: depth-stencil).
+  void AllocateSceneDepth(vtkOpenGLRenderWindow* window, int format);
+
   std::vector<double> Key;
+  int SceneDepthFormat = -2; // as AllocateSceneDepth's format; -2: none yet
   bool LastUpdateRedrew = false;
   int NumberOfRedraws = 0;
   vtkNew<vtkOpenGLFramebufferObject> DepthClearFramebuffer; // fallback without scene depth
