@@ -3,7 +3,8 @@
 // vtkSmartVolumeMapper's GPU path make Raystage mappers (with the stock defaults), which,
 // driven by VTK's API only (blend modes, SampleDistance, cropping), draw what the stock
 // mapper (created by name) draws in the same window: RMSE below 2/255 (MIP, MinIP, the
-// smart mapper; the cropped composite 3/255; average, additive and ISO printed). A blend mode
+// smart mapper, two clipping planes; the cropped composite 3/255; average, additive and ISO
+// printed). A blend mode
 // Raystage has no module for (SLICE) is warned about once. UnregisterDefault restores stock.
 #include "RaystageTestUtilities.h"
 
@@ -12,6 +13,7 @@
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
+#include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkRaystageMapper.h"
 #include "vtkRaystageObjectFactory.h"
@@ -134,6 +136,43 @@ int CompareSmartMappers(Scene& scene, SmartMapperProbe* stockSmart)
   return failures;
 }
 
+// Two oblique clipping planes (world coordinates), composite, against stock at `rate`
+// samples per voxel; the RMSE.
+double CompareClippingPlanes(Scene& scene, vtkGPUVolumeRayCastMapper* made, double rate)
+{
+  const double d = raystage_test::MinimumSpacing(scene.Image) / rate;
+  made->SetSampleDistance(static_cast<float>(d));
+  auto stock = raystage_test::MakeStockMapper(scene.Image, d);
+  const double* c = scene.Image->GetCenter();
+  vtkNew<vtkPlane> oblique, side;
+  oblique->SetOrigin(c[0], c[1], c[2]);
+  oblique->SetNormal(-1.0, -0.4, -0.7);
+  side->SetOrigin(c[0] - 0.3, c[1], c[2]);
+  side->SetNormal(1.0, 0.0, 0.2);
+  for (vtkGPUVolumeRayCastMapper* mapper : { made, stock.Get() })
+  {
+    mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+    mapper->SetCropping(0);
+  }
+  auto whole = scene.Capture(made);
+  for (vtkGPUVolumeRayCastMapper* mapper : { made, stock.Get() })
+  {
+    mapper->AddClippingPlane(oblique);
+    mapper->AddClippingPlane(side);
+  }
+  auto raystage = scene.Capture(made);
+  auto reference = scene.Capture(stock);
+  raystage_test::WritePNG(raystage, "DropIn-clipped-raystage.png");
+  raystage_test::WritePNG(reference, "DropIn-clipped-stock.png");
+  const double rmse = raystage_test::RMSE255(raystage, reference);
+  const double change = raystage_test::RMSE255(raystage, whole);
+  std::printf("two clipping planes, %g samples per voxel: RMSE factory mapper vs stock "
+              "%.3f/255 (clipped vs whole %.1f/255)\n",
+    rate, rmse, change);
+  made->RemoveAllClippingPlanes();
+  return change > 5.0 ? rmse : 1e9;
+}
+
 int CheckSliceWarning(Scene& scene, vtkGPUVolumeRayCastMapper* made)
 {
   raystage_test::ErrorWatcher warnings;
@@ -160,6 +199,9 @@ int TestRaystageDropIn(int, char*[])
   failures += vtkRaystageMapper::SafeDownCast(made) && !made->GetUseJittering() ? 0 : 1;
   failures += CompareBlendModes(scene, made);
   failures += CompareSmartMappers(scene, stockSmart);
+  const double clipped2 = CompareClippingPlanes(scene, made, 2.0);
+  const double clipped8 = CompareClippingPlanes(scene, made, 8.0);
+  failures += clipped2 < 4.0 && clipped8 < 2.0 ? 0 : 1;
   failures += CheckSliceWarning(scene, made);
   vtkRaystageObjectFactory::UnregisterDefault();
   const std::string restored = MadeClass();

@@ -19,6 +19,8 @@
 #include "vtkImageData.h"
 #include "vtkOpenGLRenderTimer.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
@@ -32,6 +34,32 @@
 
 namespace
 {
+// The mapper's clipping planes (world; VTK keeps n.(p - o) >= 0) as texture-space
+// half-spaces of the box provider (4 numbers each: inside where n.t + d >= 0).
+std::vector<double> TextureClipPlanes(vtkPlaneCollection* planes, vtkMatrix4x4* textureToWorld)
+{
+  std::vector<double> cut;
+  const int count = planes ? planes->GetNumberOfItems() : 0;
+  for (int i = 0; i < count; ++i)
+  {
+    vtkPlane* plane = planes->GetItem(i);
+    const double* n = plane->GetNormal();
+    const double* o = plane->GetOrigin();
+    double offset = -(n[0] * o[0] + n[1] * o[1] + n[2] * o[2]);
+    for (int row = 0; row < 3; ++row)
+    {
+      offset += n[row] * textureToWorld->GetElement(row, 3);
+    }
+    for (int column = 0; column < 3; ++column)
+    {
+      cut.push_back(n[0] * textureToWorld->GetElement(0, column) +
+        n[1] * textureToWorld->GetElement(1, column) + n[2] * textureToWorld->GetElement(2, column));
+    }
+    cut.push_back(offset);
+  }
+  return cut;
+}
+
 using Slot = vtkRaystageSlot;
 using Role = vtkRaystageModuleRole;
 
@@ -196,6 +224,12 @@ bool vtkRaystageFramePlanner::PlanEntryExit(const vtkRaystageFrame& frame,
 {
   plan.Proxy = this->ChooseProxy(frame, settings, plan, note);
   ChooseCropBox(frame, settings, plan, note);
+  if (settings.ClippingPlanes && settings.ClippingPlanes->GetNumberOfItems() > 0 &&
+    (plan.Proxy || settings.Provider))
+  {
+    note += "Raystage: the mapper's clipping planes are ignored with a connected proxy geometry "
+            "or entry/exit provider (use the proxy's clip plane). ";
+  }
   frame.Messages->ConfigurationNote(note);
   plan.EntryExit = this->ChooseEntryExit(frame, settings, plan);
   const vtkRaystageModule* module = plan.EntryExit->GetModule();
@@ -395,9 +429,14 @@ vtkRaystageEntryExitProvider* vtkRaystageFramePlanner::ChooseEntryExit(
     chosen = plan.Proxy ? static_cast<vtkRaystageEntryExitProvider*>(this->Rasterised)
                         : static_cast<vtkRaystageEntryExitProvider*>(this->Box);
   }
-  static const std::vector<double> noPlanes;
-  const std::vector<double>& planes =
-    plan.TightProxy ? frame.RayCaster->GetEmptySpace().GetTightPlanes() : noPlanes;
+  // The clipping planes, and the tight hull where they leave room for it (it only saves time).
+  std::vector<double> planes = TextureClipPlanes(settings.ClippingPlanes, plan.TextureToWorld);
+  const std::vector<double>& tight = frame.RayCaster->GetEmptySpace().GetTightPlanes();
+  if (plan.TightProxy &&
+    planes.size() + tight.size() <= 4 * static_cast<size_t>(vtkRaystageBoxEntryExit::MaximumCutPlanes))
+  {
+    planes.insert(planes.end(), tight.begin(), tight.end());
+  }
   auto* box = vtkRaystageBoxEntryExit::SafeDownCast(chosen);
   if (box && !box->SetCut(plan.CropBox, planes) && !settings.Provider)
   {

@@ -20,6 +20,7 @@
 class vtkDataArray;
 class vtkMatrix4x4;
 class vtkOpenGLRenderTimer;
+class vtkPlaneCollection;
 class vtkPolyData;
 class vtkRaystageBoxEntryExit;
 class vtkRaystageEntryExitPoints;
@@ -51,7 +52,8 @@ struct vtkRaystageFrameSettings
   double TransferFunction2DUnitDistance = 0.0;
   const int* OwnedExtent = nullptr;
   vtkRaystageEntryExitProvider* Provider = nullptr; ///< the user's, or nullptr: automatic
-  vtkPolyData* ConnectedProxy = nullptr;            ///< input port 1, or nullptr
+  vtkPolyData* ConnectedProxy = nullptr;            ///< the proxy geometry port's, or nullptr
+  vtkPlaneCollection* ClippingPlanes = nullptr;     ///< the mapper's (world coordinates)
   bool CombinesPieces = false;
   bool CollectStatistics = false; ///< run the statistics pass after the frame
 };

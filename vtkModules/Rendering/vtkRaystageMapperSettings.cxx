@@ -199,6 +199,7 @@ vtkRaystageFrameSettings vtkRaystageMapperSettings::Make(vtkVolume* vol, vtkImag
     ? m->GetTransferFunction2DUnitDistance(vol->GetProperty())
     : 0.0;
   settings.OwnedExtent = m->OwnedExtent;
+  settings.ClippingPlanes = m->GetClippingPlanes();
   const int proxyPort = vtkRaystageMapper::PROXY_GEOMETRY_PORT;
   settings.ConnectedProxy = m->GetNumberOfInputConnections(proxyPort) > 0
     ? vtkPolyData::SafeDownCast(m->GetInputDataObject(proxyPort, 0))
@@ -353,11 +354,6 @@ void vtkRaystageMapperSettings::ReportUnsupported(vtkVolume* vol, vtkRaystageMes
     "Raystage: FinalColorWindow and FinalColorLevel are not honoured.", messages);
   this->ReportOnce("RenderToImage", m->RenderToImage != 0,
     "Raystage: RenderToImage is not supported yet; the volume is drawn into the window.",
-    messages);
-  vtkPlaneCollection* planes = m->GetClippingPlanes();
-  this->ReportOnce("ClippingPlanes", planes && planes->GetNumberOfItems() > 0,
-    "Raystage: the mapper's clipping planes are not honoured yet (use a "
-    "vtkRaystageProxyGeometry's clip plane).",
     messages);
   this->ReportOnce("UseDepthPass", m->UseDepthPass != 0,
     "Raystage: UseDepthPass is not honoured (rays start at the volume's entry).", messages);
