@@ -46,6 +46,8 @@
 //           module whose steps end at their samples can add the half step
 //           after the last one that a per-sample step would have covered.
 //       may read     rs_gradient (when one is compiled in), rs_stepOpacity.
+//                    rs_gradientOpacity (the property's gradient opacity factor of a step;
+//                    1 without one: parts/gradient_opacity).
 //
 //   //RAYSTAGE::Shading         shaders/shading/*.glsl
 //       must define  vec3 rs_shade(vec3 color, vec3 t, rs_Ray ray);
@@ -268,6 +270,19 @@ float rs_latticeWeight(int i, float offset)
 
 //RAYSTAGE::Gradient
 
+// The volume property's gradient opacity, which the classifications multiply their
+// step opacities by: float rs_gradientOpacity(vec3 t) (component 0's factor),
+// float rs_gradientOpacityRow(int row, float u) and const bool rs_hasGradientOpacity.
+// parts/gradient_opacity/none (factors of 1), or parts/gradient_opacity/table when
+// vtkRaystageShaderConfiguration::GradientOpacity is set.
+//RAYSTAGE::Include(parts/gradient_opacity/none)
+
+// The mapper's mask input: bool rs_masked(vec3 t) (a sample the binary mask leaves out)
+// and vec4 rs_maskStep(vec4 c, float value, vec3 t) (a step after the label map; the
+// 1D classification applies it). parts/mask/none, binary or label_map
+// (vtkRaystageShaderConfiguration::Mask).
+//RAYSTAGE::Include(parts/mask/none)
+
 //RAYSTAGE::Classification
 
 //RAYSTAGE::Shading
@@ -294,6 +309,11 @@ vec4 rs_accumulate(rs_Ray ray)
       //RAYSTAGE::TraceSkip
       i += skip - 1;
       rs_resumed = true;
+      continue;
+    }
+    if (rs_masked(t))
+    {
+      rs_resumed = true; // the next step starts anew, as after a skip
       continue;
     }
     rs_countSample(t);

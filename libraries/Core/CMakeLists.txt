@@ -9,6 +9,8 @@ add_library(RaystageCore STATIC
   ConvexProxy.cxx
   PreIntegration.cxx
   ReferenceComponents.cxx
+  ReferenceGradientOpacity.cxx
+  ReferenceMask.cxx
   ReferenceRayTrace.cxx
   ReferenceRenderer.cxx
   ReferenceTransferFunction2D.cxx

@@ -2,6 +2,7 @@
 
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRaystageReferenceUtilities.h"
+#include "vtkRaystageFunctionTables.h"
 #include "vtkRaystageScalars.h"
 
 #include "vtkCamera.h"
@@ -15,14 +16,20 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include "ReferenceGradientOpacity.h"
+#include "ReferenceMask.h"
 #include "ReferenceRenderer.h"
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
+#include <set>
 #include <string>
 
 namespace
@@ -61,12 +68,77 @@ void WarnNotConverged(vtkRaystageReferenceRenderer* renderer, const raystage::Re
     << result.ConvergenceRMSE << " (tolerance " << renderer->GetConvergenceTolerance() << ").");
 }
 
+// The property's gradient opacity of component 0 as the mapper reads it (a 1D
+// transfer function mode and a function set, not disabled): false without one.
+bool MakeGradientOpacity(vtkVolumeProperty* property, vtkImageData* image, const double range[2],
+  raystage::ReferenceGradientOpacity& opacity)
+{
+  if (!property || property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
+    !property->HasGradientOpacity(0) || property->GetDisableGradientOpacity(0))
+  {
+    return false;
+  }
+  const double width = range[1] - range[0];
+  opacity.Top = width > 0 ? 0.25 * width : 0.25;
+  std::vector<double> table(4096);
+  vtkRaystageFunctionTables::Sample(
+    property->GetGradientOpacity(0), 0.0, opacity.Top, static_cast<int>(table.size()), table.data());
+  for (double& g : table)
+  {
+    g = std::isfinite(g) ? std::min(1.0, std::max(0.0, g)) : 0.0;
+  }
+  opacity.Table = std::move(table);
+  const double* s = image->GetSpacing();
+  opacity.Spacing = glm::dvec3(s[0], s[1], s[2]);
+  return true;
+}
+
+// The reference renderer's mask input (MaskType, blend factor, label rows over
+// LabelOpacityDistance), or false with no mask; `error` when it cannot be read.
+bool MakeMask(vtkRaystageReferenceRenderer* self, double offset,
+  raystage::ReferenceMask& mask, std::string& error)
+{
+  vtkImageData* input = self->GetMaskInput();
+  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+  if (!scalars)
+  {
+    return false;
+  }
+  mask.Type = self->GetMaskType() == 0 ? raystage::ReferenceMask::Kind::Binary
+                                       : raystage::ReferenceMask::Kind::LabelMap;
+  int maskDims[3];
+  input->GetDimensions(maskDims);
+  mask.Values = raystage::ReferenceVolume(glm::ivec3(maskDims[0], maskDims[1], maskDims[2]),
+    vtkRaystageScalars::Read(scalars, vtkRaystageScalars::COMPONENT, 0));
+  mask.BlendFactor = self->GetMaskBlendFactor();
+  mask.StepLength = self->GetLabelOpacityDistance();
+  vtkVolumeProperty* property = self->GetVolumeProperty();
+  const std::set<int> labels = property->GetLabelMapLabels();
+  const int rows = std::min(4096, labels.empty() ? 1 : std::max(1, *labels.rbegin() + 1));
+  mask.Labels.resize(rows);
+  for (int row = 1; row < rows && error.empty(); ++row)
+  {
+    // A label without functions of its own takes component 0's.
+    vtkNew<vtkVolumeProperty> label;
+    vtkColorTransferFunction* color = property->GetLabelColor(row);
+    vtkPiecewiseFunction* opacity = property->GetLabelScalarOpacity(row);
+    label->SetColor(color ? color : property->GetRGBTransferFunction(0));
+    label->SetScalarOpacity(opacity ? opacity : property->GetScalarOpacity(0));
+    vtkRaystageReferenceUtilities::MakeTransferFunction(
+      label, 0, mask.StepLength, mask.Labels[row], error, offset);
+  }
+  mask.Labels[0] = rows > 1 ? mask.Labels[1] : raystage::ReferenceTransferFunction::Constant(
+    glm::dvec3(0.0), 0.0, 1.0);
+  return error.empty();
+}
+
 // One value per point (a component or the magnitude) through component 0's
-// functions. 64-bit integers past 2^53 are read relative to their range's
-// start, subtracted exactly (as the mapper uploads them), the functions moved alike.
-void RenderOneValue(vtkRaystageReferenceRenderer* self, vtkDataArray* scalars,
-  const int dims[3], const raystage::ReferenceCamera& camera, std::string& error,
-  raystage::ReferenceResult& result)
+// functions, with the property's gradient opacity and the mask where given.
+// 64-bit integers past 2^53 are read relative to their range's start,
+// subtracted exactly (as the mapper uploads them), the functions moved alike.
+void RenderOneValue(vtkRaystageReferenceRenderer* self, vtkImageData* image,
+  vtkDataArray* scalars, const int dims[3], const raystage::ReferenceCamera& camera,
+  std::string& error, raystage::ReferenceResult& result)
 {
   double range[2];
   const int mode = self->GetVectorMode(), component = self->GetVectorComponent();
@@ -76,15 +148,31 @@ void RenderOneValue(vtkRaystageReferenceRenderer* self, vtkDataArray* scalars,
   const double offset = normalisation.ExactIntegers ? range[0] : 0.0;
   vtkVolumeProperty* property = self->GetVolumeProperty();
   raystage::ReferenceTransferFunction transferFunction;
-  if (vtkRaystageReferenceUtilities::MakeTransferFunction(property, 0,
+  if (!vtkRaystageReferenceUtilities::MakeTransferFunction(property, 0,
         property ? property->GetScalarOpacityUnitDistance(0) : 1.0, transferFunction, error,
         offset))
   {
-    const raystage::ReferenceVolume volume(glm::ivec3(dims[0], dims[1], dims[2]),
-      normalisation.ExactIntegers
-        ? vtkRaystageScalars::ReadRelative(scalars, mode, component, normalisation)
-        : vtkRaystageScalars::Read(scalars, mode, component));
-    result = raystage::RenderReference(volume, transferFunction, camera, SettingsOf(self));
+    return;
+  }
+  std::vector<double> values = normalisation.ExactIntegers
+    ? vtkRaystageScalars::ReadRelative(scalars, mode, component, normalisation)
+    : vtkRaystageScalars::Read(scalars, mode, component);
+  raystage::ReferenceGradientOpacity opacity; // none: an empty table
+  MakeGradientOpacity(property, image, range, opacity);
+  std::unique_ptr<raystage::ReferenceClassifier> classifier(
+    new raystage::ReferenceGradientOpacityClassifier(
+      raystage::ReferenceVolume(glm::ivec3(dims[0], dims[1], dims[2]), values),
+      std::move(transferFunction), std::move(opacity)));
+  raystage::ReferenceMask mask;
+  if (MakeMask(self, offset, mask, error))
+  {
+    classifier.reset(
+      new raystage::ReferenceMaskClassifier(std::move(classifier), std::move(mask), std::move(values)));
+  }
+  error = error.empty() ? classifier->Check() : error;
+  if (error.empty())
+  {
+    result = raystage::RenderReference(*classifier, camera, SettingsOf(self));
   }
 }
 
@@ -126,7 +214,7 @@ bool RenderScalars(vtkRaystageReferenceRenderer* self, vtkImageData* input, vtkD
   }
   else
   {
-    RenderOneValue(self, scalars, dims, camera, error, result);
+    RenderOneValue(self, input, scalars, dims, camera, error, result);
   }
   error = error.empty() ? result.Error : error;
   return error.empty() && result.Image.Width > 0;
@@ -138,6 +226,7 @@ vtkStandardNewMacro(vtkRaystageReferenceRenderer);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, VolumeProperty, vtkVolumeProperty);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, Camera, vtkCamera);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, VolumeMatrix, vtkMatrix4x4);
+vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, MaskInput, vtkImageData);
 
 vtkRaystageReferenceRenderer::vtkRaystageReferenceRenderer()
 {
@@ -153,6 +242,7 @@ vtkRaystageReferenceRenderer::~vtkRaystageReferenceRenderer()
   this->SetVolumeProperty(nullptr);
   this->SetCamera(nullptr);
   this->SetVolumeMatrix(nullptr);
+  this->SetMaskInput(nullptr);
 }
 
 void vtkRaystageReferenceRenderer::SetVolume(vtkVolume* volume)
@@ -190,6 +280,10 @@ vtkMTimeType vtkRaystageReferenceRenderer::GetMTime()
     {
       time = std::max(time, this->VolumeProperty->GetScalarOpacity(0)->GetMTime());
     }
+    if (this->VolumeProperty->HasGradientOpacity(0))
+    {
+      time = std::max(time, this->VolumeProperty->GetStoredGradientOpacity(0)->GetMTime());
+    }
     vtkObject* color = this->VolumeProperty->GetColorChannels(0) == 3
       ? static_cast<vtkObject*>(this->VolumeProperty->GetRGBTransferFunction(0))
       : static_cast<vtkObject*>(this->VolumeProperty->GetGrayTransferFunction(0));
@@ -197,6 +291,7 @@ vtkMTimeType vtkRaystageReferenceRenderer::GetMTime()
   }
   time = this->Camera ? std::max(time, this->Camera->GetMTime()) : time;
   time = this->VolumeMatrix ? std::max(time, this->VolumeMatrix->GetMTime()) : time;
+  time = this->MaskInput ? std::max(time, this->MaskInput->GetMTime()) : time;
   return time;
 }
 
@@ -317,6 +412,10 @@ void vtkRaystageReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "TransferFunction2DUnitDistance: " << this->TransferFunction2DUnitDistance
      << "\n";
+  os << indent << "MaskInput: " << this->MaskInput << "\n";
+  os << indent << "MaskType: " << this->MaskType << "\n";
+  os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << "\n";
+  os << indent << "LabelOpacityDistance: " << this->LabelOpacityDistance << "\n";
   os << indent << "LastConvergenceRMSE: " << this->LastConvergenceRMSE << "\n";
   os << indent << "LastSamplesPerVoxel: " << this->LastSamplesPerVoxel << "\n";
   os << indent << "LastConverged: " << this->LastConverged << "\n";

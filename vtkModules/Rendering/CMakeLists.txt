@@ -29,6 +29,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageEntryExitPoints
     vtkRaystageEntryExitProvider
     vtkRaystageMapper
+    vtkRaystageObjectFactory
   NOWRAP_CLASSES
     vtkRaystageModules
     vtkRaystageResource
@@ -38,7 +39,10 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageEmptySpace
     vtkRaystageFloatTarget
     vtkRaystageFramePlanner
+    vtkRaystageGradientOpacityTable
+    vtkRaystageMaskTextures
     vtkRaystageMapperInternals
+    vtkRaystageMapperSettings
     vtkRaystageMessages
     vtkRaystageModuleChoice
     vtkRaystageModuleUniforms
@@ -68,6 +72,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageFramePlan.h
     vtkRaystageMatrixUtilities.h
     vtkRaystageRasterState.h
+    vtkRaystageSettingsTranslator.h
     vtkRaystageShaderLibrary.h
   SOURCES
     vtkRaystageStageFiles.cxx

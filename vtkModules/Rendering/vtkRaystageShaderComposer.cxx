@@ -1,5 +1,7 @@
 #include "vtkRaystageShaderComposer.h"
 
+#include "vtkRaystageGradientOpacityTable.h"
+#include "vtkRaystageMaskTextures.h"
 #include "vtkRaystageModules.h"
 #include "vtkRaystageShaderFolder.h"
 
@@ -162,6 +164,17 @@ void ExpandSkeletonIncludes(std::string& source, const vtkRaystageShaderConfigur
     vtkShaderProgram::Substitute(
       source, "//RAYSTAGE::Include(parts/volume/single)", "//RAYSTAGE::Include(parts/volume/bricked)", false);
   }
+  if (config.GradientOpacity)
+  {
+    vtkShaderProgram::Substitute(source, "//RAYSTAGE::Include(parts/gradient_opacity/none)",
+      "//RAYSTAGE::Include(parts/gradient_opacity/table)", false);
+  }
+  if (config.Mask != 0)
+  {
+    vtkShaderProgram::Substitute(source, "//RAYSTAGE::Include(parts/mask/none)",
+      config.Mask == 1 ? "//RAYSTAGE::Include(parts/mask/binary)"
+                       : "//RAYSTAGE::Include(parts/mask/label_map)", false);
+  }
   if (config.WritesDepth)
   {
     vtkShaderProgram::Substitute(
@@ -282,6 +295,14 @@ std::vector<vtkRaystageResourceFactory> vtkRaystageShaderConfiguration::Resource
       }
     }
   }
+  if (this->GradientOpacity)
+  {
+    kinds.push_back(&vtkRaystageMakeResource<vtkRaystageGradientOpacityTable>);
+  }
+  if (this->Mask != 0)
+  {
+    kinds.push_back(&vtkRaystageMakeResource<vtkRaystageMaskTextures>);
+  }
   return kinds;
 }
 
@@ -297,7 +318,9 @@ std::string vtkRaystageShaderConfiguration::Key() const
     key += std::to_string(text.size()) + ":" + text + "|";
   }
   return key + (this->Bricked ? "bricked" : "single") + (this->Trace ? "|trace" : "") +
-    (this->WritesDepth ? "|depth" : "") + "|peel" + std::to_string(static_cast<int>(this->Peel));
+    (this->WritesDepth ? "|depth" : "") + "|peel" + std::to_string(static_cast<int>(this->Peel)) +
+    (this->GradientOpacity ? "|gradientopacity" : "") +
+    (this->Mask ? "|mask" + std::to_string(this->Mask) : "");
 }
 
 std::string vtkRaystageShaderComposer::ComposeFile(const char* key)

@@ -67,6 +67,19 @@ struct vtkRaystageShaderConfiguration
   /// What the pixel writes (parts/peel/none unless the frame is drawn for depth peeling).
   vtkRaystagePeel Peel = vtkRaystagePeel::None;
 
+  /**
+   * The classifications' steps are scaled by the volume property's gradient
+   * opacity (parts/gradient_opacity/table instead of parts/gradient_opacity/none,
+   * and the vtkRaystageGradientOpacityTable resource).
+   */
+  bool GradientOpacity = false;
+
+  /**
+   * The mapper's mask (vtkRaystageMaskTextures::Kind): parts/mask/binary or
+   * parts/mask/label_map in place of parts/mask/none, and the mask's resource.
+   */
+  int Mask = 0;
+
   const vtkRaystageModule* Get(vtkRaystageSlot slot) const
   {
     return this->Modules[static_cast<int>(slot)];
