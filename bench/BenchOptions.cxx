@@ -9,6 +9,7 @@ namespace raystage_bench
 const char* const Usage =
   "usage: raystage-bench [--data FILE...] [--datasets NAME,...] [--out DIR] [--size W H] "
   "[--quick] [--rates R,...] [--sizes] [--tf FILE] [--jittering on|off]\n"
+  "       [--error-targets T,...]\n"
   "  --data FILE...     volumes readable by VTK (.vti, .vtk structured points, .mhd/.mha)\n"
   "  --datasets LIST    generated volumes, comma separated: ml41 ml64 ml128 ml256 sparse128\n"
   "                     sparse256 wavelet128 wavelet256 (default: ml41,ml256,sparse256,\n"
@@ -18,6 +19,8 @@ const char* const Usage =
   "  --quick            rates 0.5 1 2 4, smaller volumes, 5 timed frames: a few minutes\n"
   "  --rates LIST       sampling rates (samples per voxel), comma separated, instead of\n"
   "                     0.25 0.5 1 2 4 8 (or --quick's)\n"
+  "  --error-targets LIST  also Raystage with ErrorTarget (1/255) at each, comma separated\n"
+  "                     (e.g. 4,2,1,0.5,0.25): TF1D and PreIntegrated, skipping on\n"
   "  --sizes            also the size rows (dataset group \"sizes\": sparse512u8,\n"
   "                     sparse1024u8, ml1024u16, long2100u8; sparse64u8 is a small one):\n"
   "                     memory, texture bytes, time to first image, ms/frame and RMSE of\n"
@@ -88,6 +91,10 @@ bool ParseValueOption(const std::string& arg, int argc, char* argv[], int& i, Op
   else if (arg == "--rates")
   {
     return AppendRates(argv[++i], options.Rates);
+  }
+  else if (arg == "--error-targets")
+  {
+    return AppendRates(argv[++i], options.ErrorTargets);
   }
   else if (arg == "--out")
   {

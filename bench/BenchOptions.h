@@ -22,6 +22,7 @@ struct Options
   bool Sizes = false;               // --sizes: the size rows of the "sizes" group
   std::string TransferFunctionFile; // --tf: a ParaView preset JSON for every dataset
   std::vector<double> Rates;        // --rates: instead of the default ones
+  std::vector<double> ErrorTargets; // --error-targets: Raystage rows per ErrorTarget (1/255)
   int Jittering = -1;               // --jittering on|off for Raystage's rows; -1: its default
   // The hidden --size-row DATASET MAPPER IMAGE: this process is the child that measures one
   // size row (BenchSizes.h) and writes its float image to IMAGE.

@@ -50,7 +50,7 @@ std::string RowLabel(const Row& r)
   {
     return "vtk-gpu";
   }
-  return "raystage " + r.Classification + (r.Ess ? " +ess" : "");
+  return "raystage " + r.Classification + (r.ErrorTarget > 0 ? " target" : r.Ess ? " +ess" : "");
 }
 
 // The series of a dataset in the order they first appear (only Raystage's if raystageOnly).
@@ -60,7 +60,7 @@ std::vector<std::string> SeriesLabels(
   std::vector<std::string> labels;
   for (const Row& r : rows)
   {
-    if (r.Dataset == dataset && (!raystageOnly || r.Renderer == "raystage") &&
+    if (r.Dataset == dataset && (!raystageOnly || (r.Renderer == "raystage" && !(r.ErrorTarget > 0))) &&
       std::find(labels.begin(), labels.end(), RowLabel(r)) == labels.end())
     {
       labels.push_back(RowLabel(r));
@@ -158,7 +158,7 @@ void WriteDatasetTable(std::ostream& out, const DatasetSummary& s, const std::ve
   out << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Row& r : rows)
   {
-    if (r.Dataset != name)
+    if (r.Dataset != name || r.ErrorTarget > 0)
     {
       continue;
     }
@@ -215,6 +215,90 @@ void WriteRatioTable(std::ostream& out, const std::string& name, const std::vect
       out << RatioCell(rows, stockRow, l);
     }
     out << "\n";
+  }
+  out << "\n";
+}
+
+// The cheapest row of a dataset passing `keep` with RMSE <= rmse, or nullptr.
+template <typename Keep>
+const Row* CheapestAsAccurate(const std::vector<Row>& rows, const std::string& name, double rmse,
+  Keep keep, bool bySamples)
+{
+  const Row* best = nullptr;
+  for (const Row& r : rows)
+  {
+    if (r.Dataset == name && keep(r) && r.RMSE <= rmse &&
+      (!best || (bySamples ? r.SamplesPerPixel < best->SamplesPerPixel : r.MsPerFrame < best->MsPerFrame)))
+    {
+      best = &r;
+    }
+  }
+  return best;
+}
+
+bool IsFixedRaystage(const Row& r)
+{
+  return r.Renderer == "raystage" && !(r.ErrorTarget > 0);
+}
+
+// The error-target rows: honest or not, and the fixed rate of the same classification
+// (skipping on) that is as accurate, by samples per pixel.
+void WriteErrorTargetTable(std::ostream& out, const std::string& name, const std::vector<Row>& rows)
+{
+  out << "Error targets (ErrorTarget, skipping on; *fixed as accurate*: the Raystage fixed rate "
+         "of that classification with skipping on and RMSE <= the targeted row's, fewest samples):"
+         "\n\n| classification | target (1/255) | ms/frame | RMSE (1/255) | RMSE <= target | "
+         "samples/pixel | fixed as accurate: rate, samples/pixel | samples saved |\n"
+         "|---|---:|---:|---:|---|---:|---|---:|\n";
+  for (const Row& r : rows)
+  {
+    if (r.Dataset != name || !(r.ErrorTarget > 0))
+    {
+      continue;
+    }
+    const Row* same = CheapestAsAccurate(rows, name, r.RMSE,
+      [&r](const Row& f) { return IsFixedRaystage(f) && f.Ess && f.Classification == r.Classification; },
+      true);
+    out << "| " << r.Classification << " | " << Format("%g", r.ErrorTarget) << " | "
+        << Format("%.1f", r.MsPerFrame) << " | " << Format("%.3f", 255.0 * r.RMSE) << " | "
+        << (255.0 * r.RMSE <= r.ErrorTarget ? "yes" : "**no**") << " | "
+        << Format("%.1f", r.SamplesPerPixel) << " | "
+        << (same ? Format("%g", same->SamplingRate) + ", " + Format("%.1f", same->SamplesPerPixel)
+                 : std::string("none"))
+        << " | "
+        << (same ? Format("%.2fx", same->SamplesPerPixel / r.SamplesPerPixel) : std::string("-"))
+        << " |\n";
+  }
+  out << "\n";
+}
+
+// Per stock row: Raystage's cheapest time at stock's RMSE, error-targeted and at a fixed rate.
+void WriteStockRMSETable(std::ostream& out, const std::string& name, const std::vector<Row>& rows)
+{
+  out << "Raystage's ms at stock's RMSE (the fastest Raystage row at least as accurate as each "
+         "stock row; ratio below 1: Raystage is faster):\n\n| stock rate | stock RMSE (1/255) "
+         "| stock ms | error-targeted: row, ms | ratio | fixed rate: row, ms | ratio |\n"
+         "|---:|---:|---:|---|---:|---|---:|\n";
+  for (const Row& s : rows)
+  {
+    if (s.Dataset != name || s.Renderer != "vtk-gpu")
+    {
+      continue;
+    }
+    const Row* targeted = CheapestAsAccurate(rows, name, s.RMSE,
+      [](const Row& r) { return r.Renderer == "raystage" && r.ErrorTarget > 0; }, false);
+    const Row* fixed = CheapestAsAccurate(rows, name, s.RMSE, IsFixedRaystage, false);
+    out << "| " << Format("%g", s.SamplingRate) << " | " << Format("%.3f", 255.0 * s.RMSE) << " | "
+        << Format("%.1f", s.MsPerFrame) << " | "
+        << (targeted ? targeted->Classification + " target " + Format("%g", targeted->ErrorTarget) +
+                + ", " + Format("%.1f", targeted->MsPerFrame) + " | " +
+                Format("%.2f", targeted->MsPerFrame / s.MsPerFrame)
+                     : std::string("none | -"))
+        << " | "
+        << (fixed ? RowLabel(*fixed) + " rate " + Format("%g", fixed->SamplingRate) + ", " +
+                Format("%.1f", fixed->MsPerFrame) + " | " + Format("%.2f", fixed->MsPerFrame / s.MsPerFrame)
+                  : std::string("none | -"))
+        << " |\n";
   }
   out << "\n";
 }
@@ -291,7 +375,8 @@ bool WriteJson(const std::string& path, const std::vector<Row>& rows)
     const Row& r = rows[i];
     out << "  {\"renderer\": \"" << r.Renderer << "\", \"dataset\": \"" << r.Dataset
         << "\", \"width\": " << r.Width << ", \"height\": " << r.Height
-        << ", \"sampling_rate\": " << JsonNumber(r.SamplingRate) << ", \"classification\": \""
+        << ", \"sampling_rate\": " << JsonNumber(r.SamplingRate)
+        << ", \"error_target\": " << JsonNumber(r.ErrorTarget) << ", \"classification\": \""
         << r.Classification << "\", \"ess\": " << (r.Ess ? "true" : "false")
         << ", \"ms_per_frame\": " << JsonNumber(r.MsPerFrame) << ", \"rmse\": "
         << JsonNumber(r.RMSE) << ", \"max_abs\": " << JsonNumber(r.MaxAbs)
@@ -304,11 +389,12 @@ bool WriteJson(const std::string& path, const std::vector<Row>& rows)
 
 bool WriteCsv(const std::string& path, const std::vector<Row>& rows)
 {
-  const char* header = "renderer,dataset,width,height,sampling_rate,classification,ess,"
+  const char* header = "renderer,dataset,width,height,sampling_rate,error_target,classification,ess,"
                        "ms_per_frame,rmse,max_abs,psnr,samples_per_pixel\n";
   return WriteCsvFile(path, header, rows, [](std::ostream& out, const Row& r) {
     out << r.Renderer << "," << r.Dataset << "," << r.Width << "," << r.Height << ","
-        << JsonNumber(r.SamplingRate) << "," << r.Classification << ","
+        << JsonNumber(r.SamplingRate) << "," << JsonNumber(r.ErrorTarget) << ","
+        << r.Classification << ","
         << (r.Ess ? "true" : "false") << "," << JsonNumber(r.MsPerFrame) << ","
         << JsonNumber(r.RMSE) << "," << JsonNumber(r.MaxAbs) << "," << JsonNumber(r.PSNR) << ","
         << JsonNumber(r.SamplesPerPixel) << "\n";
@@ -338,6 +424,11 @@ bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
   {
     WriteDatasetTable(out, s, rows);
     WriteRatioTable(out, s.Data.Name, rows);
+    if (!options.ErrorTargets.empty())
+    {
+      WriteErrorTargetTable(out, s.Data.Name, rows);
+      WriteStockRMSETable(out, s.Data.Name, rows);
+    }
   }
   if (!sizes.empty())
   {

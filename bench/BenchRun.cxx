@@ -234,9 +234,10 @@ bool CompareLastFrame(Sweep& sweep, Row& row)
 
 // One row: the warm-up, the timed frames, then the errors of the last frame.
 bool MeasureRow(Sweep& sweep, const std::string& renderer, const std::string& classification,
-  bool ess, double rate, double fullRaySamples)
+  bool ess, double rate, double fullRaySamples, double target = 0.0)
 {
   Row row;
+  row.ErrorTarget = target;
   row.Renderer = renderer;
   row.Dataset = sweep.Data.Name;
   row.Width = sweep.Opts.Width;
@@ -252,9 +253,10 @@ bool MeasureRow(Sweep& sweep, const std::string& renderer, const std::string& cl
   {
     return false;
   }
-  std::printf("[%s] %-8s %-13s ess=%d rate %-5g %9.2f ms/frame (%2d frames)  RMSE %7.3f/255  "
+  std::printf("[%s] %-8s %-13s ess=%d %s %-5g %9.2f ms/frame (%2d frames)  RMSE %7.3f/255  "
               "max %7.2f/255  PSNR %6.2f dB  %7.1f samples/pixel (%s)\n",
-    row.Dataset.c_str(), renderer.c_str(), classification.c_str(), ess ? 1 : 0, rate,
+    row.Dataset.c_str(), renderer.c_str(), classification.c_str(), ess ? 1 : 0,
+    target > 0 ? "target" : "rate", target > 0 ? target : rate,
     row.MsPerFrame, row.Frames, 255.0 * row.RMSE, 255.0 * row.MaxAbs, row.PSNR,
     row.SamplesPerPixel, row.SamplesMeasured ? "counted" : "estimate");
   std::fflush(stdout);
@@ -286,6 +288,27 @@ bool MeasureRaystage(Sweep& sweep, double rate)
       ok = MeasureRow(sweep, "raystage", classification.Name, ess, rate, samples) && ok;
     }
   }
+  return ok;
+}
+
+// Raystage at one error target (rate: the finest lattice's): each classification, skipping on.
+bool MeasureErrorTarget(Sweep& sweep, double target)
+{
+  const double rate = 16.0; // vtkRaystageStepLengths::FinestRate: the full ray at the finest step
+  const double samples = SamplesPerPixelEstimate(sweep.Camera, sweep.ToIndex, rate, 0.0);
+  toolkit::ComparedVolumes& volumes = sweep.Scene.Volumes;
+  volumes.RaystageVolume->VisibilityOn();
+  volumes.StockVolume->VisibilityOff();
+  volumes.Raystage->SetErrorTarget(target);
+  volumes.Raystage->SetEmptySpaceSkipping(true);
+  bool ok = true;
+  for (int mode : { vtkRaystageMapper::TRANSFER_FUNCTION_1D, vtkRaystageMapper::PRE_INTEGRATED })
+  {
+    volumes.Raystage->SetClassificationMode(mode);
+    const char* name = mode == vtkRaystageMapper::PRE_INTEGRATED ? "preintegrated" : "tf1d";
+    ok = MeasureRow(sweep, "raystage", name, true, 0.0, samples, target) && ok;
+  }
+  volumes.Raystage->SetErrorTarget(0.0);
   return ok;
 }
 
@@ -338,6 +361,10 @@ bool BenchDataset(const Dataset& data, const Options& options, const std::vector
   {
     ok = MeasureRaystage(sweep, rate) && ok;
     ok = MeasureStock(sweep, rate) && ok;
+  }
+  for (double target : options.ErrorTargets)
+  {
+    ok = MeasureErrorTarget(sweep, target) && ok;
   }
   return ok;
 }

@@ -22,6 +22,7 @@ struct Row
   int Width = 0;
   int Height = 0;
   double SamplingRate = 0.0;
+  double ErrorTarget = 0.0; // Raystage's ErrorTarget (1/255); 0: the fixed SamplingRate
   std::string Classification; // "tf1d", "preintegrated"
   bool Ess = false;
   double MsPerFrame = 0.0;

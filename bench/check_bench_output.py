@@ -16,7 +16,8 @@ import shutil
 import subprocess
 import sys
 
-KEYS = {"renderer", "dataset", "width", "height", "sampling_rate", "classification", "ess",
+KEYS = {"renderer", "dataset", "width", "height", "sampling_rate", "error_target",
+        "classification", "ess",
         "ms_per_frame", "rmse", "max_abs", "psnr", "samples_per_pixel"}
 
 
@@ -30,7 +31,8 @@ def main():
         fail("usage: check_bench_output.py RAYSTAGE_BENCH OUT_DIR")
     bench, out = sys.argv[1], sys.argv[2]
     shutil.rmtree(out, ignore_errors=True)
-    command = [bench, "--quick", "--size", "64", "64", "--datasets", "ml41", "--out", out]
+    command = [bench, "--quick", "--size", "64", "64", "--datasets", "ml41", "--out", out,
+               "--error-targets", "2"]
     print(" ".join(command), flush=True)
     result = subprocess.run(command, timeout=110)
     if result.returncode != 0:
@@ -58,7 +60,7 @@ def main():
             fail("dataset/size of %r" % row)
         if not isinstance(row["ess"], bool):
             fail("ess is not a boolean: %r" % row)
-        for key in ("sampling_rate", "ms_per_frame", "rmse", "max_abs", "psnr",
+        for key in ("sampling_rate", "error_target", "ms_per_frame", "rmse", "max_abs", "psnr",
                     "samples_per_pixel"):
             value = row[key]
             if not isinstance(value, (int, float)) or not math.isfinite(value):
@@ -72,7 +74,10 @@ def main():
     classifications = {row["classification"] for row in rows if row["renderer"] == "raystage"}
     if not {"tf1d", "preintegrated"} <= classifications:
         fail("raystage classifications: %s" % sorted(classifications))
-    rates = sorted({row["sampling_rate"] for row in rows})
+    rates = sorted({row["sampling_rate"] for row in rows if row["error_target"] == 0})
+    targeted = [row for row in rows if row["error_target"] == 2]
+    if sorted(row["classification"] for row in targeted) != ["preintegrated", "tf1d"]:
+        fail("--error-targets 2: expected a TF1D and a PreIntegrated row, got %r" % targeted)
     if rates != [0.5, 1, 2, 4]:
         fail("--quick rates: %s" % rates)
 
@@ -82,7 +87,8 @@ def main():
         fail("results.csv does not match results.json")
     with open(os.path.join(out, "results.md")) as f:
         markdown = f.read()
-    if "## ml41" not in markdown or "| renderer |" not in markdown:
+    if ("## ml41" not in markdown or "| renderer |" not in markdown
+            or "Error targets" not in markdown or "at stock's RMSE" not in markdown):
         fail("results.md has no table for ml41")
     print("bench smoke test: %d rows, keys and files fine" % len(rows))
 

@@ -96,7 +96,8 @@
 // The sample lattice belongs to the whole box: samples sit at
 // origin + (i + rs_rayStartOffset()) * step, with origin and step from the ray's
 // intersection with the box, and the ray takes those with firstStep <= i <=
-// lastStep that lie between its entry and exit point. A proxy geometry (clipped,
+// lastStep that lie between its entry and exit point (with an error target, those
+// of them parts/step/adaptive says, see there). A proxy geometry (clipped,
 // cropped or tight) only moves entry and exit; it never shifts the samples.
 // Values are the scalars normalised to [0,1] over the data range.
 // Each module is preceded by a #line directive: compile errors name the module
@@ -168,6 +169,12 @@ bool rs_endedEarly = false;
 int rs_latticeSteps = 0;
 float rs_stepWeight = 1.0;
 
+// The share of a step that lattice sample i stands for (rs_stepWeight).
+float rs_latticeWeight(int i, float offset)
+{
+  return (i == 0 ? offset + 0.5 : 1.0) + (i == rs_latticeSteps - 1 ? 0.5 - offset : 0.0);
+}
+
 struct rs_Ray
 {
   vec3 entry;      // texture coordinates
@@ -179,6 +186,18 @@ struct rs_Ray
   int lastStep;
   vec3 viewDirWorld; // unit direction of the ray, world space
 };
+
+// Which lattice samples are taken and what each stands for: every one
+// (parts/step/fixed), or per block as an error target allows (parts/step/adaptive,
+// when vtkRaystageShaderConfiguration::AdaptiveSteps is set). Defines
+//   int rs_stepsCovered(int i, vec3 t, rs_Ray ray)  steps sample i stands for (>= 1)
+//   vec3 rs_samplePosition(rs_Ray ray, int i, int covered, float offset, vec3 t)
+//       where the sample of those steps is read (t: lattice sample i)
+//   float rs_sampleWeight(int i, int covered, float offset)  rs_stepWeight of sample i
+//   rs_Ray rs_sampleRay(rs_Ray ray)  the ray as the sample's step sees it
+//   float rs_stepRate()  samples per voxel of the step ending at the sample
+//   bool rs_spacingChanged()  that step is not as long as the one before
+//RAYSTAGE::Include(parts/step/fixed)
 
 //RAYSTAGE::Statistics
 
@@ -251,11 +270,6 @@ float rs_stepOpacity(float a, rs_Ray ray)
   return 1.0 - pow(1.0 - clamp(a, 0.0, 1.0), ray.stepWorld * rs_stepWeight / in_unitDistance);
 }
 
-// The share of a step that lattice sample i stands for (rs_stepWeight).
-float rs_latticeWeight(int i, float offset)
-{
-  return (i == 0 ? offset + 0.5 : 1.0) + (i == rs_latticeSteps - 1 ? 0.5 - offset : 0.0);
-}
 
 //RAYSTAGE::RayStart
 
@@ -289,11 +303,13 @@ vec4 rs_accumulate(rs_Ray ray)
       rs_resumed = true;
       continue;
     }
+    int covered = rs_stepsCovered(i, t, ray);
+    t = rs_samplePosition(ray, i, covered, offset, t);
     rs_countSample(t);
-    rs_stepWeight = rs_latticeWeight(i, offset);
+    rs_stepWeight = rs_sampleWeight(i, covered, offset);
     float value = rs_sampleVolume(t);
     float before = acc.a;
-    bool goesOn = rs_compositeSample(acc, value, t, ray);
+    bool goesOn = rs_compositeSample(acc, value, t, rs_sampleRay(ray));
     rs_depthStep(before, acc.a, t, ray);
     //RAYSTAGE::TraceSample
     if (!goesOn)
@@ -302,6 +318,7 @@ vec4 rs_accumulate(rs_Ray ray)
       break;
     }
     rs_resumed = false;
+    i += covered - 1;
   }
   return acc;
 }

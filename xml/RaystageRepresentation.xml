@@ -317,6 +317,20 @@
           first-hit modes.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ErrorTarget"
+                            command="SetErrorTarget"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="255" />
+        <Documentation>
+          Error-targeted sampling: the largest error (in 1/255 of colour and
+          opacity) the step lengths may add against the converged image. Each
+          8^3 block takes the longest steps its bound allows (more samples at
+          sharp transfer-function features, fewer where it is flat). 0: off, the
+          fixed Sampling Rate. While the view is dragged the target is 4 x this.
+          DVR with TransferFunction1D or PreIntegrated.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="InteractiveSamplingRate"
                             command="SetInteractiveSamplingRate"
                             number_of_elements="1"
@@ -478,6 +492,7 @@
             <Property name="CompositingShader" panel_visibility="advanced" />
             <Property name="FragmentShaderSource" panel_visibility="advanced" />
             <Property name="EmptySpaceSkipping" />
+            <Property name="ErrorTarget" />
             <Property name="InteractiveSamplingRate" />
             <Property name="CollectStatistics" panel_visibility="advanced" />
             <Property name="FrameStatistics" panel_visibility="advanced" />

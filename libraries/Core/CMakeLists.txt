@@ -7,6 +7,7 @@ add_library(RaystageCore STATIC
   BlockMinMaxGrid.cxx
   BrickLayout.cxx
   ConvexProxy.cxx
+  ErrorTargetSteps.cxx
   PreIntegration.cxx
   ReferenceComponents.cxx
   ReferenceRayTrace.cxx

@@ -21,6 +21,9 @@
 //   with one much larger step (a kink of the trilinear field: an edge starting
 //   or ending), k grows towards 1/3, the expected middle of a ramp that starts
 //   or ends at a uniformly placed point of the step.
+// (The rate is rs_stepRate(): in_samplingRate, or with an error target that of
+// the step from the sample before, whose older sample is not used where the
+// spacing changed.)
 // - Longer steps (in_samplingRate < 1.5): the middle is read from the volume,
 //   one more texture read per step. The estimate fails there: on
 //   Marschner-Lobb 128^3 at rate 0.25 it gave 0.865/255 against the converged
@@ -103,7 +106,7 @@ float rs_preIntegratedMiddle(float older, float previous, float value)
 // (value `back`): read from the volume for long steps, else straight.
 float rs_preIntegratedPartialMiddle(vec3 a, float front, vec3 b, float back)
 {
-  return in_samplingRate < rs_readMiddleBelowRate ? rs_sampleVolume(0.5 * (a + b))
+  return rs_stepRate() < rs_readMiddleBelowRate ? rs_sampleVolume(0.5 * (a + b))
                                                  : 0.5 * (front + back);
 }
 
@@ -128,8 +131,8 @@ vec4 rs_classifyStep(float previous, float value, vec3 t, rs_Ray ray)
     return rs_preIntegratedSegment(entry, middle, value, len);
   }
   float middle = rs_resumed ? value
-    : in_samplingRate < rs_readMiddleBelowRate ? rs_sampleVolume(t - 0.5 * ray.step)
-                                               : rs_preIntegratedMiddle(older, previous, value);
+    : rs_stepRate() < rs_readMiddleBelowRate ? rs_sampleVolume(t - 0.5 * ray.step)
+                                               : rs_preIntegratedMiddle(rs_spacingChanged() ? -1.0 : older, previous, value);
   return rs_preIntegratedSegment(previous, middle, value, ray.stepWorld);
 }
 

@@ -41,6 +41,8 @@ list(APPEND plain_tests
   TestRaystageRealDataAccuracy)
 # Issue 9: pre-integration at least as accurate as TF1D at every bench rate.
 list(APPEND plain_tests TestRaystagePreIntegrationAccuracy)
+# Issue 23: error-targeted sampling: RMSE within the target, fewer samples, off = fixed rate.
+list(APPEND plain_tests TestRaystageErrorTarget)
 # Issue 11: bricking past the texture limit and the memory budget.
 list(APPEND plain_tests TestRaystageBricking)
 # Issue 12: the GPU ray trace of one pixel against the pixel and the reference.

@@ -430,6 +430,11 @@ void vtkRaystageVolumeRepresentation::SetInteractiveSamplingRate(double rate)
   this->GetRaystageMapper()->SetInteractiveSamplingRate(rate);
 }
 
+void vtkRaystageVolumeRepresentation::SetErrorTarget(double target)
+{
+  this->GetRaystageMapper()->SetErrorTarget(target);
+}
+
 void vtkRaystageVolumeRepresentation::SetCollectStatistics(bool collect)
 {
   this->GetRaystageMapper()->SetCollectStatistics(collect);

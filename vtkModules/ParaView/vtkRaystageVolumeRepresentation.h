@@ -116,6 +116,7 @@ public:
   /// Speed features, forwarded to vtkRaystageMapper.
   void SetEmptySpaceSkipping(bool skip);
   void SetInteractiveSamplingRate(double rate);
+  void SetErrorTarget(double target);
   void SetCollectStatistics(bool collect);
   ///@}
 

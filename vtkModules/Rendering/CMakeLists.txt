@@ -55,6 +55,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageStageCapture
     vtkRaystageStageCapturePass
     vtkRaystageStatisticsPass
+    vtkRaystageStepLengths
     vtkRaystageStockLighting
     vtkRaystageTracePass
     vtkRaystageVolumeTexture

@@ -14,6 +14,7 @@ void vtkRaystageEmptySpace::SetVolume(vtkDataArray* scalars, int vectorMode, int
 {
   this->Blocks.SetVolume(scalars, vectorMode, vectorComponent, range, dimensions);
   this->Key.clear();
+  ++this->VolumeVersion;
 }
 
 void vtkRaystageEmptySpace::SetDifferenceToGradient(const double matrix[9])

@@ -84,6 +84,11 @@ public:
   /// Tight hull of the visible blocks: 4 doubles (nx, ny, nz, d) per plane.
   const std::vector<double>& GetTightPlanes() const { return this->TightPlanes; }
 
+  /// The block grid and its difference bounds (the error target's step lengths).
+  vtkRaystageVisibleBlocks& GetBlocks() { return this->Blocks; }
+  /// Changes at each SetVolume().
+  int GetVolumeVersion() const { return this->VolumeVersion; }
+
   /// Classifications run so far (the lazy-pass counter).
   int GetNumberOfClassifications() const { return this->Classifications; }
 
@@ -115,6 +120,7 @@ private:
   raystage::BlockOccupancy Occupancy;
   double EmptyFraction = 0.0;
   int Classifications = 0;
+  int VolumeVersion = 0;
 };
 
 #endif

@@ -23,6 +23,8 @@ struct vtkRaystageFramePlan
 {
   bool Interactive = false;  ///< rendered at the interactive sampling rate
   double SamplingRate = 2.0; ///< samples per voxel this frame
+  /// The error target this frame keeps (1/255; 4 x the mapper's while interacting), 0: fixed rate.
+  double ErrorTarget = 0.0;
   double UnitDistance = 1.0; ///< the property's scalar opacity unit distance (1 if not positive)
   const char* GradientArrayName = nullptr; ///< the mapper's, for the precomputed gradient
   vtkRaystageShaderConfiguration Config;

@@ -14,6 +14,8 @@
 #include "vtkRaystageStockLighting.h"
 #include "vtkRaystageVolumeUpload.h"
 
+#include "ErrorTargetSteps.h"
+
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -164,6 +166,7 @@ bool vtkRaystageFramePlanner::PlanModules(const vtkRaystageFrame& frame,
   plan.WritesDepth = settings.WriteDepth &&
     settings.Modules.Modes[static_cast<int>(Slot::Output)] == vtkRaystageModes::FINAL &&
     compositing && compositing->HasDepth;
+  const bool targeted = ChooseErrorTarget(settings, plan, note);
   if (!this->PrepareModuleResources(frame))
   {
     frame.Messages->Error("Raystage: could not upload the textures of the " +
@@ -171,20 +174,25 @@ bool vtkRaystageFramePlanner::PlanModules(const vtkRaystageFrame& frame,
       plan.Config.Get(Slot::Gradient)->Name + " gradient.");
     return false;
   }
-  plan.Classified = settings.EmptySpaceSkipping &&
+  plan.Classified = (settings.EmptySpaceSkipping || targeted) &&
     vtkRaystageModuleChoice::IsExactWithoutInvisibleBlocks(plan.Config);
   if (plan.Classified)
   {
     this->ClassifyBlocks(frame, plan);
   }
+  if (targeted)
+  {
+    this->PlanSteps(frame, plan, note);
+  }
+  const vtkRaystageEmptySpace& emptySpace = frame.RayCaster->GetEmptySpace();
+  // Nothing to skip: do not pay for looking.
+  plan.Skipping =
+    settings.EmptySpaceSkipping && plan.Classified && emptySpace.GetEmptyFraction() > 0.0;
   if (!this->UpdateResidency(frame, plan))
   {
     return false;
   }
-  const vtkRaystageEmptySpace& emptySpace = frame.RayCaster->GetEmptySpace();
   plan.Config.Bricked = frame.RayCaster->GetVolume().IsBricked();
-  // Nothing to skip: do not pay for looking.
-  plan.Skipping = plan.Classified && emptySpace.GetEmptyFraction() > 0.0;
   plan.Config.Set(Slot::Skipping,
     vtkRaystageModules::Get(plan.Skipping ? Role::EmptyBlockSkipping : Role::NoSkipping));
   plan.TightProxy = plan.Skipping && !emptySpace.GetTightPlanes().empty();
@@ -307,6 +315,57 @@ void vtkRaystageFramePlanner::ClassifyBlocks(
     vtkRaystagePreIntegrationTable::Size);
 }
 
+bool vtkRaystageFramePlanner::ChooseErrorTarget(
+  const vtkRaystageFrameSettings& settings, vtkRaystageFramePlan& plan, std::string& note)
+{
+  plan.ErrorTarget = 0.0;
+  if (!(settings.ErrorTarget > 0.0))
+  {
+    return false;
+  }
+  const vtkRaystageModule* classification = plan.Config.Get(Slot::Classification);
+  const vtkRaystageModule* compositing = plan.Config.Get(Slot::Compositing);
+  if (!classification->AdaptsSteps || !compositing->AdaptsSteps ||
+    !vtkRaystageModuleChoice::IsExactWithoutInvisibleBlocks(plan.Config))
+  {
+    note += "ErrorTarget is kept for DVR with TransferFunction1D or PreIntegrated (no "
+            "override) only: " + classification->Name + " / " + compositing->Name +
+      " is drawn at the fixed SamplingRate.\n";
+    return false;
+  }
+  // A relaxed target while the view is interacted with, in place of the interactive rate.
+  plan.ErrorTarget = (plan.Interactive ? 4.0 : 1.0) * settings.ErrorTarget;
+  plan.SamplingRate = vtkRaystageStepLengths::FinestRate;
+  plan.EarlyRayTermination =
+    raystage::ErrorBudget::Termination(plan.EarlyRayTermination, plan.ErrorTarget / 255.0);
+  return true;
+}
+
+void vtkRaystageFramePlanner::PlanSteps(
+  const vtkRaystageFrame& frame, vtkRaystageFramePlan& plan, std::string& note)
+{
+  vtkRaystageRayCaster& caster = *frame.RayCaster;
+  vtkRaystageTransferFunctionTable& table1D = caster.GetTable1D();
+  vtkRaystageStepLengths::Inputs inputs;
+  inputs.Target = plan.ErrorTarget;
+  inputs.VoxelOverUnit = vtkRaystageStepLengths::VoxelOverUnit(
+    plan.TextureToWorld, caster.GetVolume().GetDimensions(), plan.UnitDistance);
+  inputs.Table = &table1D.GetTable();
+  inputs.TableTime = static_cast<unsigned long>(table1D.GetVersion());
+  table1D.ValueToTable(caster.GetVolume().GetDataRange(), inputs.ValueToTable);
+  inputs.VolumeVersion = caster.GetEmptySpace().GetVolumeVersion();
+  inputs.PreIntegrated =
+    plan.Config.Get(Slot::Classification)->BlockRule == vtkRaystageBlockRule::PreIntegrated;
+  if (plan.Classified &&
+    caster.GetStepLengths().Update(frame.Window, caster.GetEmptySpace().GetBlocks(), inputs))
+  {
+    plan.Config.AdaptiveSteps = true;
+    return;
+  }
+  note += "ErrorTarget: the step lengths could not be made; every step is taken at the finest "
+          "rate.\n";
+}
+
 bool vtkRaystageFramePlanner::UpdateResidency(
   const vtkRaystageFrame& frame, const vtkRaystageFramePlan& plan)
 {
@@ -316,8 +375,7 @@ bool vtkRaystageFramePlanner::UpdateResidency(
   // ray's ends (ReadsRayEnds), which may lie in any brick. Modules that read
   // invisible samples leave plan.Classified false: every brick stays.
   const vtkRaystageEmptySpace& emptySpace = frame.RayCaster->GetEmptySpace();
-  const bool culls = plan.Classified && emptySpace.GetEmptyFraction() > 0.0 &&
-    !plan.Config.Get(Slot::Classification)->ReadsRayEnds;
+  const bool culls = plan.Skipping && !plan.Config.Get(Slot::Classification)->ReadsRayEnds;
   std::string error;
   if (!frame.RayCaster->GetVolume().UpdateResidency(
         frame.Window, culls ? &emptySpace.GetOccupancy() : nullptr, error))

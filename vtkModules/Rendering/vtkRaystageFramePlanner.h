@@ -36,6 +36,7 @@ struct vtkRaystageFrameSettings
   double InteractiveSamplingRate = 1.0;
   double InteractiveUpdateRate = 1.0;
   double EarlyRayTermination = 0.99;
+  double ErrorTarget = 0.0; ///< 1/255 units; 0: the fixed sampling rate
   double DepthThreshold = 0.5;
   bool WriteDepth = false;
   bool EmptySpaceSkipping = true;
@@ -88,6 +89,11 @@ private:
   bool HasUsableGeometry(const vtkRaystageFrame& frame, vtkMatrix4x4* textureToWorld) const;
   bool PrepareModuleResources(const vtkRaystageFrame& frame);
   void ClassifyBlocks(const vtkRaystageFrame& frame, const vtkRaystageFramePlan& plan);
+  /// Whether the frame's modules can keep the settings' error target (then its finest rate).
+  static bool ChooseErrorTarget(const vtkRaystageFrameSettings& settings,
+    vtkRaystageFramePlan& plan, std::string& note);
+  /// The step lengths of plan.ErrorTarget; the fixed rate (said) when they cannot be made.
+  void PlanSteps(const vtkRaystageFrame& frame, vtkRaystageFramePlan& plan, std::string& note);
   bool UpdateResidency(const vtkRaystageFrame& frame, const vtkRaystageFramePlan& plan);
   /// The usable connected proxy, unless it is a Tight hull the configuration must not use.
   vtkPolyData* ChooseProxy(const vtkRaystageFrame& frame, const vtkRaystageFrameSettings& settings,

@@ -324,7 +324,6 @@ vtkDataArray* vtkRaystageMapper::SelectScalars(vtkImageData* image, vtkVolumePro
   return scalars;
 }
 
-//------------------------------------------------------------------------------
 // The frame.
 
 vtkRaystageFrameSettings vtkRaystageMapper::MakeFrameSettings(vtkVolume* vol)
@@ -349,6 +348,7 @@ vtkRaystageFrameSettings vtkRaystageMapper::MakeFrameSettings(vtkVolume* vol)
   settings.InteractiveSamplingRate = this->InteractiveSamplingRate;
   settings.InteractiveUpdateRate = this->InteractiveUpdateRate;
   settings.EarlyRayTermination = this->EarlyRayTermination;
+  settings.ErrorTarget = this->ErrorTarget;
   settings.DepthThreshold = this->DepthThreshold;
   settings.WriteDepth = this->WriteDepth;
   settings.EmptySpaceSkipping = this->EmptySpaceSkipping;
@@ -416,11 +416,11 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
-//------------------------------------------------------------------------------
 void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SamplingRate: " << this->SamplingRate << "\n";
+  os << indent << "ErrorTarget: " << this->ErrorTarget << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
   os << indent << "TransferFunction2DOpacity: " << this->TransferFunction2DOpacity << "\n";
   os << indent << "WriteDepth: " << this->WriteDepth << "\n";

@@ -64,6 +64,23 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Error-targeted sampling: the largest error, in 1/255 of the pixel's colour and
+   * opacity, that the step lengths may add (the bench's RMSE unit against the
+   * converged image; clamped to [0, 255]). 0 (the default) is off: the fixed
+   * SamplingRate. Set, each block takes the longest steps whose quadrature error
+   * bound (libraries/Core/ErrorTargetSteps.h) stays within its share of the target,
+   * at most 16 samples per voxel where the bound asks for more, rays end at opacity
+   * min(EarlyRayTermination, 1 - target / 4 / 255), and while the view is
+   * interacted with the target is 4 x this (in place of InteractiveSamplingRate).
+   * Kept for DVR with TransferFunction1D or PreIntegrated; other modes draw at
+   * SamplingRate (said once).
+   */
+  vtkSetClampMacro(ErrorTarget, double, 0.0, 255.0);
+  vtkGetMacro(ErrorTarget, double);
+  ///@}
+
+  ///@{
   /// A ray stops once its opacity reaches this (1: never; clamped to [0, 1]; NaN refused).
   void SetEarlyRayTermination(double threshold);
   vtkGetMacro(EarlyRayTermination, double);
@@ -293,6 +310,7 @@ protected:
 
   double SamplingRate = 2.0;
   double EarlyRayTermination = 0.99;
+  double ErrorTarget = 0.0;
   bool WriteDepth = false;
   double DepthThreshold = 0.5;
   bool Jittering = true;

@@ -55,6 +55,7 @@ public:
   Record& ExactWithoutInvisibleSamples() { return this->M.ExactWithoutInvisibleSamples = true, *this; }
   Record& TerminatesEarly() { return this->M.TerminatesEarly = true, *this; }
   Record& HasDepth() { return this->M.HasDepth = true, *this; }
+  Record& AdaptsSteps() { return this->M.AdaptsSteps = true, *this; }
   Record& EndsAtHit() { return this->M.EndsAtHit = true, *this; }
   Record& CombinedBy(Combine combine) { return this->M.PieceCombine = combine, *this; }
   operator vtkRaystageModule() const { return this->M; }
@@ -107,7 +108,8 @@ std::deque<vtkRaystageModule> ClassificationsAndShadings()
       .Skips(Rule::Intensity),
     Record(Slot::Classification, M::TRANSFER_FUNCTION_1D, "TransferFunction1D",
       "classification/transfer_function_1d")
-      .Skips(Rule::Table1D),
+      .Skips(Rule::Table1D)
+      .AdaptsSteps(),
     Record(Slot::Classification, M::TRANSFER_FUNCTION_2D, "TransferFunction2D",
       "classification/transfer_function_2d")
       .Skips(Rule::Table2D)
@@ -117,7 +119,8 @@ std::deque<vtkRaystageModule> ClassificationsAndShadings()
       .Skips(Rule::PreIntegrated)
       .Reads(Resource<vtkRaystagePreIntegrationTable>())
       .EndsStepsAtSamples()
-      .ReadsRayEnds(),
+      .ReadsRayEnds()
+      .AdaptsSteps(),
     Components(Role::DependentRGBA, "DependentRGBA", "classification/dependent_rgba"),
     Components(Role::LuminanceAlpha, "LuminanceAlpha", "classification/luminance_alpha"),
     Components(Role::IndependentComponents, "IndependentComponents",
@@ -136,7 +139,8 @@ std::deque<vtkRaystageModule> Compositings()
 {
   return {
     Compositing(M::DVR, "DVR", "compositing/dvr")
-      .Shades().LitByPropertyShade().ExactWithoutInvisibleSamples().TerminatesEarly().HasDepth(),
+      .Shades().LitByPropertyShade().ExactWithoutInvisibleSamples().TerminatesEarly().HasDepth()
+      .AdaptsSteps(),
     Compositing(M::MIP, "MIP", "compositing/mip").CombinedBy(Combine::MaximumValue),
     Compositing(M::MINIP, "MinIP", "compositing/minip").CombinedBy(Combine::MinimumValue),
     Compositing(M::AVERAGE, "Average", "compositing/average").CombinedBy(Combine::ValueSum),

@@ -128,6 +128,12 @@ struct vtkRaystageModule
    * hit with rs_depthAt (shaders/depth/write.glsl).
    */
   bool HasDepth = false;
+  /**
+   * Classification and compositing: the error-targeted step lengths
+   * (vtkRaystageMapper::ErrorTarget, raystage::ChooseStepLengths) bound its
+   * error: emission-absorption of the 1D table, per sample or pre-integrated.
+   */
+  bool AdaptsSteps = false;
   /// Compositing: a ray ends where it finds its surface (a trace's EndReason "Hit").
   bool EndsAtHit = false;
   /// Compositing: how the pieces' accumulators combine across ranks.

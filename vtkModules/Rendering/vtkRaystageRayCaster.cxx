@@ -156,6 +156,10 @@ void vtkRaystageRayCaster::BindResources(const vtkRaystageFrame& frame, vtkShade
     this->EmptySpace.GetDistanceTexture()->Activate();
     this->EmptySpace.SetUniforms(program);
   }
+  if (config.AdaptiveSteps)
+  {
+    this->StepLengths.Bind(program);
+  }
 }
 
 void vtkRaystageRayCaster::UnbindResources(
@@ -168,6 +172,10 @@ void vtkRaystageRayCaster::UnbindResources(
   if (this->EmptySpace.GetDistanceTexture()->GetHandle())
   {
     this->EmptySpace.GetDistanceTexture()->Deactivate();
+  }
+  if (config.AdaptiveSteps)
+  {
+    this->StepLengths.Unbind();
   }
 }
 
@@ -223,5 +231,6 @@ void vtkRaystageRayCaster::Release(vtkWindow* window)
   this->Table1D.Release(window);
   this->ModuleResources.Release(window);
   this->EmptySpace.ReleaseGraphicsResources(window);
+  this->StepLengths.Release(window);
   this->Programs->Release(window);
 }

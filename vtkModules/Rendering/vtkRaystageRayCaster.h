@@ -16,6 +16,7 @@
 #include "vtkRaystageEmptySpace.h"
 #include "vtkRaystageProxySource.h"
 #include "vtkRaystageResources.h"
+#include "vtkRaystageStepLengths.h"
 #include "vtkRaystageVolumeTexture.h"
 
 #include <functional> // for std::function
@@ -47,6 +48,7 @@ public:
   vtkRaystageTransferFunctionTable& GetTable1D() { return this->Table1D; }
   vtkRaystageResourceSet& GetModuleResources() { return this->ModuleResources; }
   vtkRaystageEmptySpace& GetEmptySpace() { return this->EmptySpace; }
+  vtkRaystageStepLengths& GetStepLengths() { return this->StepLengths; }
   vtkRaystageProgramCache& GetPrograms() { return *this->Programs; }
   vtkRaystageProxySource& GetProxySource() { return this->ProxySource; }
   ///@}
@@ -111,6 +113,7 @@ private:
   vtkRaystageTransferFunctionTable Table1D;
   vtkRaystageResourceSet ModuleResources;
   vtkRaystageEmptySpace EmptySpace;
+  vtkRaystageStepLengths StepLengths;
   vtkRaystageProxySource ProxySource;
   std::unique_ptr<vtkRaystageProgramCache> Programs;
   bool FrameProgramAsked = false;

@@ -153,7 +153,8 @@ void RestoreSkeletonLines(std::string& source)
 // The skeleton's own parts (the volume sampler): each include line becomes the
 // part as a source string of its own, and the skeleton's numbering resumes
 // after it (RestoreSkeletonLines). A bricked volume gets parts/volume/bricked in
-// place of parts/volume/single; a program that writes depth parts/depth/write for parts/depth/none.
+// place of parts/volume/single; a program that writes depth parts/depth/write for parts/depth/none;
+// error-targeted steps parts/step/adaptive for parts/step/fixed.
 void ExpandSkeletonIncludes(std::string& source, const vtkRaystageShaderConfiguration& config,
   std::set<std::string>& included, vtkRaystageComposedShader& result)
 {
@@ -166,6 +167,11 @@ void ExpandSkeletonIncludes(std::string& source, const vtkRaystageShaderConfigur
   {
     vtkShaderProgram::Substitute(
       source, "//RAYSTAGE::Include(parts/depth/none)", "//RAYSTAGE::Include(parts/depth/write)", false);
+  }
+  if (config.AdaptiveSteps)
+  {
+    vtkShaderProgram::Substitute(
+      source, "//RAYSTAGE::Include(parts/step/fixed)", "//RAYSTAGE::Include(parts/step/adaptive)", false);
   }
   static const std::string tag = "\n//RAYSTAGE::Include(";
   size_t at;
@@ -293,7 +299,7 @@ std::string vtkRaystageShaderConfiguration::Key() const
     key += std::to_string(text.size()) + ":" + text + "|";
   }
   return key + (this->Bricked ? "bricked" : "single") + (this->Trace ? "|trace" : "") +
-    (this->WritesDepth ? "|depth" : "");
+    (this->WritesDepth ? "|depth" : "") + (this->AdaptiveSteps ? "|adaptive" : "");
 }
 
 std::string vtkRaystageShaderComposer::ComposeFile(const char* key)

@@ -50,6 +50,13 @@ struct vtkRaystageShaderConfiguration
    */
   bool WritesDepth = false;
 
+  /**
+   * Error-targeted steps (vtkRaystageMapper::ErrorTarget): the samples each
+   * block's step length allows (shaders/parts/step/adaptive.glsl instead of
+   * shaders/parts/step/fixed.glsl).
+   */
+  bool AdaptiveSteps = false;
+
   const vtkRaystageModule* Get(vtkRaystageSlot slot) const
   {
     return this->Modules[static_cast<int>(slot)];

@@ -1,6 +1,7 @@
 #include "vtkRaystageVisibleBlocks.h"
 
 #include "BlockMinMaxGrid.h"
+#include "ErrorTargetSteps.h"
 #include "TightProxy.h"
 #include "vtkDataArray.h"
 #include "vtkRaystageScalars.h"
@@ -38,6 +39,7 @@ bool vtkRaystageVisibleBlocks::SetVolume(vtkDataArray* scalars, int vectorMode,
 {
   this->Grid.reset();
   this->GradientGrid.reset();
+  this->DifferenceBounds.clear();
   this->Scalars = nullptr;
   std::fill(this->Dimensions, this->Dimensions + 3, 0);
   if (!scalars || dimensions[0] < 1 || dimensions[1] < 1 || dimensions[2] < 1 ||
@@ -192,4 +194,33 @@ std::vector<double> vtkRaystageVisibleBlocks::ComputeTightPlanes(vtkDataArray* s
     return {};
   }
   return ComputeTightPlanes(blocks.Classify(rule, opacities, valueToTable, preIntegrationSize));
+}
+
+const std::vector<float>& vtkRaystageVisibleBlocks::GetDifferenceBounds()
+{
+  if (!this->Grid || !this->Scalars)
+  {
+    this->DifferenceBounds.clear();
+    return this->DifferenceBounds;
+  }
+  if (!this->DifferenceBounds.empty() && this->DifferenceBoundsTime == this->Scalars->GetMTime())
+  {
+    return this->DifferenceBounds;
+  }
+  vtkDataArray* scalars = this->Scalars;
+  const vtkIdType slice = static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1];
+  const raystage::BlockMinMaxGrid::SlabSource source = [&](int zFirst, int zCount, float* out) {
+    vtkRaystageScalars::ReadNormalisedTuples(scalars, this->VectorMode, this->VectorComponent,
+      this->Normalisation, zFirst * slice, zCount * slice, out);
+  };
+  try
+  {
+    this->DifferenceBounds = raystage::BuildBlockDifferenceBounds(source, this->Grid->GetLayout());
+  }
+  catch (const std::exception&) // out of memory for a slab
+  {
+    this->DifferenceBounds.clear();
+  }
+  this->DifferenceBoundsTime = scalars->GetMTime();
+  return this->DifferenceBounds;
 }

@@ -100,6 +100,14 @@ public:
   const raystage::BlockMinMaxGrid* GetGradientGrid() const { return this->GradientGrid.get(); }
   ///@}
 
+  /**
+   * Per block (the grid's order), the bound of the value's derivative along a unit
+   * direction of index space (raystage::BuildBlockDifferenceBounds): what the
+   * error-targeted step lengths read. Built on first use from the array (again
+   * after SetVolume() or when the array was modified); empty without a volume.
+   */
+  const std::vector<float>& GetDifferenceBounds();
+
   /// Every block of the volume visible (for classifications the grid does not model).
   raystage::BlockOccupancy AllVisible() const;
 
@@ -136,6 +144,9 @@ private:
   std::unique_ptr<raystage::BlockMinMaxGrid> GradientGrid;
   std::vector<double> GradientGridTransform;
   vtkMTimeType GradientGridTime = 0;
+  // The difference bounds and the array's modification time they were built at.
+  std::vector<float> DifferenceBounds;
+  vtkMTimeType DifferenceBoundsTime = 0;
 };
 
 #endif // __VTK_WRAP__
