@@ -449,7 +449,9 @@ const char* vtkRaystageVolumeRepresentation::GetFrameStatistics()
        << "\nTextureSamples=" << s.TextureSamples
        << "\nEntryExitMilliseconds=" << s.EntryExitMilliseconds
        << "\nRayTraversalMilliseconds=" << s.RayTraversalMilliseconds
-       << "\nSamplingRate=" << s.SamplingRate << "\nInteractive=" << s.Interactive
+       << "\nSamplesPerRay=" << (s.RaysCast > 0 ? static_cast<double>(s.SamplesTaken) / s.RaysCast : 0.0)
+       << "\nSamplingRate=" << s.SamplingRate << "\nErrorTarget=" << s.ErrorTarget
+       << "\nInteractive=" << s.Interactive
        << "\nEmptySpaceSkipped=" << s.EmptySpaceSkipped
        << "\nEmptyBlockFraction=" << s.EmptyBlockFraction
        << "\nEntryExitRenders=" << s.EntryExitRenders << "\nVolumeUploads=" << s.VolumeUploads

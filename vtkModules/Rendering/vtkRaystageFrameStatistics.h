@@ -26,6 +26,7 @@ struct vtkRaystageFrameStatistics
   double RayTraversalMilliseconds = -1;  ///< GPU time of the ray-traversal pass
   double SamplingRate = 0;               ///< samples per voxel used (interactive or still)
   bool Interactive = false;              ///< the frame was rendered at InteractiveSamplingRate
+  double ErrorTarget = 0;                ///< the error target the frame kept (1/255; 0: fixed rate)
   bool EntryExitRedrawn = false;         ///< this frame redrew the entry/exit textures
   bool EmptySpaceSkipped = false;        ///< this frame skipped empty blocks
   double EmptyBlockFraction = 0;         ///< blocks empty under the current classification

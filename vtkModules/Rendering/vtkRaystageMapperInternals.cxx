@@ -164,6 +164,7 @@ void vtkRaystageMapperInternals::RecordStatistics(const vtkRaystageFramePlan& pl
   stats.TextureSamples = counts.TextureSamples;
   stats.Interactive = plan.Interactive;
   stats.SamplingRate = plan.SamplingRate;
+  stats.ErrorTarget = plan.Config.AdaptiveSteps ? plan.ErrorTarget : 0.0;
   stats.EmptySpaceSkipped = plan.Skipping;
   const vtkRaystageEmptySpace& emptySpace = this->RayCaster.GetEmptySpace();
   stats.EmptyBlockFraction = plan.Classified ? emptySpace.GetEmptyFraction() : 0.0;
