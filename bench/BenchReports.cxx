@@ -308,7 +308,7 @@ void AddDatasetPlots(vtkChartXY* chart, const std::string& name, const std::vect
   std::vector<vtkSmartPointer<vtkTable>>& tables)
 {
   const unsigned char colors[][3] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 },
-    { 214, 39, 40 }, { 148, 103, 189 }, { 140, 86, 75 } };
+    { 214, 39, 40 }, { 148, 103, 189 }, { 140, 86, 75 }, { 227, 119, 194 }, { 127, 127, 127 } };
   const std::vector<std::string> labels = SeriesLabels(rows, name, false);
   for (std::size_t l = 0; l < labels.size(); ++l)
   {
@@ -329,7 +329,7 @@ void AddDatasetPlots(vtkChartXY* chart, const std::string& name, const std::vect
     tables.push_back(table);
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);
     line->SetInputData(table, 0, 1);
-    const unsigned char* c = colors[l % 6];
+    const unsigned char* c = colors[l % 8]; // the error-target series are the 7th and 8th
     line->SetColor(c[0], c[1], c[2], 255);
     line->SetWidth(2.0f);
     if (auto* points = vtkPlotPoints::SafeDownCast(line))

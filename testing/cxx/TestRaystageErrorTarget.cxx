@@ -6,8 +6,8 @@
 // 41^3 the error grows past rate 1-2 to about 0.3/255 at rate 8, and the targeted
 // lattice is rate 16's), at most 1.3 x that rate's. The samples per pixel (the statistics pass) fall
 // as the target grows, and are printed beside those of the cheapest fixed rate
-// as accurate (not asserted: on these volumes TF1D takes 0.4-1.0 x and
-// PreIntegrated 0.5-2.9 x the samples of that rate, see the table it prints).
+// as accurate (not asserted: that rate takes 0.4-1.0 x the targeted samples with TF1D
+// and 0.5-2.9 x with PreIntegrated on these volumes, see the table it prints).
 // ErrorTarget 0 is the fixed rate bit for bit: a mapper that had a target and
 // went back to 0 draws exactly the image of one that never had one.
 //
