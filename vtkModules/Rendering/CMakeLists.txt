@@ -60,6 +60,7 @@ vtk_module_add_module(Raystage::Rendering
     vtkRaystageStageCapture
     vtkRaystageStageCapturePass
     vtkRaystageStatisticsPass
+    vtkRaystageStepLengths
     vtkRaystageStockLighting
     vtkRaystageTracePass
     vtkRaystageVolumeTexture

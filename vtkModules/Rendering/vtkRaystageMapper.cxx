@@ -377,7 +377,6 @@ vtkDataArray* vtkRaystageMapper::SelectScalars(vtkImageData* image, vtkVolumePro
   return scalars;
 }
 
-//------------------------------------------------------------------------------
 // The frame.
 
 double vtkRaystageMapper::GetTransferFunction2DUnitDistance(vtkVolumeProperty* property)
@@ -414,11 +413,11 @@ void vtkRaystageMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
-//------------------------------------------------------------------------------
 void vtkRaystageMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SamplingRate: " << this->SamplingRate << "\n";
+  os << indent << "ErrorTarget: " << this->ErrorTarget << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
   os << indent << "TransferFunction2DOpacity: " << this->TransferFunction2DOpacity << "\n";
   os << indent << "WriteDepth: " << this->WriteDepth << "\n";

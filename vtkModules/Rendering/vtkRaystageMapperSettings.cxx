@@ -182,6 +182,7 @@ vtkRaystageFrameSettings vtkRaystageMapperSettings::Make(vtkVolume* vol, vtkImag
   settings.InteractiveSamplingRate = m->InteractiveSamplingRate;
   settings.InteractiveUpdateRate = m->InteractiveUpdateRate;
   settings.EarlyRayTermination = m->EarlyRayTermination;
+  settings.ErrorTarget = m->ErrorTarget;
   settings.DepthThreshold = m->DepthThreshold;
   settings.WriteDepth = m->WriteDepth;
   settings.EmptySpaceSkipping = m->EmptySpaceSkipping;

@@ -155,7 +155,8 @@ void RestoreSkeletonLines(std::string& source)
 // The skeleton's own parts (the volume sampler): each include line becomes the
 // part as a source string of its own, and the skeleton's numbering resumes
 // after it (RestoreSkeletonLines). A bricked volume gets parts/volume/bricked in
-// place of parts/volume/single; a program that writes depth parts/depth/write for parts/depth/none.
+// place of parts/volume/single; a program that writes depth parts/depth/write for parts/depth/none;
+// error-targeted steps parts/step/adaptive for parts/step/fixed.
 void ExpandSkeletonIncludes(std::string& source, const vtkRaystageShaderConfiguration& config,
   std::set<std::string>& included, vtkRaystageComposedShader& result)
 {
@@ -184,6 +185,11 @@ void ExpandSkeletonIncludes(std::string& source, const vtkRaystageShaderConfigur
   vtkShaderProgram::Substitute(source, "//RAYSTAGE::Include(parts/peel/none)",
     std::string("//RAYSTAGE::Include(parts/peel/") + peelParts[static_cast<int>(config.Peel)] + ")",
     false);
+  if (config.AdaptiveSteps)
+  {
+    vtkShaderProgram::Substitute(
+      source, "//RAYSTAGE::Include(parts/step/fixed)", "//RAYSTAGE::Include(parts/step/adaptive)", false);
+  }
   static const std::string tag = "\n//RAYSTAGE::Include(";
   size_t at;
   while ((at = source.find(tag)) != std::string::npos)
@@ -320,7 +326,8 @@ std::string vtkRaystageShaderConfiguration::Key() const
   return key + (this->Bricked ? "bricked" : "single") + (this->Trace ? "|trace" : "") +
     (this->WritesDepth ? "|depth" : "") + "|peel" + std::to_string(static_cast<int>(this->Peel)) +
     (this->GradientOpacity ? "|gradientopacity" : "") +
-    (this->Mask ? "|mask" + std::to_string(this->Mask) : "");
+    (this->Mask ? "|mask" + std::to_string(this->Mask) : "") +
+    (this->AdaptiveSteps ? "|adaptive" : "");
 }
 
 std::string vtkRaystageShaderComposer::ComposeFile(const char* key)

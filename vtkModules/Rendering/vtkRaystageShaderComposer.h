@@ -80,6 +80,13 @@ struct vtkRaystageShaderConfiguration
    */
   int Mask = 0;
 
+  /**
+   * Error-targeted steps (vtkRaystageMapper::ErrorTarget): the samples each
+   * block's step length allows (shaders/parts/step/adaptive.glsl instead of
+   * shaders/parts/step/fixed.glsl).
+   */
+  bool AdaptiveSteps = false;
+
   const vtkRaystageModule* Get(vtkRaystageSlot slot) const
   {
     return this->Modules[static_cast<int>(slot)];
