@@ -8,6 +8,7 @@ add_library(RaystageCore STATIC
   BrickLayout.cxx
   ConvexProxy.cxx
   PreIntegration.cxx
+  ProxyTriangles.cxx
   ReferenceComponents.cxx
   ReferenceRayTrace.cxx
   ReferenceRenderer.cxx

@@ -163,6 +163,10 @@ bool ReferenceRaySegment(
   {
     return false;
   }
+  if (camera.Proxy)
+  {
+    return ProxyRaySegment(*camera.Proxy, nearPoint, farPoint, entry, exit);
+  }
   // Slab clipping of nearPoint + s (farPoint - nearPoint), s in [0,1], to [0,1]^3.
   const glm::dvec3 d = farPoint - nearPoint;
   double s0 = 0.0, s1 = 1.0;

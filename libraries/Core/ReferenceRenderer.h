@@ -20,9 +20,11 @@
 #define RaystageReferenceRenderer_h
 
 #include "FloatImage.h"
+#include "ProxyTriangles.h"
 
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -112,6 +114,14 @@ struct ReferenceCamera
   glm::dmat4 ClipToTexture{ 1.0 };
   /// Texture coordinates to world (affine): gives world step lengths.
   glm::dmat4 TextureToWorld{ 1.0 };
+  /**
+   * A proxy geometry whose triangles the rays meet (positions in the texture
+   * space ClipToTexture maps to): entry and exit are its interpolated texture
+   * coordinates (ProxyRaySegment), as the rasterising stage of the mapper finds
+   * them, and the ray marches straight between them in texture space. Null:
+   * the box [0,1]^3.
+   */
+  std::shared_ptr<const ProxyTriangles> Proxy;
 
   /// The camera of a worldToClip matrix (e.g. VTK's composite projection at aspect W/H).
   static ReferenceCamera FromWorldToClip(
@@ -159,7 +169,8 @@ ReferenceResult RenderReference(const ReferenceClassifier& classifier,
 /**
  * The segment of the ray through pixel centre (px + 0.5, py + 0.5) inside the
  * texture box [0,1]^3, from the near plane (or box entry) to the far plane (or
- * box exit). False when the ray misses the box.
+ * box exit). False when the ray misses the box. With a proxy (camera.Proxy),
+ * the segment between the texture coordinates where the ray meets it.
  */
 bool ReferenceRaySegment(
   const ReferenceCamera& camera, int px, int py, glm::dvec3& entry, glm::dvec3& exit);

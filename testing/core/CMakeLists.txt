@@ -4,7 +4,7 @@
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
   TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx TestPreIntegration.cxx
   TestBrickLayout.cxx TestReferenceRayTrace.cxx TestReferenceComponents.cxx TestStageView.cxx
-  TestScreenRectangle.cxx CheckStageExports.cxx)
+  TestScreenRectangle.cxx TestProxyTriangles.cxx CheckStageExports.cxx)
 target_link_libraries(RaystageCoreTests PRIVATE RaystageCore RaystageChecks)
 
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -17,6 +17,7 @@ add_test(NAME core.TestReferenceRayTrace COMMAND RaystageCoreTests TestReference
 add_test(NAME core.TestReferenceComponents COMMAND RaystageCoreTests TestReferenceComponents)
 add_test(NAME core.TestStageView COMMAND RaystageCoreTests TestStageView)
 add_test(NAME core.TestScreenRectangle COMMAND RaystageCoreTests TestScreenRectangle)
+add_test(NAME core.TestProxyTriangles COMMAND RaystageCoreTests TestProxyTriangles)
 # The reference and image tests run in Testing/Temporary (the EXR round trip writes there).
 foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
     TestReferenceOpacityCrossing

@@ -15,6 +15,7 @@ int TestReferenceRayTrace(int argc, char* argv[]);
 int TestReferenceComponents(int argc, char* argv[]);
 int TestStageView(int argc, char* argv[]);
 int TestScreenRectangle(int argc, char* argv[]);
+int TestProxyTriangles(int argc, char* argv[]);
 int CheckStageExports(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
@@ -35,6 +36,7 @@ int main(int argc, char* argv[])
     { "TestReferenceComponents", TestReferenceComponents },
     { "TestStageView", TestStageView },
     { "TestScreenRectangle", TestScreenRectangle },
+    { "TestProxyTriangles", TestProxyTriangles },
     { "CheckStageExports", CheckStageExports } };
   for (const Entry& test : tests)
   {

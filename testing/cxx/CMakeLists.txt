@@ -65,6 +65,8 @@ list(APPEND plain_tests TestRaystageStockShading TestRaystageStockShadingRealDat
 list(APPEND plain_tests TestRaystageRings)
 # Issue 24: a broken override said once, by slot and line, no errors of derived programs.
 list(APPEND plain_tests TestRaystageCompileMessages)
+# Issue 21: a proxy whose points are moved (translated, scaled, bent) draws the volume moved.
+list(APPEND plain_tests TestRaystageDeformedProxy)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -74,6 +76,7 @@ create_test_sourcelist(driver_sources RaystageCxxTests.cxx ${test_sources})
 
 set(test_modules
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::FiltersSources VTK::FiltersCore
+  VTK::FiltersGeneral VTK::FiltersModeling
   VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::InteractionStyle VTK::RenderingFreeType)
 add_executable(RaystageCxxTests ${driver_sources})
 target_link_libraries(RaystageCxxTests PRIVATE

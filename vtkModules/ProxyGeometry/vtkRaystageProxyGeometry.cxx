@@ -27,6 +27,7 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -346,4 +347,49 @@ void vtkRaystageProxyGeometry::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClipPlanes: " << this->ClipPlanes << "\n";
   os << indent << "ClipPlane: " << this->ClipPlane << "\n";
   os << indent << "UseClipPlane: " << this->UseClipPlane << "\n";
+}
+
+void vtkRaystageProxyGeometry::GetTriangleCorners(vtkPolyData* proxy, vtkImageData* image,
+  std::vector<double>& positions, std::vector<double>& textureCoordinates)
+{
+  positions.clear();
+  textureCoordinates.clear();
+  vtkDataArray* tcoords = proxy ? proxy->GetPointData()->GetArray(TextureCoordinatesName()) : nullptr;
+  if (!tcoords || tcoords->GetNumberOfComponents() != 3 || !image || !proxy->GetPoints())
+  {
+    return;
+  }
+  vtkNew<vtkMatrix4x4> dataToTexture;
+  ComputeTextureToData(image, dataToTexture);
+  dataToTexture->Invert();
+  vtkCellArray* polys = proxy->GetPolys();
+  vtkIdType count;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+  {
+    for (vtkIdType i = 1; i + 1 < count; ++i)
+    {
+      double corners[18];
+      bool finite = true;
+      double* c = corners;
+      for (vtkIdType id : { ids[0], ids[i], ids[i + 1] })
+      {
+        double x[4] = { 0, 0, 0, 1 }, p[4];
+        proxy->GetPoint(id, x);
+        dataToTexture->MultiplyPoint(x, p);
+        tcoords->GetTuple(id, c + 9);
+        std::copy(p, p + 3, c);
+        for (int k = 0; k < 3; ++k)
+        {
+          finite = finite && std::isfinite(c[k]) && std::isfinite(c[9 + k]);
+        }
+        c += 3;
+      }
+      if (finite)
+      {
+        positions.insert(positions.end(), corners, corners + 9);
+        textureCoordinates.insert(textureCoordinates.end(), corners + 9, corners + 18);
+      }
+    }
+  }
 }

@@ -17,7 +17,9 @@
  * counting as the lowest value.
  *
  * vtkRaystageMapper takes this output on its input port 1: the rasterised front
- * and back faces become the entry and exit points of the rays.
+ * and back faces become the entry and exit points of the rays. The array is the
+ * output's TCoords, so filters that move points (Transform, Calculator, a warp)
+ * keep it as it is: the moved proxy draws the volume moved (GetTriangleCorners).
  */
 #ifndef vtkRaystageProxyGeometry_h
 #define vtkRaystageProxyGeometry_h
@@ -128,6 +130,16 @@ public:
    * spacing and origin included).
    */
   static void ComputeTextureToData(vtkImageData* image, vtkMatrix4x4* result);
+
+  /**
+   * The polygons of a proxy (any polydata with a 3-component TextureCoordinates
+   * point array) as a triangle soup, each polygon a fan: per corner its point in
+   * the texture space of `image` (the point through the inverse of
+   * ComputeTextureToData: where it is drawn) and its texture coordinate (what it
+   * carries), 3 doubles each. Triangles with a non-finite corner are left out.
+   */
+  static void GetTriangleCorners(vtkPolyData* proxy, vtkImageData* image,
+    std::vector<double>& positions, std::vector<double>& textureCoordinates);
 
   /// The name of the texture-coordinate point array of the output.
   static const char* TextureCoordinatesName() { return "TextureCoordinates"; }

@@ -15,6 +15,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolume.h"
@@ -23,7 +24,9 @@
 #include "ReferenceRenderer.h"
 
 #include <algorithm>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -98,8 +101,16 @@ bool RenderScalars(vtkRaystageReferenceRenderer* self, vtkImageData* input, vtkD
   input->GetDimensions(dims);
   vtkNew<vtkMatrix4x4> textureToWorld;
   ComputeTextureToWorld(input, self->GetVolumeMatrix(), textureToWorld);
-  const raystage::ReferenceCamera camera = vtkRaystageReferenceUtilities::MakeCamera(
+  raystage::ReferenceCamera camera = vtkRaystageReferenceUtilities::MakeCamera(
     self->GetCamera(), self->GetWidth(), self->GetHeight(), textureToWorld);
+  if (self->GetProxyGeometry())
+  {
+    std::vector<double> positions, textureCoordinates;
+    vtkRaystageProxyGeometry::GetTriangleCorners(
+      self->GetProxyGeometry(), input, positions, textureCoordinates);
+    camera.Proxy = std::make_shared<raystage::ProxyTriangles>(
+      raystage::MakeProxyTriangles(positions, textureCoordinates));
+  }
   vtkVolumeProperty* property = self->GetVolumeProperty();
   if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
   {
@@ -138,6 +149,7 @@ vtkStandardNewMacro(vtkRaystageReferenceRenderer);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, VolumeProperty, vtkVolumeProperty);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, Camera, vtkCamera);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, VolumeMatrix, vtkMatrix4x4);
+vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, ProxyGeometry, vtkPolyData);
 
 vtkRaystageReferenceRenderer::vtkRaystageReferenceRenderer()
 {
@@ -153,6 +165,7 @@ vtkRaystageReferenceRenderer::~vtkRaystageReferenceRenderer()
   this->SetVolumeProperty(nullptr);
   this->SetCamera(nullptr);
   this->SetVolumeMatrix(nullptr);
+  this->SetProxyGeometry(nullptr);
 }
 
 void vtkRaystageReferenceRenderer::SetVolume(vtkVolume* volume)
@@ -197,6 +210,7 @@ vtkMTimeType vtkRaystageReferenceRenderer::GetMTime()
   }
   time = this->Camera ? std::max(time, this->Camera->GetMTime()) : time;
   time = this->VolumeMatrix ? std::max(time, this->VolumeMatrix->GetMTime()) : time;
+  time = this->ProxyGeometry ? std::max(time, this->ProxyGeometry->GetMTime()) : time;
   return time;
 }
 
@@ -306,6 +320,7 @@ void vtkRaystageReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VolumeProperty: " << this->VolumeProperty << "\n";
   os << indent << "Camera: " << this->Camera << "\n";
   os << indent << "VolumeMatrix: " << this->VolumeMatrix << "\n";
+  os << indent << "ProxyGeometry: " << this->ProxyGeometry << "\n";
   os << indent << "Width: " << this->Width << "\n";
   os << indent << "Height: " << this->Height << "\n";
   os << indent << "SamplesPerVoxel: " << this->SamplesPerVoxel << "\n";

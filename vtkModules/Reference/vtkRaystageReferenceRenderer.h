@@ -27,6 +27,7 @@ class vtkCamera;
 class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
+class vtkPolyData;
 class vtkRenderer;
 class vtkVolume;
 class vtkVolumeProperty;
@@ -62,6 +63,18 @@ public:
   /// Placement of the image in the world (vtkVolume::GetMatrix()); null: identity.
   virtual void SetVolumeMatrix(vtkMatrix4x4*);
   vtkGetObjectMacro(VolumeMatrix, vtkMatrix4x4);
+  ///@}
+
+  ///@{
+  /**
+   * A proxy geometry (a vtkRaystageProxyGeometry output, its points moved or
+   * not) the rays enter and leave as vtkRaystageMapper's rasterising stage
+   * draws it: at the nearest and farthest of its triangles along the ray, with
+   * their interpolated TextureCoordinates, marched straight in texture space
+   * between them (raystage::ProxyRaySegment). Null (default): the box.
+   */
+  virtual void SetProxyGeometry(vtkPolyData*);
+  vtkGetObjectMacro(ProxyGeometry, vtkPolyData);
   ///@}
 
   /// Takes the property and a copy of the current matrix of a volume prop.
@@ -160,6 +173,7 @@ protected:
   vtkVolumeProperty* VolumeProperty = nullptr;
   vtkCamera* Camera = nullptr;
   vtkMatrix4x4* VolumeMatrix = nullptr;
+  vtkPolyData* ProxyGeometry = nullptr;
   int Width = 256;
   int Height = 256;
   double SamplesPerVoxel = 8.0;

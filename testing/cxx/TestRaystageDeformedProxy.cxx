@@ -1,0 +1,200 @@
+// A proxy geometry whose points are moved draws the volume moved (the seed's
+// design, Voreen section 3.1: "keeping the colours constant and changing the
+// vertex positions can produce a rendering of a deformed volume").
+//
+// - Translated and scaled (vtkTransformFilter on the RaystageProxyGeometry
+//   output): Raystage equals the stock mapper whose vtkVolume has the same
+//   transform as user transform, in one view, within 1/255 (RMSE of the 8-bit
+//   captures); the moved stock image is far from the unmoved one (the test
+//   would see a proxy whose positions are ignored).
+// - Bent (a sine warp of the positions of a subdivided proxy): Raystage equals
+//   the CPU reference renderer given the same proxy (entry and exit where the
+//   ray meets its triangles, their texture coordinates interpolated, a straight
+//   march in texture space), float RGBA, within 2/255 RMSE.
+// Prints every figure.
+#include "RaystageTestUtilities.h"
+
+#include "ImageMetrics.h"
+#include "vtkRaystageMapper.h"
+#include "vtkRaystageProxyGeometry.h"
+#include "vtkRaystageReferenceRenderer.h"
+#include "vtkRaystageReferenceUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkLinearSubdivisionFilter.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTransform.h"
+#include "vtkTransformFilter.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace
+{
+struct AffineScene
+{
+  vtkSmartPointer<vtkImageData> Image;
+  raystage_toolkit::ComparedVolumes Volumes;
+  vtkNew<vtkRaystageProxyGeometry> Proxy;
+  vtkNew<vtkTransformFilter> Moved;
+  vtkRenderer* Renderer = nullptr;
+  vtkSmartPointer<vtkRenderWindow> Window;
+};
+
+vtkSmartPointer<vtkImageData> CaptureOnly(AffineScene& scene, vtkVolume* volume)
+{
+  scene.Renderer->RemoveAllViewProps();
+  scene.Renderer->AddVolume(volume);
+  return raystage_test::Capture(scene.Window);
+}
+
+// Raystage with the moved proxy against stock with the same user transform.
+int CompareAffine(AffineScene& scene, const std::string& name, vtkTransform* transform)
+{
+  scene.Moved->SetTransform(transform);
+  scene.Volumes.StockVolume->SetUserTransform(transform);
+  scene.Renderer->RemoveAllViewProps();
+  scene.Renderer->AddVolume(scene.Volumes.StockVolume);
+  raystage_test::FrameCameraFromFront(scene.Renderer, 30, 20);
+  scene.Renderer->GetActiveCamera()->Zoom(0.8);
+  auto stockMoved = CaptureOnly(scene, scene.Volumes.StockVolume);
+  scene.Volumes.StockVolume->SetUserTransform(nullptr);
+  auto stockUnmoved = CaptureOnly(scene, scene.Volumes.StockVolume);
+  auto raystageMoved = CaptureOnly(scene, scene.Volumes.RaystageVolume);
+  const double rmse = raystage_test::RMSE255(raystageMoved, stockMoved);
+  const double moved = raystage_test::RMSE255(stockMoved, stockUnmoved);
+  std::printf("%s: RMSE Raystage (moved proxy) vs stock (user transform) = %.3f/255; "
+              "stock moved vs unmoved %.3f/255\n",
+    name.c_str(), rmse, moved);
+  raystage_test::WritePNG(raystageMoved, "DeformedProxy-" + name + "-raystage.png");
+  raystage_test::WritePNG(stockMoved, "DeformedProxy-" + name + "-stock.png");
+  if (!(rmse < 1.0) || !(moved > 5.0))
+  {
+    std::printf("FAILED: %s: the moved proxy does not draw the moved volume\n", name.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+int TestAffine()
+{
+  AffineScene scene;
+  scene.Image = raystage_test::MakeMarschnerLobb(48);
+  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
+  scene.Volumes = raystage_test::MakeComparedVolumes(scene.Image, property, 4.0);
+  scene.Volumes.Raystage->JitteringOff(); // the stock mapper is not jittered
+  scene.Proxy->SetInputData(scene.Image);
+  scene.Moved->SetInputConnection(scene.Proxy->GetOutputPort());
+  scene.Volumes.Raystage->SetProxyGeometryConnection(scene.Moved->GetOutputPort());
+  scene.Window = raystage_test::MakeWindow(300, 300, &scene.Renderer);
+
+  int failures = 0;
+  vtkNew<vtkTransform> identity;
+  CompareAffine(scene, "identity", identity); // the figure of the unmoved proxy (passes either way)
+  vtkNew<vtkTransform> translated;
+  translated->Translate(0.45, -0.3, 0.2);
+  failures += CompareAffine(scene, "translated", translated);
+  vtkNew<vtkTransform> scaled;
+  scaled->Scale(1.4, 0.7, 1.2);
+  failures += CompareAffine(scene, "scaled", scaled);
+  vtkNew<vtkTransform> rotated;
+  rotated->Translate(0.2, 0.1, 0.0);
+  rotated->RotateZ(25.0);
+  rotated->Scale(1.2, 1.2, 0.8);
+  failures += CompareAffine(scene, "rotated-scaled", rotated);
+  return failures;
+}
+
+// The proxy of the image, its triangles subdivided (texture coordinates
+// interpolated) and its points bent: x += a sin(pi y).
+vtkSmartPointer<vtkPolyData> BentProxy(vtkImageData* image)
+{
+  vtkNew<vtkRaystageProxyGeometry> proxy;
+  proxy->SetInputData(image);
+  vtkNew<vtkLinearSubdivisionFilter> subdivide;
+  subdivide->SetInputConnection(proxy->GetOutputPort());
+  subdivide->SetNumberOfSubdivisions(3);
+  subdivide->Update();
+  auto bent = vtkSmartPointer<vtkPolyData>::New();
+  bent->DeepCopy(subdivide->GetOutput());
+  vtkPoints* points = bent->GetPoints();
+  const double pi = std::acos(-1.0);
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    p[0] += 0.25 * std::sin(pi * p[1]);
+    p[2] += 0.1 * std::cos(pi * p[0]);
+    points->SetPoint(i, p);
+  }
+  return bent;
+}
+
+int TestBent()
+{
+  namespace ref = vtkRaystageReferenceUtilities;
+  auto image = raystage_test::MakeMarschnerLobb(41);
+  auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
+  auto bent = BentProxy(image);
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetProxyGeometryData(bent);
+  auto volume = raystage_test::MakeVolume(mapper, property);
+  vtkRenderer* renderer;
+  auto window = raystage_test::MakeWindow(256, 256, &renderer);
+  window->SetAlphaBitPlanes(1);
+  renderer->SetBackground(0, 0, 0);
+  renderer->SetBackgroundAlpha(0.0);
+  renderer->AddVolume(volume);
+  raystage_test::FrameCamera(renderer, 30, 20);
+  renderer->GetActiveCamera()->Zoom(0.85);
+  window->Render();
+  raystage::FloatImage framebuffer, expected, unbent;
+  ref::ReadFramebuffer(window, framebuffer);
+
+  auto reference = vtkSmartPointer<vtkRaystageReferenceRenderer>::New();
+  reference->SetInputData(image);
+  reference->SetVolume(volume);
+  reference->SetFromRenderer(renderer);
+  reference->SetSamplesPerVoxel(4.0);
+  reference->AutomaticConvergenceOn();
+  reference->Update();
+  ref::ToFloatImage(reference->GetOutput(), unbent);
+  reference->SetProxyGeometry(bent);
+  reference->Update();
+  if (!ref::ToFloatImage(reference->GetOutput(), expected) || !reference->GetLastConverged())
+  {
+    std::printf("FAILED: the reference of the bent proxy did not render or converge\n");
+    return 1;
+  }
+  const raystage::ImageComparison c = raystage::CompareImages(framebuffer, expected);
+  const raystage::ImageComparison bend = raystage::CompareImages(unbent, expected);
+  std::printf("bent: RMSE Raystage vs reference (same bent proxy) = %.3f/255, max abs %.3f/255; "
+              "reference bent vs unbent %.3f/255 (%.2f s)\n",
+    255.0 * c.RMSE, 255.0 * c.MaxAbsError, 255.0 * bend.RMSE, reference->GetLastRenderSeconds());
+  const int w = expected.Width, h = expected.Height;
+  raystage_test::WritePNG(ref::ToImageDataRGB8(raystage::ToRGB8(framebuffer), w, h),
+    "DeformedProxy-bent-raystage.png");
+  raystage_test::WritePNG(ref::ToImageDataRGB8(raystage::ToRGB8(expected), w, h),
+    "DeformedProxy-bent-reference.png");
+  if (!c.Valid || !(c.RMSE < 2.0 / 255.0) || !(bend.RMSE > 5.0 / 255.0))
+  {
+    std::printf("FAILED: the bent proxy does not draw the bent volume of the reference\n");
+    return 1;
+  }
+  return 0;
+}
+} // namespace
+
+int TestRaystageDeformedProxy(int, char*[])
+{
+  const int failures = TestAffine() + TestBent();
+  return failures == 0 ? 0 : 1;
+}
