@@ -55,8 +55,9 @@ vtkSmartPointer<vtkImageData> CaptureOnly(AffineScene& scene, vtkVolume* volume)
   return raystage_test::Capture(scene.Window);
 }
 
-// Raystage with the moved proxy against stock with the same user transform.
-int CompareAffine(AffineScene& scene, const std::string& name, vtkTransform* transform)
+// Raystage with the moved proxy against stock with the same user transform
+// (moves: the transform is not the identity, so the stock image must change).
+int CompareAffine(AffineScene& scene, const std::string& name, vtkTransform* transform, bool moves)
 {
   scene.Moved->SetTransform(transform);
   scene.Volumes.StockVolume->SetUserTransform(transform);
@@ -75,7 +76,7 @@ int CompareAffine(AffineScene& scene, const std::string& name, vtkTransform* tra
     name.c_str(), rmse, moved);
   raystage_test::WritePNG(raystageMoved, "DeformedProxy-" + name + "-raystage.png");
   raystage_test::WritePNG(stockMoved, "DeformedProxy-" + name + "-stock.png");
-  if (!(rmse < 1.0) || !(moved > 5.0))
+  if (!(rmse < 1.0) || (moves && !(moved > 5.0)))
   {
     std::printf("FAILED: %s: the moved proxy does not draw the moved volume\n", name.c_str());
     return 1;
@@ -97,18 +98,18 @@ int TestAffine()
 
   int failures = 0;
   vtkNew<vtkTransform> identity;
-  CompareAffine(scene, "identity", identity); // the figure of the unmoved proxy (passes either way)
+  failures += CompareAffine(scene, "identity", identity, false);
   vtkNew<vtkTransform> translated;
   translated->Translate(0.45, -0.3, 0.2);
-  failures += CompareAffine(scene, "translated", translated);
+  failures += CompareAffine(scene, "translated", translated, true);
   vtkNew<vtkTransform> scaled;
   scaled->Scale(1.4, 0.7, 1.2);
-  failures += CompareAffine(scene, "scaled", scaled);
+  failures += CompareAffine(scene, "scaled", scaled, true);
   vtkNew<vtkTransform> rotated;
   rotated->Translate(0.2, 0.1, 0.0);
   rotated->RotateZ(25.0);
   rotated->Scale(1.2, 1.2, 0.8);
-  failures += CompareAffine(scene, "rotated-scaled", rotated);
+  failures += CompareAffine(scene, "rotated-scaled", rotated, true);
   return failures;
 }
 

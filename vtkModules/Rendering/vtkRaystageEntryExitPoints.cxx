@@ -19,6 +19,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <string>
 
 vtkStandardNewMacro(vtkRaystageEntryExitPoints);
@@ -50,11 +51,18 @@ vtkRaystageEntryExitPoints::vtkRaystageEntryExitPoints() = default;
 
 vtkRaystageEntryExitPoints::~vtkRaystageEntryExitPoints() = default;
 
-void vtkRaystageEntryExitPoints::SetProxyTriangles(const std::vector<float>& triangles)
+void vtkRaystageEntryExitPoints::SetProxyTriangles(
+  const std::vector<float>& corners, vtkMatrix4x4* positionToTexture)
 {
-  if (triangles != this->Triangles)
+  float toTexture[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  if (positionToTexture)
   {
-    this->Triangles = triangles;
+    vtkRaystageMatrixUtilities::ToColumnMajor(positionToTexture, toTexture);
+  }
+  if (corners != this->Triangles || !std::equal(toTexture, toTexture + 16, this->PositionToTexture))
+  {
+    this->Triangles = corners;
+    std::copy(toTexture, toTexture + 16, this->PositionToTexture);
     this->TrianglesUploaded = false;
     this->Modified();
   }
@@ -119,16 +127,16 @@ bool vtkRaystageEntryExitPoints::DrawPass(vtkOpenGLRenderWindow* window,
     this->TrianglesUploaded = true;
   }
   // The attribute binding depends on the program, which the cache may replace.
-  vao->AddAttributeArray(program, this->TriangleBuffer, "textureCoordIn", 0,
-    3 * sizeof(float), VTK_FLOAT, 3, false);
+  vtkRaystageEntryExitPoints::AddCornerAttributes(vao, program, this->TriangleBuffer);
 
   this->SceneDepth->Activate();
   program->SetUniformi("in_sceneDepth", this->SceneDepth->GetTextureUnit());
   program->SetUniformMatrix4x4("in_textureToClip", textureToClip);
   program->SetUniformMatrix4x4("in_clipToTexture", this->ClipToTexture);
+  program->SetUniformMatrix4x4("in_positionToTexture", this->PositionToTexture);
   const float size[2] = { static_cast<float>(this->Size[0]), static_cast<float>(this->Size[1]) };
   program->SetUniform2f("in_viewportSize", size);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->Triangles.size() / 3));
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->Triangles.size() / 6));
   this->SceneDepth->Deactivate();
   vao->Release();
   return true;
@@ -192,7 +200,17 @@ void vtkRaystageEntryExitPoints::ReleaseGraphicsResources(vtkWindow* window)
 void vtkRaystageEntryExitPoints::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Triangles: " << this->Triangles.size() / 9 << "\n";
+  os << indent << "Triangles: " << this->Triangles.size() / 18 << "\n";
+}
+
+void vtkRaystageEntryExitPoints::AddCornerAttributes(
+  vtkOpenGLVertexArrayObject* vao, vtkShaderProgram* program, vtkOpenGLBufferObject* corners)
+{
+  // 6 floats a corner: the position, then the texture coordinate.
+  const int stride = 6 * sizeof(float);
+  vao->AddAttributeArray(program, corners, "positionIn", 0, stride, VTK_FLOAT, 3, false);
+  vao->AddAttributeArray(
+    program, corners, "textureCoordIn", 3 * sizeof(float), stride, VTK_FLOAT, 3, false);
 }
 
 const vtkRaystageModule* vtkRaystageEntryExitPoints::GetModule()

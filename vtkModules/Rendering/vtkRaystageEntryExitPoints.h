@@ -2,8 +2,9 @@
  * @class   vtkRaystageEntryExitPoints
  * @brief   Entry/exit provider that rasterises a proxy geometry into ray entry and exit points.
  *
- * Draws the proxy (triangles whose vertices are volume texture coordinates) into
- * two float RGBA textures the size of the viewport: the entry texture holds the
+ * Draws the proxy (triangles whose corners are drawn at their positions and
+ * carry their texture coordinates: a proxy whose points were moved draws the
+ * volume moved) into two float RGBA textures the size of the viewport: the entry texture holds the
  * texture coordinate where each pixel's ray enters the proxy, the exit texture
  * where it leaves (alpha 1 where there is a ray). The nearest fragment is the
  * entry; if it is a back face the camera is inside and the ray starts on the near
@@ -43,13 +44,18 @@ public:
   const vtkRaystageModule* GetModule() override;
   bool UsesProxyGeometry() override { return true; }
 
-  void SetProxyTriangles(const std::vector<float>& triangles) override;
+  void SetProxyTriangles(const std::vector<float>& corners, vtkMatrix4x4* positionToTexture) override;
 
   /// in_entryPoints, in_exitPoints.
   void Bind(vtkShaderProgram* program) override;
   void Unbind() override;
 
   void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  /// Binds a buffer of SetProxyTriangles' corners to positionIn and textureCoordIn of
+  /// shaders/passes/proxy_vertex.glsl (also for the stage capture's proxy view).
+  static void AddCornerAttributes(
+    vtkOpenGLVertexArrayObject* vao, vtkShaderProgram* program, vtkOpenGLBufferObject* corners);
 
 protected:
   vtkRaystageEntryExitPoints();
@@ -63,8 +69,9 @@ protected:
     vtkTextureObject* target, bool nearest, float* textureToClip);
 
   int TargetSize[2] = { 0, 0 };
-  std::vector<float> Triangles;
+  std::vector<float> Triangles; // 6 floats a corner: position, texture coordinate
   bool TrianglesUploaded = false;
+  float PositionToTexture[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 }; // column-major
 
   vtkNew<vtkTextureObject> EntryTexture;
   vtkNew<vtkTextureObject> ExitTexture;

@@ -20,7 +20,7 @@ vtkRaystageEntryExitProvider::vtkRaystageEntryExitProvider() = default;
 
 vtkRaystageEntryExitProvider::~vtkRaystageEntryExitProvider() = default;
 
-void vtkRaystageEntryExitProvider::SetProxyTriangles(const std::vector<float>&) {}
+void vtkRaystageEntryExitProvider::SetProxyTriangles(const std::vector<float>&, vtkMatrix4x4*) {}
 
 std::vector<double> vtkRaystageEntryExitProvider::MakeKey(vtkRenderer* ren, vtkVolume* vol,
   vtkMatrix4x4* textureToClip, const int origin[2], vtkMTimeType geometryTime) const

@@ -43,11 +43,16 @@ public:
   virtual bool UsesProxyGeometry() = 0;
 
   /**
-   * The proxy as a triangle soup: 9 floats (three texture coordinates) per
-   * triangle, counter-clockwise seen from outside in texture space. Equal
-   * triangles change nothing. Ignored by providers that use no proxy.
+   * The proxy as a triangle soup: three corners per triangle, counter-clockwise
+   * seen from outside, 6 floats per corner: its position in the volume's
+   * texture space (where it is drawn; textureToClip of Update takes it to clip
+   * space), then its texture coordinate (what it carries; the same numbers for
+   * an undeformed proxy). positionToTexture (nullptr: identity) takes a position
+   * without a triangle (the near plane of a camera inside, the opaque scene's
+   * depth) to a texture coordinate. Equal triangles change nothing. Ignored by
+   * providers that use no proxy.
    */
-  virtual void SetProxyTriangles(const std::vector<float>& triangles);
+  virtual void SetProxyTriangles(const std::vector<float>& corners, vtkMatrix4x4* positionToTexture);
 
   /**
    * Prepares the entry and exit points of the renderer's current viewport for

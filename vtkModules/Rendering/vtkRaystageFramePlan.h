@@ -41,6 +41,11 @@ struct vtkRaystageFramePlan
   /// The piece's own box (no ghost layers) in texture space: where rays are cast.
   double OwnedMin[3] = { 0, 0, 0 };
   double OwnedMax[3] = { 1, 1, 1 };
+  /// A proxy whose points were moved is drawn (raystage::ProxyTriangles::Deformed):
+  /// its rays lie in the projection of DrawnMin..DrawnMax (texture space), not the owned box's.
+  bool DeformedProxy = false;
+  double DrawnMin[3] = { 0, 0, 0 };
+  double DrawnMax[3] = { 1, 1, 1 };
   /// 1 where the owned box's low / high face on an axis is shared with another piece.
   double InternalFacesLow[3] = { 0, 0, 0 };
   double InternalFacesHigh[3] = { 0, 0, 0 };

@@ -48,6 +48,17 @@ bool Contains(const int* outer, const int* inner)
 }
 
 // The unit distance the frame uses (1 where the property's is not a positive length).
+// Where the rays of the drawn proxy can be (the ray traversal's scissor box).
+void SetRayBox(const raystage::ProxyTriangles& triangles, vtkRaystageFramePlan& plan)
+{
+  plan.DeformedProxy = triangles.Deformed;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    plan.DrawnMin[axis] = triangles.PositionMin[axis];
+    plan.DrawnMax[axis] = triangles.PositionMax[axis];
+  }
+}
+
 double UsableUnitDistance(vtkVolumeProperty* property, std::string& note)
 {
   const double unitDistance = property->GetScalarOpacityUnitDistance(0);
@@ -209,7 +220,10 @@ bool vtkRaystageFramePlanner::PlanEntryExit(const vtkRaystageFrame& frame,
   if (plan.EntryExit->UsesProxyGeometry())
   {
     // Rebuilt only when the geometry changed; equal triangles change nothing.
-    plan.EntryExit->SetProxyTriangles(frame.RayCaster->ProxyTriangles(frame));
+    const raystage::ProxyTriangles& triangles = frame.RayCaster->ProxyTriangles(frame);
+    plan.EntryExit->SetProxyTriangles(
+      triangles.Corners, frame.RayCaster->GetProxySource().GetPositionToTexture());
+    SetRayBox(triangles, plan);
   }
   return true;
 }

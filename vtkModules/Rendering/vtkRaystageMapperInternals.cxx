@@ -19,7 +19,7 @@
 
 namespace
 {
-// Confines the ray traversal to the pixels the piece's owned box can cover
+// Confines the ray traversal to the pixels the piece's owned box (or a moved proxy) can cover
 // (rays are cast only there: a fragment elsewhere would only discard), within
 // a scissor box already set. The whole viewport where the box reaches around
 // the camera. The caller saves and restores the scissor state.
@@ -27,8 +27,10 @@ void ScissorToOwnedBox(vtkOpenGLState* state, const vtkRaystageFramePlan& plan)
 {
   // vtkMatrix4x4 is row-major, glm column-major.
   const glm::dmat4 toClip = glm::transpose(glm::make_mat4(plan.TextureToClip->GetData()));
-  const double box[6] = { plan.OwnedMin[0], plan.OwnedMax[0], plan.OwnedMin[1], plan.OwnedMax[1],
-    plan.OwnedMin[2], plan.OwnedMax[2] };
+  // A proxy whose points were moved draws its rays where its points are.
+  const double* lo = plan.DeformedProxy ? plan.DrawnMin : plan.OwnedMin;
+  const double* hi = plan.DeformedProxy ? plan.DrawnMax : plan.OwnedMax;
+  const double box[6] = { lo[0], hi[0], lo[1], hi[1], lo[2], hi[2] };
   raystage::PixelRectangle r;
   if (!raystage::ProjectedBoxRectangle(toClip, box, plan.Origin, plan.Size, r))
   {

@@ -7,6 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 
@@ -21,70 +22,6 @@ vtkDataArray* TextureCoordinates(vtkPolyData* proxy)
   return proxy->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
 }
 
-// Appends a polygon's texture coordinates as a triangle fan (triangles with a
-// non-finite corner are left out: they would poison the entry/exit textures).
-void AppendFan(vtkDataArray* tcoords, vtkIdType count, const vtkIdType* ids, std::vector<float>& out)
-{
-  for (vtkIdType i = 1; i + 1 < count; ++i)
-  {
-    float corners[9];
-    bool finite = true;
-    int c = 0;
-    for (vtkIdType id : { ids[0], ids[i], ids[i + 1] })
-    {
-      double t[3];
-      tcoords->GetTuple(id, t);
-      for (double v : t)
-      {
-        finite = finite && std::isfinite(v);
-        // The volume's box is where the rays are: a corner past it is moved onto it.
-        corners[c++] = static_cast<float>(std::min(std::max(v, 0.0), 1.0));
-      }
-    }
-    if (finite)
-    {
-      out.insert(out.end(), corners, corners + 9);
-    }
-  }
-}
-
-// Six times the signed volume the triangles enclose (positive when they face outwards).
-double SignedVolume(const std::vector<float>& t)
-{
-  double sum = 0.0;
-  for (size_t i = 0; i + 8 < t.size(); i += 9)
-  {
-    const double a[3] = { t[i], t[i + 1], t[i + 2] }, b[3] = { t[i + 3], t[i + 4], t[i + 5] },
-                 c[3] = { t[i + 6], t[i + 7], t[i + 8] };
-    sum += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-      a[2] * (b[0] * c[1] - b[1] * c[0]);
-  }
-  return sum;
-}
-
-std::vector<float> PolygonsAsTriangles(vtkPolyData* proxy)
-{
-  vtkDataArray* tcoords = TextureCoordinates(proxy);
-  std::vector<float> triangles;
-  vtkCellArray* polys = proxy->GetPolys();
-  vtkIdType count;
-  const vtkIdType* ids;
-  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
-  {
-    AppendFan(tcoords, count, ids, triangles);
-  }
-  // Inward-facing polygons (reversed winding) would make every entry a back face
-  // and draw nothing: turn them outwards.
-  if (SignedVolume(triangles) < 0.0)
-  {
-    for (size_t i = 0; i + 8 < triangles.size(); i += 9)
-    {
-      std::swap_ranges(triangles.begin() + i + 3, triangles.begin() + i + 6,
-        triangles.begin() + i + 6);
-    }
-  }
-  return triangles;
-}
 // False, with a warning, when a texture coordinate is not a number; a warning
 // also when some lie past the volume's box [0,1]^3 (they are moved onto it).
 bool CheckTextureCoordinates(vtkDataArray* tcoords, std::string& warning)
@@ -149,7 +86,7 @@ vtkPolyData* vtkRaystageProxySource::Usable(vtkPolyData* proxy, std::string& war
   return this->CheckedFinite ? proxy : nullptr;
 }
 
-const std::vector<float>& vtkRaystageProxySource::Triangles(vtkImageData* image,
+const raystage::ProxyTriangles& vtkRaystageProxySource::Triangles(vtkImageData* image,
   vtkPolyData* connected, const std::vector<double>* tightPlanes, int classification,
   const double cropBox[6])
 {
@@ -163,12 +100,28 @@ const std::vector<float>& vtkRaystageProxySource::Triangles(vtkImageData* image,
     this->DefaultProxy->Update();
     proxy = this->DefaultProxy->GetOutput();
   }
-  // Made anew only when the drawn polydata is another one or has changed.
-  if (proxy != this->TrianglesSource || proxy->GetMTime() != this->TrianglesTime)
+  // Made anew only when the drawn polydata is another one or has changed, or
+  // the image's texture space moved (the positions are read in it).
+  vtkNew<vtkMatrix4x4> textureToData;
+  vtkRaystageProxyGeometry::ComputeTextureToData(image, textureToData);
+  const std::vector<double> space(textureToData->GetData(), textureToData->GetData() + 16);
+  if (proxy != this->TrianglesSource || proxy->GetMTime() != this->TrianglesTime ||
+    space != this->TrianglesSpace)
   {
-    this->CachedTriangles = PolygonsAsTriangles(proxy);
+    std::vector<double> positions, textureCoordinates;
+    vtkRaystageProxyGeometry::GetTriangleCorners(proxy, image, positions, textureCoordinates);
+    this->CachedTriangles = raystage::MakeProxyTriangles(positions, textureCoordinates);
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        // glm is column-major: [column][row].
+        this->PositionToTexture->SetElement(i, j, this->CachedTriangles.PositionToTexture[j][i]);
+      }
+    }
     this->TrianglesSource = proxy;
     this->TrianglesTime = proxy->GetMTime();
+    this->TrianglesSpace = space;
   }
   return this->CachedTriangles;
 }

@@ -12,10 +12,13 @@
 #include "vtkNew.h"
 #include "vtkType.h"
 
+#include "ProxyTriangles.h"
+
 #include <string>
 #include <vector>
 
 class vtkImageData;
+class vtkMatrix4x4;
 class vtkPolyData;
 class vtkDataArray;
 class vtkRaystageProxyGeometry;
@@ -36,14 +39,19 @@ public:
   vtkPolyData* Usable(vtkPolyData* proxy, std::string& warning);
 
   /**
-   * The triangles to draw: of `connected` (a usable proxy) or else of the
+   * The triangles to draw (their corners' positions in the texture space of
+   * `image`: a proxy whose points were moved draws the volume moved; see
+   * raystage::ProxyTriangles): of `connected` (a usable proxy) or else of the
    * default proxy of `image`, cut by `tightPlanes` (nx, ny, nz, d per plane;
    * none: the box). The planes are taken anew only when `classification` (a
    * counter of block classifications) changed, and cropped to `cropBox`
    * (texture space; the whole box [0,1]^3 for none).
    */
-  const std::vector<float>& Triangles(vtkImageData* image, vtkPolyData* connected,
+  const raystage::ProxyTriangles& Triangles(vtkImageData* image, vtkPolyData* connected,
     const std::vector<double>* tightPlanes, int classification, const double cropBox[6]);
+
+  /// The last Triangles' PositionToTexture as a VTK matrix.
+  vtkMatrix4x4* GetPositionToTexture() { return this->PositionToTexture; }
 
   /// When the drawn geometry last changed (the lazy entry/exit key).
   vtkMTimeType GetGeometryTime(vtkImageData* image, vtkPolyData* connected) const;
@@ -53,9 +61,11 @@ private:
 
   vtkNew<vtkRaystageProxyGeometry> DefaultProxy;
   int PlanesClassification = -1; // the classification the default proxy's planes are from
-  std::vector<float> CachedTriangles;
+  raystage::ProxyTriangles CachedTriangles;
+  vtkNew<vtkMatrix4x4> PositionToTexture;
   vtkPolyData* TrianglesSource = nullptr; // identity only: what CachedTriangles were made of
   vtkMTimeType TrianglesTime = 0;
+  std::vector<double> TrianglesSpace; // the image's texture -> data they were read in
   // The last texture coordinates checked (identity and time) and the verdict.
   vtkDataArray* CheckedCoordinates = nullptr;
   vtkMTimeType CheckedTime = 0;

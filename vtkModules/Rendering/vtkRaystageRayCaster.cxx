@@ -209,7 +209,7 @@ void vtkRaystageRayCaster::SetUniforms(const vtkRaystageFrame& frame, vtkShaderP
   }
 }
 
-const std::vector<float>& vtkRaystageRayCaster::ProxyTriangles(const vtkRaystageFrame& frame)
+const raystage::ProxyTriangles& vtkRaystageRayCaster::ProxyTriangles(const vtkRaystageFrame& frame)
 {
   const vtkRaystageFramePlan& plan = *frame.Plan;
   return this->ProxySource.Triangles(frame.Image, plan.Proxy,

@@ -55,7 +55,7 @@ public:
    * The frame's proxy as triangles: the connected one, or the box cut to the
    * crop box and the tight hull (what the box provider computes per ray).
    */
-  const std::vector<float>& ProxyTriangles(const vtkRaystageFrame& frame);
+  const raystage::ProxyTriangles& ProxyTriangles(const vtkRaystageFrame& frame);
 
   /// A program cache of that capacity in place of the current one.
   void ResetPrograms(size_t capacity);

@@ -1,6 +1,7 @@
 // VTK-HeaderTest-Exclude: vtkRaystageStageCapture.cxx
 #include "vtkRaystageStageCapture.h"
 
+#include "vtkRaystageEntryExitPoints.h"
 #include "vtkRaystageRasterState.h"
 #include "vtkRaystageShaderComposer.h"
 
@@ -129,10 +130,9 @@ bool vtkRaystageStageCapture::DrawProxy(vtkOpenGLRenderWindow* window,
   glFrontFace(mirrored ? GL_CW : GL_CCW);
   this->ProxyVAO->Bind();
   this->ProxyTriangles->Upload(triangles, vtkOpenGLBufferObject::ArrayBuffer);
-  this->ProxyVAO->AddAttributeArray(program, this->ProxyTriangles, "textureCoordIn", 0,
-    3 * sizeof(float), VTK_FLOAT, 3, false);
+  vtkRaystageEntryExitPoints::AddCornerAttributes(this->ProxyVAO, program, this->ProxyTriangles);
   program->SetUniformMatrix4x4("in_textureToClip", const_cast<float*>(textureToClip));
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size() / 3));
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangles.size() / 6));
   this->ProxyVAO->Release();
   glFrontFace(GL_CCW);
   glReadPixels(0, 0, this->Size[0], this->Size[1], GL_RGBA, GL_FLOAT,

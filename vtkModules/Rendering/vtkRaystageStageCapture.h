@@ -50,8 +50,9 @@ public:
   void DrawStage(vtkOpenGLRenderWindow* window, int stage, const std::function<void()>& draw);
 
   /**
-   * Rasterises `triangles` (9 floats per triangle: three texture coordinates,
-   * counter-clockwise from outside; `mirrored` flips that) with
+   * Rasterises `triangles` (vtkRaystageEntryExitProvider::SetProxyTriangles'
+   * corners: position and texture coordinate, counter-clockwise from outside;
+   * `mirrored` flips that) with
    * textureToClip (column-major): each pixel gets the texture coordinate of
    * its nearest front face, A = 1 (stage 0). False if the program failed.
    */

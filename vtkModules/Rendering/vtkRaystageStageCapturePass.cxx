@@ -24,7 +24,7 @@ bool vtkRaystageStageCapturePass::CaptureProxyStage(const vtkRaystageFrame& fram
   float textureToClip[16];
   vtkRaystageMatrixUtilities::ToColumnMajor(plan.TextureToClip, textureToClip);
   if (!this->Capture.DrawProxy(
-        frame.Window, frame.RayCaster->ProxyTriangles(frame), textureToClip, plan.Mirrored))
+        frame.Window, frame.RayCaster->ProxyTriangles(frame).Corners, textureToClip, plan.Mirrored))
   {
     frame.Messages->Error("Raystage: the stage capture's proxy program did not build.");
     return false;
