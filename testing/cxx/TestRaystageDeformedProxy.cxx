@@ -2,11 +2,13 @@
 // design, Voreen section 3.1: "keeping the colours constant and changing the
 // vertex positions can produce a rendering of a deformed volume").
 //
-// - Translated and scaled (vtkTransformFilter on the RaystageProxyGeometry
+// - Translated, scaled, rotated (vtkTransformFilter on the RaystageProxyGeometry
 //   output): Raystage equals the stock mapper whose vtkVolume has the same
 //   transform as user transform, in one view, within 1/255 (RMSE of the 8-bit
 //   captures); the moved stock image is far from the unmoved one (the test
-//   would see a proxy whose positions are ignored).
+//   would see a proxy whose positions are ignored). With the camera inside the
+//   moved volume (the near-plane cap through the proxy's affine fit): no
+//   further from stock than the unmoved proxy inside (+0.1/255).
 // - Bent (a sine warp of the positions of a subdivided proxy): Raystage equals
 //   the CPU reference renderer given the same proxy (entry and exit where the
 //   ray meets its triangles, their texture coordinates interpolated, a straight
@@ -55,35 +57,55 @@ vtkSmartPointer<vtkImageData> CaptureOnly(AffineScene& scene, vtkVolume* volume)
   return raystage_test::Capture(scene.Window);
 }
 
-// Raystage with the moved proxy against stock with the same user transform
-// (moves: the transform is not the identity, so the stock image must change).
-int CompareAffine(AffineScene& scene, const std::string& name, vtkTransform* transform, bool moves)
+// The camera in front (or inside, moved with the volume: the near-plane cap).
+void PlaceCamera(AffineScene& scene, vtkTransform* transform, bool inside)
 {
-  scene.Moved->SetTransform(transform);
-  scene.Volumes.StockVolume->SetUserTransform(transform);
   scene.Renderer->RemoveAllViewProps();
   scene.Renderer->AddVolume(scene.Volumes.StockVolume);
   raystage_test::FrameCameraFromFront(scene.Renderer, 30, 20);
   scene.Renderer->GetActiveCamera()->Zoom(0.8);
+  if (inside)
+  {
+    raystage_test::PlaceCameraInside(scene.Renderer);
+    vtkCamera* camera = scene.Renderer->GetActiveCamera();
+    double p[3], f[3];
+    transform->TransformPoint(camera->GetPosition(), p);
+    transform->TransformPoint(camera->GetFocalPoint(), f);
+    camera->SetPosition(p);
+    camera->SetFocalPoint(f);
+  }
+}
+
+// Raystage with the moved proxy against stock with the same user transform:
+// RMSE below bound, and (moves) the stock image changed by the move.
+double CompareAffine(AffineScene& scene, const std::string& name, vtkTransform* transform,
+  bool inside, bool moves, double bound, int& failures)
+{
+  scene.Moved->SetTransform(transform);
+  scene.Volumes.StockVolume->SetUserTransform(transform);
+  PlaceCamera(scene, transform, inside);
   auto stockMoved = CaptureOnly(scene, scene.Volumes.StockVolume);
   scene.Volumes.StockVolume->SetUserTransform(nullptr);
   auto stockUnmoved = CaptureOnly(scene, scene.Volumes.StockVolume);
   auto raystageMoved = CaptureOnly(scene, scene.Volumes.RaystageVolume);
   const double rmse = raystage_test::RMSE255(raystageMoved, stockMoved);
   const double moved = raystage_test::RMSE255(stockMoved, stockUnmoved);
-  std::printf("%s: RMSE Raystage (moved proxy) vs stock (user transform) = %.3f/255; "
-              "stock moved vs unmoved %.3f/255\n",
-    name.c_str(), rmse, moved);
+  std::printf("%s: RMSE Raystage (moved proxy) vs stock (user transform) = %.3f/255 (bound "
+              "%.3f); stock moved vs unmoved %.3f/255\n",
+    name.c_str(), rmse, bound, moved);
   raystage_test::WritePNG(raystageMoved, "DeformedProxy-" + name + "-raystage.png");
   raystage_test::WritePNG(stockMoved, "DeformedProxy-" + name + "-stock.png");
-  if (!(rmse < 1.0) || (moves && !(moved > 5.0)))
+  if (!(rmse < bound) || (moves && !(moved > 5.0)))
   {
     std::printf("FAILED: %s: the moved proxy does not draw the moved volume\n", name.c_str());
-    return 1;
+    ++failures;
   }
-  return 0;
+  return rmse;
 }
 
+// From outside within 1/255 of stock. With the camera inside, Raystage and
+// stock differ by about 1/255 with the unmoved proxy already (the near plane):
+// a moved proxy inside must add no more than 0.1/255 to that.
 int TestAffine()
 {
   AffineScene scene;
@@ -97,19 +119,20 @@ int TestAffine()
   scene.Window = raystage_test::MakeWindow(300, 300, &scene.Renderer);
 
   int failures = 0;
-  vtkNew<vtkTransform> identity;
-  failures += CompareAffine(scene, "identity", identity, false);
-  vtkNew<vtkTransform> translated;
+  vtkNew<vtkTransform> identity, translated, scaled, rotated;
   translated->Translate(0.45, -0.3, 0.2);
-  failures += CompareAffine(scene, "translated", translated, true);
-  vtkNew<vtkTransform> scaled;
   scaled->Scale(1.4, 0.7, 1.2);
-  failures += CompareAffine(scene, "scaled", scaled, true);
-  vtkNew<vtkTransform> rotated;
   rotated->Translate(0.2, 0.1, 0.0);
   rotated->RotateZ(25.0);
   rotated->Scale(1.2, 1.2, 0.8);
-  failures += CompareAffine(scene, "rotated-scaled", rotated, true);
+  CompareAffine(scene, "identity", identity, false, false, 1.0, failures);
+  const double inside =
+    CompareAffine(scene, "identity-inside", identity, true, false, 1.5, failures) + 0.1;
+  CompareAffine(scene, "translated", translated, false, true, 1.0, failures);
+  CompareAffine(scene, "translated-inside", translated, true, true, inside, failures);
+  CompareAffine(scene, "scaled", scaled, false, true, 1.0, failures);
+  CompareAffine(scene, "scaled-inside", scaled, true, true, inside, failures);
+  CompareAffine(scene, "rotated-scaled", rotated, false, true, 1.0, failures);
   return failures;
 }
 
