@@ -21,7 +21,8 @@ set(python_tests
   TestRaystageTransfer2DVsVolume
   TestRaystageShade
   TestRaystageMessages
-  TestRaystageMagnitudeComponents)
+  TestRaystageMagnitudeComponents
+  TestRaystageMovedProxy)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 
