@@ -444,6 +444,11 @@ STRESS_CASE(proxy, nan_texture_coordinates)
     [](vtkPolyData* box) { TextureCoordinates(box)->SetComponent(0, 0, kNaN); },
     Expect::ImageOrError);
 }
+STRESS_CASE(proxy, nan_point)
+{
+  return WithChangedBox(
+    [](vtkPolyData* box) { box->GetPoints()->SetPoint(0, kNaN, 0.0, 0.0); }, Expect::Message);
+}
 STRESS_CASE(proxy, texture_coordinates_outside_box)
 {
   return WithChangedBox(

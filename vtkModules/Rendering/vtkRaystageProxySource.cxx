@@ -9,6 +9,7 @@
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 
 #include <algorithm>
@@ -22,10 +23,22 @@ vtkDataArray* TextureCoordinates(vtkPolyData* proxy)
   return proxy->GetPointData()->GetArray(vtkRaystageProxyGeometry::TextureCoordinatesName());
 }
 
-// False, with a warning, when a texture coordinate is not a number; a warning
-// also when some lie past the volume's box [0,1]^3 (they are moved onto it).
-bool CheckTextureCoordinates(vtkDataArray* tcoords, std::string& warning)
+// False, with a warning, when a point or a texture coordinate is not a number;
+// a warning also when some coordinates lie past the volume's box [0,1]^3 (they
+// are moved onto it).
+bool CheckTextureCoordinates(vtkDataArray* tcoords, vtkPoints* points, std::string& warning)
 {
+  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      warning = "Raystage: the proxy geometry's points are not all finite (point " +
+        std::to_string(i) + "); using the box of the volume.";
+      return false;
+    }
+  }
   bool outside = false;
   for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
   {
@@ -72,12 +85,14 @@ vtkPolyData* vtkRaystageProxySource::Usable(vtkPolyData* proxy, std::string& war
   {
     return nullptr;
   }
-  if (tcoords != this->CheckedCoordinates || tcoords->GetMTime() != this->CheckedTime)
+  vtkPoints* points = proxy->GetPoints();
+  const vtkMTimeType time = std::max(tcoords->GetMTime(), points ? points->GetMTime() : 0);
+  if (tcoords != this->CheckedCoordinates || time != this->CheckedTime)
   {
     this->CheckedWarning.clear();
-    this->CheckedFinite = CheckTextureCoordinates(tcoords, this->CheckedWarning);
+    this->CheckedFinite = CheckTextureCoordinates(tcoords, points, this->CheckedWarning);
     this->CheckedCoordinates = tcoords;
-    this->CheckedTime = tcoords->GetMTime();
+    this->CheckedTime = time;
   }
   if (!this->CheckedWarning.empty())
   {
