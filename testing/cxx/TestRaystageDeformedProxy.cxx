@@ -13,6 +13,8 @@
 //   the CPU reference renderer given the same proxy (entry and exit where the
 //   ray meets its triangles, their texture coordinates interpolated, a straight
 //   march in texture space), float RGBA, within 2/255 RMSE.
+// - WriteDepth with a translated proxy and camera: the depth buffer of the
+//   unmoved scene (the depth is written where the volume is drawn).
 // Prints every figure.
 #include "RaystageTestUtilities.h"
 
@@ -34,9 +36,11 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -215,10 +219,62 @@ int TestBent()
   }
   return 0;
 }
+// The window depth the mapper writes (WriteDepth) for the proxy moved by
+// `shift` and the camera moved alike: the view of the unmoved scene.
+std::vector<float> DepthOfMovedScene(const double shift[3])
+{
+  auto image = raystage_test::MakeMarschnerLobb(41);
+  vtkNew<vtkRaystageProxyGeometry> proxy;
+  proxy->SetInputData(image);
+  vtkNew<vtkTransform> transform;
+  transform->Translate(shift);
+  vtkNew<vtkTransformFilter> moved;
+  moved->SetInputConnection(proxy->GetOutputPort());
+  moved->SetTransform(transform);
+  vtkNew<vtkRaystageMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetProxyGeometryConnection(moved->GetOutputPort());
+  mapper->WriteDepthOn();
+  vtkRenderer* renderer;
+  auto window = raystage_test::MakeWindow(160, 160, &renderer);
+  renderer->AddVolume(raystage_test::MakeVolume(mapper, raystage_test::MakeProperty(0.0, 1.0, 0.1)));
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(1.5 + shift[0], 2.0 + shift[1], 4.5 + shift[2]);
+  camera->SetFocalPoint(shift);
+  camera->SetClippingRange(1.0, 10.0);
+  window->Render();
+  std::vector<float> depth(160 * 160);
+  window->GetZbufferData(0, 0, 159, 159, depth.data());
+  return depth;
+}
+
+// What a moved proxy writes as depth is where it draws the volume: the moved
+// scene's depth buffer equals the unmoved one's.
+int TestDepth()
+{
+  const double none[3] = { 0, 0, 0 }, shift[3] = { -0.45, -0.6, -1.35 }; // partly along the view
+  const std::vector<float> unmoved = DepthOfMovedScene(none), moved = DepthOfMovedScene(shift);
+  double worst = 0.0;
+  int written = 0;
+  for (std::size_t i = 0; i < unmoved.size(); ++i)
+  {
+    worst = std::max(worst, static_cast<double>(std::abs(unmoved[i] - moved[i])));
+    written += unmoved[i] < 1.0f ? 1 : 0;
+  }
+  std::printf("depth: moved proxy and camera vs unmoved: max window-depth difference %.2e "
+              "(%d pixels written)\n",
+    worst, written);
+  if (!(worst < 1e-3) || written < 2000)
+  {
+    std::printf("FAILED: the moved proxy writes the depth of the unmoved volume\n");
+    return 1;
+  }
+  return 0;
+}
 } // namespace
 
 int TestRaystageDeformedProxy(int, char*[])
 {
-  const int failures = TestAffine() + TestBent();
+  const int failures = TestAffine() + TestBent() + TestDepth();
   return failures == 0 ? 0 : 1;
 }

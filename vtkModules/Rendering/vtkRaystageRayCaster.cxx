@@ -9,6 +9,7 @@
 #include "vtkRaystagePass.h"
 #include "vtkRaystageProgramCache.h"
 
+#include "vtkMatrix4x4.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkShaderProgram.h"
@@ -139,8 +140,19 @@ void vtkRaystageRayCaster::BindDepthOutput(const vtkRaystageFrame& frame, vtkSha
   const vtkRaystageModule* classification = plan.Config.Get(Slot::Classification);
   program->SetUniformf(
     "in_depthStepEnd", classification && classification->StepsEndAtSamples ? 0.0f : 0.5f);
+  // The depth of a texture position is taken where the proxy draws it: through
+  // a moved proxy's affine map back to its position (exact for translated,
+  // scaled, rotated proxies; the affine fit of a bent one).
+  vtkNew<vtkMatrix4x4> toClip;
+  toClip->DeepCopy(plan.TextureToClip);
+  if (plan.DeformedProxy)
+  {
+    vtkNew<vtkMatrix4x4> textureToPosition;
+    vtkMatrix4x4::Invert(this->ProxySource.GetPositionToTexture(), textureToPosition);
+    vtkMatrix4x4::Multiply4x4(plan.TextureToClip, textureToPosition, toClip);
+  }
   float textureToClip[16];
-  vtkRaystageMatrixUtilities::ToColumnMajor(plan.TextureToClip, textureToClip);
+  vtkRaystageMatrixUtilities::ToColumnMajor(toClip, textureToClip);
   program->SetUniformMatrix4x4("in_textureToClip", textureToClip);
 }
 
