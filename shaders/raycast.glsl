@@ -98,6 +98,13 @@
 // intersection with the box, and the ray takes those with firstStep <= i <=
 // lastStep that lie between its entry and exit point. A proxy geometry (clipped,
 // cropped or tight) only moves entry and exit; it never shifts the samples.
+// So does a proxy whose points were moved (translated, scaled, bent: drawn at
+// its points, carrying its texture coordinates): the ray runs straight from
+// entry to exit in texture space, its samples counted in voxels of that segment
+// and its opacity corrected for the segment's length in the unmoved volume's
+// world units (in_textureToWorldLinear, ray.stepWorld). Optical depth belongs to
+// the material, not to the screen: a stretched proxy spreads the same opacity
+// over more pixels, as stock draws a vtkVolume with a user transform or scale.
 // Values are the scalars normalised to [0,1] over the data range.
 // Each module is preceded by a #line directive: compile errors name the module
 // by source-string number n (its number in vtkRaystageSlot, 1 RayStart ...
