@@ -12,7 +12,10 @@
 // - Bent (a sine warp of the positions of a subdivided proxy): Raystage equals
 //   the CPU reference renderer given the same proxy (entry and exit where the
 //   ray meets its triangles, their texture coordinates interpolated, a straight
-//   march in texture space), float RGBA, within 2/255 RMSE.
+//   march in texture space; early termination off, as the reference), float
+//   RGBA, within 1/255 RMSE; from outside and
+//   with the camera inside (the near-plane cap through the proxy's affine fit
+//   in both).
 // - WriteDepth with a translated proxy and camera: the depth buffer of the
 //   unmoved scene (the depth is written where the volume is drawn).
 // Prints every figure.
@@ -165,60 +168,79 @@ vtkSmartPointer<vtkPolyData> BentProxy(vtkImageData* image)
   return bent;
 }
 
-int TestBent()
+// The mapper's float image of the view against the reference with the bent
+// proxy, and from outside without it (how far the bend moves the picture).
+// inside: the camera inside the bent proxy, whose near-plane cap both take
+// through the affine fit.
+int CompareBent(const std::string& name, vtkRenderWindow* window, vtkRenderer* renderer,
+  vtkRaystageReferenceRenderer* reference, vtkPolyData* bent, bool inside)
 {
   namespace ref = vtkRaystageReferenceUtilities;
+  window->Render();
+  raystage::FloatImage framebuffer, expected, unbent;
+  ref::ReadFramebuffer(window, framebuffer);
+  reference->SetFromRenderer(renderer);
+  if (!inside)
+  {
+    reference->SetProxyGeometry(nullptr);
+    reference->Update();
+    ref::ToFloatImage(reference->GetOutput(), unbent);
+  }
+  reference->SetProxyGeometry(bent);
+  reference->Update();
+  if (!ref::ToFloatImage(reference->GetOutput(), expected) || !reference->GetLastConverged())
+  {
+    std::printf("FAILED: %s: the reference did not render or converge\n", name.c_str());
+    return 1;
+  }
+  const raystage::ImageComparison c = raystage::CompareImages(framebuffer, expected);
+  const double bend = inside ? 0.0 : 255.0 * raystage::CompareImages(unbent, expected).RMSE;
+  std::printf("%s: RMSE Raystage vs reference (same bent proxy) = %.3f/255, max abs %.3f/255; "
+              "reference bent vs unbent %.3f/255 (%.2f s)\n",
+    name.c_str(), 255.0 * c.RMSE, 255.0 * c.MaxAbsError, bend, reference->GetLastRenderSeconds());
+  const int w = expected.Width, h = expected.Height;
+  raystage_test::WritePNG(ref::ToImageDataRGB8(raystage::ToRGB8(framebuffer), w, h),
+    "DeformedProxy-" + name + "-raystage.png");
+  raystage_test::WritePNG(ref::ToImageDataRGB8(raystage::ToRGB8(expected), w, h),
+    "DeformedProxy-" + name + "-reference.png");
+  if (!c.Valid || !(c.RMSE < 1.0 / 255.0) || (!inside && !(bend > 5.0)))
+  {
+    std::printf("FAILED: %s: the bent proxy does not draw the reference's bent volume\n",
+      name.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+int TestBent()
+{
   auto image = raystage_test::MakeMarschnerLobb(41);
   auto property = raystage_test::MakeProperty(0.0, 1.0, 0.1);
   auto bent = BentProxy(image);
   vtkNew<vtkRaystageMapper> mapper;
   mapper->SetInputData(image);
   mapper->SetProxyGeometryData(bent);
+  mapper->SetEarlyRayTermination(1.0); // off: the reference's model
   auto volume = raystage_test::MakeVolume(mapper, property);
   vtkRenderer* renderer;
-  auto window = raystage_test::MakeWindow(256, 256, &renderer);
+  auto window = raystage_test::MakeWindow(200, 200, &renderer);
   window->SetAlphaBitPlanes(1);
   renderer->SetBackground(0, 0, 0);
   renderer->SetBackgroundAlpha(0.0);
   renderer->AddVolume(volume);
-  raystage_test::FrameCamera(renderer, 30, 20);
-  renderer->GetActiveCamera()->Zoom(0.85);
-  window->Render();
-  raystage::FloatImage framebuffer, expected, unbent;
-  ref::ReadFramebuffer(window, framebuffer);
-
   auto reference = vtkSmartPointer<vtkRaystageReferenceRenderer>::New();
   reference->SetInputData(image);
   reference->SetVolume(volume);
-  reference->SetFromRenderer(renderer);
   reference->SetSamplesPerVoxel(4.0);
   reference->AutomaticConvergenceOn();
-  reference->Update();
-  ref::ToFloatImage(reference->GetOutput(), unbent);
-  reference->SetProxyGeometry(bent);
-  reference->Update();
-  if (!ref::ToFloatImage(reference->GetOutput(), expected) || !reference->GetLastConverged())
-  {
-    std::printf("FAILED: the reference of the bent proxy did not render or converge\n");
-    return 1;
-  }
-  const raystage::ImageComparison c = raystage::CompareImages(framebuffer, expected);
-  const raystage::ImageComparison bend = raystage::CompareImages(unbent, expected);
-  std::printf("bent: RMSE Raystage vs reference (same bent proxy) = %.3f/255, max abs %.3f/255; "
-              "reference bent vs unbent %.3f/255 (%.2f s)\n",
-    255.0 * c.RMSE, 255.0 * c.MaxAbsError, 255.0 * bend.RMSE, reference->GetLastRenderSeconds());
-  const int w = expected.Width, h = expected.Height;
-  raystage_test::WritePNG(ref::ToImageDataRGB8(raystage::ToRGB8(framebuffer), w, h),
-    "DeformedProxy-bent-raystage.png");
-  raystage_test::WritePNG(ref::ToImageDataRGB8(raystage::ToRGB8(expected), w, h),
-    "DeformedProxy-bent-reference.png");
-  if (!c.Valid || !(c.RMSE < 2.0 / 255.0) || !(bend.RMSE > 5.0 / 255.0))
-  {
-    std::printf("FAILED: the bent proxy does not draw the bent volume of the reference\n");
-    return 1;
-  }
-  return 0;
+  raystage_test::FrameCamera(renderer, 30, 20);
+  renderer->GetActiveCamera()->Zoom(0.85);
+  int failures = CompareBent("bent", window, renderer, reference, bent, false);
+  raystage_test::PlaceCameraInside(renderer);
+  failures += CompareBent("bent-inside", window, renderer, reference, bent, true);
+  return failures;
 }
+
 // The window depth the mapper writes (WriteDepth) for the proxy moved by
 // `shift` and the camera moved alike: the view of the unmoved scene.
 std::vector<float> DepthOfMovedScene(const double shift[3])
