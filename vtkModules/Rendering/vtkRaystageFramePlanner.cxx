@@ -47,7 +47,6 @@ bool Contains(const int* outer, const int* inner)
   return inside;
 }
 
-// The unit distance the frame uses (1 where the property's is not a positive length).
 // Where the rays of the drawn proxy can be (the ray traversal's scissor box).
 void SetRayBox(const raystage::ProxyTriangles& triangles, vtkRaystageFramePlan& plan)
 {
@@ -59,6 +58,7 @@ void SetRayBox(const raystage::ProxyTriangles& triangles, vtkRaystageFramePlan& 
   }
 }
 
+// The unit distance the frame uses (1 where the property's is not a positive length).
 double UsableUnitDistance(vtkVolumeProperty* property, std::string& note)
 {
   const double unitDistance = property->GetScalarOpacityUnitDistance(0);

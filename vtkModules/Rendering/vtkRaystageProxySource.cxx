@@ -3,7 +3,6 @@
 
 #include "vtkRaystageProxyGeometry.h"
 
-#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
