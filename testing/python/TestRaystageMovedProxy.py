@@ -14,7 +14,8 @@ rt.load_raystage(args, globals())
 
 EXTENT = [-20, 20, -20, 20, -20, 20]
 OPACITY = [37.35, 0.0, 0.5, 0.0, 150.0, 0.05, 0.5, 0.0, 276.8, 0.8, 0.5, 0.0]
-view = rt.make_view((400, 400))
+SIZE = (300, 300)
+view = rt.make_view(SIZE)
 moved_wavelet = Wavelet(WholeExtent=EXTENT)
 stock_wavelet = Wavelet(WholeExtent=EXTENT)
 proxy = RaystageProxyGeometry(Input=moved_wavelet)
@@ -52,20 +53,19 @@ print("TextureCoordinates x range: proxy %s, after Transform %s" % (before, afte
 assert before == after, "the Transform filter moved the TextureCoordinates"
 
 rt.set_camera(view, [70, 50, 95], [4, -3, 2], angle=30)
+Hide(moved_wavelet, view)
+unmoved = rt.screenshot(view, "%s/MovedProxy-stock-unmoved.png" % args.temp, SIZE)
 failed = []
 for index, (name, moved, position, scale_factors) in enumerate(cases):
     raystage.ProxyGeometry = moved
     stock.Position = position
     stock.Scale = scale_factors
+    expected = rt.screenshot(view, "%s/MovedProxy-stock-%d.png" % (args.temp, index), SIZE)
     Hide(stock_wavelet, view)
     Show(moved_wavelet, view)
-    image = rt.screenshot(view, "%s/MovedProxy-raystage-%d.png" % (args.temp, index), (400, 400))
+    image = rt.screenshot(view, "%s/MovedProxy-raystage-%d.png" % (args.temp, index), SIZE)
     Hide(moved_wavelet, view)
     Show(stock_wavelet, view)
-    expected = rt.screenshot(view, "%s/MovedProxy-stock.png" % args.temp, (400, 400))
-    stock.Position = [0, 0, 0]
-    stock.Scale = [1, 1, 1]
-    unmoved = rt.screenshot(view, "%s/MovedProxy-stock-unmoved.png" % args.temp, (400, 400))
     error = rt.rmse(image, expected)
     distance = rt.rmse(expected, unmoved)
     print("%s: RMSE Raystage (moved proxy) vs Volume (Position %s, Scale %s) = %.3f/255; "
