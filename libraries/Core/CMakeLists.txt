@@ -9,6 +9,7 @@ add_library(RaystageCore STATIC
   ConvexProxy.cxx
   ErrorTargetSteps.cxx
   PreIntegration.cxx
+  ProxyTriangles.cxx
   ReferenceComponents.cxx
   ReferenceGradientOpacity.cxx
   ReferenceMask.cxx

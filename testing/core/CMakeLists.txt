@@ -4,7 +4,7 @@
 add_executable(RaystageCoreTests RaystageCoreTests.cxx TestConvexProxy.cxx
   TestReferenceRenderer.cxx TestImageMetricsAndExr.cxx TestBlockGrid.cxx TestPreIntegration.cxx
   TestBrickLayout.cxx TestReferenceRayTrace.cxx TestReferenceComponents.cxx TestStageView.cxx
-  TestScreenRectangle.cxx TestErrorTargetSteps.cxx CheckStageExports.cxx)
+  TestScreenRectangle.cxx TestErrorTargetSteps.cxx TestProxyTriangles.cxx CheckStageExports.cxx)
 target_link_libraries(RaystageCoreTests PRIVATE RaystageCore RaystageChecks)
 
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -18,6 +18,7 @@ add_test(NAME core.TestReferenceComponents COMMAND RaystageCoreTests TestReferen
 add_test(NAME core.TestStageView COMMAND RaystageCoreTests TestStageView)
 add_test(NAME core.TestScreenRectangle COMMAND RaystageCoreTests TestScreenRectangle)
 add_test(NAME core.TestErrorTargetSteps COMMAND RaystageCoreTests TestErrorTargetSteps)
+add_test(NAME core.TestProxyTriangles COMMAND RaystageCoreTests TestProxyTriangles)
 # The reference and image tests run in Testing/Temporary (the EXR round trip writes there).
 foreach (test IN ITEMS TestReferenceAnalytic TestReferenceConvergence TestExrRoundTrip
     TestReferenceOpacityCrossing

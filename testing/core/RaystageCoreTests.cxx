@@ -16,6 +16,7 @@ int TestReferenceComponents(int argc, char* argv[]);
 int TestStageView(int argc, char* argv[]);
 int TestScreenRectangle(int argc, char* argv[]);
 int TestErrorTargetSteps(int argc, char* argv[]);
+int TestProxyTriangles(int argc, char* argv[]);
 int CheckStageExports(int argc, char* argv[]);
 
 int main(int argc, char* argv[])
@@ -37,6 +38,7 @@ int main(int argc, char* argv[])
     { "TestStageView", TestStageView },
     { "TestScreenRectangle", TestScreenRectangle },
     { "TestErrorTargetSteps", TestErrorTargetSteps },
+    { "TestProxyTriangles", TestProxyTriangles },
     { "CheckStageExports", CheckStageExports } };
   for (const Entry& test : tests)
   {

@@ -75,6 +75,8 @@ list(APPEND plain_tests TestRaystageMasks)
 list(APPEND plain_tests TestRaystageCompileMessages)
 # Issue 20: the factory's mapper through VTK's API (blend modes, cropping, vtkSmartVolumeMapper) against stock.
 list(APPEND plain_tests TestRaystageDropIn)
+# Issue 21: a proxy whose points are moved (translated, scaled, bent) draws the volume moved.
+list(APPEND plain_tests TestRaystageDeformedProxy)
 
 set(test_sources)
 foreach (test IN LISTS regression_tests plain_tests)
@@ -84,6 +86,7 @@ create_test_sourcelist(driver_sources RaystageCxxTests.cxx ${test_sources})
 
 set(test_modules
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::FiltersSources VTK::FiltersCore
+  VTK::FiltersGeneral VTK::FiltersModeling
   VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::InteractionStyle VTK::RenderingFreeType)
 add_executable(RaystageCxxTests ${driver_sources})
 target_link_libraries(RaystageCxxTests PRIVATE

@@ -22,7 +22,8 @@ set(python_tests
   TestRaystageShade
   TestRaystageMessages
   TestRaystageMagnitudeComponents
-  TestRaystageTranslucentSurfaces)
+  TestRaystageTranslucentSurfaces
+  TestRaystageMovedProxy)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
 file(MAKE_DIRECTORY "${temporary}")
 

@@ -17,6 +17,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolume.h"
@@ -31,6 +32,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -186,8 +188,16 @@ bool RenderScalars(vtkRaystageReferenceRenderer* self, vtkImageData* input, vtkD
   input->GetDimensions(dims);
   vtkNew<vtkMatrix4x4> textureToWorld;
   ComputeTextureToWorld(input, self->GetVolumeMatrix(), textureToWorld);
-  const raystage::ReferenceCamera camera = vtkRaystageReferenceUtilities::MakeCamera(
+  raystage::ReferenceCamera camera = vtkRaystageReferenceUtilities::MakeCamera(
     self->GetCamera(), self->GetWidth(), self->GetHeight(), textureToWorld);
+  if (self->GetProxyGeometry())
+  {
+    std::vector<double> positions, textureCoordinates;
+    vtkRaystageProxyGeometry::GetTriangleCorners(
+      self->GetProxyGeometry(), input, positions, textureCoordinates);
+    camera.Proxy = std::make_shared<raystage::ProxyTriangles>(
+      raystage::MakeProxyTriangles(positions, textureCoordinates));
+  }
   vtkVolumeProperty* property = self->GetVolumeProperty();
   if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
   {
@@ -227,6 +237,7 @@ vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, VolumeProperty, vtkVolumeProp
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, Camera, vtkCamera);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, VolumeMatrix, vtkMatrix4x4);
 vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, MaskInput, vtkImageData);
+vtkCxxSetObjectMacro(vtkRaystageReferenceRenderer, ProxyGeometry, vtkPolyData);
 
 vtkRaystageReferenceRenderer::vtkRaystageReferenceRenderer()
 {
@@ -243,6 +254,7 @@ vtkRaystageReferenceRenderer::~vtkRaystageReferenceRenderer()
   this->SetCamera(nullptr);
   this->SetVolumeMatrix(nullptr);
   this->SetMaskInput(nullptr);
+  this->SetProxyGeometry(nullptr);
 }
 
 void vtkRaystageReferenceRenderer::SetVolume(vtkVolume* volume)
@@ -292,6 +304,7 @@ vtkMTimeType vtkRaystageReferenceRenderer::GetMTime()
   time = this->Camera ? std::max(time, this->Camera->GetMTime()) : time;
   time = this->VolumeMatrix ? std::max(time, this->VolumeMatrix->GetMTime()) : time;
   time = this->MaskInput ? std::max(time, this->MaskInput->GetMTime()) : time;
+  time = this->ProxyGeometry ? std::max(time, this->ProxyGeometry->GetMTime()) : time;
   return time;
 }
 
@@ -401,6 +414,7 @@ void vtkRaystageReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VolumeProperty: " << this->VolumeProperty << "\n";
   os << indent << "Camera: " << this->Camera << "\n";
   os << indent << "VolumeMatrix: " << this->VolumeMatrix << "\n";
+  os << indent << "ProxyGeometry: " << this->ProxyGeometry << "\n";
   os << indent << "Width: " << this->Width << "\n";
   os << indent << "Height: " << this->Height << "\n";
   os << indent << "SamplesPerVoxel: " << this->SamplesPerVoxel << "\n";
