@@ -43,6 +43,9 @@ paraview_plugin_build(
 
 # What the bench, the demo and the tests share (plain CMake, always built).
 add_subdirectory(libraries/Toolkit)
+# The `raystage` VTK Python package (lib/python3.11/site-packages): the VTK modules
+# wrapped for Python the VTK way, beside the client/server wrapping of the plugin.
+add_subdirectory(python)
 add_subdirectory(examples)
 add_subdirectory(bench)
 

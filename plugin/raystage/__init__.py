@@ -12,11 +12,53 @@ StageExportDirectory, TracePixel with LastRayTrace), so they work wherever the
 display does: builtin, pvbatch on several ranks and client/server. Stage files
 are written by the rendering processes: in client/server the folder is on the
 server (rank r > 0 writes into ``<folder>/rank<r>``).
+
+The same package, on disk in the build's lib/python3.11/site-packages, holds
+``raystage.vtk``: Raystage's VTK classes for plain VTK Python (no proxies),
+``from raystage.vtk import vtkRaystageMapper``. Importing ``raystage`` does not
+import paraview; once the plugin is loaded, raystage.vtk is found through it.
 """
 import os
+import sys
 
-from paraview import servermanager as _servermanager
-from paraview import simple as _simple
+
+def _simple():
+    # Imported on use: `import raystage` (and raystage.vtk) must work in a plain
+    # VTK Python, where paraview.simple would start a ParaView session.
+    from paraview import simple
+    return simple
+
+
+def _servermanager():
+    from paraview import servermanager
+    return servermanager
+
+
+def _plugin_package_folders():
+    """The on-disk raystage package folders of the loaded Raystage plugins:
+    <lib>/python<X.Y>/site-packages/raystage for a plugin in
+    <lib>/paraview-plugins/Raystage/, where the build and the install put them."""
+    try:
+        from paraview.modules.vtkRemotingCore import vtkPVPluginTracker
+    except ImportError:
+        return []
+    tracker = vtkPVPluginTracker.GetInstance()
+    site = "python%d.%d/site-packages/raystage" % sys.version_info[:2]
+    folders = []
+    for index in range(tracker.GetNumberOfPlugins()):
+        filename = tracker.GetPluginFileName(index) or ""
+        if tracker.GetPluginName(index) == "Raystage" and tracker.GetPluginLoaded(index):
+            lib = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(filename))))
+            folder = os.path.join(lib, site)
+            if os.path.isdir(folder) and folder not in folders:
+                folders.append(folder)
+    return folders
+
+
+# Embedded in the plugin (LoadPlugin), this package has no folder of its own:
+# raystage.vtk and its compiled modules are found in the plugin's site-packages.
+if not any(os.path.isdir(folder) for folder in __path__):
+    __path__.extend(_plugin_package_folders())
 
 #: The stage images of one capture, in vtkRaystageMapper's order.
 STAGE_NAMES = (
@@ -46,7 +88,7 @@ def _require_raystage(display):
 def _view_of(display, view):
     if view is not None:
         return view
-    view = _simple.GetActiveView()
+    view = _simple().GetActiveView()
     if view is None:
         raise ValueError("raystage: no view given and none is active")
     return view
@@ -63,7 +105,7 @@ def save_stages(display=None, folder="raystage-stages", view=None):
     frame into `folder` as <stage>.exr (float RGBA) and <stage>.png. Returns the
     paths of the 18 files (on the rendering server in client/server). Raises
     RuntimeError when the render made no capture."""
-    display = display or _simple.GetDisplayProperties()
+    display = display or _simple().GetDisplayProperties()
     _require_raystage(display)
     view = _view_of(display, view)
     folder = os.path.abspath(folder)
@@ -72,7 +114,7 @@ def save_stages(display=None, folder="raystage-stages", view=None):
     display.StageExportDirectory = folder
     try:
         display.CaptureStages()
-        _simple.Render(view)
+        _simple().Render(view)
     finally:
         display.StageExportDirectory = previous
     if capture_count(display) <= before:
@@ -87,14 +129,14 @@ def trace_pixel(display=None, x=0, y=0, view=None, registrationName=None):
     in one render of `view` and returns a "Raystage Ray Trace" source holding
     it: a table with a row per sample (SpreadSheet and Line Chart views show
     it) and EndReason, FinalRGBA and the lattice as field data."""
-    display = display or _simple.GetDisplayProperties()
+    display = display or _simple().GetDisplayProperties()
     _require_raystage(display)
     view = _view_of(display, view)
     if x < 0 or y < 0:
         raise ValueError("raystage: pixel (%d, %d) is outside the view" % (x, y))
     display.TracePixel = [int(x), int(y)]
     try:
-        _simple.Render(view)
+        _simple().Render(view)
         display.UpdatePropertyInformation()
         text = display.GetPropertyValue("LastRayTrace")
     finally:
@@ -107,11 +149,11 @@ def trace_pixel(display=None, x=0, y=0, view=None, registrationName=None):
 def _register_trace_source(text, registrationName):
     # As paraview.simple's constructors do, for a module that cannot rely on
     # LoadPlugin having added RaystageRayTrace to paraview.simple itself.
-    source = _servermanager.sources.RaystageRayTrace()
-    controller = _servermanager.ParaViewPipelineController()
+    source = _servermanager().sources.RaystageRayTrace()
+    controller = _servermanager().ParaViewPipelineController()
     controller.PreInitializeProxy(source)
     source.TraceText = text
     controller.PostInitializeProxy(source)
     controller.RegisterPipelineProxy(source, registrationName)
-    _simple.SetActiveSource(source)
+    _simple().SetActiveSource(source)
     return source

@@ -107,3 +107,31 @@ if (PARAVIEW_EXECUTABLE)
     FAIL_REGULAR_EXPRESSION "GUI FAILED;Traceback"
     TIMEOUT 300)
 endif ()
+
+# Plain VTK Python (issue 20): `from raystage.vtk import vtkRaystageMapper` with the
+# build's site-packages on PYTHONPATH, no plugin and no paraview.simple, in python3
+# (ParaView's vtkmodules), pvpython and pvbatch; the image equals the C++ result
+# (RaystageCxxTests TestRaystageBox, rendered by the test in the same run).
+find_package(Python3 COMPONENTS Interpreter)
+set(raystage_vtk_python_args
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestRaystageVTKPython.py"
+  --cxx-driver "$<TARGET_FILE:RaystageCxxTests>" --temp "${temporary}/vtk-python")
+set(raystage_vtk_python_interpreters)
+if (Python3_Interpreter_FOUND)
+  list(APPEND raystage_vtk_python_interpreters "python3=${Python3_EXECUTABLE}")
+endif ()
+list(APPEND raystage_vtk_python_interpreters "pvpython=${PVPYTHON_EXECUTABLE}")
+if (PVBATCH_EXECUTABLE)
+  list(APPEND raystage_vtk_python_interpreters "pvbatch=${PVBATCH_EXECUTABLE}")
+endif ()
+foreach (entry IN LISTS raystage_vtk_python_interpreters)
+  string(REGEX REPLACE "=.*" "" interpreter "${entry}")
+  string(REGEX REPLACE "^[^=]*=" "" executable "${entry}")
+  add_test(NAME python.TestRaystageVTKPython.${interpreter}
+    COMMAND "${executable}" ${raystage_vtk_python_args}/${interpreter})
+  set_tests_properties(python.TestRaystageVTKPython.${interpreter} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${RAYSTAGE_PYTHON_SITE}"
+    PASS_REGULAR_EXPRESSION "PASSED"
+    FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
+    TIMEOUT 120)
+endforeach ()

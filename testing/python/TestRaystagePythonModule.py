@@ -3,7 +3,8 @@ After LoadPlugin, `import raystage` works; save_stages() writes the 9 EXR and 9
 PNG of one frame and counts one capture; trace_pixel() returns a registered
 "Raystage Ray Trace" source whose table holds the traced ray, its last
 accumulated alpha equal to the pixel's FinalRGBA; both refuse a display that is
-not Raystage with a clear ValueError."""
+not Raystage with a clear ValueError. raystage.vtk (the VTK classes) is found
+through the loaded plugin."""
 import os
 import shutil
 
@@ -15,6 +16,14 @@ import raystage_testing as rt
 args = rt.parse_args()
 rt.load_raystage(args, globals())
 import raystage  # only importable once the plugin is loaded
+
+# The plugin also finds raystage.vtk (the VTK Python wrapping, issue 20) in its
+# lib/python3.11/site-packages: no PYTHONPATH set for it here.
+from raystage.vtk import vtkRaystageMapper
+assert "site-packages" not in os.environ.get("PYTHONPATH", ""), "the test must not set it"
+mapper = vtkRaystageMapper()
+print("raystage.vtk through the plugin: %s from %s" % (mapper.GetClassName(), raystage.__path__))
+assert mapper.IsA("vtkVolumeMapper"), "raystage.vtk gave no vtkRaystageMapper"
 
 SIZE = (180, 150)
 wavelet, view, display = rt.show_small_wavelet(SIZE)

@@ -5,8 +5,9 @@
 # (vtkRaystageFunctionTables). The mapper, the proxy-geometry filter, the
 # reference renderer and the bench share them.
 vtk_module_add_module(Raystage::Volume
-  HEADERS vtkRaystageBlockRule.h vtkRaystageFunctionTables.h vtkRaystageScalars.h
-          vtkRaystageVisibleBlocks.h
+  HEADERS vtkRaystageFunctionTables.h vtkRaystageScalars.h vtkRaystageVisibleBlocks.h
+  # A lone enum class: VTK's Python wrapper generates code that does not compile for it.
+  NOWRAP_HEADERS vtkRaystageBlockRule.h
   SOURCES vtkRaystageFunctionTables.cxx vtkRaystageScalars.cxx vtkRaystageVisibleBlocks.cxx)
 # Public: vtkRaystageVisibleBlocks.h speaks raystage::BlockOccupancy.
 vtk_module_link(Raystage::Volume PUBLIC RaystageCore)
