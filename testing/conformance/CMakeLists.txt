@@ -14,8 +14,12 @@ if (NOT VTK_TESTS_DIR OR NOT CONFORMANCE_TESTS)
   message(FATAL_ERROR "VTK_TESTS_DIR and CONFORMANCE_TESTS are required")
 endif ()
 
+# create_test_sourcelist names a test's function after the path it is given: bare
+# names to it, the checkout's files to the executable.
+set(test_names)
 set(test_sources)
 foreach (test IN LISTS CONFORMANCE_TESTS)
+  list(APPEND test_names "${test}.cxx")
   list(APPEND test_sources "${VTK_TESTS_DIR}/${test}.cxx")
 endforeach ()
 
@@ -29,8 +33,9 @@ endif ()
 include("${vtk_cmake_dir}/vtkTestingRenderingDriver.cmake")
 # Which mapper vtkGPUVolumeRayCastMapper::New() makes, printed before each test.
 string(APPEND CMAKE_TESTDRIVER_BEFORE_TESTMAIN "\n    RaystageConformanceReportMapper();\n")
-create_test_sourcelist(driver_sources RaystageConformanceTests.cxx ${test_sources}
+create_test_sourcelist(driver_sources RaystageConformanceTests.cxx ${test_names}
   EXTRA_INCLUDE RaystageConformanceDriver.h)
+list(GET driver_sources 0 driver_source)
 
 set(conformance_modules
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
@@ -42,7 +47,7 @@ set(conformance_modules
   VTK::InteractionStyle VTK::RenderingCore VTK::RenderingAnnotation VTK::RenderingFreeType
   VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
   VTK::TestingCore VTK::TestingRendering VTK::vtksys)
-add_executable(RaystageConformanceTests ${driver_sources})
+add_executable(RaystageConformanceTests ${driver_source} ${test_sources})
 target_include_directories(RaystageConformanceTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(RaystageConformanceTests PRIVATE ${conformance_modules})
 vtk_module_autoinit(TARGETS RaystageConformanceTests MODULES ${conformance_modules})

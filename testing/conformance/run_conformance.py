@@ -21,6 +21,7 @@ Usage (run with a Python that has ParaView's vtkmodules and numpy: /usr/bin/pyth
 import argparse
 import csv
 import glob
+import json
 import os
 import re
 import subprocess
@@ -55,6 +56,8 @@ def parse_args():
                         "exporting vtkLoad found under --project-build)")
     parser.add_argument("--project-build", default="", help="Raystage's build folder")
     parser.add_argument("--stock-only", action="store_true", help="run the stock mapper only")
+    parser.add_argument("--stock-from", default="",
+                        help="the --out of an earlier run: take its stock runs instead")
     parser.add_argument("-R", "--regex", default="", help="run only the tests matching")
     parser.add_argument("--timeout", type=float, default=300.0, help="seconds per run")
     return parser.parse_args()
@@ -144,6 +147,9 @@ class Run:
         folder = os.path.join(args.out, mode)
         os.makedirs(folder, exist_ok=True)
         self.image = os.path.join(folder, name + ".png")
+        if exe is None:
+            self.load(folder, name)
+            return
         if os.path.exists(self.image):
             os.remove(self.image)
         # A baseline that does not exist: vtkTesting then writes the test's image to -T.
@@ -160,10 +166,27 @@ class Run:
         self.seconds = time.time() - start
         with open(os.path.join(folder, name + ".log"), "w") as log:
             log.write(output)
+        with open(os.path.join(folder, name + ".json"), "w") as stream:
+            json.dump({"code": self.code, "seconds": self.seconds}, stream)
+        self.read_output(output)
+
+    def read_output(self, output):
         self.errors = [line.strip() for line in output.splitlines() if ERROR_LINE.match(line)]
         mapper = MAPPER_LINE.search(output)
         self.mapper = mapper.group(1) if mapper else "?"
         self.has_image = os.path.exists(self.image)
+
+    def load(self, folder, name):
+        """A run made before (--stock-from): its log, image and exit code (1, the
+        code of a test that found no baseline, when the run kept none)."""
+        record = os.path.join(folder, name + ".json")
+        self.code, self.seconds = 1, 0.0
+        if os.path.exists(record):
+            with open(record) as stream:
+                data = json.load(stream)
+            self.code, self.seconds = data["code"], data["seconds"]
+        with open(os.path.join(folder, name + ".log"), errors="replace") as log:
+            self.read_output(log.read())
 
     def ok(self):
         """Ended by itself (no crash, no timeout), wrote its image, said no error."""
@@ -194,6 +217,15 @@ def find_factory(project_build):
         if "conformance" not in path and exports_vtk_load(path):
             return os.path.dirname(path)
     return ""
+
+
+def stock_run(exe, name, args):
+    """The stock run of a test: made now, or taken from --stock-from's folder."""
+    if args.stock_from and os.path.exists(os.path.join(args.stock_from, "stock", name + ".log")):
+        earlier = argparse.Namespace(**vars(args))
+        earlier.out = os.path.abspath(args.stock_from)
+        return Run(None, name, "stock", earlier, None)
+    return Run(exe, name, "stock", args, environment(""))
 
 
 def environment(factory):
@@ -245,11 +277,12 @@ def vtk_verdict(image, valid, threshold, temp):
         os.dup2(saved, 1)
         os.close(devnull)
         os.close(saved)
-    return "pass" if result == vtkTesting.PASSED else "FAIL"
+    word = "pass" if result == vtkTesting.PASSED else "FAIL"
+    return "%s (error %.3g, threshold %g)" % (word, testing.GetImageDifference(), threshold)
 
 
 COLUMNS = ("test", "data", "stock", "stock mapper", "Raystage", "Raystage mapper",
-           "RMSE /255", "max /255", "VTK verdict (threshold)", "first error (Raystage, else stock)")
+           "RMSE /255", "max /255", "VTK verdict", "first error (Raystage, else stock)")
 
 
 def row_of(name, source, args, stock, raystage):
@@ -265,15 +298,14 @@ def row_of(name, source, args, stock, raystage):
             error, worst = "%.3f" % difference[0], "%.0f" % difference[1]
         temp = os.path.join(args.out, "difference")
         os.makedirs(temp, exist_ok=True)
-        verdict = "%s (%g)" % (vtk_verdict(raystage.image, stock.image, threshold, temp),
-                               threshold)
+        verdict = vtk_verdict(raystage.image, stock.image, threshold, temp)
     errors = (raystage.errors if raystage and raystage.errors else stock.errors)
     return {
         "test": name, "data": "missing " + ", ".join(missing) if missing else "yes",
         "stock": stock.status(), "stock mapper": stock.mapper,
         "Raystage": raystage.status() if raystage else "", "Raystage mapper":
         raystage.mapper if raystage else "", "RMSE /255": error, "max /255": worst,
-        "VTK verdict (threshold)": verdict,
+        "VTK verdict": verdict,
         "first error (Raystage, else stock)": errors[0][:140] if errors else ""}
 
 
@@ -289,7 +321,7 @@ def summary(rows, excluded):
         lines.append("under the Raystage override: %d of %d ok (no crash, no error output, "
                      "an image); %d within 2/255 RMSE of stock; VTK verdict pass: %d" % (
                          sum(r["Raystage"] == "ok" for r in ran), len(ran), len(agree),
-                         sum(r["VTK verdict (threshold)"].startswith("pass") for r in ran)))
+                         sum(r["VTK verdict"].startswith("pass") for r in ran)))
     return lines
 
 
@@ -332,7 +364,7 @@ def main():
     for name, source in selected:
         if args.regex and not re.search(args.regex, name):
             continue
-        stock = Run(exe, name, "stock", args, environment(""))
+        stock = stock_run(exe, name, args)
         raystage = None if args.stock_only else Run(exe, name, "raystage", args,
                                                     environment(args.factory))
         rows.append(row_of(name, source, args, stock, raystage))
