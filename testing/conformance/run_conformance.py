@@ -40,8 +40,15 @@ INTERNALS = re.compile(r"#include\s+[\"<](vtkOpenGLGPUVolumeRayCastMapper|vtkVol
 INCLUDE = re.compile(r"#include\s+[\"<]([\w/.]+\.h)[\">]")
 DATA = re.compile(r"\"(Data/[^\"]+)\"")
 THRESHOLD = re.compile(r"vtkRegressionTestImageThreshold\s*\([^,]+,\s*([0-9.eE+-]+)\s*\)")
-ERROR_LINE = re.compile(r"^(ERROR|Warning|Generic Warning|Generic Error)\b.*|.*\bERROR: In\b.*")
+# VTK's error and warning output: the output window's "ERROR: In ..." / "Warning: In ..."
+# and, once the driver has called vtkLogger::Init, loguru's "... ERR| ..." / "WARN| ...".
+ERROR_LINE = re.compile(r"^(ERROR|Warning|Generic Warning|Generic Error)\b|\b(ERROR|Warning): In\b|"
+                        r"\s(ERR|WARN)\|\s")
+ANSI = re.compile(r"\x1b\[[0-9;]*m")
 SKIP_CODE = 125
+# A run kept without its exit code: a crash is still in its log (VTK's loguru says it).
+CAUGHT_SIGNAL = re.compile(r"Loguru caught a signal: (SIG\w+)")
+SIGNALS = {"SIGSEGV": 11, "SIGABRT": 6, "SIGFPE": 8, "SIGBUS": 7, "SIGILL": 4}
 MAPPER_LINE = re.compile(r"conformance: vtkGPUVolumeRayCastMapper::New\(\) makes a (\w+)")
 
 
@@ -171,7 +178,8 @@ class Run:
         self.read_output(output)
 
     def read_output(self, output):
-        self.errors = [line.strip() for line in output.splitlines() if ERROR_LINE.match(line)]
+        lines = ANSI.sub("", output).splitlines()
+        self.errors = [line.strip() for line in lines if ERROR_LINE.search(line)]
         mapper = MAPPER_LINE.search(output)
         self.mapper = mapper.group(1) if mapper else "?"
         self.has_image = os.path.exists(self.image)
@@ -186,7 +194,10 @@ class Run:
                 data = json.load(stream)
             self.code, self.seconds = data["code"], data["seconds"]
         with open(os.path.join(folder, name + ".log"), errors="replace") as log:
-            self.read_output(log.read())
+            output = log.read()
+        if not os.path.exists(record) and CAUGHT_SIGNAL.search(output):
+            self.code = -SIGNALS.get(CAUGHT_SIGNAL.search(output).group(1), 1)
+        self.read_output(output)
 
     def ok(self):
         """Ended by itself (no crash, no timeout), wrote its image, said no error."""
