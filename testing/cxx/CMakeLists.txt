@@ -2,6 +2,7 @@
 # (testing/baselines/<Test>.png) and plain checks that print their figures.
 set(regression_tests
   TestRaystageBox
+  TestRaystageBoxStockDefaults
   TestRaystageClippedProxy
   TestRaystageCameraInside
   TestRaystageEntryPoints

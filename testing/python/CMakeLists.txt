@@ -135,3 +135,34 @@ foreach (entry IN LISTS raystage_vtk_python_interpreters)
     FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
     TIMEOUT 120)
 endforeach ()
+
+# The same script with the object-factory override, the script unchanged but for the
+# flag that says which mapper to expect: .autoload (VTK_AUTOLOAD_PATH at the
+# RaystageFactory library's folder, set before the interpreter starts: pvpython's VTK
+# reads it at start-up) and, in python3, .register (RegisterAsDefault() from Python).
+if (TARGET RaystageFactory)
+  set(factory_env "VTK_AUTOLOAD_PATH=$<TARGET_FILE_DIR:RaystageFactory>")
+  if (Python3_Interpreter_FOUND)
+    list(APPEND raystage_vtk_python_interpreters "register")
+  endif ()
+  foreach (entry IN LISTS raystage_vtk_python_interpreters)
+    string(REGEX REPLACE "=.*" "" interpreter "${entry}")
+    string(REGEX REPLACE "^[^=]*=" "" executable "${entry}")
+    set(mode autoload)
+    set(env "${factory_env}")
+    if (interpreter STREQUAL "register")
+      set(interpreter python3)
+      set(executable "${Python3_EXECUTABLE}")
+      set(mode register)
+      set(env)
+    endif ()
+    set(test python.TestRaystageVTKPython.${interpreter}.${mode})
+    add_test(NAME ${test}
+      COMMAND "${executable}" ${raystage_vtk_python_args}/${interpreter}-${mode} --factory ${mode})
+    set_tests_properties(${test} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${RAYSTAGE_PYTHON_SITE};${env}"
+      PASS_REGULAR_EXPRESSION "PASSED"
+      FAIL_REGULAR_EXPRESSION "Traceback;RuntimeError;AssertionError"
+      TIMEOUT 120)
+  endforeach ()
+endif ()

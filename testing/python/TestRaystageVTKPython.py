@@ -10,10 +10,12 @@ baseline that does not exist), within --tolerance RMSE in /255 and at most
 --max-difference on any channel. VTK's stock mapper on the same scene must
 differ from Raystage's by less than --stock-tolerance (the scene is the same one).
 
-With --factory LIBRARY_DIR (the folder of the Raystage object-factory library),
-VTK_AUTOLOAD_PATH is set to it before vtkmodules loads: vtkGPUVolumeRayCastMapper()
-must then return a vtkRaystageMapper, whose image must equal the baseline too.
-Prints PASSED at the end.
+With --factory autoload (VTK_AUTOLOAD_PATH set by ctest at the RaystageFactory
+library's folder, before the interpreter starts) or --factory register
+(vtkRaystageObjectFactory.RegisterAsDefault() called here), the script's own
+vtkGPUVolumeRayCastMapper() must return a vtkRaystageMapper whose image equals
+the C++ result of the same mapper: RaystageCxxTests TestRaystageBoxStockDefaults
+(the factory's mappers start at the stock defaults). Prints PASSED at the end.
 """
 import argparse
 import math
@@ -26,7 +28,8 @@ def parse_args():
     parser = argparse.ArgumentParser()
     parser.add_argument("--cxx-driver", required=True, help="path of RaystageCxxTests")
     parser.add_argument("--temp", default=".", help="folder for the written images")
-    parser.add_argument("--factory", default="", help="folder of the Raystage factory library")
+    parser.add_argument("--factory", default="", choices=("", "autoload", "register"),
+                        help="expect the override: by VTK_AUTOLOAD_PATH or by RegisterAsDefault")
     parser.add_argument("--tolerance", type=float, default=0.05, help="RMSE /255 vs C++")
     parser.add_argument("--max-difference", type=float, default=2.0, help="max /255 vs C++")
     parser.add_argument("--stock-tolerance", type=float, default=4.0,
@@ -37,10 +40,6 @@ def parse_args():
 
 
 ARGS = parse_args()
-if ARGS.factory:
-    # VTK reads VTK_AUTOLOAD_PATH when the first object factory is asked for a class.
-    os.environ["VTK_AUTOLOAD_PATH"] = ARGS.factory
-
 import numpy
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
@@ -51,7 +50,7 @@ from vtkmodules.vtkRenderingVolume import vtkGPUVolumeRayCastMapper
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401  (the stock GPU mapper)
 
-from raystage.vtk import vtkRaystageMapper
+from raystage.vtk import vtkRaystageMapper, vtkRaystageObjectFactory
 
 
 def marschner_lobb(n, f_m=6.0, alpha=0.25):
@@ -138,17 +137,19 @@ def rmse(a, b):
     return float(numpy.sqrt(numpy.mean((a - b) ** 2)))
 
 
-def cxx_result(temp):
-    """The image cxx.TestRaystageBox renders, written by vtkTesting into temp/cxx."""
+def cxx_result(temp, test):
+    """The image the C++ test renders in this run, written by vtkTesting into temp/cxx."""
     folder = os.path.join(temp, "cxx")
     os.makedirs(folder, exist_ok=True)
-    path = os.path.join(folder, "TestRaystageBox.png")
+    path = os.path.join(folder, test + ".png")
     if os.path.exists(path):
         os.remove(path)
-    missing = os.path.join(temp, "no-baseline", "TestRaystageBox.png")
-    subprocess.run([ARGS.cxx_driver, "TestRaystageBox", "-V", missing, "-T", folder],
+    missing = os.path.join(temp, "no-baseline", test + ".png")
+    env = dict(os.environ)
+    env.pop("VTK_AUTOLOAD_PATH", None)
+    subprocess.run([ARGS.cxx_driver, test, "-V", missing, "-T", folder], env=env,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120)
-    assert os.path.exists(path), "RaystageCxxTests TestRaystageBox wrote no image"
+    assert os.path.exists(path), "RaystageCxxTests %s wrote no image" % test
     return read_png(path)
 
 
@@ -169,7 +170,7 @@ def main():
                                                os.path.dirname(sys.modules["raystage"].__file__)))
     image = marschner_lobb(41)
     temp = ARGS.temp
-    reference = cxx_result(temp)
+    reference = cxx_result(temp, "TestRaystageBox")
 
     mapper = vtkRaystageMapper()
     assert mapper.IsA("vtkVolumeMapper"), "vtkRaystageMapper is not a vtkVolumeMapper"
@@ -177,13 +178,19 @@ def main():
     check("vtkRaystageMapper()", raystage, reference)
 
     # The mapper a vtkmodules script makes; with the factory override it is Raystage's.
+    if ARGS.factory == "register":
+        assert vtkRaystageObjectFactory.RegisterAsDefault(), "RegisterAsDefault() refused"
+    elif ARGS.factory == "autoload":
+        assert os.environ.get("VTK_AUTOLOAD_PATH"), "--factory autoload needs VTK_AUTOLOAD_PATH"
     created = vtkGPUVolumeRayCastMapper()
     print("vtkGPUVolumeRayCastMapper() returned a %s" % created.GetClassName())
     path = os.path.join(temp, "TestRaystageVTKPython_gpu.png")
     if ARGS.factory:
         assert created.GetClassName() == "vtkRaystageMapper", \
-            "VTK_AUTOLOAD_PATH=%s did not override vtkGPUVolumeRayCastMapper" % ARGS.factory
-        check("vtkGPUVolumeRayCastMapper() (factory)", render(created, image, path), reference)
+            "the %s override did not make vtkGPUVolumeRayCastMapper() Raystage's" % ARGS.factory
+        # Factory-made mappers start at the stock defaults (UseStockDefaults), as C++'s.
+        check("vtkGPUVolumeRayCastMapper() (%s)" % ARGS.factory, render(created, image, path),
+              cxx_result(temp, "TestRaystageBoxStockDefaults"))
     else:
         assert created.GetClassName() != "vtkRaystageMapper", "an override with no factory asked"
         created.SetAutoAdjustSampleDistances(0)
