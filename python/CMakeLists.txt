@@ -48,3 +48,5 @@ foreach (source IN ITEMS
   list(APPEND raystage_package_files "${raystage_package_dir}/${name}")
 endforeach ()
 add_custom_target(RaystagePythonPackage ALL DEPENDS ${raystage_package_files})
+install(FILES ${raystage_package_files} DESTINATION "${RAYSTAGE_PYTHON_SITE}/raystage"
+  COMPONENT python)
