@@ -224,6 +224,8 @@
           <Entry value="6" text="FirstHitPoint" />
           <Entry value="7" text="FirstHitNormal" />
           <Entry value="8" text="MIDA" />
+          <Entry value="9" text="AverageStock" />
+          <Entry value="10" text="AdditiveStock" />
         </EnumerationDomain>
         <Documentation>
           How the samples along a ray are combined. ISO shows the first hit of each

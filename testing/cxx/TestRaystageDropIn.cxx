@@ -2,9 +2,9 @@
 // vtkRaystageObjectFactory::RegisterAsDefault(), vtkGPUVolumeRayCastMapper::New() and
 // vtkSmartVolumeMapper's GPU path make Raystage mappers (with the stock defaults), which,
 // driven by VTK's API only (blend modes, SampleDistance, cropping), draw what the stock
-// mapper (created by name) draws in the same window: RMSE below 2/255 (MIP, MinIP, the
-// smart mapper, two clipping planes; the cropped composite 3/255; average, additive and ISO
-// printed). A blend mode
+// mapper (created by name) draws in the same window: RMSE below 2/255 (MIP, MinIP, average,
+// the smart mapper, two clipping planes at 8 samples per voxel; the cropped composite 3/255
+// and the clipping planes at 2 samples per voxel 4/255; additive and ISO printed). A blend mode
 // Raystage has no module for (SLICE) is warned about once. UnregisterDefault restores stock.
 #include "RaystageTestUtilities.h"
 
@@ -105,10 +105,12 @@ int CompareBlendModes(Scene& scene, vtkGPUVolumeRayCastMapper* made)
     raystage_test::WritePNG(reference, "DropIn-blend" + std::to_string(blend) + "-stock.png");
     std::printf("blend mode %d%s: RMSE factory mapper vs stock %.3f/255 (content %.1f/255)\n",
       blend, blend == vtkVolumeMapper::COMPOSITE_BLEND ? " (cropped)" : "", rmse, content);
-    // Checked: MIP and MinIP within 2/255; the cropped composite within 3/255 as
-    // cxx.TestRaystageCropping (the crop's edge voxels). Average, additive and ISO differ
-    // from stock in definition (issue 20, open): printed only.
-    const bool checked = blend <= vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
+    // Checked: within 2/255; the cropped composite within 3/255 as cxx.TestRaystageCropping
+    // (the crop's edge voxels). Printed only: ISO (stock composites at most one isovalue
+    // per step and misses crossings, cxx.TestRaystageIsoSurfaces) and additive (8.6/255,
+    // at the silhouette's short rays: not explained yet).
+    const bool checked =
+      blend != vtkVolumeMapper::ISOSURFACE_BLEND && blend != vtkVolumeMapper::ADDITIVE_BLEND;
     const double bound = blend == vtkVolumeMapper::COMPOSITE_BLEND ? 3.0 : 2.0;
     failures += !checked || (rmse < bound && content > 3.0) ? 0 : 1;
   }

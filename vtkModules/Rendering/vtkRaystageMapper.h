@@ -78,7 +78,8 @@ public:
   /**
    * VTK's vtkGPUVolumeRayCastMapper API acting on Raystage's properties (see
    * the class comment). BlendMode: COMPOSITE DVR, MAXIMUM_INTENSITY MIP,
-   * MINIMUM_INTENSITY MINIP, AVERAGE_INTENSITY AVERAGE, ADDITIVE ADDITIVE,
+   * MINIMUM_INTENSITY MINIP, AVERAGE_INTENSITY AVERAGE_STOCK, ADDITIVE
+   * ADDITIVE_STOCK (VTK's definitions: grey levels of opacity x value),
    * ISOSURFACE ISO (the property's isosurface values); SLICE is warned about.
    */
   void SetBlendMode(int mode) override;

@@ -32,8 +32,8 @@ const BlendPair BlendPairs[] = {
   { vtkVolumeMapper::COMPOSITE_BLEND, vtkRaystageModes::DVR },
   { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, vtkRaystageModes::MIP },
   { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, vtkRaystageModes::MINIP },
-  { vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkRaystageModes::AVERAGE },
-  { vtkVolumeMapper::ADDITIVE_BLEND, vtkRaystageModes::ADDITIVE },
+  { vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkRaystageModes::AVERAGE_STOCK },
+  { vtkVolumeMapper::ADDITIVE_BLEND, vtkRaystageModes::ADDITIVE_STOCK },
   { vtkVolumeMapper::ISOSURFACE_BLEND, vtkRaystageModes::ISO },
 };
 
@@ -343,6 +343,10 @@ void vtkRaystageMapperSettings::ReportUnsupported(vtkVolume* vol, vtkRaystageMes
       " (SLICE_BLEND) has no compositing module; CompositingMode " +
       std::to_string(m->CompositingMode) + " is drawn.",
     messages);
+  const double* range = m->AverageIPScalarRange;
+  this->ReportOnce("AverageIPScalarRange",
+    m->CompositingMode == vtkRaystageModes::AVERAGE_STOCK && (range[0] > -1e37 || range[1] < 1e37),
+    "Raystage: AverageIPScalarRange is not honoured: every sample is averaged.", messages);
   this->ReportOnce("ImageSampleDistance", m->ImageSampleDistance != 1.0f,
     "Raystage: ImageSampleDistance is not honoured: one ray is cast per pixel.", messages);
   this->ReportOnce("GlobalIllumination",

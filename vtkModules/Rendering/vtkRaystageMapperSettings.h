@@ -9,8 +9,8 @@
  *
  * - BlendMode and CompositingMode are one setting: each setter sets the other
  *   where the two lists correspond (COMPOSITE DVR, MAXIMUM_INTENSITY MIP,
- *   MINIMUM_INTENSITY MINIP, AVERAGE_INTENSITY AVERAGE, ADDITIVE ADDITIVE,
- *   ISOSURFACE ISO); SLICE has no module and is warned about.
+ *   MINIMUM_INTENSITY MINIP, AVERAGE_INTENSITY AVERAGE_STOCK, ADDITIVE
+ *   ADDITIVE_STOCK, ISOSURFACE ISO); SLICE has no module and is warned about.
  * - The sampling rate comes from whichever API was set last: Raystage's
  *   SamplingRate / InteractiveSamplingRate, or VTK's SampleDistance,
  *   AutoAdjustSampleDistances and LockSampleDistanceToInputSpacing. From VTK's,

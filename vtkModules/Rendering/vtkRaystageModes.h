@@ -67,7 +67,9 @@ public:
     ISO = 5,              ///< the property's isosurface values, bisection-refined, shaded
     FIRST_HIT_POINT = 6,  ///< texture coordinate of the first non-transparent sample
     FIRST_HIT_NORMAL = 7, ///< normal there
-    MIDA = 8              ///< maximum intensity difference accumulation
+    MIDA = 8,             ///< maximum intensity difference accumulation
+    AVERAGE_STOCK = 9,    ///< VTK's AVERAGE_INTENSITY_BLEND: mean of opacity x value, grey
+    ADDITIVE_STOCK = 10   ///< VTK's ADDITIVE_BLEND: sum of opacity x value, grey
   };
 
   /// The intermediate images of vtkRaystageMapper::CaptureStages (the inspector's thumbnails).

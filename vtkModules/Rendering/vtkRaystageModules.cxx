@@ -150,6 +150,11 @@ std::deque<vtkRaystageModule> Compositings()
       .ExactWithoutInvisibleSamples().HasDepth().EndsAtHit(),
     Compositing(M::FIRST_HIT_NORMAL, "FirstHitNormal", "compositing/first_hit_normal")
       .ExactWithoutInvisibleSamples().HasDepth().EndsAtHit().Needs(RS_NEEDS_GRADIENT),
+    // VTK's own average and additive (BlendMode AVERAGE_INTENSITY_BLEND, ADDITIVE_BLEND).
+    Compositing(M::AVERAGE_STOCK, "AverageStock", "compositing/average_stock")
+      .CombinedBy(Combine::ValueSum),
+    Compositing(M::ADDITIVE_STOCK, "AdditiveStock", "compositing/additive_stock")
+      .ExactWithoutInvisibleSamples().CombinedBy(Combine::Sum),
     Compositing(M::MIDA, "MIDA", "compositing/mida")
       .Shades().TerminatesEarly().CombinedBy(Combine::Ordered),
     // MIDA continuing the pieces in front (the rounds of the Ordered combination).
