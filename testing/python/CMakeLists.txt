@@ -53,6 +53,7 @@ endforeach ()
 # The same plugin under MPI: pvbatch on 2 ranks against the one-process baseline.
 find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun)
 find_program(PVBATCH_EXECUTABLE NAMES pvbatch)
+find_program(PVSERVER_EXECUTABLE NAMES pvserver)
 if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
   add_test(NAME python.TestRaystageMPI
     COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 2
@@ -77,6 +78,17 @@ if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
   raystage_add_ranks_test(TestRaystageMPIModes mpi-modes 900)
 endif ()
 
+# Reader-split pieces (XMLImageDataReader of a .vti, and ../shared/data where
+# present): every compositing mode on 2 and 3 ranks of pvbatch and 2 of pvserver
+# equals the serial image; stock Volume's figures printed beside.
+if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE AND PVSERVER_EXECUTABLE)
+  raystage_add_pvpython_test(TestRaystageMPIReaderPieces TIMEOUT 1200
+    ARGS --temp "${temporary}/mpi-reader-pieces"
+      --pvbatch "${PVBATCH_EXECUTABLE}" --mpiexec "${MPIEXEC_EXECUTABLE}"
+      --pvserver "${PVSERVER_EXECUTABLE}" --pvpython "${PVPYTHON_EXECUTABLE}"
+      --ranks 2,3 --server-ranks 2)
+endif ()
+
 # Multi-component volumes (direct RGBA, luminance-alpha, independent components,
 # a separate opacity array) on 1, 2 and 3 ranks: equal images.
 if (MPIEXEC_EXECUTABLE AND PVBATCH_EXECUTABLE)
@@ -87,7 +99,6 @@ endif ()
 # test starts and stops itself on a free localhost port, compared with a builtin
 # session. (Separate pvdataserver/pvrenderserver are not tested: ParaView 5.11
 # does not deliver image data to a render server, even for its own Volume.)
-find_program(PVSERVER_EXECUTABLE NAMES pvserver)
 if (MPIEXEC_EXECUTABLE AND PVSERVER_EXECUTABLE)
   raystage_add_pvpython_test(TestRaystageClientServer TIMEOUT 240
     ARGS --temp "${temporary}" --ranks 2

@@ -190,10 +190,10 @@ def programmable_volume(n, arrays_script):
                               ScriptRequestInformation=_VOLUME_INFO % (n - 1, n - 1, n - 1))
 
 
-def run_pvbatch(args, scene, ranks):
+def run_pvbatch(args, scene, ranks, timeout=240):
     """Runs the scene script beside this file under pvbatch (args.pvbatch), under
     args.mpiexec on `ranks` > 1, with --plugin, --temp and --out args.temp;
-    returns its output, raises RuntimeError if it fails."""
+    returns its output, raises RuntimeError if it fails or takes over `timeout` s."""
     here = os.path.dirname(os.path.abspath(__file__))
     command = [args.pvbatch, "--force-offscreen-rendering", os.path.join(here, scene),
                "--plugin", args.plugin, "--temp", args.temp, "--out", args.temp]
@@ -203,7 +203,7 @@ def run_pvbatch(args, scene, ranks):
     # Without this process's MPI singleton variables (pvpython initialised MPI).
     env = raystage_processes.child_environment()
     env["PYTHONPATH"] = here
-    result = subprocess.run(command, env=env, timeout=240, stdout=subprocess.PIPE,
+    result = subprocess.run(command, env=env, timeout=timeout, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, universal_newlines=True)
     print(result.stdout[-2000:])
     if result.returncode != 0:

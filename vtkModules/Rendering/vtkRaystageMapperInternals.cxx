@@ -116,11 +116,12 @@ void vtkRaystageMapperInternals::DrawFrame(
   // with it (the frame's error is said once): skipped, a requested trace or
   // capture waits for a frame that compiles.
   const bool derived = !this->RayCaster.GetFrameProgramFailed();
-  if (derived && !frame.Plan->CombinesPieces && settings.CollectStatistics)
+  const bool image = this->PiecePasses.DrawsImage(*frame.Plan);
+  if (derived && image && settings.CollectStatistics)
   {
     this->StatisticsPass.Run(frame);
   }
-  if (derived && !frame.Plan->CombinesPieces && this->TracePass.IsPending())
+  if (derived && image && this->TracePass.IsPending())
   {
     this->TracePass.Run(frame);
   }

@@ -136,7 +136,8 @@ std::deque<vtkRaystageModule> Compositings()
 {
   return {
     Compositing(M::DVR, "DVR", "compositing/dvr")
-      .Shades().LitByPropertyShade().ExactWithoutInvisibleSamples().TerminatesEarly().HasDepth(),
+      .Shades().LitByPropertyShade().ExactWithoutInvisibleSamples().TerminatesEarly().HasDepth()
+      .CombinedBy(Combine::OrderedOver),
     Compositing(M::MIP, "MIP", "compositing/mip").CombinedBy(Combine::MaximumValue),
     Compositing(M::MINIP, "MinIP", "compositing/minip").CombinedBy(Combine::MinimumValue),
     Compositing(M::AVERAGE, "Average", "compositing/average").CombinedBy(Combine::ValueSum),
@@ -145,7 +146,7 @@ std::deque<vtkRaystageModule> Compositings()
     Compositing(M::ISO, "ISO", "compositing/iso")
       .Shades().LitByPropertyShade().TerminatesEarly().HasDepth().EndsAtHit()
       .Reads(Resource<vtkRaystageIsoValueTable>())
-      .Uniforms(vtkRaystageModuleUniforms::SetIsosurfaces),
+      .Uniforms(vtkRaystageModuleUniforms::SetIsosurfaces).CombinedBy(Combine::OrderedOver),
     Compositing(M::FIRST_HIT_POINT, "FirstHitPoint", "compositing/first_hit_point")
       .ExactWithoutInvisibleSamples().HasDepth().EndsAtHit(),
     Compositing(M::FIRST_HIT_NORMAL, "FirstHitNormal", "compositing/first_hit_normal")
@@ -172,6 +173,8 @@ std::deque<vtkRaystageModule> OutputsAndFrameModules()
     Record(Slot::Output, Role::PartialOutput, "Partial", "output/partial"),
     Record(Slot::Output, Role::ResolveOutput, "Resolve", "output/resolve"),
     Record(Slot::Output, Role::PieceOrderOutput, "PieceOrder", "output/piece_order"),
+    Record(Slot::Output, Role::PieceEntryOutput, "PieceEntry", "output/piece_entry"),
+    Record(Slot::Output, Role::ResolvedImageOutput, "ResolveImage", "output/resolve_image"),
     // The stage capture's (vtkRaystageMapper::CaptureStages); Depth only with parts/depth/write.
     Record(Slot::Output, Role::SkippedFractionOutput, "SkippedFraction", "output/skipped_fraction"),
     Record(Slot::Output, Role::DepthOutput, "Depth", "output/depth"),

@@ -66,6 +66,8 @@ enum class vtkRaystageModuleRole
   PartialOutput,          ///< output: a piece's ray accumulator (several ranks)
   ResolveOutput,          ///< output: the combined accumulators drawn as colour
   PieceOrderOutput,       ///< output: the pieces' order along each ray (ordered combination)
+  PieceEntryOutput,       ///< output: the pieces' order along each ray, no volume read
+  ResolvedImageOutput,    ///< output: the pieces' images composited in float, as they are
   SkippedFractionOutput,  ///< output: the skipped-fraction stage
   DepthOutput,            ///< output: the depth stage
   ResumedMIDA,            ///< compositing: MIDA continuing the pieces in front
@@ -88,7 +90,8 @@ enum class vtkRaystagePieceCombine
   MinimumValue, ///< acc.x is a value; the ranks' minimum
   ValueSum,     ///< acc.x is a sum of values over acc.y samples; both summed
   Sum,          ///< all four components summed (no values in them)
-  Ordered       ///< each piece continues the accumulator of the pieces in front (MIDA)
+  Ordered,      ///< each piece continues the accumulator of the pieces in front (MIDA)
+  OrderedOver   ///< each piece's image, composited front to back in float by the ranks
 };
 
 class vtkShaderProgram;

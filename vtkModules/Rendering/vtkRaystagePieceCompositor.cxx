@@ -315,6 +315,65 @@ bool vtkRaystagePieceCompositor::CombineOrdered(vtkOpenGLRenderWindow* window, b
   return this->KeepOwnedPixels(window, vtkRaystagePieceCombine::Ordered, size, hasRay, state);
 }
 
+void vtkRaystagePieceCompositor::KeepEntries()
+{
+  this->Entries.swap(this->Values);
+}
+
+bool vtkRaystagePieceCompositor::CombineOver(
+  vtkOpenGLRenderWindow* window, bool hasPartial, std::string& error)
+{
+  int size[2];
+  if (!this->AgreeOnSize(hasPartial, size, error))
+  {
+    return false;
+  }
+  const size_t pixels = static_cast<size_t>(size[0]) * size[1];
+  const int ranks = this->Controller->GetNumberOfProcesses();
+  if (!hasPartial || this->Entries.size() != 4 * pixels || this->Values.size() != 4 * pixels)
+  {
+    this->Entries.assign(4 * pixels, 0.0f);
+    this->Values.assign(4 * pixels, 0.0f);
+  }
+  std::vector<float> entries(static_cast<size_t>(ranks) * 4 * pixels);
+  std::vector<float> images(entries.size());
+  const auto length = static_cast<vtkIdType>(4 * pixels);
+  this->Controller->AllGather(this->Entries.data(), entries.data(), length);
+  this->Controller->AllGather(this->Values.data(), images.data(), length);
+  const std::vector<int> places = this->RankPlaces(entries, pixels);
+  std::vector<float> combined(4 * pixels, 0.0f);
+  std::vector<int> order(ranks);
+  for (size_t p = 0; p < pixels; ++p)
+  {
+    std::fill(order.begin(), order.end(), -1);
+    for (int r = 0; r < ranks; ++r)
+    {
+      const int place = places[r * pixels + p];
+      if (place >= 0)
+      {
+        order[place] = r;
+      }
+    }
+    float* acc = &combined[4 * p];
+    for (int place = 0; place < ranks && order[place] >= 0; ++place)
+    {
+      const float* piece = &images[(order[place] * pixels + p) * 4];
+      const float transmitted = 1.0f - acc[3];
+      for (int c = 0; c < 4; ++c)
+      {
+        acc[c] += transmitted * piece[c];
+      }
+    }
+  }
+  const int rank = this->Controller->GetLocalProcessId();
+  std::vector<char> hasRay(pixels);
+  for (size_t p = 0; p < pixels; ++p)
+  {
+    hasRay[p] = places[rank * pixels + p] >= 0;
+  }
+  return this->KeepOwnedPixels(window, vtkRaystagePieceCombine::OrderedOver, size, hasRay, combined);
+}
+
 void vtkRaystagePieceCompositor::BindIncoming(vtkShaderProgram* program)
 {
   this->IncomingAccumulator->Activate();

@@ -91,6 +91,20 @@ public:
   bool CombineOrdered(vtkOpenGLRenderWindow* window, bool hasPartial,
     const std::function<void()>& drawRound, std::string& error);
 
+  /**
+   * For rule OrderedOver: the partial drawn last (shaders/output/piece_entry.glsl)
+   * becomes the pieces' order along each ray; the next DrawPartial draws the image.
+   */
+  void KeepEntries();
+
+  /**
+   * Collective, for rule OrderedOver: the ranks' images (premultiplied RGBA in
+   * float, the frame's own output) composited front to back per pixel in the
+   * order of their entries (KeepEntries), in float: no 8-bit rounding of each
+   * piece's image as ParaView's compositing gives. Then as Combine.
+   */
+  bool CombineOver(vtkOpenGLRenderWindow* window, bool hasPartial, std::string& error);
+
   /// in_incomingAccumulator, in_incomingMaximum (the current round).
   void BindIncoming(vtkShaderProgram* program);
   void UnbindIncoming();
@@ -124,6 +138,7 @@ private:
   vtkNew<vtkTextureObject> IncomingAccumulator;
   vtkNew<vtkTextureObject> IncomingMaximum;
   std::vector<float> Values; // this frame's partial, then the combination
+  std::vector<float> Entries; // rule OrderedOver: each pixel's first lattice step, has ray
   int Size[2] = { 0, 0 };
 };
 

@@ -115,24 +115,46 @@ const double* vtkRaystagePiecePasses::FindLocalRanges(
 vtkRaystageShaderConfiguration vtkRaystagePiecePasses::Configure(
   const vtkRaystageFramePlan& plan) const
 {
-  // For an ordered combination, first the pieces' order along each ray.
+  // For an ordered combination, first the pieces' order along each ray; for
+  // one in float "over", first their entries (then the frame's own image).
   vtkRaystageShaderConfiguration partial = plan.Config;
-  const bool ordered =
-    CombineOf(plan.Config.Get(Slot::Compositing)) == vtkRaystagePieceCombine::Ordered;
+  const vtkRaystagePieceCombine combine = CombineOf(plan.Config.Get(Slot::Compositing));
   partial.Set(Slot::Output,
-    vtkRaystageModules::Get(ordered ? Role::PieceOrderOutput : Role::PartialOutput));
+    vtkRaystageModules::Get(combine == vtkRaystagePieceCombine::Ordered ? Role::PieceOrderOutput
+        : combine == vtkRaystagePieceCombine::OrderedOver           ? Role::PieceEntryOutput
+                                                                    : Role::PartialOutput));
   return partial;
+}
+
+bool vtkRaystagePiecePasses::DrawsImage(const vtkRaystageFramePlan& plan) const
+{
+  return !plan.CombinesPieces ||
+    CombineOf(plan.Config.Get(Slot::Compositing)) == vtkRaystagePieceCombine::OrderedOver;
 }
 
 void vtkRaystagePiecePasses::Run(const vtkRaystageFrame& frame)
 {
   const vtkRaystageShaderConfiguration partial = this->Configure(*frame.Plan);
+  const vtkRaystagePieceCombine combine = CombineOf(frame.Plan->Config.Get(Slot::Compositing));
   vtkShaderProgram* program = frame.RayCaster->FindOrBuildProgram(frame, partial, false);
-  if (program)
+  if (!program)
   {
-    this->Compositor.DrawPartial(frame.Window, frame.Plan->Size,
-      CombineOf(frame.Plan->Config.Get(Slot::Compositing)),
-      [&] { frame.RayCaster->Draw(frame, program, partial); });
+    return;
+  }
+  this->Compositor.DrawPartial(frame.Window, frame.Plan->Size, combine,
+    [&] { frame.RayCaster->Draw(frame, program, partial); });
+  if (combine != vtkRaystagePieceCombine::OrderedOver)
+  {
+    return;
+  }
+  // The frame's own image, unrounded, for the ranks to composite in float.
+  this->Compositor.KeepEntries();
+  const vtkRaystageShaderConfiguration& image = frame.Plan->Config;
+  vtkShaderProgram* imageProgram = frame.RayCaster->FindOrBuildProgram(frame, image, true);
+  if (imageProgram)
+  {
+    this->Compositor.DrawPartial(frame.Window, frame.Plan->Size, combine,
+      [&] { frame.RayCaster->Draw(frame, imageProgram, image); });
   }
 }
 
@@ -162,10 +184,20 @@ void vtkRaystagePiecePasses::Composite(const vtkRaystageFrame* frame,
 {
   std::string error;
   const vtkRaystagePieceCombine combine = CombineOf(compositing);
-  const bool draws = combine == vtkRaystagePieceCombine::Ordered
-    ? this->Compositor.CombineOrdered(
-        window, frame != nullptr, frame ? this->RoundDrawer(*frame) : nullptr, error)
-    : this->Compositor.Combine(window, combine, frame != nullptr, error);
+  bool draws = false;
+  if (combine == vtkRaystagePieceCombine::Ordered)
+  {
+    draws = this->Compositor.CombineOrdered(
+      window, frame != nullptr, frame ? this->RoundDrawer(*frame) : nullptr, error);
+  }
+  else if (combine == vtkRaystagePieceCombine::OrderedOver)
+  {
+    draws = this->Compositor.CombineOver(window, frame != nullptr, error);
+  }
+  else
+  {
+    draws = this->Compositor.Combine(window, combine, frame != nullptr, error);
+  }
   if (!error.empty())
   {
     messages.Error(error);
@@ -179,7 +211,10 @@ void vtkRaystagePiecePasses::Composite(const vtkRaystageFrame* frame,
 void vtkRaystagePiecePasses::DrawResolved(const vtkRaystageFrame& frame)
 {
   vtkRaystageShaderConfiguration resolve = frame.Plan->Config;
-  resolve.Set(Slot::Output, vtkRaystageModules::Get(Role::ResolveOutput));
+  const bool image =
+    CombineOf(frame.Plan->Config.Get(Slot::Compositing)) == vtkRaystagePieceCombine::OrderedOver;
+  resolve.Set(Slot::Output,
+    vtkRaystageModules::Get(image ? Role::ResolvedImageOutput : Role::ResolveOutput));
   resolve.Set(Slot::EntryExit, vtkRaystageModules::Get(Role::EverywhereEntryExit));
   vtkShaderProgram* program = frame.RayCaster->FindOrBuildProgram(frame, resolve, false);
   if (!program)

@@ -56,6 +56,8 @@ public:
   vtkRaystageShaderConfiguration Configure(const vtkRaystageFramePlan& plan) const override;
   /// Draws this piece's partial (the frame, in place of its image).
   void Run(const vtkRaystageFrame& frame) override;
+  /// Whether the frame draws its own image (not combined, or combined in float "over").
+  bool DrawsImage(const vtkRaystageFramePlan& plan) const;
   /**
    * Collective: combines the ranks' partials and draws the combination over
    * the scene; `frame` is null where this rank drew nothing.
