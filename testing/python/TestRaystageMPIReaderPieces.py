@@ -38,6 +38,12 @@ def parse():
     return args
 
 
+def print_times(output):
+    for line in output.splitlines():
+        if line.startswith("MS "):
+            print("ms/frame %s" % line[3:])
+
+
 def case_names(output):
     for line in output.splitlines():
         if line.startswith("CASES "):
@@ -65,6 +71,7 @@ def render_client_server(args, ranks):
             env=env, timeout=SERVER_LIFETIME_SECONDS - 30, stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT, universal_newlines=True)
         print(result.stdout[-1500:])
+        print_times(result.stdout)
         if result.returncode != 0 or "pvserver%d:" % ranks not in result.stdout:
             raise RuntimeError("the client of pvserver on %d ranks failed" % ranks)
     finally:
@@ -93,14 +100,17 @@ def main():
     ml = os.path.join(args.temp, "raystage-reader-ml.vti")
     if os.path.exists(ml):
         os.remove(ml)  # the serial run writes it
-    names = case_names(rt.run_pvbatch(args, "raystage_reader_scene.py", 1, PVBATCH_SECONDS))
+    outputs = [rt.run_pvbatch(args, "raystage_reader_scene.py", 1, PVBATCH_SECONDS)]
+    names = case_names(outputs[0])
     suffixes = []
     for ranks in args.ranks:
-        rt.run_pvbatch(args, "raystage_reader_scene.py", ranks, PVBATCH_SECONDS)
+        outputs.append(rt.run_pvbatch(args, "raystage_reader_scene.py", ranks, PVBATCH_SECONDS))
         suffixes.append(str(ranks))
     for ranks in args.server_ranks:
         render_client_server(args, ranks)
         suffixes.append("pvserver%d" % ranks)
+    for output in outputs:
+        print_times(output)
     failed = compare(args, names, suffixes)
     worst = max(rt.rmse(rt.read_png("%s/%s-1.png" % (args.temp, n)),
                         rt.read_png("%s/%s-%s.png" % (args.temp, n, s)))

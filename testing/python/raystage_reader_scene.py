@@ -27,6 +27,8 @@ STOCK_CASES = [("Stock-Composite", "Composite", 0), ("Stock-Shaded", "Composite"
 SHARED = [("neghip", "neghip.vti", "SLCImage"), ("bolt", "bolt.vti", "SLCImage")]
 SHARED_MODES = ["DVR", "MIP", "ISO", "FirstHitNormal", "MIDA"]
 SIZE = (256, 256)
+# Cases timed (ms/frame, median of 3 still renders) on the generated volume.
+TIMED = ("DVR", "ISO", "MIP")
 # 67 x 58 x 61 points: uneven pieces on 2, 3 and 4 ranks.
 ML_DIMENSIONS = (67, 58, 61)
 
@@ -89,6 +91,8 @@ def render_raystage(view, reader, array, data_range, camera, prefix, suffix, cas
         display.ShadingMode = shading
         rt.screenshot(view, "%s%s-%s.png" % (prefix, name, suffix), SIZE)
         names.append(prefix.rsplit("/", 1)[-1] + name)
+        if name in TIMED and prefix.endswith("/ML-"):
+            print("MS %s %s %.1f" % (suffix, name, rt.ms_per_frame(view, 3)))
     Hide(reader, view)
     return names
 
