@@ -318,6 +318,7 @@ bool vtkRaystagePieceCompositor::CombineOrdered(vtkOpenGLRenderWindow* window, b
 void vtkRaystagePieceCompositor::KeepEntries()
 {
   this->Entries.swap(this->Values);
+  this->Values.clear(); // no image unless one is drawn next: CombineOver adds nothing
 }
 
 bool vtkRaystagePieceCompositor::CombineOver(
