@@ -134,11 +134,12 @@ void vtkRaystageMapperInternals::DrawFrame(
   // capture waits for a frame that compiles.
   const bool derived =
     !this->RayCaster.GetFrameProgramFailed() && this->PeelPass.IsFirstOfFrame();
-  if (derived && !frame.Plan->CombinesPieces && settings.CollectStatistics)
+  const bool image = this->PiecePasses.DrawsImage(*frame.Plan);
+  if (derived && image && settings.CollectStatistics)
   {
     this->StatisticsPass.Run(frame);
   }
-  if (derived && !frame.Plan->CombinesPieces && this->TracePass.IsPending())
+  if (derived && image && this->TracePass.IsPending())
   {
     this->TracePass.Run(frame);
   }
