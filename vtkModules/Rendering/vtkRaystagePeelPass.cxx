@@ -98,8 +98,12 @@ std::string vtkRaystagePeelPass::WhyUnpeelable(const vtkRaystageFramePlan& plan)
   {
     return "the " + (output ? output->Name : std::string("debug")) + " debug output";
   }
-  if (!compositing || compositing->PieceCombine != vtkRaystagePieceCombine::Over ||
-    plan.CombinesPieces)
+  // Only front-to-back ("over") compositing can be cut into depth segments; on
+  // several ranks DVR and ISO say OrderedOver, which is "over" done in float.
+  const bool over = compositing &&
+    (compositing->PieceCombine == vtkRaystagePieceCombine::Over ||
+      compositing->PieceCombine == vtkRaystagePieceCombine::OrderedOver);
+  if (!over || plan.CombinesPieces)
   {
     return (compositing ? compositing->Name : std::string("this")) + " compositing";
   }
