@@ -37,7 +37,12 @@ ErrorWatcher::ErrorWatcher(vtkObject* object)
   this->Watch(object);
 }
 
-ErrorWatcher::~ErrorWatcher() = default;
+// The watched objects keep the callback after the watcher is gone: it must not
+// count into a dead watcher (a later one at the same address would count twice).
+ErrorWatcher::~ErrorWatcher()
+{
+  this->Callback->SetClientData(nullptr);
+}
 
 void ErrorWatcher::Watch(vtkObject* object)
 {
@@ -59,6 +64,10 @@ void ErrorWatcher::Reset()
 void ErrorWatcher::OnError(vtkObject*, unsigned long, void* clientData, void* callData)
 {
   auto* self = static_cast<ErrorWatcher*>(clientData);
+  if (!self)
+  {
+    return;
+  }
   ++self->Count;
   self->Last = callData ? static_cast<const char*>(callData) : "";
   self->All += self->Last;
