@@ -185,6 +185,22 @@ int CheckSliceWarning(Scene& scene, vtkGPUVolumeRayCastMapper* made)
   std::printf("SLICE_BLEND: %d warning(s): %s\n", warnings.Count, warnings.Last.c_str());
   return warnings.Count == 1 && warnings.Last.find("SLICE") != std::string::npos ? 0 : 1;
 }
+
+// VTK's default interpolation is nearest, which Raystage does not draw: said once.
+int CheckNearestWarning(Scene& scene, vtkGPUVolumeRayCastMapper* made)
+{
+  raystage_test::ErrorWatcher warnings;
+  warnings.WatchWarnings(made);
+  const int before = scene.Property->GetInterpolationType();
+  scene.Property->SetInterpolationTypeToNearest();
+  scene.Capture(made);
+  scene.Capture(made);
+  scene.Property->SetInterpolationType(before);
+  std::printf("InterpolationType Nearest: %d warning(s): %s\n", warnings.Count,
+    warnings.Last.c_str());
+  return warnings.Count == 1 && warnings.Last.find("InterpolationType") != std::string::npos ? 0
+                                                                                           : 1;
+}
 } // namespace
 
 int TestRaystageDropIn(int, char*[])
@@ -205,6 +221,8 @@ int TestRaystageDropIn(int, char*[])
   const double clipped8 = CompareClippingPlanes(scene, made, 8.0);
   failures += clipped2 < 4.0 && clipped8 < 2.0 ? 0 : 1;
   failures += CheckSliceWarning(scene, made);
+  made->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+  failures += CheckNearestWarning(scene, made);
   vtkRaystageObjectFactory::UnregisterDefault();
   const std::string restored = MadeClass();
   std::printf("after UnregisterDefault: %s\n", restored.c_str());

@@ -333,6 +333,29 @@ void vtkRaystageMapperSettings::Apply(vtkVolume* vol, vtkImageData* image,
   }
   this->LastSamplingRate = settings.SamplingRate;
   this->ReportUnsupported(vol, messages);
+  this->ReportUnreadInputs(vol, messages);
+}
+
+void vtkRaystageMapperSettings::ReportUnreadInputs(vtkVolume* vol, vtkRaystageMessages& messages)
+{
+  vtkRaystageMapper* m = this->Mapper;
+  // Raystage's own API always interpolates trilinearly; a mapper spoken to through
+  // VTK's (the factory's, or one given a SampleDistance) is told what it drops.
+  this->ReportOnce("InterpolationType",
+    this->FromSampleDistance && vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION,
+    "Raystage: the volume property's InterpolationType Nearest is not honoured: the volume is "
+    "interpolated trilinearly.",
+    messages);
+  bool extraVolumes = false;
+  for (int port = 1; port < vtkRaystageMapper::PROXY_GEOMETRY_PORT && port < m->GetNumberOfInputPorts();
+       ++port)
+  {
+    extraVolumes = extraVolumes || m->GetNumberOfInputConnections(port) > 0;
+  }
+  this->ReportOnce("MultiVolume", extraVolumes,
+    "Raystage: vtkMultiVolume's further inputs (ports 1-9) are not drawn yet; only the volume "
+    "on port 0 is.",
+    messages);
 }
 
 void vtkRaystageMapperSettings::ReportUnsupported(vtkVolume* vol, vtkRaystageMessages& messages)

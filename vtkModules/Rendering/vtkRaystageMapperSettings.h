@@ -68,6 +68,8 @@ private:
   /// Warnings for the settings Raystage does not honour.
   void ReportUnsupported(vtkVolume* vol, vtkRaystageMessages& messages);
   /// Says `message` once while `set` holds (keyed by `key`).
+  /// One warning each for inputs or property settings a frame does not read.
+  void ReportUnreadInputs(vtkVolume* vol, vtkRaystageMessages& messages);
   void ReportOnce(const std::string& key, bool set, const std::string& message,
     vtkRaystageMessages& messages);
 
