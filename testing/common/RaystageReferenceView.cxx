@@ -7,6 +7,11 @@
 #include "vtkRaystageProxyGeometry.h"
 #include "vtkRaystageReferenceRenderer.h"
 #include "vtkRaystageReferenceUtilities.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include "ImageMetrics.h"
+#include "RaystageTestUtilities.h"
 
 namespace raystage_test
 {
@@ -47,5 +52,27 @@ vtkSmartPointer<vtkRaystageReferenceRenderer> MakeReferenceOfView(
   reference->SetSamplesPerVoxel(samplesPerVoxel);
   reference->AutomaticConvergenceOn();
   return reference;
+}
+vtkSmartPointer<vtkRenderWindow> MakeTransparentWindow(
+  int width, int height, vtkRenderer** renderer)
+{
+  auto window = MakeWindow(width, height, renderer);
+  window->SetAlphaBitPlanes(1);
+  (*renderer)->SetBackground(0, 0, 0);
+  (*renderer)->SetBackgroundAlpha(0.0);
+  return window;
+}
+
+double FramebufferVsReference(vtkRenderWindow* window, vtkRaystageReferenceRenderer* reference)
+{
+  raystage::FloatImage framebuffer, expected;
+  reference->Update();
+  if (!vtkRaystageReferenceUtilities::ReadFramebuffer(window, framebuffer) ||
+    !vtkRaystageReferenceUtilities::ToFloatImage(reference->GetOutput(), expected))
+  {
+    return 1e9;
+  }
+  const raystage::ImageComparison all = raystage::CompareImages(framebuffer, expected);
+  return all.Valid ? 255.0 * all.RMSE : 1e9;
 }
 } // namespace raystage_test

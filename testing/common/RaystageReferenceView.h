@@ -16,6 +16,7 @@
 class vtkCamera;
 class vtkImageData;
 class vtkRaystageReferenceRenderer;
+class vtkRenderWindow;
 class vtkRenderer;
 class vtkVolume;
 
@@ -47,6 +48,20 @@ ReferenceView MakeReferenceView(vtkImageData* image, vtkCamera* camera, int widt
  */
 vtkSmartPointer<vtkRaystageReferenceRenderer> MakeReferenceOfView(
   vtkImageData* image, vtkVolume* volume, vtkRenderer* renderer, double samplesPerVoxel);
+/**
+ * A width x height window (MakeWindow) over transparent black with alpha bit
+ * planes, so its framebuffer reads as premultiplied RGBA as the reference's
+ * output is; its renderer in `renderer`.
+ */
+vtkSmartPointer<vtkRenderWindow> MakeTransparentWindow(
+  int width, int height, vtkRenderer** renderer);
+
+/**
+ * The RMSE (1/255) between the window's framebuffer and the reference's
+ * output (updated here); 1e9 when either cannot be read or they differ in size.
+ */
+double FramebufferVsReference(
+  vtkRenderWindow* window, vtkRaystageReferenceRenderer* reference);
 } // namespace raystage_test
 
 #endif

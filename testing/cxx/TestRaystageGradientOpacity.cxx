@@ -17,9 +17,7 @@
 #include "RaystageReferenceView.h"
 #include "RaystageTestUtilities.h"
 
-#include "ImageMetrics.h"
 #include "vtkRaystageReferenceRenderer.h"
-#include "vtkRaystageReferenceUtilities.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
@@ -164,10 +162,7 @@ double CompareWithStock(const Case& c, bool gradientOpacity, vtkRenderer* ren,
 double CompareWithReference(const Case& c, double samplingRate)
 {
   vtkRenderer* ren;
-  auto window = raystage_test::MakeWindow(128, 128, &ren);
-  window->SetAlphaBitPlanes(1);
-  ren->SetBackground(0, 0, 0);
-  ren->SetBackgroundAlpha(0.0);
+  auto window = raystage_test::MakeTransparentWindow(128, 128, &ren);
   auto property = MakeProperty(c, true);
   vtkNew<vtkRaystageMapper> mapper;
   mapper->SetInputData(c.Image);
@@ -177,16 +172,8 @@ double CompareWithReference(const Case& c, double samplingRate)
   ren->AddVolume(volume);
   raystage_test::FrameCameraFromFront(ren, 30, 20);
   window->Render();
-  raystage::FloatImage framebuffer, expected;
   auto reference = raystage_test::MakeReferenceOfView(c.Image, volume, ren, 4.0);
-  reference->Update();
-  if (!vtkRaystageReferenceUtilities::ReadFramebuffer(window, framebuffer) ||
-    !vtkRaystageReferenceUtilities::ToFloatImage(reference->GetOutput(), expected))
-  {
-    return 1e9;
-  }
-  const raystage::ImageComparison all = raystage::CompareImages(framebuffer, expected);
-  return all.Valid ? 255.0 * all.RMSE : 1e9;
+  return raystage_test::FramebufferVsReference(window, reference);
 }
 
 // Gradient opacity compiles in only where the property has one.

@@ -16,9 +16,7 @@
 #include "RaystageReferenceView.h"
 #include "RaystageTestUtilities.h"
 
-#include "ImageMetrics.h"
 #include "vtkRaystageReferenceRenderer.h"
-#include "vtkRaystageReferenceUtilities.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
@@ -194,10 +192,7 @@ double CompareWithStock(const Case& c, vtkGPUVolumeRayCastMapper* raystage, vtkR
 double CompareWithReference(const Case& c, vtkGPUVolumeRayCastMapper* mapper)
 {
   vtkRenderer* ren;
-  auto window = raystage_test::MakeWindow(128, 128, &ren);
-  window->SetAlphaBitPlanes(1);
-  ren->SetBackground(0, 0, 0);
-  ren->SetBackgroundAlpha(0.0);
+  auto window = raystage_test::MakeTransparentWindow(128, 128, &ren);
   auto image = MakeVolumeImage();
   auto mask = MakeMask(c.Labels);
   auto property = MakeProperty(image, c.Labels);
@@ -218,20 +213,12 @@ double CompareWithReference(const Case& c, vtkGPUVolumeRayCastMapper* mapper)
   ren->AddVolume(volume);
   raystage_test::FrameCameraFromFront(ren, 30, 20);
   window->Render();
-  raystage::FloatImage framebuffer, expected;
   auto reference = raystage_test::MakeReferenceOfView(image, volume, ren, 4.0);
   reference->SetMaskInput(mask);
   reference->SetMaskType(c.Labels ? 1 : 0);
   reference->SetMaskBlendFactor(c.BlendFactor);
   reference->SetLabelOpacityDistance(step);
-  reference->Update();
-  if (!vtkRaystageReferenceUtilities::ReadFramebuffer(window, framebuffer) ||
-    !vtkRaystageReferenceUtilities::ToFloatImage(reference->GetOutput(), expected))
-  {
-    return 1e9;
-  }
-  const raystage::ImageComparison all = raystage::CompareImages(framebuffer, expected);
-  return all.Valid ? 255.0 * all.RMSE : 1e9;
+  return raystage_test::FramebufferVsReference(window, reference);
 }
 
 // One case: against stock, and (DVR) both against the reference.

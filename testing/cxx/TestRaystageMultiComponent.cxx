@@ -176,10 +176,7 @@ double Compare(const Case& c, vtkRenderer* ren, vtkRenderWindow* window, std::st
 double CompareWithReference(const Case& c, double samplingRate)
 {
   vtkRenderer* ren;
-  auto window = raystage_test::MakeWindow(128, 128, &ren);
-  window->SetAlphaBitPlanes(1);
-  ren->SetBackground(0, 0, 0);
-  ren->SetBackgroundAlpha(0.0);
+  auto window = raystage_test::MakeTransparentWindow(128, 128, &ren);
   auto property = MakeCaseProperty(c.Image, c.Independent);
   vtkNew<vtkRaystageMapper> mapper;
   mapper->SetInputData(c.Image);
